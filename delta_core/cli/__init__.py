@@ -1,0 +1,72 @@
+"""The ``delta`` command line.
+
+Each sub-command lives in its own module of this package, which exposes
+``register(subparsers)`` and sets ``func`` on its parser; heavy imports (JAX, open3d, the
+services) happen inside the handlers so that ``delta --help`` stays fast. Errors are printed
+as one line (``delta: error: ...``) with a non-zero exit code; ``DELTA_DEBUG=1`` shows the
+traceback of unexpected ones.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import sys
+from collections.abc import Sequence
+
+from delta_core import __version__
+from delta_core.errors import DeltaError
+
+#: Sub-command modules, in the order ``delta --help`` lists them.
+COMMAND_MODULES: tuple[str, ...] = (
+    "setup",
+    "assets",
+    "serve",
+    "worker",
+)
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """An ``ArgumentParser`` whose usage errors are a single line."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.exit(2, f"{self.prog}: error: {message} (see `{self.prog} --help`)\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = OneLineParser(
+        prog="delta",
+        description="Detailed, textured, rigged avatars from RGB-D recordings.",
+    )
+    parser.add_argument("--version", action="version", version=f"delta {__version__}")
+    sub = parser.add_subparsers(title="commands", metavar="COMMAND", parser_class=OneLineParser)
+    for name in COMMAND_MODULES:
+        importlib.import_module(f"{__name__}.{name}").register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not hasattr(args, "func"):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.func(args) or 0)
+    except DeltaError as exc:
+        print(f"delta: error: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("delta: interrupted", file=sys.stderr)
+        return 130
+    except Exception as exc:  # a bug: one line unless asked for the traceback
+        if os.environ.get("DELTA_DEBUG"):
+            raise
+        print(f"delta: internal error: {type(exc).__name__}: {exc} (DELTA_DEBUG=1 shows the "
+              "traceback)", file=sys.stderr)
+        return 70
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""I/O at the edge of the core: asset files, recordings, images, meshes, model files."""

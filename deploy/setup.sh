@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Delta's one-command set-up for a fresh Debian/Ubuntu machine with Python >= 3.11.
+#
+#   bash deploy/setup.sh run    install everything, then serve on localhost (embedded defaults)
+#   bash deploy/setup.sh test   install everything, then run the whole test suite (args go to pytest)
+#   bash deploy/setup.sh        install only
+#
+# Idempotent: every step is skipped when its result is already there.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+MODE="${1:-install}"; shift || true
+
+say() { printf 'setup: %s\n' "$*"; }
+die() { printf 'setup: error: %s\n' "$*" >&2; exit 1; }
+
+# --- Debian packages ---------------------------------------------------------
+DEB_RUN=(libusb-1.0-0 libgl1 libgomp1)                 # open3d needs libusb and libGL at import
+DEB_TEST=(redis-server chromium chromium-driver fonts-dejavu-core)   # real servers and browser in tests
+wanted=("${DEB_RUN[@]}"); [ "$MODE" = test ] && wanted+=("${DEB_TEST[@]}")
+missing=()
+for pkg in "${wanted[@]}"; do
+  dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" = 0 ]; then SUDO=(); elif sudo -n true 2>/dev/null; then SUDO=(sudo -n); else
+    die "missing Debian packages: ${missing[*]}; install them as root (apt-get install ${missing[*]}) and run again"
+  fi
+  command -v apt-get >/dev/null || die "missing packages ${missing[*]} and no apt-get: install them by hand"
+  say "installing Debian packages: ${missing[*]}"
+  "${SUDO[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${SUDO[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# --- Python environment ------------------------------------------------------
+PY="${PYTHON:-python3}"
+"$PY" -c 'import sys; sys.exit(sys.version_info < (3, 11))' 2>/dev/null \
+  || die "Python >= 3.11 is needed ($PY is $("$PY" --version 2>&1 || echo missing)); set PYTHON=/path/to/python3.11"
+if [ ! -x .venv/bin/python ]; then
+  say "creating .venv"
+  "$PY" -m venv .venv || die "could not create a virtual environment (Debian: apt-get install python3-venv)"
+fi
+.venv/bin/python -m pip install -q --disable-pip-version-check uv==0.13.14
+lock_sum=$(sha256sum requirements.lock pyproject.toml | sha256sum | cut -c1-16)
+if [ "$(cat .venv/.delta-lock 2>/dev/null)" != "$lock_sum" ]; then
+  say "installing locked Python packages (requirements.lock)"
+  .venv/bin/uv pip sync -q --python .venv/bin/python requirements.lock
+  .venv/bin/uv pip install -q --python .venv/bin/python --no-deps -e .
+  echo "$lock_sum" > .venv/.delta-lock
+fi
+
+# --- data: body-model assets and model files --------------------------------
+.venv/bin/delta setup
+
+case "$MODE" in
+  install) say "done; run \`.venv/bin/delta --help\`" ;;
+  run) exec .venv/bin/delta serve "$@" ;;
+  test) exec .venv/bin/python -m pytest "$@" ;;
+  *) die "unknown mode '$MODE' (use: run, test or nothing)" ;;
+esac

@@ -1,0 +1,1 @@
+"""The HTTP gateway: ``create_app()`` builds the FastAPI application."""

@@ -1,0 +1,16 @@
+"""Gateway settings (environment prefix ``DELTA_``)."""
+
+from __future__ import annotations
+
+from pydantic import Field
+
+from services.settings import ServiceSettings
+
+
+class ApiSettings(ServiceSettings):
+    """Where the gateway listens and whom it lets in."""
+
+    host: str = Field("127.0.0.1", description="Interface uvicorn binds.")
+    port: int = Field(8000, ge=1, le=65535, description="TCP port uvicorn binds.")
+    cors_origins: list[str] = Field(default_factory=list, description="Allowed dashboard origins.")
+    max_upload_mb: int = Field(2048, ge=1, description="Largest accepted recording, in MiB.")

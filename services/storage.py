@@ -1,0 +1,163 @@
+"""Object storage behind one small interface: a local folder or an S3-compatible bucket.
+
+Keys are ``/``-separated relative names (``recordings/<id>/recording.tar``). Writes go to a
+temporary name first and are renamed (local) or uploaded whole (S3), so a failed upload never
+leaves a half-written object under the final key.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+from collections.abc import Iterator
+from pathlib import Path, PurePosixPath
+from typing import BinaryIO, Protocol
+from urllib.parse import urlparse
+
+from services.settings import ServiceSettings
+
+
+class StorageError(Exception):
+    """An object is missing or a key is malformed."""
+
+
+def check_key(key: str) -> str:
+    if not key or key.startswith("/") or any(p in ("..", ".", "") for p in key.split("/")):
+        raise StorageError(f"invalid object key {key!r}")
+    return key
+
+
+class ObjectStore(Protocol):
+    def put_file(self, key: str, src: BinaryIO) -> int: ...
+    def open(self, key: str) -> BinaryIO: ...
+    def exists(self, key: str) -> bool: ...
+    def delete_prefix(self, prefix: str) -> int: ...
+    def list(self, prefix: str) -> Iterator[str]: ...
+    def check(self) -> list[str]: ...
+
+
+class LocalStore:
+    """Objects as files under ``root``."""
+
+    def __init__(self, root: Path):
+        self.root = root
+
+    def path(self, key: str) -> Path:
+        return self.root.joinpath(*PurePosixPath(check_key(key)).parts)
+
+    def put_file(self, key: str, src: BinaryIO) -> int:
+        target = self.path(key)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=".upload-")
+        try:
+            with os.fdopen(fd, "wb") as dst:
+                shutil.copyfileobj(src, dst, 1 << 20)
+            os.replace(tmp, target)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
+        return target.stat().st_size
+
+    def open(self, key: str) -> BinaryIO:
+        try:
+            return self.path(key).open("rb")
+        except FileNotFoundError:
+            raise StorageError(f"no object {key!r}") from None
+
+    def exists(self, key: str) -> bool:
+        return self.path(key).is_file()
+
+    def list(self, prefix: str) -> Iterator[str]:
+        base = self.root / prefix if prefix else self.root
+        if not base.exists():
+            return
+        for p in sorted(base.rglob("*")):
+            if p.is_file() and not p.name.startswith(".upload-"):
+                yield p.relative_to(self.root).as_posix()
+
+    def delete_prefix(self, prefix: str) -> int:
+        keys = list(self.list(check_key(prefix)))
+        for key in keys:
+            self.path(key).unlink(missing_ok=True)
+        return len(keys)
+
+    def check(self) -> list[str]:
+        try:
+            self.root.mkdir(parents=True, exist_ok=True)
+            with tempfile.NamedTemporaryFile(dir=self.root, prefix=".upload-probe-"):
+                pass
+        except OSError as exc:
+            return [f"storage folder {self.root} is not writable: {exc}"]
+        return []
+
+
+class S3Store:
+    """Objects in an S3-compatible bucket (AWS, SeaweedFS, MinIO) through boto3."""
+
+    def __init__(self, bucket: str, prefix: str, client):
+        self.bucket, self.prefix, self.client = bucket, prefix.strip("/"), client
+
+    def _k(self, key: str) -> str:
+        check_key(key)
+        return f"{self.prefix}/{key}" if self.prefix else key
+
+    def put_file(self, key: str, src: BinaryIO) -> int:
+        self.client.upload_fileobj(src, self.bucket, self._k(key))
+        return int(self.client.head_object(Bucket=self.bucket, Key=self._k(key))["ContentLength"])
+
+    def open(self, key: str) -> BinaryIO:
+        try:
+            return self.client.get_object(Bucket=self.bucket, Key=self._k(key))["Body"]
+        except self.client.exceptions.NoSuchKey:
+            raise StorageError(f"no object {key!r}") from None
+
+    def exists(self, key: str) -> bool:
+        from botocore.exceptions import ClientError
+
+        try:
+            self.client.head_object(Bucket=self.bucket, Key=self._k(key))
+            return True
+        except ClientError:
+            return False
+
+    def list(self, prefix: str) -> Iterator[str]:
+        strip = len(self.prefix) + 1 if self.prefix else 0
+        pages = self.client.get_paginator("list_objects_v2").paginate(
+            Bucket=self.bucket, Prefix=self._k(prefix) if prefix else self.prefix)
+        for page in pages:
+            for obj in page.get("Contents", []):
+                yield obj["Key"][strip:]
+
+    def delete_prefix(self, prefix: str) -> int:
+        keys = list(self.list(check_key(prefix)))
+        for i in range(0, len(keys), 1000):
+            self.client.delete_objects(Bucket=self.bucket, Delete={
+                "Objects": [{"Key": self._k(k)} for k in keys[i:i + 1000]]})
+        return len(keys)
+
+    def presign(self, key: str, seconds: int) -> str:
+        return self.client.generate_presigned_url(
+            "get_object", Params={"Bucket": self.bucket, "Key": self._k(key)}, ExpiresIn=seconds)
+
+    def check(self) -> list[str]:
+        try:
+            self.client.head_bucket(Bucket=self.bucket)
+        except Exception as exc:  # any transport or auth failure makes us unready
+            return [f"bucket {self.bucket!r} is not reachable: {exc}"]
+        return []
+
+
+def open_storage(settings: ServiceSettings) -> LocalStore | S3Store:
+    """The store that ``settings.storage_url`` names."""
+    url = urlparse(settings.storage_url)
+    if url.scheme == "file":
+        return LocalStore(Path(url.path))
+    import boto3
+
+    client = boto3.client(
+        "s3", endpoint_url=settings.s3_endpoint_url, region_name=settings.s3_region,
+        aws_access_key_id=settings.s3_access_key,
+        aws_secret_access_key=settings.s3_secret_key.get_secret_value()
+        if settings.s3_secret_key else None)
+    return S3Store(url.netloc, url.path, client)

@@ -1,0 +1,72 @@
+"""Shared test fixtures: free ports, the optional ``../shared`` folder, real server processes."""
+
+from __future__ import annotations
+
+import os
+import socket
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import httpx
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+SHARED = REPO.parent / "shared"
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def wait_http(url: str, timeout_s: float = 60.0, proc: subprocess.Popen | None = None) -> None:
+    """Poll ``url`` until it answers 200; fail early if ``proc`` exits."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if proc is not None and proc.poll() is not None:
+            raise RuntimeError(f"process exited with {proc.returncode} before {url} answered")
+        try:
+            if httpx.get(url, timeout=2).status_code == 200:
+                return
+        except httpx.HTTPError:
+            pass
+        time.sleep(0.2)
+    raise TimeoutError(f"{url} did not answer within {timeout_s} s")
+
+
+@pytest.fixture(scope="session")
+def shared_fixtures() -> Path:
+    """``../shared/fixtures``; tests that use it are skipped on a fresh clone without it."""
+    path = SHARED / "fixtures"
+    if not path.is_dir():
+        pytest.skip("../shared/fixtures is absent (fresh clone)")
+    return path
+
+
+@pytest.fixture()
+def delta_env(tmp_path: Path) -> dict[str, str]:
+    """Environment for a service process whose state lives in ``tmp_path``."""
+    env = dict(os.environ)
+    env.update(DELTA_ENV="test", DELTA_SECRET_KEY="test-secret-not-default",
+               DELTA_DATA_DIR=str(tmp_path / "data"))
+    return env
+
+
+@pytest.fixture()
+def delta_serve(delta_env: dict[str, str], tmp_path: Path) -> Iterator[str]:
+    """A real ``delta serve`` process on a free port; yields its base URL."""
+    port = free_port()
+    log = (tmp_path / "serve.log").open("w")
+    proc = subprocess.Popen([sys.executable, "-m", "delta_core", "serve", "--port", str(port)],
+                            env=delta_env, stdout=log, stderr=subprocess.STDOUT)
+    base = f"http://127.0.0.1:{port}"
+    try:
+        wait_http(base + "/healthz", proc=proc)
+        yield base
+    finally:
+        proc.terminate()
+        proc.wait(10)
