@@ -32,10 +32,14 @@ class ServiceSettings(BaseSettings):
     storage_url: str = Field(
         "", description="file:///path for a local folder or s3://bucket for S3; default "
         "file://<data_dir>/objects.")
-    s3_endpoint_url: str | None = Field(None, description="S3-compatible endpoint (SeaweedFS, MinIO).")
+    s3_endpoint_url: str | None = Field(
+        None, description="S3-compatible endpoint (SeaweedFS, MinIO).")
     s3_access_key: str | None = None
     s3_secret_key: SecretStr | None = None
     s3_region: str = "us-east-1"
+    visibility_timeout_s: int = Field(
+        3600, ge=1, description="Redis broker: a task unacknowledged this long (its worker "
+        "died) is delivered again; must exceed the longest stage.")
     secret_key: SecretStr = Field(
         SecretStr(DEFAULT_SECRET), description="Signs download URLs; must be set in production.")
 

@@ -1,6 +1,8 @@
 """The Celery application: broker from settings, explicit queues, late acknowledgement.
 
-Tasks take ids, never arrays; they are idempotent so that ``acks_late`` is safe.
+Tasks (``services.worker.tasks``) take ids, never arrays; they are idempotent so that
+``acks_late`` is safe: a task whose worker died is delivered again (Redis: after
+``visibility_timeout_s``). Job state lives in the job database, so no result backend is used.
 """
 
 from __future__ import annotations
@@ -8,27 +10,45 @@ from __future__ import annotations
 from celery import Celery
 from kombu import Queue
 
+from services.settings import ServiceSettings
 from services.worker.settings import WorkerSettings
 
 QUEUES = ("stage1", "stage2", "stage3", "export")
 
 
-def create_celery(settings: WorkerSettings | None = None) -> Celery:
+def create_celery(settings: ServiceSettings | None = None) -> Celery:
+    """The app for ``settings``; the gateway uses it to send, ``delta worker`` to consume."""
     settings = settings or WorkerSettings()
     settings.data_dir.mkdir(parents=True, exist_ok=True)
-    celery = Celery("delta", broker=settings.broker_url)
+    celery = Celery("delta", broker=settings.broker_url, include=["services.worker.tasks"])
+    limit = getattr(settings, "stage_time_limit_s", None)
     celery.conf.update(
         task_queues=[Queue(q) for q in QUEUES],
         task_create_missing_queues=False,
         task_default_queue="stage1",
         task_acks_late=True,
         task_reject_on_worker_lost=True,
+        task_ignore_result=True,
+        task_soft_time_limit=limit,
+        task_time_limit=limit + 60 if limit else None,
         worker_prefetch_multiplier=1,
+        worker_hijack_root_logger=False,
         task_serializer="json",
         accept_content=["json"],
         broker_connection_retry_on_startup=True,
+        broker_connection_max_retries=None,
+        broker_transport_options={"visibility_timeout": settings.visibility_timeout_s},
     )
     return celery
 
 
-app = create_celery()
+def stage_signature(celery: Celery, stage: str, job_id: str):
+    """The immutable signature of ``stage``'s task for ``job_id``, routed to its queue."""
+    return celery.signature(f"delta.{stage}", args=(job_id,), immutable=True, queue=stage)
+
+
+def send_job(celery: Celery, job_id: str, stages: list[str]) -> None:
+    """Queue ``stages`` of a job as one chain: each stage starts when the one before is done."""
+    from celery import chain
+
+    chain(*(stage_signature(celery, s, job_id) for s in stages)).apply_async()

@@ -1,0 +1,71 @@
+"""Job state transitions, shared by the gateway (cancel, retry) and the workers (stages).
+
+A job runs ``PIPELINE`` in order; each name is also the Celery queue of its task. Per-stage
+records live in ``Job.stages`` (see ``services.models``); the column is reassigned, never
+mutated in place, so that SQLAlchemy sees the change.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from services.models import FINAL_JOB_STATES, Job, utcnow
+
+PIPELINE = ("stage1", "stage2", "stage3", "export")
+
+
+def _set_stage(job: Job, stage: str, **fields: Any) -> None:
+    stages = dict(job.stages or {})
+    stages[stage] = {**stages.get(stage, {}), **fields}
+    job.stages = stages
+
+
+def stage_done(job: Job, stage: str) -> bool:
+    return (job.stages or {}).get(stage, {}).get("state") == "done"
+
+
+def remaining_stages(job: Job) -> list[str]:
+    """Stages not yet done, in pipeline order."""
+    return [s for s in PIPELINE if not stage_done(job, s)]
+
+
+def start_stage(job: Job, stage: str) -> None:
+    job.state, job.current_stage = "running", stage
+    _set_stage(job, stage, state="running", progress=0.0, message="",
+               started_at=utcnow().isoformat(), finished_at=None, seconds=None)
+
+
+def report_progress(job: Job, stage: str, fraction: float, message: str) -> None:
+    _set_stage(job, stage, progress=min(max(float(fraction), 0.0), 1.0), message=message)
+
+
+def finish_stage(job: Job, stage: str, seconds: float, stats: dict[str, Any]) -> None:
+    _set_stage(job, stage, state="done", progress=1.0, finished_at=utcnow().isoformat(),
+               seconds=round(seconds, 3), stats=stats)
+    if stage == PIPELINE[-1]:
+        job.state, job.current_stage, job.finished_at = "succeeded", None, utcnow()
+
+
+def fail(job: Job, stage: str | None, message: str) -> None:
+    if stage:
+        _set_stage(job, stage, state="failed", finished_at=utcnow().isoformat())
+    job.state, job.error, job.finished_at = "failed", message, utcnow()
+
+
+def cancel(job: Job) -> bool:
+    """Cancel a job that is not final; False when it already is."""
+    if job.state in FINAL_JOB_STATES:
+        return False
+    if job.current_stage and not stage_done(job, job.current_stage):
+        _set_stage(job, job.current_stage, state="cancelled")
+    job.state, job.finished_at = "cancelled", utcnow()
+    return True
+
+
+def reset_for_retry(job: Job) -> bool:
+    """Queue a failed or cancelled job again from its first unfinished stage."""
+    if job.state not in ("failed", "cancelled"):
+        return False
+    job.state, job.error, job.finished_at, job.current_stage = "queued", None, None, None
+    job.attempts += 1
+    return True
