@@ -1,0 +1,45 @@
+"""Texture images for the export formats: resizing and in-memory PNG encoding (Pillow)."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+from PIL import Image
+
+
+def png_bytes(image: np.ndarray) -> bytes:
+    """PNG file content of an (H, W, 3) uint8 RGB image (row 0 = top)."""
+    out = io.BytesIO()
+    Image.fromarray(np.ascontiguousarray(image), mode="RGB").save(out, format="PNG")
+    return out.getvalue()
+
+
+def resized_colour(image: np.ndarray, size: int) -> np.ndarray:
+    """(size, size, 3) uint8 resampling (Lanczos) of an (H, W, 3) uint8 colour map."""
+    if image.shape[:2] == (size, size):
+        return image
+    resized = Image.fromarray(image, mode="RGB").resize((size, size), Image.Resampling.LANCZOS)
+    return np.asarray(resized)
+
+
+def resized_normal_map(normal_map: np.ndarray, size: int) -> np.ndarray:
+    """(size, size, 3) uint8 resampling of an (H, W, 3) uint8 tangent-space normal map.
+
+    The decoded vectors are resampled per channel (bilinear) and renormalised, so that
+    averaging does not shorten them.
+    """
+    if normal_map.shape[:2] == (size, size):
+        return normal_map
+    vectors = normal_map.astype(np.float32) / 127.5 - 1.0
+    channels = [np.asarray(Image.fromarray(vectors[..., c], mode="F")
+                           .resize((size, size), Image.Resampling.BILINEAR))
+                for c in range(3)]
+    resampled = np.stack(channels, axis=-1)
+    resampled /= np.maximum(np.linalg.norm(resampled, axis=-1, keepdims=True), 1e-12)
+    return encode_normals(resampled)
+
+
+def encode_normals(normals: np.ndarray) -> np.ndarray:
+    """(..., 3) unit vectors -> (..., 3) uint8 normal-map texels: ``round((n + 1) * 127.5)``."""
+    return np.clip(np.rint((normals + 1.0) * 127.5), 0, 255).astype(np.uint8)

@@ -1,0 +1,95 @@
+"""Synthetic avatars built by code, and the Khronos glTF-Validator run with node."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from delta_core.export.rigged_mesh import RiggedMesh
+
+REPO = Path(__file__).resolve().parents[3]
+VALIDATOR = REPO / "tools" / "gltf-validator"
+
+
+def tube(radius: float, length: float, rings: int, segments: int
+         ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """An open cylinder along +X from x = 0 to ``length``: vertices (rings*segments, 3), faces,
+    UVs with a seam column ((segments+1)*rings, 2) (u around, v along) and uv_faces."""
+    x = np.linspace(0.0, length, rings)
+    a = np.linspace(0.0, 2 * np.pi, segments, endpoint=False)
+    xx, aa = np.meshgrid(x, a, indexing="ij")
+    vertices = np.stack([xx, radius * np.cos(aa), radius * np.sin(aa)], -1).reshape(-1, 3)
+    uu, vv = np.meshgrid(np.arange(segments + 1) / segments, x / length, indexing="xy")
+    uvs = np.stack([uu, vv], -1).reshape(-1, 2)
+    faces, uv_faces = [], []
+    for r in range(rings - 1):
+        for s in range(segments):
+            a0, a1 = r * segments + s, r * segments + (s + 1) % segments
+            b0, b1 = a0 + segments, a1 + segments
+            t0, t1 = r * (segments + 1) + s, r * (segments + 1) + s + 1
+            u0, u1 = t0 + segments + 1, t1 + segments + 1
+            faces += [[a0, b0, b1], [a0, b1, a1]]
+            uv_faces += [[t0, u0, u1], [t0, u1, t1]]
+    return (vertices.astype(np.float32), np.array(faces, np.int32), uvs.astype(np.float32),
+            np.array(uv_faces, np.int32))
+
+
+@pytest.fixture()
+def make_arm() -> Callable[..., RiggedMesh]:
+    """Factory of a 3-bone "arm": a tube along +X (0.6 m, radius 4 cm) with joints at x = 0,
+    0.25, 0.5 m, weights blended linearly over 10 cm around each inner joint."""
+
+    def make(*, texture: bool = True, normal_map: bool = True, rings: int = 25,
+             segments: int = 16) -> RiggedMesh:
+        vertices, faces, uvs, uv_faces = tube(0.04, 0.6, rings, segments)
+        joints = np.array([[0, 0, 0], [0.25, 0, 0], [0.5, 0, 0]], np.float32)
+        x = vertices[:, 0]
+        w1 = np.clip((x - 0.20) / 0.10, 0, 1)  # from joint 0 to joint 1 around x = 0.25
+        w2 = np.clip((x - 0.45) / 0.10, 0, 1)
+        weights = np.stack([1 - w1, w1 * (1 - w2), w2], -1).astype(np.float32)
+        h, w = 32, 64
+        yy, xx = np.mgrid[0:h, 0:w]
+        colour = np.stack([xx * 255 // (w - 1), yy * 255 // (h - 1), np.full_like(xx, 128)],
+                          -1).astype(np.uint8)
+        tilt = np.stack([np.full((h, w), 0.2), np.zeros((h, w)), np.full((h, w), 0.98)], -1)
+        normals = np.rint((tilt / np.linalg.norm(tilt, axis=-1, keepdims=True) + 1) * 127.5)
+        return RiggedMesh(
+            vertices=vertices, faces=faces, uvs=uvs, uv_faces=uv_faces,
+            joint_names=("upper_arm", "forearm", "hand"), parents=(-1, 0, 1), joints=joints,
+            skin_weights=weights, texture=colour if texture else None,
+            normal_map=normals.astype(np.uint8) if normal_map else None,
+            extras={"sex": "female", "beta": np.arange(3, dtype=np.float32), "units": "metres"},
+        )
+
+    return make
+
+
+@pytest.fixture(scope="session")
+def gltf_validate(tmp_path_factory: pytest.TempPathFactory) -> Callable[[bytes], dict]:
+    """Run the Khronos glTF-Validator (``tools/gltf-validator``) on GLB bytes; returns its
+    report. Skips when node is absent; fails when ``npm ci`` was not run there."""
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("node is not installed: the Khronos glTF-Validator cannot run")
+    if not (VALIDATOR / "node_modules" / "gltf-validator").is_dir():
+        pytest.fail(f"gltf-validator is not installed: run `npm ci` in {VALIDATOR} "
+                    "(`bash deploy/setup.sh test` does)")
+    folder = tmp_path_factory.mktemp("glb")
+    count = iter(range(1 << 30))
+
+    def validate(glb: bytes) -> dict:
+        path = folder / f"avatar{next(count)}.glb"
+        path.write_bytes(glb)
+        run = subprocess.run([node, str(VALIDATOR / "validate.js"), str(path)],
+                             capture_output=True, text=True, timeout=120)
+        if run.returncode not in (0, 1):
+            raise RuntimeError(f"validator failed: {run.stderr.strip()}")
+        return json.loads(run.stdout)[0]
+
+    return validate

@@ -1,0 +1,200 @@
+"""GLB writer: Khronos validation, round trips through pygltflib and trimesh, glTF skinning."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pygltflib as gl
+import pytest
+import trimesh
+from scipy.spatial.transform import Rotation
+
+from delta_core.export.gltf import split_uv_seams, strongest_influences, write_glb
+from delta_core.export.rigged_mesh import Animation
+
+pytestmark = pytest.mark.unit
+
+_DTYPES = {gl.FLOAT: np.float32, gl.UNSIGNED_INT: np.uint32, gl.UNSIGNED_SHORT: np.uint16,
+           gl.UNSIGNED_BYTE: np.uint8}
+_WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
+
+
+def read_accessor(gltf: gl.GLTF2, index: int) -> np.ndarray:
+    accessor = gltf.accessors[index]
+    view = gltf.bufferViews[accessor.bufferView]
+    blob = gltf.binary_blob()
+    start = view.byteOffset + (accessor.byteOffset or 0)
+    data = np.frombuffer(blob, _DTYPES[accessor.componentType],
+                         accessor.count * _WIDTH[accessor.type], start)
+    return data.reshape(accessor.count, -1) if _WIDTH[accessor.type] > 1 else data
+
+
+def local_matrix(node: gl.Node, rotation=None, translation=None) -> np.ndarray:
+    m = np.eye(4)
+    m[:3, :3] = Rotation.from_quat(rotation if rotation is not None
+                                   else (node.rotation or [0, 0, 0, 1])).as_matrix()
+    m[:3, 3] = translation if translation is not None else (node.translation or [0, 0, 0])
+    return m
+
+
+def skin_glb(glb: bytes, frame: int | None) -> np.ndarray:
+    """Vertices of the file's mesh posed by the glTF skinning equations, from the file alone:
+    joint matrix = world(joint) @ inverseBindMatrix, vertex = sum_k w_k joint_matrix_k @ p.
+    ``frame`` picks the animation's keyframe, None keeps the nodes' own transforms."""
+    gltf = gl.GLTF2.load_from_bytes(glb)
+    prim = gltf.meshes[0].primitives[0]
+    positions = read_accessor(gltf, prim.attributes.POSITION).astype(np.float64)
+    joints = read_accessor(gltf, prim.attributes.JOINTS_0).astype(int)
+    weights = read_accessor(gltf, prim.attributes.WEIGHTS_0).astype(np.float64)
+    skin = gltf.skins[0]
+    ibm = read_accessor(gltf, skin.inverseBindMatrices).reshape(-1, 4, 4).transpose(0, 2, 1)
+    animated: dict[tuple[int, str], np.ndarray] = {}
+    if frame is not None:
+        anim = gltf.animations[0]
+        for channel in anim.channels:
+            values = read_accessor(gltf, anim.samplers[channel.sampler].output)
+            animated[(channel.target.node, channel.target.path)] = values[frame]
+    parent = {c: i for i, n in enumerate(gltf.nodes) for c in n.children}
+    world: dict[int, np.ndarray] = {}
+
+    def world_of(i: int) -> np.ndarray:
+        if i not in world:
+            local = local_matrix(gltf.nodes[i], animated.get((i, "rotation")),
+                                 animated.get((i, "translation")))
+            world[i] = world_of(parent[i]) @ local if i in parent else local
+        return world[i]
+
+    joint_matrices = np.stack([world_of(j) @ ibm[k] for k, j in enumerate(skin.joints)])
+    homogeneous = np.concatenate([positions, np.ones((len(positions), 1))], axis=1)
+    blended = np.einsum("vk,vkab->vab", weights, joint_matrices[joints])
+    return np.einsum("vab,vb->va", blended, homogeneous)[:, :3]
+
+
+def bend_animation(frames: int = 5, degrees: float = 90.0, shift=(0.0, 0.0, 0.0)) -> Animation:
+    """The forearm (joint 1) bending about +Z from 0 to ``degrees``, the root moving by
+    ``shift`` over the frames."""
+    rotations = np.tile([0.0, 0.0, 0.0, 1.0], (frames, 3, 1))
+    angles = np.linspace(0.0, degrees, frames)[:, None]
+    rotations[:, 1] = Rotation.from_euler("z", angles, degrees=True).as_quat()
+    translation = np.linspace(0.0, 1.0, frames)[:, None] * np.asarray(shift)
+    return Animation(fps=30.0, rotations=rotations, root_translation=translation)
+
+
+@pytest.mark.parametrize("texture, normal_map, size", [
+    (True, True, None), (True, True, 16), (False, False, None), (True, False, None)])
+def test_glb_passes_the_khronos_validator(make_arm, gltf_validate, texture, normal_map, size):
+    mesh = make_arm(texture=texture, normal_map=normal_map)
+    report = gltf_validate(write_glb(mesh, animation=bend_animation(), texture_size=size))
+    assert report["issues"]["numErrors"] == 0, report["issues"]["messages"]
+    assert report["issues"]["numWarnings"] == 0, report["issues"]["messages"]
+    assert report["info"]["hasSkins"] and report["info"]["animationCount"] == 1
+    assert report["info"]["maxInfluences"] == 4
+    assert report["info"]["hasTextures"] == texture
+
+
+def test_validator_reports_errors_it_is_given(make_arm, gltf_validate):
+    """Negative control: a file with weights that do not sum to 1 is rejected."""
+    gltf = gl.GLTF2.load_from_bytes(write_glb(make_arm()))
+    accessor = gltf.accessors[gltf.meshes[0].primitives[0].attributes.WEIGHTS_0]
+    view = gltf.bufferViews[accessor.bufferView]
+    blob = bytearray(gltf.binary_blob())
+    weights = np.frombuffer(blob, np.float32, accessor.count * 4, view.byteOffset).copy()
+    blob[view.byteOffset:view.byteOffset + weights.nbytes] = (weights * 0.5).tobytes()
+    gltf.set_binary_blob(bytes(blob))
+    report = gltf_validate(b"".join(gltf.save_to_bytes()))
+    assert report["issues"]["numErrors"] > 0
+
+
+def test_round_trip_through_pygltflib(make_arm):
+    mesh = make_arm()
+    gltf = gl.GLTF2.load_from_bytes(write_glb(mesh))
+    prim = gltf.meshes[0].primitives[0]
+    positions = read_accessor(gltf, prim.attributes.POSITION)
+    vertex_index, uv_index, faces = split_uv_seams(mesh.faces, mesh.uv_faces)
+    np.testing.assert_allclose(positions, mesh.vertices[vertex_index])
+    np.testing.assert_array_equal(read_accessor(gltf, prim.indices).reshape(-1, 3), faces)
+    uvs = read_accessor(gltf, prim.attributes.TEXCOORD_0)
+    np.testing.assert_allclose(uvs[:, 1], 1.0 - mesh.uvs[uv_index, 1], atol=1e-6)
+    weights = read_accessor(gltf, prim.attributes.WEIGHTS_0)
+    assert weights.shape == (len(positions), 4)
+    np.testing.assert_allclose(weights.sum(axis=1), 1.0, atol=1e-6)
+    assert [gltf.nodes[j].name for j in gltf.skins[0].joints] == list(mesh.joint_names)
+    assert gltf.asset.generator.startswith("Delta ")
+    assert gltf.asset.extras["sex"] == "female" and gltf.asset.extras["beta"] == [0.0, 1.0, 2.0]
+    material = gltf.materials[0]
+    assert material.pbrMetallicRoughness.metallicFactor == 0.0
+    assert material.pbrMetallicRoughness.roughnessFactor == pytest.approx(0.8)
+    assert material.normalTexture is not None and prim.attributes.TANGENT is not None
+    # vertices on the seam are duplicated once per side, nothing else
+    assert len(positions) == len(mesh.vertices) + 25
+
+
+def test_tangents_follow_u_and_handedness_follows_v(make_arm):
+    gltf = gl.GLTF2.load_from_bytes(write_glb(make_arm()))
+    prim = gltf.meshes[0].primitives[0]
+    p = read_accessor(gltf, prim.attributes.POSITION)
+    n = read_accessor(gltf, prim.attributes.NORMAL)
+    t = read_accessor(gltf, prim.attributes.TANGENT)
+    # u runs around the tube (+angle about +X), v along +X
+    around = np.stack([np.zeros(len(p)), -p[:, 2], p[:, 1]], axis=1) / 0.04
+    np.testing.assert_allclose(np.linalg.norm(t[:, :3], axis=1), 1.0, atol=1e-5)
+    np.testing.assert_allclose(np.sum(t[:, :3] * n, axis=1), 0.0, atol=1e-5)
+    assert np.all(np.sum(t[:, :3] * around, axis=1) > 0.95)
+    bitangent = np.cross(n, t[:, :3]) * t[:, 3:]
+    assert np.all(bitangent[:, 0] > 0.95)
+
+
+def test_loads_in_trimesh_with_the_same_vertex_count(make_arm):
+    mesh = make_arm()
+    scene = trimesh.load(io.BytesIO(write_glb(mesh)), file_type="glb", process=False)
+    loaded = next(iter(scene.geometry.values()))
+    vertex_index, _, faces = split_uv_seams(mesh.faces, mesh.uv_faces)
+    assert len(loaded.vertices) == len(vertex_index)
+    assert len(loaded.faces) == len(faces)
+    np.testing.assert_allclose(loaded.vertices, mesh.vertices[vertex_index], atol=1e-6)
+
+
+def test_bind_pose_skin_is_identity(make_arm):
+    mesh = make_arm()
+    glb = write_glb(mesh)
+    vertex_index, _, _ = split_uv_seams(mesh.faces, mesh.uv_faces)
+    np.testing.assert_allclose(skin_glb(glb, None), mesh.vertices[vertex_index], atol=1e-6)
+
+
+def test_animation_bends_the_forearm_about_its_joint(make_arm):
+    mesh = make_arm()
+    shift = np.array([0.1, -0.2, 0.3])
+    glb = write_glb(mesh, animation=bend_animation(shift=shift))
+    vertex_index, _, _ = split_uv_seams(mesh.faces, mesh.uv_faces)
+    rest = mesh.vertices[vertex_index].astype(np.float64)
+    posed = skin_glb(glb, frame=4)  # 90 degrees about +Z, root moved by ``shift``
+    upper = rest[:, 0] <= 0.2
+    np.testing.assert_allclose(posed[upper], rest[upper] + shift, atol=1e-6)
+    lower = rest[:, 0] >= 0.3  # forearm and hand follow joint 1 rigidly
+    elbow = mesh.joints[1].astype(np.float64)
+    expected = elbow + (rest[lower] - elbow) @ Rotation.from_euler("z", 90, degrees=True
+                                                                   ).as_matrix().T + shift
+    np.testing.assert_allclose(posed[lower], expected, atol=1e-5)
+    gltf = gl.GLTF2.load_from_bytes(glb)
+    times = read_accessor(gltf, gltf.animations[0].samplers[0].input)
+    np.testing.assert_allclose(np.diff(times), 1 / 30.0, rtol=1e-5)
+
+
+def test_strongest_influences_keeps_four_renormalised():
+    rng = np.random.default_rng(0)
+    dense = rng.random((50, 7)).astype(np.float32)
+    dense /= dense.sum(axis=1, keepdims=True)
+    joints, weights = strongest_influences(dense)
+    assert joints.shape == weights.shape == (50, 4)
+    np.testing.assert_allclose(weights.sum(axis=1), 1.0, atol=1e-6)
+    top = np.sort(dense, axis=1)[:, ::-1][:, :4]
+    np.testing.assert_allclose(weights, top / top.sum(axis=1, keepdims=True), rtol=1e-5)
+    np.testing.assert_array_equal(np.take_along_axis(dense, joints.astype(int), 1), top)
+
+
+def test_strongest_influences_of_few_joints_pads_with_zero_weights():
+    joints, weights = strongest_influences(np.array([[0.0, 1.0], [0.0, 0.0]], np.float32))
+    np.testing.assert_array_equal(joints, [[1, 0, 0, 0], [0, 0, 0, 0]])
+    np.testing.assert_array_equal(weights, [[1, 0, 0, 0], [1, 0, 0, 0]])
+
