@@ -1,34 +1,83 @@
-"""The FastAPI application factory and its health probes."""
+"""The FastAPI application factory: probes, the ``/v1`` routers, error bodies.
+
+Every error is a JSON body ``{"detail": "..."}`` naming the problem: ``HTTPException`` from
+routes and dependencies, ``RecordingError`` as 422 and other ``DeltaError`` as 400.
+"""
 
 from __future__ import annotations
 
-from fastapi import FastAPI
+from fastapi import FastAPI, Request
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.responses import JSONResponse
 
 from delta_core import __version__
+from delta_core.errors import DeltaError, RecordingError
+from services.api.ratelimit import make_buckets
+from services.api.routes import avatars, jobs, sessions, uploads
 from services.api.settings import ApiSettings
+from services.db import init_db, make_engine, session_factory
 from services.storage import open_storage
+from services.worker.celery_app import create_celery
+
+TUS_HEADERS = ["Tus-Resumable", "Upload-Offset", "Upload-Length", "Upload-Metadata",
+               "Upload-Checksum", "Location", "Tus-Version", "Tus-Extension", "Tus-Max-Size"]
+
+
+def _broker_problems(celery) -> list[str]:
+    try:
+        with celery.connection_for_write() as conn:
+            conn.ensure_connection(max_retries=1, timeout=2)
+    except Exception as exc:  # any transport error makes us unready
+        return [f"broker {celery.conf.broker_url.split('@')[-1]} is not reachable: {exc}"]
+    return []
+
+
+def _database_problems(engine) -> list[str]:
+    from sqlalchemy import text
+
+    try:
+        with engine.connect() as conn:
+            conn.execute(text("SELECT 1"))
+    except Exception as exc:  # any driver error makes us unready
+        return [f"database is not reachable: {exc}"]
+    return []
 
 
 def create_app(settings: ApiSettings | None = None) -> FastAPI:
     """Build the gateway for ``settings`` (read from the environment when omitted)."""
     settings = settings or ApiSettings()
     app = FastAPI(title="Delta", version=__version__,
-                  description="Avatars from RGB-D recordings: uploads, jobs, downloads.")
+                  description="Avatars from RGB-D recordings: uploads, jobs, downloads. "
+                  "Every /v1 route needs an API key (X-API-Key or Authorization: Bearer).")
+    engine = make_engine(settings.database_url)
+    init_db(engine)
     app.state.settings = settings
+    app.state.engine = engine
+    app.state.db = session_factory(engine)
     app.state.storage = open_storage(settings)
+    app.state.celery = create_celery(settings)
+    app.state.buckets = make_buckets(settings.broker_url, settings.rate_limit_per_s,
+                                     settings.rate_limit_burst)
     if settings.cors_origins:
         app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins,
-                           allow_methods=["*"], allow_headers=["*"])
+                           allow_methods=["*"], allow_headers=["*"],
+                           expose_headers=TUS_HEADERS)
+    for module in (sessions, uploads, jobs, avatars):
+        app.include_router(module.router)
+
+    @app.exception_handler(DeltaError)
+    def _delta_error(request: Request, exc: DeltaError) -> JSONResponse:
+        code = 422 if isinstance(exc, RecordingError) else 400
+        return JSONResponse({"detail": str(exc)}, status_code=code)
 
     @app.get("/healthz", tags=["probes"], summary="Liveness: the process answers.")
     def healthz() -> dict[str, str]:
         return {"status": "ok", "version": __version__}
 
-    @app.get("/readyz", tags=["probes"], summary="Readiness: storage is reachable.")
+    @app.get("/readyz", tags=["probes"], summary="Readiness: storage, database and broker.")
     def readyz() -> JSONResponse:
-        problems = app.state.storage.check()
+        problems = (app.state.storage.check() + _database_problems(engine)
+                    + _broker_problems(app.state.celery))
         body = {"status": "ok" if not problems else "unavailable", "problems": problems}
         return JSONResponse(body, status_code=200 if not problems else 503)
 

@@ -1,0 +1,108 @@
+"""``/v1/jobs``: status, list with filters and pagination, cancel, retry, live events (SSE)."""
+
+from __future__ import annotations
+
+import asyncio
+from collections.abc import AsyncIterator
+from typing import Annotated, Literal
+
+from fastapi import APIRouter, HTTPException, Query, Request, status
+from fastapi.responses import StreamingResponse
+from sqlalchemy import func, select
+from starlette.concurrency import run_in_threadpool
+
+from services import jobs
+from services.api.deps import CeleryDep, DbDep, ReadKey, UploadKey
+from services.api.routes.sessions import queue_job
+from services.api.schemas import ErrorPublic, JobList, JobPublic
+from services.models import FINAL_JOB_STATES, Job
+
+router = APIRouter(prefix="/v1/jobs", tags=["jobs"],
+                   responses={401: {"model": ErrorPublic}, 403: {"model": ErrorPublic},
+                              404: {"model": ErrorPublic}, 429: {"model": ErrorPublic}})
+EVENT_POLL_S = 0.5
+
+JobState = Literal["queued", "running", "succeeded", "failed", "cancelled"]
+
+
+def load_job(db, job_id: str) -> Job:
+    job = db.get(Job, job_id)
+    if job is None:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no job {job_id!r}")
+    return job
+
+
+@router.get("", summary="Jobs, newest first, filtered and paginated.")
+def list_jobs(db: DbDep, _: ReadKey,
+              state: Annotated[JobState | None, Query(description="Only jobs in this state.")]
+              = None,
+              session_id: Annotated[str | None, Query(description="Only this session's.")] = None,
+              limit: Annotated[int, Query(ge=1, le=200)] = 50,
+              offset: Annotated[int, Query(ge=0)] = 0) -> JobList:
+    where = []
+    if state:
+        where.append(Job.state == state)
+    if session_id:
+        where.append(Job.session_id == session_id)
+    total = db.scalar(select(func.count()).select_from(Job).where(*where))
+    rows = db.scalars(select(Job).where(*where).order_by(Job.created_at.desc(), Job.id)
+                      .limit(limit).offset(offset))
+    return JobList(items=[JobPublic.of(j) for j in rows], total=total, limit=limit,
+                   offset=offset)
+
+
+@router.get("/{job_id}", summary="A job: state, current stage, per-stage progress and timings.")
+def get_job(job_id: str, db: DbDep, _: ReadKey) -> JobPublic:
+    return JobPublic.of(load_job(db, job_id))
+
+
+@router.post("/{job_id}/cancel", summary="Cancel a queued or running job.",
+             responses={409: {"model": ErrorPublic}})
+def cancel_job(job_id: str, db: DbDep, _: UploadKey) -> JobPublic:
+    job = load_job(db, job_id)
+    if not jobs.cancel(job):
+        raise HTTPException(status.HTTP_409_CONFLICT, f"the job is already {job.state}")
+    db.commit()
+    return JobPublic.of(job)
+
+
+@router.post("/{job_id}/retry", status_code=202, summary="Run a failed or cancelled job again "
+             "from its first unfinished stage.", responses={409: {"model": ErrorPublic}})
+def retry_job(job_id: str, db: DbDep, celery: CeleryDep, _: UploadKey) -> JobPublic:
+    job = load_job(db, job_id)
+    if not jobs.reset_for_retry(job):
+        raise HTTPException(status.HTTP_409_CONFLICT,
+                            f"only failed or cancelled jobs can be retried (this one is "
+                            f"{job.state})")
+    db.commit()
+    queue_job(db, celery, job, jobs.remaining_stages(job))
+    return JobPublic.of(job)
+
+
+@router.get("/{job_id}/events", summary="Job progress as server-sent events.",
+            description="One `job` event (a JobPublic) at once and whenever the job changes; "
+            "the stream ends after the job reaches a final state.",
+            response_class=StreamingResponse,
+            responses={200: {"content": {"text/event-stream": {}}}})
+def job_events(job_id: str, request: Request, db: DbDep, _: ReadKey) -> StreamingResponse:
+    load_job(db, job_id)
+    factory = request.app.state.db
+
+    def snapshot() -> JobPublic:
+        with factory() as s:
+            return JobPublic.of(load_job(s, job_id))
+
+    async def stream() -> AsyncIterator[str]:
+        last = None
+        while not await request.is_disconnected():
+            job = await run_in_threadpool(snapshot)
+            body = job.model_dump_json()
+            if body != last:
+                last = body
+                yield f"event: job\nid: {job.updated_at.timestamp()}\ndata: {body}\n\n"
+            if job.state in FINAL_JOB_STATES:
+                return
+            await asyncio.sleep(EVENT_POLL_S)
+
+    return StreamingResponse(stream(), media_type="text/event-stream",
+                             headers={"Cache-Control": "no-store", "X-Accel-Buffering": "no"})

@@ -1,0 +1,116 @@
+"""``/v1/sessions``: create a scan session, upload its recording in one request, finalise it."""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+from fastapi import APIRouter, HTTPException, Request, status
+from sqlalchemy import select
+from starlette.requests import ClientDisconnect
+
+from services.api.deps import CeleryDep, DbDep, ReadKey, SettingsDep, StorageDep, UploadKey
+from services.api.recordings import spool_dir, store_recording, validate_stored
+from services.api.schemas import ErrorPublic, JobPublic, SessionCreate, SessionPublic
+from services.jobs import PIPELINE
+from services.models import Job, ScanSession
+from services.worker.celery_app import send_job
+
+router = APIRouter(prefix="/v1/sessions", tags=["sessions"],
+                   responses={401: {"model": ErrorPublic}, 403: {"model": ErrorPublic},
+                              404: {"model": ErrorPublic}, 429: {"model": ErrorPublic}})
+
+
+def load_session(db, session_id: str) -> ScanSession:
+    session = db.get(ScanSession, session_id)
+    if session is None:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no scan session {session_id!r}")
+    return session
+
+
+def queue_job(db, celery, job: Job, stages: list[str]) -> None:
+    """Send ``job``'s ``stages``; a broker that cannot be reached fails the job (retry later)."""
+    try:
+        send_job(celery, job.id, stages)
+    except Exception as exc:  # kombu raises transport-specific errors
+        job.state, job.error = "failed", f"could not queue the job, broker unreachable: {exc}"
+        db.commit()
+        raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE, job.error) from None
+
+
+@router.post("", status_code=201, summary="Create a scan session.")
+def create_session(body: SessionCreate, db: DbDep, key: UploadKey) -> SessionPublic:
+    session = ScanSession(subject_sex=body.subject_sex, label=body.label, created_by=key.id)
+    db.add(session)
+    db.commit()
+    return SessionPublic.model_validate(session)
+
+
+@router.get("/{session_id}", summary="A scan session.")
+def get_session(session_id: str, db: DbDep, _: ReadKey) -> SessionPublic:
+    return SessionPublic.model_validate(load_session(db, session_id))
+
+
+@router.put("/{session_id}/recording", summary="Upload a small recording in one request.",
+            description="The body is the archive (.tar, .tar.zst or .zip). For large files or "
+            "unreliable networks use the resumable tus endpoint `/v1/uploads/`.",
+            responses={409: {"model": ErrorPublic}, 413: {"model": ErrorPublic},
+                       422: {"model": ErrorPublic}})
+async def put_recording(session_id: str, request: Request, db: DbDep, store: StorageDep,
+                        settings: SettingsDep, _: UploadKey) -> SessionPublic:
+    from starlette.concurrency import run_in_threadpool
+
+    session = load_session(db, session_id)
+    if session.state == "finalised":
+        raise HTTPException(status.HTTP_409_CONFLICT, "the session is finalised; its recording "
+                            "can no longer change")
+    limit = settings.max_upload_mb << 20
+    declared = request.headers.get("content-length")
+    if declared is not None and int(declared) > limit:
+        raise HTTPException(status.HTTP_413_REQUEST_ENTITY_TOO_LARGE,
+                            f"the recording is larger than {settings.max_upload_mb} MiB")
+    with tempfile.TemporaryDirectory(prefix="delta-put-", dir=spool_dir(settings)) as tmp:
+        part = Path(tmp) / "recording"
+        received = 0
+        try:
+            with part.open("wb") as f:
+                async for chunk in request.stream():
+                    received += len(chunk)
+                    if received > limit:
+                        raise HTTPException(status.HTTP_413_REQUEST_ENTITY_TOO_LARGE,
+                                            f"the recording is larger than "
+                                            f"{settings.max_upload_mb} MiB")
+                    f.write(chunk)
+        except ClientDisconnect:
+            raise HTTPException(status.HTTP_400_BAD_REQUEST,
+                                "the upload was interrupted; nothing was stored") from None
+        if declared is not None and received != int(declared):
+            raise HTTPException(status.HTTP_400_BAD_REQUEST, f"the body has {received} bytes, "
+                                f"Content-Length said {declared}; nothing was stored")
+        if received == 0:
+            raise HTTPException(status.HTTP_400_BAD_REQUEST, "the body is empty")
+        await run_in_threadpool(store_recording, store, session, part)
+    db.commit()
+    return SessionPublic.model_validate(session)
+
+
+@router.post("/{session_id}/finalise", status_code=202,
+             summary="Validate the uploaded recording and queue its reconstruction.",
+             responses={409: {"model": ErrorPublic}, 422: {"model": ErrorPublic},
+                        503: {"model": ErrorPublic}})
+def finalise(session_id: str, db: DbDep, store: StorageDep, celery: CeleryDep,
+             _: UploadKey) -> JobPublic:
+    session = load_session(db, session_id)
+    if session.state == "finalised":
+        job_id = db.scalar(select(Job.id).where(Job.session_id == session.id))
+        raise HTTPException(status.HTTP_409_CONFLICT, f"the session is already finalised "
+                            f"(job {job_id})")
+    if session.state != "uploaded" or not session.recording_key:
+        raise HTTPException(status.HTTP_409_CONFLICT, "no complete recording uploaded yet")
+    validate_stored(store, session.recording_key)
+    job = Job(session_id=session.id, stages={})
+    session.state = "finalised"
+    db.add(job)
+    db.commit()
+    queue_job(db, celery, job, list(PIPELINE))
+    return JobPublic.of(job)

@@ -1,0 +1,227 @@
+"""``/v1/uploads/``: resumable uploads by the tus 1.0.0 protocol (https://tus.io/protocols/
+resumable-upload) with the creation, termination and checksum extensions.
+
+Creation needs the metadata ``session_id`` (a session that is not finalised). Bytes are
+appended to a partial file in the gateway's spool folder, chunk by chunk, never held in
+memory; a chunk whose ``Upload-Checksum`` does not match, or that was cut off while a checksum
+was announced, is discarded. When the last byte arrives the file becomes the session's
+recording in storage, or, when it is not an archive, is refused and removed.
+"""
+
+from __future__ import annotations
+
+import base64
+import binascii
+import fcntl
+import hashlib
+from pathlib import Path
+
+from fastapi import APIRouter, HTTPException, Request, Response, status
+from starlette.concurrency import run_in_threadpool
+from starlette.requests import ClientDisconnect
+
+from delta_core.errors import RecordingError
+from services.api.deps import DbDep, SettingsDep, StorageDep, UploadKey
+from services.api.recordings import spool_dir, store_recording
+from services.api.routes.sessions import load_session
+from services.api.schemas import ErrorPublic
+from services.models import Upload, utcnow
+
+TUS_VERSION = "1.0.0"
+EXTENSIONS = "creation,termination,checksum"
+CHECKSUMS = ("sha1", "sha256", "md5")
+CHECKSUM_MISMATCH = 460
+
+router = APIRouter(prefix="/v1/uploads", tags=["uploads"],
+                   responses={401: {"model": ErrorPublic}, 403: {"model": ErrorPublic},
+                              404: {"model": ErrorPublic}, 412: {"model": ErrorPublic}})
+
+
+def _tus_headers(**extra: str) -> dict[str, str]:
+    return {"Tus-Resumable": TUS_VERSION, "Cache-Control": "no-store", **extra}
+
+
+def _require_tus(request: Request) -> None:
+    if request.headers.get("tus-resumable") != TUS_VERSION:
+        raise HTTPException(status.HTTP_412_PRECONDITION_FAILED,
+                            f"Tus-Resumable must be {TUS_VERSION}",
+                            headers={"Tus-Version": TUS_VERSION})
+
+
+def _metadata(header: str | None) -> dict[str, str]:
+    meta = {}
+    for pair in filter(None, (p.strip() for p in (header or "").split(","))):
+        name, _, value = pair.partition(" ")
+        try:
+            meta[name] = base64.b64decode(value, validate=True).decode() if value else ""
+        except (binascii.Error, UnicodeDecodeError):
+            raise HTTPException(status.HTTP_400_BAD_REQUEST,
+                                f"Upload-Metadata value of {name!r} is not base64 text") from None
+    return meta
+
+
+def _part(settings, upload_id: str) -> Path:
+    return spool_dir(settings) / f"{upload_id}.part"
+
+
+def _load(db, upload_id: str) -> Upload:
+    upload = db.get(Upload, upload_id)
+    if upload is None:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no upload {upload_id!r}",
+                            headers=_tus_headers())
+    return upload
+
+
+@router.options("/", status_code=204, summary="tus: the server's capabilities.")
+@router.options("/{upload_id}", status_code=204, include_in_schema=False)
+def options(settings: SettingsDep) -> Response:
+    return Response(status_code=204, headers=_tus_headers(
+        **{"Tus-Version": TUS_VERSION, "Tus-Extension": EXTENSIONS,
+           "Tus-Max-Size": str(settings.max_upload_mb << 20),
+           "Tus-Checksum-Algorithm": ",".join(CHECKSUMS)}))
+
+
+@router.post("/", status_code=201, summary="tus creation: start an upload.",
+             responses={409: {"model": ErrorPublic}, 413: {"model": ErrorPublic}})
+def create_upload(request: Request, db: DbDep, settings: SettingsDep, _: UploadKey) -> Response:
+    _require_tus(request)
+    try:
+        length = int(request.headers["upload-length"])
+        if length < 1:
+            raise ValueError
+    except (KeyError, ValueError):
+        raise HTTPException(status.HTTP_400_BAD_REQUEST,
+                            "Upload-Length must be a positive integer") from None
+    if length > settings.max_upload_mb << 20:
+        raise HTTPException(status.HTTP_413_REQUEST_ENTITY_TOO_LARGE,
+                            f"the recording is larger than {settings.max_upload_mb} MiB")
+    meta = _metadata(request.headers.get("upload-metadata"))
+    if "session_id" not in meta:
+        raise HTTPException(status.HTTP_400_BAD_REQUEST,
+                            "Upload-Metadata must name the scan session (session_id)")
+    session = load_session(db, meta["session_id"])
+    if session.state == "finalised":
+        raise HTTPException(status.HTTP_409_CONFLICT, "the session is finalised; its recording "
+                            "can no longer change")
+    upload = Upload(session_id=session.id, length=length, offset=0, meta=meta)
+    db.add(upload)
+    db.commit()
+    _part(settings, upload.id).touch()
+    return Response(status_code=201, headers=_tus_headers(
+        Location=f"/v1/uploads/{upload.id}", **{"Upload-Offset": "0"}))
+
+
+@router.head("/{upload_id}", summary="tus: how many bytes have arrived.")
+def head_upload(upload_id: str, request: Request, db: DbDep, _: UploadKey) -> Response:
+    _require_tus(request)
+    upload = _load(db, upload_id)
+    return Response(status_code=200, headers=_tus_headers(
+        **{"Upload-Offset": str(upload.offset), "Upload-Length": str(upload.length)}))
+
+
+def _checksum(header: str | None):
+    if not header:
+        return None, None
+    algo, _, digest = header.partition(" ")
+    if algo not in CHECKSUMS:
+        raise HTTPException(status.HTTP_400_BAD_REQUEST,
+                            f"unsupported checksum algorithm {algo!r} (use {', '.join(CHECKSUMS)})")
+    try:
+        return hashlib.new(algo), base64.b64decode(digest, validate=True)
+    except binascii.Error:
+        raise HTTPException(status.HTTP_400_BAD_REQUEST,
+                            "Upload-Checksum digest is not base64") from None
+
+
+@router.patch("/{upload_id}", status_code=204, summary="tus: append bytes at Upload-Offset.",
+              responses={409: {"model": ErrorPublic}, 415: {"model": ErrorPublic},
+                         422: {"model": ErrorPublic}, 423: {"model": ErrorPublic},
+                         460: {"model": ErrorPublic}})
+async def patch_upload(upload_id: str, request: Request, db: DbDep, settings: SettingsDep,
+                       store: StorageDep, _: UploadKey) -> Response:
+    _require_tus(request)
+    if request.headers.get("content-type") != "application/offset+octet-stream":
+        raise HTTPException(status.HTTP_415_UNSUPPORTED_MEDIA_TYPE,
+                            "Content-Type must be application/offset+octet-stream")
+    upload = await run_in_threadpool(_load, db, upload_id)
+    try:
+        offset = int(request.headers["upload-offset"])
+    except (KeyError, ValueError):
+        raise HTTPException(status.HTTP_400_BAD_REQUEST, "Upload-Offset must be an integer") \
+            from None
+    hasher, expected = _checksum(request.headers.get("upload-checksum"))
+    path = _part(settings, upload.id)
+    if upload.completed_at is not None or not path.exists():
+        raise HTTPException(status.HTTP_409_CONFLICT, "the upload is complete or was terminated")
+    with path.open("r+b") as f:
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise HTTPException(status.HTTP_423_LOCKED,
+                                "another request is writing to this upload") from None
+        on_disk = f.seek(0, 2)
+        if offset != upload.offset or on_disk < offset:
+            raise HTTPException(status.HTTP_409_CONFLICT, f"Upload-Offset is {offset}, the "
+                                f"upload is at {upload.offset}", headers=_tus_headers())
+        f.seek(offset)
+        f.truncate()
+        end, cut_off = offset, False
+        try:
+            async for chunk in request.stream():
+                if end + len(chunk) > upload.length:
+                    f.truncate(offset)
+                    raise HTTPException(status.HTTP_400_BAD_REQUEST,
+                                        "the body runs past Upload-Length; chunk discarded")
+                f.write(chunk)
+                end += len(chunk)
+                if hasher:
+                    hasher.update(chunk)
+        except ClientDisconnect:
+            cut_off = True
+        if hasher and (cut_off or hasher.digest() != expected):
+            f.truncate(offset)
+            end = offset
+            if not cut_off:
+                raise HTTPException(CHECKSUM_MISMATCH, "Upload-Checksum does not match the "
+                                    "chunk; chunk discarded", headers=_tus_headers())
+        f.flush()
+    upload.offset = end
+    if end == upload.length:
+        await run_in_threadpool(_complete, db, store, upload, path)
+    else:
+        await run_in_threadpool(db.commit)
+    return Response(status_code=204, headers=_tus_headers(**{"Upload-Offset": str(end)}))
+
+
+def _complete(db, store, upload: Upload, path: Path) -> None:
+    """Make the finished upload the session's recording, or refuse it and drop it.
+
+    When storage fails the partial file is kept: an empty PATCH at the end tries again."""
+    session = load_session(db, upload.session_id)
+    try:
+        if session.state == "finalised":
+            raise HTTPException(status.HTTP_409_CONFLICT, "the session was finalised meanwhile; "
+                                "the upload is dropped")
+        store_recording(store, session, path)
+    except (HTTPException, RecordingError) as exc:
+        upload.completed_at = utcnow()
+        db.commit()
+        path.unlink(missing_ok=True)
+        if isinstance(exc, HTTPException):
+            raise
+        raise HTTPException(status.HTTP_422_UNPROCESSABLE_ENTITY,
+                            f"{exc}; the upload is dropped") from None
+    upload.completed_at = utcnow()
+    db.commit()
+    path.unlink(missing_ok=True)
+
+
+@router.delete("/{upload_id}", status_code=204, summary="tus termination: drop an upload.")
+def delete_upload(upload_id: str, request: Request, db: DbDep, settings: SettingsDep,
+                  _: UploadKey) -> Response:
+    _require_tus(request)
+    upload = _load(db, upload_id)
+    _part(settings, upload.id).unlink(missing_ok=True)
+    db.delete(upload)
+    db.commit()
+    return Response(status_code=204, headers=_tus_headers())

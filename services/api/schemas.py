@@ -1,0 +1,85 @@
+"""Request (``*Create``) and response (``*Public``) bodies of the ``/v1`` API."""
+
+from __future__ import annotations
+
+from datetime import datetime
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from services.jobs import PIPELINE
+from services.models import Job
+
+
+class SessionCreate(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    subject_sex: Literal["female", "male"] | None = Field(
+        None, description="Body-model shape space; absent: taken from the recording.")
+    label: str | None = Field(None, max_length=200, description="Free text, e.g. a kiosk id.")
+
+
+class SessionPublic(BaseModel):
+    model_config = ConfigDict(from_attributes=True)
+    id: str
+    state: Literal["open", "uploaded", "finalised"]
+    subject_sex: str | None
+    label: str | None
+    recording_bytes: int | None = Field(description="Size of the stored recording archive.")
+    created_at: datetime
+    updated_at: datetime
+
+
+class StagePublic(BaseModel):
+    state: Literal["running", "done", "failed", "cancelled"]
+    progress: float = Field(ge=0, le=1)
+    message: str = ""
+    started_at: datetime | None = None
+    finished_at: datetime | None = None
+    seconds: float | None = Field(None, description="Wall time of the finished stage.")
+    stats: dict[str, Any] = Field(default_factory=dict)
+
+
+class JobPublic(BaseModel):
+    id: str
+    session_id: str
+    state: Literal["queued", "running", "succeeded", "failed", "cancelled"]
+    current_stage: str | None
+    progress: float = Field(ge=0, le=1, description="Overall, stages weighted equally.")
+    stages: dict[str, StagePublic]
+    error: str | None
+    attempts: int
+    avatar_id: str | None
+    created_at: datetime
+    updated_at: datetime
+    finished_at: datetime | None
+
+    @classmethod
+    def of(cls, job: Job) -> JobPublic:
+        stages = {k: StagePublic(**{f: v for f, v in rec.items() if f in StagePublic.model_fields})
+                  for k, rec in (job.stages or {}).items()}
+        done = sum(1.0 if s.state == "done" else s.progress for s in stages.values())
+        return cls(id=job.id, session_id=job.session_id, state=job.state,
+                   current_stage=job.current_stage, progress=round(done / len(PIPELINE), 4),
+                   stages=stages, error=job.error, attempts=job.attempts,
+                   avatar_id=job.avatar_id, created_at=job.created_at,
+                   updated_at=job.updated_at, finished_at=job.finished_at)
+
+
+class JobList(BaseModel):
+    items: list[JobPublic]
+    total: int
+    limit: int
+    offset: int
+
+
+class AvatarPublic(BaseModel):
+    id: str
+    job_id: str
+    session_id: str
+    created_at: datetime
+    measurements: dict[str, Any]
+    downloads: dict[str, str] = Field(description="Format -> download path.")
+
+
+class ErrorPublic(BaseModel):
+    detail: str = Field(description="One line naming the problem.")
