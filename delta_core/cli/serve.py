@@ -1,4 +1,8 @@
-"""``delta serve``: run the gateway with uvicorn (embedded defaults: no external servers)."""
+"""``delta serve``: run the gateway with uvicorn, and (embedded default) one stage worker.
+
+With ``DELTA_EMBEDDED_WORKER`` on (the default) a ``delta worker`` process starts beside the
+gateway and stops with it, so one command runs the whole service on one machine.
+"""
 
 from __future__ import annotations
 
@@ -6,13 +10,18 @@ import argparse
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("serve", help="run the HTTP gateway (and dashboard)")
+    p = sub.add_parser("serve", help="run the HTTP gateway (and, by default, a worker)")
     p.add_argument("--host", help="interface to bind (default DELTA_HOST or 127.0.0.1)")
     p.add_argument("--port", type=int, help="port to bind (default DELTA_PORT or 8000)")
+    p.add_argument("--no-worker", action="store_true",
+                   help="do not start a worker beside the gateway (workers run elsewhere)")
     p.set_defaults(func=_run)
 
 
 def _run(args: argparse.Namespace) -> int:
+    import subprocess
+    import sys
+
     import uvicorn
     from pydantic import ValidationError
 
@@ -26,6 +35,18 @@ def _run(args: argparse.Namespace) -> int:
         raise ConfigError(exc.errors()[0]["msg"]) from None
     host = args.host or settings.host
     port = args.port or settings.port
-    print(f"delta: serving on http://{host}:{port} (storage {settings.storage_url})", flush=True)
-    uvicorn.run(create_app(settings), host=host, port=port, log_level="info")
+    worker = None
+    if settings.embedded_worker and not args.no_worker:
+        worker = subprocess.Popen([sys.executable, "-m", "delta_core", "worker"])
+    print(f"delta: serving on http://{host}:{port} (storage {settings.storage_url}, "
+          f"{'one embedded worker' if worker else 'no worker here'})", flush=True)
+    try:
+        uvicorn.run(create_app(settings), host=host, port=port, log_level="info")
+    finally:
+        if worker is not None:
+            worker.terminate()
+            try:
+                worker.wait(30)
+            except subprocess.TimeoutExpired:
+                worker.kill()
     return 0

@@ -16,17 +16,20 @@ def _run(args: argparse.Namespace) -> int:
     from pydantic import ValidationError
 
     from delta_core.errors import ConfigError
-    from services.worker.celery_app import create_celery
+    from services.worker.celery_app import QUEUES, create_celery
     from services.worker.settings import WorkerSettings
 
     try:
         settings = WorkerSettings()
     except ValidationError as exc:
         raise ConfigError(exc.errors()[0]["msg"]) from None
-    queues = args.queues or ",".join(settings.queues)
+    queues = args.queues.split(",") if args.queues else settings.queues
+    unknown = sorted(set(queues) - set(QUEUES))
+    if unknown:
+        raise ConfigError(f"unknown queue(s) {', '.join(unknown)} (known: {', '.join(QUEUES)})")
     celery = create_celery(settings)
-    celery.worker_main(["worker", "--loglevel=INFO", "-Q", queues,
+    # prefork even for one job at a time: Celery enforces the stage time limit only there
+    celery.worker_main(["worker", "--loglevel=INFO", "-Q", ",".join(queues),
                         f"--concurrency={args.concurrency or settings.concurrency}",
-                        "--pool=solo" if (args.concurrency or settings.concurrency) == 1
-                        else "--pool=prefork"])
+                        "--pool=prefork", "--without-gossip", "--without-mingle"])
     return 0

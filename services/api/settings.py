@@ -16,4 +16,6 @@ class ApiSettings(ServiceSettings):
     max_upload_mb: int = Field(2048, ge=1, description="Largest accepted recording, in MiB.")
     rate_limit_per_s: float = Field(50.0, gt=0, description="Requests per second per API key.")
     rate_limit_burst: int = Field(500, ge=1, description="Requests a key may make at once.")
+    embedded_worker: bool = Field(
+        True, description="delta serve also starts one stage worker beside the gateway.")
     download_ttl_s: int = Field(300, ge=1, description="Lifetime of presigned download URLs.")

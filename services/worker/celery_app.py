@@ -37,8 +37,9 @@ def create_celery(settings: ServiceSettings | None = None) -> Celery:
         accept_content=["json"],
         broker_connection_retry_on_startup=True,
         broker_connection_max_retries=None,
-        broker_transport_options={"visibility_timeout": settings.visibility_timeout_s},
     )
+    if settings.broker_url.startswith(("redis://", "rediss://")):
+        celery.conf.broker_transport_options = {"visibility_timeout": settings.visibility_timeout_s}
     return celery
 
 

@@ -67,7 +67,7 @@ async def put_recording(session_id: str, request: Request, db: DbDep, store: Sto
     limit = settings.max_upload_mb << 20
     declared = request.headers.get("content-length")
     if declared is not None and int(declared) > limit:
-        raise HTTPException(status.HTTP_413_REQUEST_ENTITY_TOO_LARGE,
+        raise HTTPException(status.HTTP_413_CONTENT_TOO_LARGE,
                             f"the recording is larger than {settings.max_upload_mb} MiB")
     with tempfile.TemporaryDirectory(prefix="delta-put-", dir=spool_dir(settings)) as tmp:
         part = Path(tmp) / "recording"
@@ -77,7 +77,7 @@ async def put_recording(session_id: str, request: Request, db: DbDep, store: Sto
                 async for chunk in request.stream():
                     received += len(chunk)
                     if received > limit:
-                        raise HTTPException(status.HTTP_413_REQUEST_ENTITY_TOO_LARGE,
+                        raise HTTPException(status.HTTP_413_CONTENT_TOO_LARGE,
                                             f"the recording is larger than "
                                             f"{settings.max_upload_mb} MiB")
                     f.write(chunk)

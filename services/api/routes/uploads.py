@@ -93,7 +93,7 @@ def create_upload(request: Request, db: DbDep, settings: SettingsDep, _: UploadK
         raise HTTPException(status.HTTP_400_BAD_REQUEST,
                             "Upload-Length must be a positive integer") from None
     if length > settings.max_upload_mb << 20:
-        raise HTTPException(status.HTTP_413_REQUEST_ENTITY_TOO_LARGE,
+        raise HTTPException(status.HTTP_413_CONTENT_TOO_LARGE,
                             f"the recording is larger than {settings.max_upload_mb} MiB")
     meta = _metadata(request.headers.get("upload-metadata"))
     if "session_id" not in meta:

@@ -1,0 +1,79 @@
+import io
+import zipfile
+
+import pytest
+
+pytestmark = pytest.mark.unit
+
+
+def _session(gw, **body) -> str:
+    r = gw.client.post("/v1/sessions", json=body, headers=gw.h())
+    assert r.status_code == 201, r.text
+    return r.json()["id"]
+
+
+def _put(gw, sid, data: bytes):
+    return gw.client.put(f"/v1/sessions/{sid}/recording", content=data,
+                         headers=gw.h(**{"Content-Type": "application/octet-stream"}))
+
+
+def test_upload_finalise_queues_a_job(gateway, recording_tar):
+    gw = gateway
+    sid = _session(gw, subject_sex="female", label="kiosk-1")
+    r = _put(gw, sid, recording_tar.read_bytes())
+    assert r.status_code == 200 and r.json()["state"] == "uploaded"
+    assert r.json()["recording_bytes"] == recording_tar.stat().st_size
+    store = gw.client.app.state.storage
+    assert store.open(f"sessions/{sid}/recording.tar").read() == recording_tar.read_bytes()
+    r = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h())
+    assert r.status_code == 202, r.text
+    job = r.json()
+    assert job["state"] == "queued" and job["session_id"] == sid and job["progress"] == 0
+    listed = gw.client.get("/v1/jobs", params={"session_id": sid}, headers=gw.h("read")).json()
+    assert [j["id"] for j in listed["items"]] == [job["id"]]
+    r = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h())
+    assert r.status_code == 409 and job["id"] in r.json()["detail"]
+    assert _put(gw, sid, recording_tar.read_bytes()).status_code == 409
+
+
+def test_bad_recordings_are_refused_and_keep_the_previous_one(gateway, recording_tar, tmp_path):
+    gw = gateway
+    sid = _session(gw)
+    good = recording_tar.read_bytes()
+    assert _put(gw, sid, good).status_code == 200
+    r = _put(gw, sid, b"this is not an archive" * 50)
+    assert r.status_code == 422 and "not a recording archive" in r.json()["detail"]
+    store = gw.client.app.state.storage
+    assert store.open(f"sessions/{sid}/recording.tar").read() == good
+    assert list(store.list(f"sessions/{sid}")) == [f"sessions/{sid}/recording.tar"]
+
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w") as zf:
+        zf.writestr("recording.json", '{"format": "delta-recording", "version": 1}')
+        zf.writestr("../escaped.txt", "gotcha")
+    assert _put(gw, sid, buf.getvalue()).status_code == 200  # a zip: judged at finalise
+    r = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h())
+    assert r.status_code == 422 and r.json()["detail"]
+    assert not any(p.name == "escaped.txt" for p in tmp_path.parent.rglob("escaped.txt"))
+    assert gw.client.get(f"/v1/sessions/{sid}", headers=gw.h()).json()["state"] == "uploaded"
+
+    truncated = good[: len(good) // 2]
+    assert _put(gw, sid, truncated).status_code == 200
+    r = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h())
+    assert r.status_code == 422 and r.json()["detail"]
+    assert gw.client.get("/v1/jobs", headers=gw.h("read")).json()["total"] == 0
+
+
+def test_size_limit_and_unknown_session(tmp_path):
+    from tests.services.api.conftest import make_gateway
+
+    gw = make_gateway(tmp_path, max_upload_mb=1)
+    sid = _session(gw)
+    r = _put(gw, sid, b"\0" * ((1 << 20) + 1))
+    assert r.status_code == 413 and "1 MiB" in r.json()["detail"]
+    assert list(gw.client.app.state.storage.list("sessions")) == []
+    assert not any((gw.settings.data_dir / "uploads").glob("*"))
+    r = gw.client.post("/v1/sessions/nope/finalise", headers=gw.h())
+    assert r.status_code == 404 and "nope" in r.json()["detail"]
+    r = gw.client.post("/v1/sessions", json={"subject_sex": "other"}, headers=gw.h())
+    assert r.status_code == 422
