@@ -1,0 +1,1 @@
+"""Depth-sensor geometry in pure numpy: camera model, point clouds, background subtraction."""

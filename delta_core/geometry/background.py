@@ -1,0 +1,112 @@
+"""Background subtraction of depth frames against the recording's background shot.
+
+A pixel is foreground when it is measured and nearer than the background by more than a
+tolerance that grows with the background's local noise (time-of-flight noise grows with
+distance and incidence angle: a far floor seen at a grazing angle is much noisier than a wall
+at 2 m). Then the sensor's flying pixels (mixed depths at depth edges, with no depth-consistent
+neighbours) and small specks are removed. The floor under the feet is at the background
+shot's depth, so it stays background; the lowest few centimetres of the soles go with it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.ndimage as ndi
+
+from delta_core.geometry.camera import Intrinsics, pixel_rays
+
+#: Window (pixels) of the robust local-noise estimate of the background.
+NOISE_WINDOW_PX = 7
+#: Foreground must be nearer than the background by this many noise deviations.
+NOISE_SIGMAS = 4.0
+#: Background holes are filled from the nearest value within this window (pixels).
+FILL_WINDOW_PX = 5
+#: Two neighbouring pixels lie on one surface when their depths differ by less than this
+#: (metres) plus this fraction of the depth.
+SURFACE_JUMP_M = 0.03
+SURFACE_JUMP_REL = 0.01
+#: A foreground pixel needs this many depth-consistent 8-neighbours (else: flying pixel).
+MIN_SUPPORT = 3
+#: Foreground components smaller than this many pixels, or than this fraction of the
+#: largest one, are dropped as specks.
+MIN_COMPONENT_PX = 64
+MIN_COMPONENT_FRACTION = 0.01
+
+
+@dataclass(frozen=True)
+class BackgroundModel:
+    """What frame-by-frame subtraction needs from the background shot, computed once.
+
+    ``depth_m`` (H, W) float32: background depth with small holes filled, ``inf`` where the
+    background has no return; ``noise_m`` (H, W) float32: its local noise deviation;
+    ``measured`` (H, W) bool: pixels the background shot itself measured; ``rays`` (H, W, 3)
+    float32: undistorted ray (z = 1) of every depth pixel.
+    """
+
+    depth_m: np.ndarray
+    noise_m: np.ndarray
+    measured: np.ndarray
+    rays: np.ndarray
+
+
+def pixel_ray_grid(width: int, height: int, intr: Intrinsics) -> np.ndarray:
+    """Undistorted rays (z = 1) of every pixel: (H, W, 3) float32."""
+    v, u = np.mgrid[0:height, 0:width]
+    pixels = np.stack([u.ravel(), v.ravel()], axis=1)
+    return pixel_rays(pixels, intr).astype(np.float32).reshape(height, width, 3)
+
+
+def background_model(background_depth_m: np.ndarray, intr: Intrinsics) -> BackgroundModel:
+    """Build the :class:`BackgroundModel` of a background depth image (H, W) metres, 0 = none."""
+    bg = np.asarray(background_depth_m, dtype=np.float32)
+    measured = bg > 0
+    nearest = ndi.grey_erosion(np.where(measured, bg, np.inf), size=FILL_WINDOW_PX)
+    filled = np.where(measured, bg, nearest).astype(np.float32)
+    step = np.zeros_like(bg)
+    both = measured[:, 1:] & measured[:, :-1]
+    step[:, 1:] = np.where(both, np.abs(bg[:, 1:] - bg[:, :-1]), 0.0)
+    # median |difference of two neighbours| -> deviation of one pixel (Gaussian: 1.4826 / sqrt 2)
+    noise = ndi.median_filter(step, size=NOISE_WINDOW_PX) * np.float32(1.4826 / np.sqrt(2.0))
+    height, width = bg.shape
+    return BackgroundModel(filled, noise.astype(np.float32), measured,
+                           pixel_ray_grid(width, height, intr))
+
+
+def _support(depth_m: np.ndarray) -> np.ndarray:
+    """Number of 8-neighbours on the same surface as each pixel: (H, W) int."""
+    padded = np.pad(depth_m, 1)
+    height, width = depth_m.shape
+    limit = SURFACE_JUMP_M + SURFACE_JUMP_REL * depth_m
+    count = np.zeros(depth_m.shape, dtype=np.int8)
+    for dv in (-1, 0, 1):
+        for du in (-1, 0, 1):
+            if dv or du:
+                other = padded[1 + dv:1 + dv + height, 1 + du:1 + du + width]
+                count += (other > 0) & (np.abs(other - depth_m) < limit)
+    return count
+
+
+def foreground_mask(depth_m: np.ndarray, model: BackgroundModel,
+                    tolerance_m: float = 0.05) -> np.ndarray:
+    """Pixels (H, W) bool of a depth frame (H, W) metres that belong to the person.
+
+    ``tolerance_m`` is the least depth margin in front of the background; it is raised to
+    ``NOISE_SIGMAS`` deviations of the difference where the background is noisier.
+    """
+    threshold = np.maximum(np.float32(tolerance_m),
+                           np.float32(NOISE_SIGMAS * np.sqrt(2.0)) * model.noise_m)
+    mask = (depth_m > 0) & (depth_m < model.depth_m - threshold)
+    rows, cols = np.flatnonzero(mask.any(axis=1)), np.flatnonzero(mask.any(axis=0))
+    if len(rows) == 0:
+        return mask
+    box = (slice(rows[0], rows[-1] + 1), slice(cols[0], cols[-1] + 1))
+    inner = mask[box]
+    inner &= _support(np.where(inner, depth_m[box], 0.0)) >= MIN_SUPPORT
+    labels, count = ndi.label(inner, structure=np.ones((3, 3), dtype=bool))
+    sizes = np.bincount(labels.ravel(), minlength=count + 1)
+    sizes[0] = 0
+    keep = sizes >= max(MIN_COMPONENT_PX, MIN_COMPONENT_FRACTION * sizes.max())
+    mask[box] = keep[labels]
+    return mask
