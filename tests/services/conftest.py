@@ -1,11 +1,23 @@
-"""Fixtures of the service tests: a tiny valid recording archive, built by code."""
+"""Fixtures of the service tests: a tiny valid recording built by code, and real server
+processes (redis-server, SeaweedFS, ``delta serve``, ``delta worker``)."""
 
 from __future__ import annotations
 
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pytest
+
+from tests.conftest import free_port, wait_http
 
 
 def write_recording(folder: Path, frames: int = 2, size: tuple[int, int] = (64, 48)) -> Path:
@@ -37,3 +49,177 @@ def recording_tar(tmp_path: Path) -> Path:
     from delta_core.io.recording import pack_recording
 
     return pack_recording(write_recording(tmp_path / "rec"), tmp_path / "recording.tar")
+
+
+# --- real server processes -----------------------------------------------------------------
+
+REPO = Path(__file__).resolve().parents[2]
+WEED = Path(sys.executable).parent / "weed"
+
+
+def _stop(proc: subprocess.Popen, grace_s: float = 10) -> None:
+    if proc.poll() is None:
+        proc.terminate()
+        try:
+            proc.wait(grace_s)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait(10)
+
+
+def _wait(check, timeout_s: float, what: str, proc: subprocess.Popen | None = None) -> None:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if proc is not None and proc.poll() is not None:
+            raise RuntimeError(f"{what} exited with {proc.returncode}")
+        try:
+            if check():
+                return
+        except Exception:  # not up yet
+            pass
+        time.sleep(0.2)
+    raise TimeoutError(f"{what} not ready within {timeout_s} s")
+
+
+class RedisServer:
+    """A real ``redis-server`` on a free port, data in a temporary folder; can be restarted."""
+
+    def __init__(self, folder: Path):
+        self.folder, self.port = folder, free_port()
+        self.url = f"redis://127.0.0.1:{self.port}/0"
+        self.proc: subprocess.Popen | None = None
+
+    def start(self) -> None:
+        import redis
+
+        self.folder.mkdir(parents=True, exist_ok=True)
+        self.proc = subprocess.Popen(
+            ["redis-server", "--port", str(self.port), "--bind", "127.0.0.1", "--dir",
+             str(self.folder), "--appendonly", "yes", "--save", ""],
+            stdout=(self.folder / "redis.log").open("a"), stderr=subprocess.STDOUT)
+        _wait(lambda: redis.Redis.from_url(self.url).ping(), 20, "redis-server", self.proc)
+
+    def stop(self) -> None:
+        if self.proc is not None:
+            _stop(self.proc)
+
+
+@pytest.fixture()
+def redis_server(tmp_path: Path) -> Iterator[RedisServer]:
+    if shutil.which("redis-server") is None:
+        pytest.skip("redis-server is not installed (deploy/setup.sh test installs it)")
+    server = RedisServer(tmp_path / "redis")
+    server.start()
+    yield server
+    server.stop()
+
+
+@dataclass(frozen=True)
+class S3Server:
+    endpoint: str
+    access_key: str
+    secret_key: str
+    bucket: str
+
+
+@pytest.fixture()
+def seaweedfs(tmp_path: Path) -> Iterator[S3Server]:
+    """A real SeaweedFS (master, volume, filer, S3 gateway) on free ports, data in tmp_path."""
+    import boto3
+
+    folder = tmp_path / "seaweedfs"
+    (folder / "data").mkdir(parents=True)
+    server = S3Server("", "delta-test", "delta-test-secret", "delta")
+    (folder / "s3.json").write_text(json.dumps({"identities": [{
+        "name": "delta", "actions": ["Admin", "Read", "Write", "List", "Tagging"],
+        "credentials": [{"accessKey": server.access_key, "secretKey": server.secret_key}]}]}))
+    ports = {f: free_port() for f in ("master", "volume", "filer", "s3")}
+    args = [str(WEED), "server", f"-dir={folder / 'data'}", "-ip=127.0.0.1",
+            "-ip.bind=127.0.0.1", "-s3", f"-s3.config={folder / 's3.json'}", "-volume.max=8",
+            "-master.volumeSizeLimitMB=256", f"-s3.port.iceberg={free_port()}",
+            f"-s3.port.lance={free_port()}"]
+    for name, port in ports.items():
+        args += [f"-{name}.port={port}", f"-{name}.port.grpc={free_port()}"]
+    proc = subprocess.Popen(args, stdout=(folder / "weed.log").open("w"),
+                            stderr=subprocess.STDOUT)
+    endpoint = f"http://127.0.0.1:{ports['s3']}"
+    client = boto3.client("s3", endpoint_url=endpoint, aws_access_key_id=server.access_key,
+                          aws_secret_access_key=server.secret_key, region_name="us-east-1")
+
+    def bucket_ready() -> bool:
+        client.create_bucket(Bucket=server.bucket)
+        client.put_object(Bucket=server.bucket, Key="probe", Body=b"ok")
+        client.delete_object(Bucket=server.bucket, Key="probe")
+        return True
+
+    try:
+        _wait(bucket_ready, 90, "SeaweedFS S3", proc)
+        yield S3Server(endpoint, server.access_key, server.secret_key, server.bucket)
+    finally:
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(10)
+
+
+class Service:
+    """``delta serve`` (and optionally separate ``delta worker`` processes) on one environment."""
+
+    def __init__(self, env: dict[str, str], folder: Path):
+        self.env, self.folder = env, folder
+        self.port = free_port()
+        self.base = f"http://127.0.0.1:{self.port}"
+        self.procs: list[subprocess.Popen] = []
+        folder.mkdir(parents=True, exist_ok=True)
+
+    def cli(self, *args: str) -> str:
+        out = subprocess.run([sys.executable, "-m", "delta_core", *args], env=self.env,
+                             capture_output=True, text=True, timeout=60, check=True, cwd=REPO)
+        return out.stdout
+
+    def key(self, *scopes: str) -> str:
+        args = [a for s in scopes for a in ("--scope", s)]
+        return self.cli("keys", "create", "test", *args).split()[0]
+
+    def _spawn(self, name: str, *args: str) -> subprocess.Popen:
+        log = (self.folder / f"{name}.log").open("a")
+        proc = subprocess.Popen([sys.executable, "-m", "delta_core", *args], env=self.env,
+                                stdout=log, stderr=subprocess.STDOUT, cwd=REPO,
+                                start_new_session=True)
+        self.procs.append(proc)
+        return proc
+
+    def serve(self, *args: str) -> subprocess.Popen:
+        proc = self._spawn("serve", "serve", "--port", str(self.port), *args)
+        wait_http(self.base + "/healthz", proc=proc)
+        return proc
+
+    def worker(self) -> subprocess.Popen:
+        return self._spawn("worker", "worker")
+
+    def kill(self, proc: subprocess.Popen) -> None:
+        """SIGKILL ``proc`` and its children (a prefork worker's pool)."""
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait(10)
+
+    def logs(self) -> str:
+        return "\n".join(f"--- {p.name}\n{p.read_text()[-4000:]}"
+                         for p in sorted(self.folder.glob("*.log")))
+
+    def stop(self) -> None:
+        for proc in reversed(self.procs):
+            if proc.poll() is None:
+                os.killpg(proc.pid, signal.SIGTERM)
+        for proc in self.procs:
+            try:
+                proc.wait(20)
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+                proc.wait(10)
+
+
+@pytest.fixture()
+def service_env(tmp_path: Path) -> dict[str, str]:
+    env = dict(os.environ)
+    env.update(DELTA_ENV="test", DELTA_SECRET_KEY="test-secret-not-default",
+               DELTA_DATA_DIR=str(tmp_path / "data"), PYTHONUNBUFFERED="1")
+    env.pop("DELTA_DEBUG", None)
+    return env

@@ -1,0 +1,161 @@
+"""The whole service with real processes: a kiosk uploads with tuspy, a worker runs the job,
+the job's outcome is read back through the API (and the GLB downloaded once the reconstruction
+pipeline exists)."""
+
+from __future__ import annotations
+
+import base64
+import importlib.util
+import socket
+import time
+from pathlib import Path
+from urllib.parse import urlparse
+
+import httpx
+import pytest
+from tusclient import client as tus
+
+from tests.services.conftest import Service
+
+pytestmark = [pytest.mark.integration, pytest.mark.slow]
+
+HAS_PIPELINE = importlib.util.find_spec("delta_core.pipeline") is not None
+JOB_TIMEOUT_S = 900 if HAS_PIPELINE else 120
+
+
+def _recording(tmp_path: Path, recording_tar: Path) -> Path:
+    """A shared fixture recording when ``../shared`` is there, else the tiny built one."""
+    from tests.conftest import SHARED
+
+    fixture = SHARED / "fixtures" / "static8-m101"
+    if HAS_PIPELINE and fixture.is_dir():
+        from delta_core.io.recording import pack_recording
+
+        return pack_recording(fixture, tmp_path / "static8.tar")
+    return recording_tar
+
+
+def tus_upload(base: str, key: str, session_id: str, path: Path, chunk: int) -> str:
+    uploader = tus.TusClient(base + "/v1/uploads/", headers={"X-API-Key": key}).uploader(
+        file_path=str(path), chunk_size=chunk, metadata={"session_id": session_id},
+        upload_checksum=True)
+    uploader.upload()
+    return uploader.url
+
+
+def wait_job(base: str, key: str, job_id: str, timeout_s: float = JOB_TIMEOUT_S) -> dict:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        job = httpx.get(f"{base}/v1/jobs/{job_id}", headers={"X-API-Key": key}).json()
+        if job["state"] in ("succeeded", "failed", "cancelled"):
+            return job
+        time.sleep(0.5)
+    raise TimeoutError(f"job {job_id} not finished within {timeout_s} s: {job}")
+
+
+def kiosk_and_dashboard(svc: Service, recording: Path) -> dict:
+    """Upload like a kiosk, finalise, follow the job like a dashboard; returns the final job."""
+    upload, read = svc.key("upload"), svc.key("read")
+    h = {"X-API-Key": upload}
+    sid = httpx.post(svc.base + "/v1/sessions", json={"label": "e2e"}, headers=h).json()["id"]
+    size = recording.stat().st_size
+    tus_upload(svc.base, upload, sid, recording, chunk=max(1 << 14, size // 4))
+    r = httpx.post(f"{svc.base}/v1/sessions/{sid}/finalise", headers=h, timeout=120)
+    assert r.status_code == 202, r.text
+    job_id = r.json()["id"]
+    with httpx.stream("GET", f"{svc.base}/v1/jobs/{job_id}/events", headers={"X-API-Key": read},
+                      timeout=JOB_TIMEOUT_S) as events:
+        assert events.headers["content-type"].startswith("text/event-stream")
+        states = [line for line in events.iter_lines() if line.startswith("data:")]
+    assert states, "no server-sent events"
+    job = wait_job(svc.base, read, job_id)
+    assert f'"state":"{job["state"]}"' in states[-1]
+    return job
+
+
+def check_outcome(svc: Service, job: dict) -> None:
+    if not HAS_PIPELINE:
+        assert job["state"] == "failed", job
+        assert job["current_stage"] == "stage1"
+        assert "pipeline is not available" in job["error"], job["error"]
+        return
+    assert job["state"] == "succeeded", (job, svc.logs())
+    assert all(job["stages"][s]["state"] == "done" for s in ("stage1", "stage2", "stage3"))
+    read = {"X-API-Key": svc.key("read")}
+    glb = httpx.get(f"{svc.base}/v1/avatars/{job['avatar_id']}.glb", headers=read,
+                    follow_redirects=True, timeout=120)
+    assert glb.status_code == 200 and glb.content[:4] == b"glTF"
+    import pygltflib
+
+    gltf = pygltflib.GLTF2.load_from_bytes(glb.content)
+    assert gltf.meshes and gltf.skins
+
+
+def test_embedded_default_end_to_end(service_env, tmp_path, recording_tar):
+    svc = Service(service_env, tmp_path / "svc")
+    try:
+        svc.serve()  # gateway + embedded worker, SQLite broker and database, local folder
+        assert httpx.get(svc.base + "/readyz").json()["problems"] == []
+        job = kiosk_and_dashboard(svc, _recording(tmp_path, recording_tar))
+        check_outcome(svc, job)
+    finally:
+        svc.stop()
+
+
+def test_redis_and_s3_end_to_end(service_env, tmp_path, recording_tar, redis_server, seaweedfs):
+    service_env.update(
+        DELTA_BROKER_URL=redis_server.url, DELTA_STORAGE_URL=f"s3://{seaweedfs.bucket}/delta",
+        DELTA_S3_ENDPOINT_URL=seaweedfs.endpoint, DELTA_S3_ACCESS_KEY=seaweedfs.access_key,
+        DELTA_S3_SECRET_KEY=seaweedfs.secret_key, DELTA_EMBEDDED_WORKER="false")
+    svc = Service(service_env, tmp_path / "svc")
+    try:
+        svc.serve()
+        svc.worker()
+        ready = httpx.get(svc.base + "/readyz").json()
+        assert ready["problems"] == [], ready
+        job = kiosk_and_dashboard(svc, _recording(tmp_path, recording_tar))
+        check_outcome(svc, job)
+    finally:
+        svc.stop()
+
+
+def test_upload_cut_at_half_resumes_where_it_stopped(service_env, tmp_path, recording_tar):
+    service_env["DELTA_EMBEDDED_WORKER"] = "false"
+    svc = Service(service_env, tmp_path / "svc")
+    try:
+        svc.serve()
+        key = svc.key("upload")
+        h = {"X-API-Key": key}
+        sid = httpx.post(svc.base + "/v1/sessions", json={}, headers=h).json()["id"]
+        data = recording_tar.read_bytes()
+        r = httpx.post(svc.base + "/v1/uploads/", headers={
+            **h, "Tus-Resumable": "1.0.0", "Upload-Length": str(len(data)),
+            "Upload-Metadata": "session_id " + base64.b64encode(sid.encode()).decode()})
+        url = svc.base + r.headers["location"]
+        half = len(data) // 2
+        # one PATCH announcing the whole file whose connection drops after half of it
+        with socket.create_connection(("127.0.0.1", svc.port)) as s:
+            s.sendall((f"PATCH {urlparse(url).path} HTTP/1.1\r\nHost: x\r\nX-API-Key: {key}\r\n"
+                       f"Tus-Resumable: 1.0.0\r\nUpload-Offset: 0\r\n"
+                       f"Content-Type: application/offset+octet-stream\r\n"
+                       f"Content-Length: {len(data)}\r\n\r\n").encode() + data[:half])
+            time.sleep(0.5)
+        tus_head = {**h, "Tus-Resumable": "1.0.0"}
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline:
+            offset = int(httpx.head(url, headers=tus_head).headers["upload-offset"])
+            if offset == half:
+                break
+            time.sleep(0.2)
+        assert offset == half
+        uploader = tus.TusClient(svc.base + "/v1/uploads/", headers=h).uploader(
+            file_path=str(recording_tar), url=url, chunk_size=len(data))
+        assert uploader.offset == half  # tuspy asked the server where to go on
+        uploader.upload()
+        assert int(httpx.head(url, headers=tus_head).headers["upload-offset"]) == len(data)
+        session = httpx.get(f"{svc.base}/v1/sessions/{sid}", headers=h).json()
+        assert session["state"] == "uploaded" and session["recording_bytes"] == len(data)
+        stored = Path(service_env["DELTA_DATA_DIR"]) / "objects" / "sessions" / sid
+        assert (stored / "recording.tar").read_bytes() == data
+    finally:
+        svc.stop()
