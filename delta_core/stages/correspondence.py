@@ -1,0 +1,105 @@
+"""Data-to-model correspondences for the geometric term E_S (paper Eq. 4), outside the jit.
+
+For each data point: the closest point on the part of the posed model surface that the depth
+camera sees, competing with the background cloud P_bg (a point closer to the background than
+to the visible model explains nothing about the body and gets weight 0). Visibility is the set
+of triangles hit by rays through the depth image's pixels (first hit), so back-facing and
+occluded triangles are excluded. Geometry via open3d's ``RaycastingScene``; all positions in
+the depth camera's frame, metres.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import open3d as o3d
+from scipy.spatial import cKDTree
+
+
+@dataclass(frozen=True)
+class PinholeGrid:
+    """Rays of a pinhole camera at the origin looking down +z: (H', W', 3) unit directions."""
+
+    directions: np.ndarray
+
+    @staticmethod
+    def from_intrinsics(fx: float, fy: float, cx: float, cy: float, width: int, height: int,
+                        stride: int = 2) -> PinholeGrid:
+        u, v = np.meshgrid(np.arange(0, width, stride), np.arange(0, height, stride))
+        d = np.stack([(u - cx) / fx, (v - cy) / fy, np.ones_like(u, dtype=float)], -1)
+        return PinholeGrid((d / np.linalg.norm(d, axis=-1, keepdims=True)).astype(np.float32))
+
+
+@dataclass(frozen=True)
+class Correspondences:
+    """Matches of N data points (padded to a fixed N) to model triangles.
+
+    vertex_ids: (N,3) int32 vertices of the matched triangle; bary: (N,3) float32 barycentric
+    weights; targets: (N,3) data points; weights: (N,) 1 for a used match, 0 for padding,
+    background-explained or too-far points; distances: (N,) closest-point distance (m).
+    """
+
+    vertex_ids: np.ndarray
+    bary: np.ndarray
+    targets: np.ndarray
+    weights: np.ndarray
+    distances: np.ndarray
+
+
+def _scene(vertices: np.ndarray, faces: np.ndarray) -> o3d.t.geometry.RaycastingScene:
+    scene = o3d.t.geometry.RaycastingScene()
+    scene.add_triangles(o3d.core.Tensor(np.ascontiguousarray(vertices, np.float32)),
+                        o3d.core.Tensor(np.ascontiguousarray(faces, np.uint32)))
+    return scene
+
+
+def visible_faces(vertices: np.ndarray, faces: np.ndarray, grid: PinholeGrid) -> np.ndarray:
+    """Indices of the triangles first hit by a ray of ``grid`` (camera at the origin)."""
+    d = grid.directions.reshape(-1, 3)
+    rays = np.concatenate([np.zeros_like(d), d], axis=1)
+    hit = _scene(vertices, faces).cast_rays(o3d.core.Tensor(rays))["primitive_ids"].numpy()
+    hit = hit[hit != o3d.t.geometry.RaycastingScene.INVALID_ID]
+    return np.unique(hit.astype(np.int64))
+
+
+def match(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray, grid: PinholeGrid, *,
+          background: cKDTree | None = None, max_distance: float = 0.25,
+          visible_only: bool = True) -> Correspondences:
+    """Closest visible-surface point for each of ``points`` (N,3); see the module docstring."""
+    n = len(points)
+    face_ids = visible_faces(vertices, faces, grid) if visible_only else np.arange(len(faces))
+    if n == 0 or len(face_ids) == 0:
+        z = np.zeros((n, 3), np.float32)
+        return Correspondences(np.zeros((n, 3), np.int32), z, points.astype(np.float32),
+                               np.zeros(n, np.float32), np.full(n, np.inf, np.float32))
+    sub = faces[face_ids]
+    out = _scene(vertices, sub).compute_closest_points(
+        o3d.core.Tensor(np.ascontiguousarray(points, np.float32)))
+    prim = out["primitive_ids"].numpy().astype(np.int64)
+    uv = out["primitive_uvs"].numpy()
+    closest = out["points"].numpy()
+    dist = np.linalg.norm(closest - points, axis=1)
+    bary = np.stack([1.0 - uv[:, 0] - uv[:, 1], uv[:, 0], uv[:, 1]], axis=1)
+    weights = (dist < max_distance).astype(np.float32)
+    if background is not None and background.n > 0:
+        d_bg, _ = background.query(points, distance_upper_bound=max_distance)
+        weights[d_bg < dist] = 0.0
+    return Correspondences(sub[prim].astype(np.int32), bary.astype(np.float32),
+                           points.astype(np.float32), weights, dist.astype(np.float32))
+
+
+def pad(c: Correspondences, size: int, rng: np.random.Generator) -> Correspondences:
+    """Exactly ``size`` rows: a random subset if larger, zero-weight padding if smaller."""
+    n = len(c.targets)
+    if n >= size:
+        keep = np.sort(rng.choice(n, size, replace=False))
+        return Correspondences(*(a[keep] for a in (c.vertex_ids, c.bary, c.targets, c.weights,
+                                                   c.distances)))
+    extra = size - n
+
+    def grow(a: np.ndarray, fill: float) -> np.ndarray:
+        return np.concatenate([a, np.full((extra, *a.shape[1:]), fill, a.dtype)])
+
+    return Correspondences(grow(c.vertex_ids, 0), grow(c.bary, 1.0 / 3.0), grow(c.targets, 0.0),
+                           grow(c.weights, 0.0), grow(c.distances, np.inf))

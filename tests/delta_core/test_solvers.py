@@ -1,0 +1,46 @@
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from delta_core.solvers import LeastSquaresSettings, least_squares
+
+pytestmark = pytest.mark.unit
+
+
+def rosenbrock(p, args):
+    a, b = args
+    return jnp.stack([a - p["x"], jnp.sqrt(b) * (p["y"] - p["x"] ** 2)])
+
+
+def test_rosenbrock_converges_with_pytree_params():
+    sol = least_squares(rosenbrock, {"x": jnp.array(-1.2), "y": jnp.array(1.0)}, (1.0, 100.0),
+                        settings=LeastSquaresSettings(max_iter=200, tol=1e-10))
+    np.testing.assert_allclose([sol.params["x"], sol.params["y"]], [1.0, 1.0], atol=1e-4)
+    assert float(sol.cost) < 1e-8
+
+
+def test_custom_jacobian_is_used_and_agrees():
+    calls = []
+
+    def jac(flat, args):
+        calls.append(1)
+        return jax.jacfwd(lambda f: rosenbrock({"x": f[0], "y": f[1]}, args))(flat)
+
+    sol = least_squares(rosenbrock, {"x": jnp.array(-1.2), "y": jnp.array(1.0)}, (1.0, 100.0),
+                        settings=LeastSquaresSettings(max_iter=200, tol=1e-10), jac_fn=jac)
+    assert calls  # traced at least once
+    np.testing.assert_allclose(float(sol.params["x"]), 1.0, atol=1e-4)
+
+
+def test_linear_problem_solved_under_jit():
+    rng = np.random.default_rng(0)
+    A = jnp.asarray(rng.normal(size=(30, 5)))
+    x_true = jnp.arange(5.0)
+    b = A @ x_true
+
+    @jax.jit
+    def solve(b):
+        return least_squares(lambda x, args: A @ x - args, jnp.zeros(5), b).params
+
+    np.testing.assert_allclose(solve(b), x_true, atol=1e-4)
