@@ -1,0 +1,17 @@
+import pytest
+
+from services.api.ratelimit import MemoryBuckets
+
+pytestmark = pytest.mark.unit
+
+
+def test_bucket_allows_burst_then_refills(monkeypatch):
+    now = [100.0]
+    monkeypatch.setattr("services.api.ratelimit.time.monotonic", lambda: now[0])
+    buckets = MemoryBuckets(rate_per_s=2.0, burst=3)
+    assert [buckets.allow("k") for _ in range(4)] == [True, True, True, False]
+    assert buckets.allow("other")
+    now[0] += 0.5  # one token back
+    assert buckets.allow("k") and not buckets.allow("k")
+    now[0] += 60  # never more than the burst
+    assert [buckets.allow("k") for _ in range(4)] == [True, True, True, False]
