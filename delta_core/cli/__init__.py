@@ -24,6 +24,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "assets",
     "serve",
     "worker",
+    "model",
     "keys",
 )
 

@@ -1,0 +1,35 @@
+"""The Delta body model: data types and pure JAX forward functions (see ``body.py``)."""
+
+from delta_core.model.body import (
+    BodyModel,
+    DeltaModel,
+    PosePrior,
+    StaticDict,
+    coarse_from_fine,
+    pose_vertices,
+    rest_joints,
+    rest_vertices,
+    vertex_normals,
+)
+from delta_core.model.priors import (
+    joint_limit_residuals,
+    pose_prior_residuals,
+    shape_prior_residuals,
+)
+from delta_core.model.rotation import axis_angle_to_matrix
+
+__all__ = [
+    "BodyModel",
+    "DeltaModel",
+    "PosePrior",
+    "StaticDict",
+    "axis_angle_to_matrix",
+    "coarse_from_fine",
+    "joint_limit_residuals",
+    "pose_prior_residuals",
+    "pose_vertices",
+    "rest_joints",
+    "rest_vertices",
+    "shape_prior_residuals",
+    "vertex_normals",
+]

@@ -1,0 +1,163 @@
+"""The Delta body model as JAX pytrees: shape (PCA vertex offsets), pose (linear blend skinning).
+
+Frames and units: metres, +Y up, the body facing +Z, feet on ``y = 0`` in the mean rest shape,
+rest pose = MakeHuman's A-pose. Unlike the paper's SCAPE-style triangle deformations, the
+shape space here is one of *vertex offsets* from a mean, posed by skinning (like SMPL).
+
+Pose convention (SMPL-like): ``theta[j]`` is the axis-angle rotation of joint ``j`` relative to
+its parent, expressed in the rest frame's axes (every rest joint frame is world-aligned), with
+``theta[0]`` the global orientation about the root joint; ``trans (3,)`` is added last.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field, fields, replace
+
+import jax
+import jax.numpy as jnp
+
+from delta_core.model.rotation import axis_angle_to_matrix
+
+
+class StaticDict(dict):
+    """A ``dict`` that hashes by its JSON form, so it can be static pytree metadata."""
+
+    def __hash__(self) -> int:  # type: ignore[override]
+        return hash(json.dumps(self, sort_keys=True, default=str))
+
+
+def _static(**kw):
+    return field(metadata=dict(static=True), **kw)
+
+
+@jax.tree_util.register_dataclass
+@dataclass(frozen=True)
+class BodyModel:
+    """One sex at one resolution. ``V`` vertices, ``F`` triangles, ``J`` joints.
+
+    template (V,3) mean rest shape; shape_dirs (V,3,K) body PCA components already scaled by
+    shape_std (K,) metres, so ``beta ~ N(0, I)``; head_dirs (V,3,Kh) / head_std (Kh,) the
+    head-only space, same convention; faces (F,3) int32; skin_weights (V,J) rows summing to 1;
+    joint_regressor (J,V) rows summing to 1; parents (J,) static, ``parents[j] < j``, root -1.
+    """
+
+    template: jax.Array
+    shape_dirs: jax.Array
+    shape_std: jax.Array
+    head_dirs: jax.Array
+    head_std: jax.Array
+    faces: jax.Array
+    skin_weights: jax.Array
+    joint_regressor: jax.Array
+    parents: tuple[int, ...] = _static()
+
+    def with_dtype(self, dtype) -> BodyModel:
+        """The same model with its float arrays cast to ``dtype`` (e.g. ``jnp.float64``)."""
+        return replace(self, **{f.name: getattr(self, f.name).astype(dtype) for f in fields(self)
+                                if f.name not in ("faces", "parents")})
+
+
+@jax.tree_util.register_dataclass
+@dataclass(frozen=True)
+class PosePrior:
+    """Gaussian over the axis-angles of the joints ``joint_index`` (all but the root).
+
+    mean (D,) with ``D = 3 * len(joint_index)`` (joint-major, x/y/z); precision_cholesky (D,D)
+    lower ``L`` with precision ``L @ L.T``; lower/upper (D,) joint limits in radians per
+    axis-angle component (the data's range, widened; wide where data are thin).
+    """
+
+    mean: jax.Array
+    precision_cholesky: jax.Array
+    lower: jax.Array
+    upper: jax.Array
+    joint_index: tuple[int, ...] = _static()
+
+
+@jax.tree_util.register_dataclass
+@dataclass(frozen=True)
+class DeltaModel:
+    """Both resolutions of one sex, their mapping, UVs, head region and pose prior.
+
+    coarse_idx (Vc,3) int32 fine vertex ids and coarse_bary (Vc,3) barycentric weights embed
+    each coarse vertex in the fine surface; uvs (Vt,2) with uv_faces (F,3) are the fine UV
+    layout (OpenGL convention: v up, origin bottom-left; seams split uv points, not vertices);
+    head_mask (Vf,) bool the fine head region; joint_names are cmu_mb bone names (a joint is
+    the head of its bone), in the order of the models' joints.
+    """
+
+    fine: BodyModel
+    coarse: BodyModel
+    coarse_idx: jax.Array
+    coarse_bary: jax.Array
+    uvs: jax.Array
+    uv_faces: jax.Array
+    head_mask: jax.Array
+    pose_prior: PosePrior
+    sex: str = _static()
+    joint_names: tuple[str, ...] = _static()
+    meta: StaticDict = _static(default_factory=StaticDict)
+
+
+def rest_vertices(body: BodyModel, beta: jax.Array, beta_head: jax.Array | None = None,
+                  offsets: jax.Array | None = None) -> jax.Array:
+    """Shaped rest vertices (V,3) from ``beta (K',)``, ``beta_head (Kh',)`` (the first K'/Kh'
+    components are used) and a free per-vertex ``offsets (V,3)`` field, metres."""
+    k = beta.shape[-1]
+    verts = body.template + jnp.einsum("vck,k->vc", body.shape_dirs[..., :k], beta)
+    if beta_head is not None:
+        kh = beta_head.shape[-1]
+        verts = verts + jnp.einsum("vck,k->vc", body.head_dirs[..., :kh], beta_head)
+    if offsets is not None:
+        verts = verts + offsets
+    return verts
+
+
+def rest_joints(body: BodyModel, rest: jax.Array) -> jax.Array:
+    """Rest joint positions (J,3) regressed from rest vertices ``rest (V,3)``."""
+    return body.joint_regressor @ rest
+
+
+def _global_transforms(parents: tuple[int, ...], rot: jax.Array,
+                       joints: jax.Array) -> tuple[jax.Array, jax.Array]:
+    """World rotations (J,3,3) and posed joint positions (J,3) along the kinematic chain."""
+    g_rot = [rot[0]]
+    g_pos = [joints[0]]
+    for j in range(1, len(parents)):
+        p = parents[j]
+        g_rot.append(g_rot[p] @ rot[j])
+        g_pos.append(g_pos[p] + g_rot[p] @ (joints[j] - joints[p]))
+    return jnp.stack(g_rot), jnp.stack(g_pos)
+
+
+def pose_vertices(body: BodyModel, rest: jax.Array, theta: jax.Array,
+                  trans: jax.Array) -> tuple[jax.Array, jax.Array]:
+    """Linear blend skinning: ``rest (V,3)``, ``theta (J,3)`` axis-angles, ``trans (3,)`` ->
+    posed vertices (V,3) and posed joints (J,3), metres."""
+    joints = rest_joints(body, rest)
+    g_rot, g_pos = _global_transforms(body.parents, axis_angle_to_matrix(theta), joints)
+    g_trans = g_pos - jnp.einsum("jab,jb->ja", g_rot, joints)
+    blend = body.skin_weights @ jnp.concatenate(
+        [g_rot.reshape(-1, 9), g_trans], axis=1)  # (V,12)
+    verts = jnp.einsum("vab,vb->va", blend[:, :9].reshape(-1, 3, 3), rest) + blend[:, 9:]
+    return verts + trans, g_pos + trans
+
+
+def vertex_normals(verts: jax.Array, faces: jax.Array) -> jax.Array:
+    """Unit, area-weighted vertex normals (V,3) of ``verts (V,3)`` with ``faces (F,3)``
+    (counter-clockwise = outward). Isolated vertices get a zero normal."""
+    tri = verts[faces]
+    face_n = jnp.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])  # 2 * area * unit normal
+    acc = jnp.zeros_like(verts)
+    for k in range(3):
+        acc = acc.at[faces[:, k]].add(face_n)
+    norm2 = jnp.sum(acc * acc, axis=-1, keepdims=True)
+    ok = norm2 > 1e-30
+    return jnp.where(ok, acc / jnp.sqrt(jnp.where(ok, norm2, 1.0)), 0.0)
+
+
+def coarse_from_fine(model: DeltaModel, fine_verts: jax.Array) -> jax.Array:
+    """Map fine vertices ``(...,Vf,3)`` to their coarse twins ``(...,Vc,3)``."""
+    picked = fine_verts[..., model.coarse_idx, :]  # (...,Vc,3,3)
+    return jnp.einsum("...vkc,vk->...vc", picked, model.coarse_bary.astype(fine_verts.dtype))
