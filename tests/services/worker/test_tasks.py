@@ -1,0 +1,64 @@
+import importlib.util
+from types import SimpleNamespace
+
+import pytest
+from celery.exceptions import Ignore
+
+from services import jobs
+from services.db import transaction
+from services.models import Job, ScanSession
+from services.worker import tasks
+
+pytestmark = pytest.mark.unit
+TASK = SimpleNamespace(request=SimpleNamespace(retries=0))
+
+
+@pytest.fixture()
+def ctx(tmp_path, monkeypatch, recording_tar):
+    monkeypatch.setenv("DELTA_DATA_DIR", str(tmp_path / "data"))
+    monkeypatch.setenv("DELTA_ENV", "test")
+    monkeypatch.setenv("DELTA_SECRET_KEY", "test-secret")
+    tasks.context.cache_clear()
+    ctx = tasks.context()
+    with recording_tar.open("rb") as f:
+        ctx.store.put_file("sessions/s1/recording.tar", f)
+    with transaction(ctx.db) as db:
+        db.add(ScanSession(id="s1", state="finalised", recording_key="sessions/s1/recording.tar"))
+        db.flush()
+        db.add(Job(id="j1", session_id="s1", state="queued", stages={}))
+    yield ctx
+    tasks.context.cache_clear()
+
+
+def _job(ctx) -> Job:
+    with ctx.db() as db:
+        return db.get(Job, "j1")
+
+
+def test_cancelled_job_is_skipped(ctx):
+    with transaction(ctx.db) as db:
+        jobs.cancel(db.get(Job, "j1"))
+    with pytest.raises(Ignore):
+        tasks.run_stage_task(TASK, "j1", "stage1")
+    assert _job(ctx).stages == {}
+
+
+def test_redelivered_finished_stage_is_harmless(ctx):
+    with transaction(ctx.db) as db:
+        job = db.get(Job, "j1")
+        jobs.start_stage(job, "stage1")
+        jobs.finish_stage(job, "stage1", 2.0, {"frames": 2})
+    before = _job(ctx).stages
+    assert tasks.run_stage_task(TASK, "j1", "stage1") is None
+    assert _job(ctx).stages == before
+    assert list(ctx.store.list("jobs")) == []
+
+
+@pytest.mark.skipif(importlib.util.find_spec("delta_core.pipeline") is not None,
+                    reason="the reconstruction pipeline exists")
+def test_missing_pipeline_fails_the_job_with_a_clear_message(ctx):
+    with pytest.raises(Ignore):
+        tasks.run_stage_task(TASK, "j1", "stage1")
+    job = _job(ctx)
+    assert job.state == "failed" and job.stages["stage1"]["state"] == "failed"
+    assert "pipeline is not available" in job.error
