@@ -139,11 +139,11 @@ def _extract_zip(archive: Path, dest: Path, budget: _Budget) -> None:
         infos = zf.infolist()
         for info in infos:  # the whole central directory is checked before any decoding
             name = safe_member_name(info.filename, archive.name)
-            mode = info.external_attr >> 16
-            if stat.S_ISLNK(mode):
+            file_type = stat.S_IFMT(info.external_attr >> 16)  # 0: not recorded (e.g. Windows)
+            if file_type == stat.S_IFLNK:
                 raise RecordingError(f"{archive.name}: member {info.filename} is a link "
                                      "(links are refused)")
-            if mode and not (stat.S_ISREG(mode) or stat.S_ISDIR(mode)):
+            if file_type not in (0, stat.S_IFREG, stat.S_IFDIR):
                 raise RecordingError(f"{archive.name}: member {info.filename} is not a regular "
                                      "file")
             if info.flag_bits & 0x1:

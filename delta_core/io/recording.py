@@ -14,6 +14,7 @@ import math
 import os
 import shutil
 import tempfile
+import warnings
 from pathlib import Path, PurePosixPath
 from typing import Annotated, Any, Literal
 
@@ -321,9 +322,9 @@ class Recording:
                 self._background_depth = stack[0]
             else:
                 stack[stack <= 0] = np.nan
-                with np.errstate(all="ignore"):
-                    median = np.nanmedian(stack, axis=0) if np.isnan(stack).any() else np.median(
-                        stack, axis=0)
+                with warnings.catch_warnings():  # pixels never measured: NaN -> 0 below
+                    warnings.simplefilter("ignore", RuntimeWarning)
+                    median = np.nanmedian(stack, axis=0)
                 self._background_depth = np.nan_to_num(median, nan=0.0).astype(np.float32)
         return self._background_depth
 
