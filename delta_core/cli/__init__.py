@@ -26,6 +26,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "worker",
     "model",
     "keys",
+    "synth",
     "inspect",
 )
 

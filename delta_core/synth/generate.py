@@ -1,0 +1,368 @@
+"""Generate one synthetic recording: subject, texture, motion, room, sensor, ground truth.
+
+The thin driver of ``delta synth``. Everything random flows from one ``numpy`` seed through
+independent child streams (subject, texture, motion, each frame's noise), so one seed gives the
+same files. Images go through :class:`~delta_core.io.recording.RecordingWriter`; the ground
+truth follows ``docs/recording-format.md`` and the shared fixtures' conventions:
+``scan.ply`` (true A-pose surface, model frame, metres, with vertex colours), ``scan_skin.npz``
+(4 skinning weights per scan vertex), ``frames.json`` (per frame the joints in depth-camera
+coordinates and per-bone 3x4 skin matrices), ``texture.png`` (the true albedo, sRGB) and
+``subject.json`` (the true shape coefficients and the per-frame model pose).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from delta_core import __version__
+from delta_core.errors import DeltaError
+from delta_core.geometry.camera import Intrinsics
+from delta_core.synth import render, scene, sensor, subject, texture
+from delta_core.synth.motion import MOTIONS
+
+DEPTH_SIZE = (512, 424)
+DEPTH_INTRINSICS = Intrinsics(fx=365.5, fy=365.5, cx=255.5, cy=211.5)
+COLOR_SIZE = (1920, 1080)
+COLOR_INTRINSICS = Intrinsics(fx=1060.0, fy=1060.0, cx=959.5, cy=539.5)
+#: ``X_color = X_depth + DEPTH_TO_COLOR_M`` (Kinect v2: colour camera 5.2 cm beside the depth one).
+DEPTH_TO_COLOR_M = np.array([0.052, 0.0, 0.0])
+#: Sub-sample rays per depth pixel side in noisy mode (mixed pixels need more than one).
+SUPERSAMPLE = 2
+JOINT_DEFINITION = "head of each cmu_mb bone (rotation centre), depth-camera frame, metres"
+SKIN_MATRICES_DEFINITION = (
+    "per bone 3x4 [R|t] mapping scan.ply bind-pose points to depth-camera points; "
+    "posed = sum_k w_k (R_k x + t_k) with scan_skin.npz (4 weights per scan vertex)")
+
+
+class SynthError(DeltaError):
+    """A ``delta synth`` request that cannot be generated (unknown motion, bad size...)."""
+
+
+@dataclass(frozen=True)
+class SynthSpec:
+    """What to generate. ``color_size`` (width, height) scales the Kinect v2 colour camera."""
+
+    motion: str = "turn-walk"
+    frames: int = 30
+    sex: str = "female"
+    seed: int = 0
+    color_size: tuple[int, int] = COLOR_SIZE
+    clean: bool = False
+    texture_size: int = 1024
+    placement: scene.SensorPlacement = field(default_factory=scene.SensorPlacement)
+    noise: sensor.ToFNoise = field(default_factory=sensor.ToFNoise)
+
+    def check(self) -> None:
+        """Raise :class:`SynthError` for a request that cannot be generated."""
+        if self.motion not in MOTIONS:
+            raise SynthError(f"unknown motion {self.motion!r}; choose one of {', '.join(MOTIONS)}")
+        if self.frames < 1:
+            raise SynthError(f"--frames must be at least 1, not {self.frames}")
+        if self.sex not in ("female", "male"):
+            raise SynthError(f"--sex must be female or male, not {self.sex!r}")
+        w, h = self.color_size
+        if not (16 <= w <= 8192 and 16 <= h <= 8192):
+            raise SynthError(f"colour size {w}x{h} is outside 16..8192 pixels per side")
+
+
+def color_intrinsics(size: tuple[int, int]) -> Intrinsics:
+    """The Kinect v2 colour camera scaled to ``size`` (width, height) pixels."""
+    sx, sy = size[0] / COLOR_SIZE[0], size[1] / COLOR_SIZE[1]
+    c = COLOR_INTRINSICS
+    return Intrinsics(fx=c.fx * sx, fy=c.fy * sy, cx=(c.cx + 0.5) * sx - 0.5,
+                      cy=(c.cy + 0.5) * sy - 0.5)
+
+
+def _intrinsics_dict(intr: Intrinsics) -> dict[str, float]:
+    return {k: float(getattr(intr, k)) for k in ("fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2",
+                                                  "k3")}
+
+
+def manifest_head(spec: SynthSpec) -> dict:
+    """``recording.json`` without the image lists."""
+    kind = "clean" if spec.clean else "Kinect v2 ToF noise model"
+    return {
+        "format": "delta-recording",
+        "version": 1,
+        "device": {"kind": "synthetic", "driver": f"delta synth {__version__} (ray-cast, {kind})",
+                   "serial": f"synth-seed-{spec.seed}", "emulates": "kinect-v2"},
+        "subject": {"sex": spec.sex},
+        "fps": 30.0,
+        "depth": {"width": DEPTH_SIZE[0], "height": DEPTH_SIZE[1], "unit_m": spec.noise.unit_m,
+                  "intrinsics": _intrinsics_dict(DEPTH_INTRINSICS)},
+        "color": {"width": spec.color_size[0], "height": spec.color_size[1],
+                  "intrinsics": _intrinsics_dict(color_intrinsics(spec.color_size))},
+        "depth_to_color": {"rotation": np.eye(3).tolist(),
+                           "translation_m": DEPTH_TO_COLOR_M.tolist()},
+        "synth": {"motion": spec.motion, "seed": spec.seed, "clean": spec.clean},
+    }
+
+
+@dataclass(frozen=True)
+class Body:
+    """The subject ready to pose (fine model resolution, model frame, numpy).
+
+    ``rest (V,3)`` true A-pose surface incl. detail, ``faces (F,3)``, ``uvs (Vt,2)`` with
+    ``uv_faces (F,3)``, ``skin_weights (V,J)``, ``rest_joints (J,3)``, ``albedo (T,T,3)``
+    linear texture, and the drawn :class:`~delta_core.synth.subject.Subject`.
+    """
+
+    rest: np.ndarray
+    faces: np.ndarray
+    uvs: np.ndarray
+    uv_faces: np.ndarray
+    skin_weights: np.ndarray
+    rest_joints: np.ndarray
+    albedo: np.ndarray
+    subject: subject.Subject
+
+
+def make_body(model, spec: SynthSpec, rng_subject: np.random.Generator,
+              rng_texture: np.random.Generator) -> Body:
+    """Draw a subject of ``model`` (a ``DeltaModel``) and paint its texture."""
+    import jax.numpy as jnp
+
+    from delta_core.model import rest_joints, rest_vertices
+
+    fine = model.fine
+    faces = np.asarray(fine.faces)
+    template = np.asarray(fine.template, dtype=np.float64)
+    weights = np.asarray(fine.skin_weights, dtype=np.float64)
+    normals = render.vertex_normals(template, faces)
+    drawn = subject.random_subject(fine.shape_dirs.shape[-1], fine.head_dirs.shape[-1], template,
+                                   normals, weights, model.joint_names, rng_subject, spec.clean)
+    rest_j = rest_vertices(fine, jnp.asarray(drawn.beta, dtype=fine.template.dtype),
+                           jnp.asarray(drawn.beta_head, dtype=fine.template.dtype),
+                           jnp.asarray(drawn.offsets, dtype=fine.template.dtype))
+    rest = np.asarray(rest_j, dtype=np.float64)
+    joints = np.asarray(rest_joints(fine, rest_j), dtype=np.float64)
+    uvs, uv_faces = np.asarray(model.uvs, dtype=np.float64), np.asarray(model.uv_faces)
+    rest_normals = render.vertex_normals(rest, faces)
+    texels = texture.texel_surface(uvs, uv_faces, rest, rest_normals, faces, weights,
+                                   spec.texture_size)
+    albedo = texture.paint(texels, joints, model.joint_names, texture.random_outfit(rng_texture),
+                           rng_texture)
+    return Body(rest, faces, uvs, uv_faces, weights, joints, albedo, drawn)
+
+
+def skin_matrices(parents: tuple[int, ...], rest_joints: np.ndarray, theta: np.ndarray,
+                  trans: np.ndarray) -> np.ndarray:
+    """Per-joint 3x4 ``[R|t]`` (J,3,4) taking rest points to posed ones, in numpy.
+
+    The forward kinematics of :func:`delta_core.model.pose_vertices` (same convention; a test
+    checks they agree) without its JIT compile time: ``rest_joints (J,3)``, ``theta (J,3)``
+    axis-angles, ``trans (3,)`` metres.
+    """
+    from scipy.spatial.transform import Rotation
+
+    local = Rotation.from_rotvec(np.asarray(theta, dtype=np.float64)).as_matrix()
+    rot = np.empty_like(local)
+    pos = np.empty_like(rest_joints)
+    for j, p in enumerate(parents):
+        if p < 0:
+            rot[j], pos[j] = local[j], rest_joints[j]
+        else:
+            rot[j] = rot[p] @ local[j]
+            pos[j] = pos[p] + rot[p] @ (rest_joints[j] - rest_joints[p])
+    t = pos + trans - np.einsum("jab,jb->ja", rot, rest_joints)
+    return np.concatenate([rot, t[:, :, None]], axis=2)
+
+
+def skin(weights: np.ndarray, rest: np.ndarray, matrices: np.ndarray) -> np.ndarray:
+    """Linear blend skinning: ``weights (V,J)``, ``rest (V,3)``, ``matrices (J,3,4)`` -> (V,3)."""
+    blend = (weights @ matrices.reshape(len(matrices), 12)).reshape(-1, 3, 4)
+    return np.einsum("vab,vb->va", blend[:, :, :3], rest) + blend[:, :, 3]
+
+
+@dataclass(frozen=True)
+class PosedFrame:
+    """One frame in the room frame: ``vertices (V,3)``, ``joints (J,3)``, ``skin (J,3,4)``
+    (``posed = sum_k w_k (R_k x + t_k)`` for rest points ``x``), ``trans (3,)`` used."""
+
+    vertices: np.ndarray
+    joints: np.ndarray
+    skin: np.ndarray
+    trans: np.ndarray
+
+
+def pose_frame(parents: tuple[int, ...], body: Body, theta: np.ndarray,
+               trans: np.ndarray) -> PosedFrame:
+    """Pose ``body``, then lower or raise it so that its lowest vertex touches the floor."""
+    matrices = skin_matrices(parents, body.rest_joints, theta, trans)
+    verts = skin(body.skin_weights, body.rest, matrices)
+    lift = np.array([0.0, -verts[:, 1].min(), 0.0])
+    matrices[:, :, 3] += lift
+    joints = np.einsum("jab,jb->ja", matrices[:, :, :3], body.rest_joints) + matrices[:, :, 3]
+    return PosedFrame(verts + lift, joints, matrices, np.asarray(trans) + lift)
+
+
+@dataclass(frozen=True)
+class Studio:
+    """The room and the sensor, fixed over a recording (depth-camera frame).
+
+    ``surfaces`` the room's, ``room_meshes`` the same in the depth-camera frame,
+    ``camera_from_room`` their transform, ``depth_rays (H,W,S,3)``, ``color_rays (N,3)`` from
+    ``color_origin (3,)``, ``light (3,)`` the point light.
+    """
+
+    surfaces: tuple[scene.Surface, ...]
+    room_meshes: tuple[render.TriMesh, ...]
+    camera_from_room: scene.Rigid
+    depth_rays: np.ndarray
+    color_rays: np.ndarray
+    color_origin: np.ndarray
+    light: np.ndarray
+
+
+def make_studio(spec: SynthSpec) -> Studio:
+    """Place the room and precompute the rays of both cameras."""
+    surfaces = scene.room_surfaces()
+    cam = spec.placement.camera_from_room()
+    meshes = tuple(render.TriMesh(cam.apply(s.mesh.vertices), s.mesh.faces) for s in surfaces)
+    s = 1 if spec.clean else SUPERSAMPLE
+    depth_rays = render.pixel_grid_rays(DEPTH_INTRINSICS, *DEPTH_SIZE, s)
+    # colour rays: through the colour camera (X_color = X_depth + t), expressed in depth frame
+    color_rays = render.pixel_grid_rays(color_intrinsics(spec.color_size), *spec.color_size)
+    return Studio(surfaces, meshes, cam, depth_rays, color_rays.reshape(-1, 3),
+                  -DEPTH_TO_COLOR_M, cam.apply(spec.placement.light_room))
+
+
+def _albedo(hits: render.Hits, studio: Studio, body: Body | None) -> np.ndarray:
+    """Linear albedo (N,3) at each hit (0 where nothing was hit)."""
+    albedo = np.zeros((len(hits.z), 3))
+    room_from_camera = studio.camera_from_room.inverse()
+    for i, surface in enumerate(studio.surfaces):
+        on = hits.mesh == i
+        albedo[on] = scene.room_albedo(surface.name, room_from_camera.apply(hits.points[on]))
+    if body is not None:
+        on = hits.mesh == len(studio.surfaces)
+        uv = render.interpolate(body.uvs, body.uv_faces, hits.triangle[on], hits.bary[on])
+        albedo[on] = render.sample_texture(body.albedo, uv)
+    return albedo
+
+
+def render_frame(studio: Studio, spec: SynthSpec, rng: np.random.Generator, body: Body | None,
+                 vertices_cam: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    """Depth (H,W) float32 metres and colour (Hc,Wc,3) uint8 of the room with ``body`` at
+    ``vertices_cam (V,3)`` (depth-camera frame), or of the empty room."""
+    meshes = list(studio.room_meshes)
+    if body is not None and vertices_cam is not None:
+        meshes.append(render.TriMesh(vertices_cam, body.faces))
+    h, w, s, _ = studio.depth_rays.shape
+    hits = render.cast(meshes, np.zeros(3), studio.depth_rays.reshape(-1, 3))
+    if spec.clean:
+        depth = sensor.ideal_depth(hits.z.reshape(h, w), spec.noise)
+    else:
+        reflectance = 0.3 + 0.7 * _albedo(hits, studio, body).mean(axis=1)
+        incidence = np.arccos(np.clip(hits.cos_incidence, 0.0, 1.0))
+        depth = sensor.measure_depth(hits.z.reshape(h, w, s), incidence.reshape(h, w, s),
+                                     reflectance.reshape(h, w, s), rng, spec.noise)
+    hits = render.cast(meshes, studio.color_origin, studio.color_rays)
+    normal = hits.normal
+    if body is not None and vertices_cam is not None:
+        on = hits.mesh == len(studio.surfaces)
+        smooth = render.vertex_normals(vertices_cam, body.faces)
+        n = render.interpolate(smooth, body.faces, hits.triangle[on], hits.bary[on])
+        n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+        facing = np.einsum("ij,ij->i", n, studio.color_rays[on]) > 0
+        normal = normal.copy()
+        normal[on] = np.where(facing[:, None], -n, n)
+    linear = render.lambert(_albedo(hits, studio, body), normal, hits.points, studio.light)
+    color = render.to_srgb8(linear)
+    if not spec.clean:
+        noisy = color + rng.normal(0.0, 1.5, color.shape)
+        color = np.clip(np.round(noisy), 0, 255).astype(np.uint8)
+    cw, ch = spec.color_size
+    return depth, color.reshape(ch, cw, 3)
+
+
+def _top4(weights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The 4 largest skinning weights per vertex, renormalised: joints (V,4) uint8, weights
+    (V,4) float32."""
+    joints = np.argsort(-weights, axis=1)[:, :4]
+    w = np.take_along_axis(weights, joints, axis=1)
+    w = w / w.sum(axis=1, keepdims=True)
+    return joints.astype(np.uint8), w.astype(np.float32)
+
+
+def _vertex_colors(body: Body) -> np.ndarray:
+    """sRGB (V,3) uint8 of the texture at each vertex's (first) uv point."""
+    uv_of_vertex = np.zeros(len(body.rest), dtype=np.int64)
+    uv_of_vertex[body.faces.ravel()] = body.uv_faces.ravel()
+    return render.to_srgb8(render.sample_texture(body.albedo, body.uvs[uv_of_vertex]))
+
+
+def _rounded(a: np.ndarray, decimals: int = 6) -> list:
+    return np.round(np.asarray(a, dtype=np.float64), decimals).tolist()
+
+
+def write_ground_truth(writer, model, body: Body, frames: list[dict], cam: scene.Rigid) -> None:
+    """``ground_truth/`` files of the recording being written by ``writer``."""
+    import trimesh
+
+    from delta_core.io import images
+
+    mesh = trimesh.Trimesh(body.rest, body.faces, vertex_colors=_vertex_colors(body),
+                           process=False)
+    mesh.export(writer.ground_truth_path("scan.ply"), file_type="ply", encoding="binary")
+    joints, weights = _top4(body.skin_weights)
+    with writer.ground_truth_path("scan_skin.npz").open("wb") as f:
+        np.savez(f, joints=joints, weights=weights, joint_names=np.array(model.joint_names))
+    images.write_color(writer.ground_truth_path("texture.png"), render.to_srgb8(body.albedo))
+    poses = [{"index": f["index"], "theta": f.pop("theta"), "trans": f.pop("trans")}
+             for f in frames]
+    doc = {"joints": list(model.joint_names), "parents": list(model.fine.parents),
+           "joint_definition": JOINT_DEFINITION,
+           "skin_matrices_definition": SKIN_MATRICES_DEFINITION, "frames": frames}
+    writer.ground_truth_path("frames.json").write_text(json.dumps(doc))
+    truth = {"sex": model.sex, "beta": _rounded(body.subject.beta, 9),
+             "beta_head": _rounded(body.subject.beta_head, 9),
+             "detail_rms_mm": float(np.sqrt((body.subject.offsets ** 2).sum(1).mean()) * 1e3),
+             "camera_from_model": {"rotation": _rounded(cam.rotation, 12),
+                                   "translation_m": _rounded(cam.translation, 12)},
+             "pose_definition": "per frame theta (J,3) axis-angle and trans (3,) of "
+                                "delta_core.model.pose_vertices in the model frame; depth-camera "
+                                "points = camera_from_model applied to the posed vertices",
+             "frames": poses}
+    writer.ground_truth_path("subject.json").write_text(json.dumps(truth))
+
+
+def generate(out: Path, spec: SynthSpec, model, progress=None) -> Path:
+    """Write the recording ``spec`` asks for into the new folder ``out``; returns ``out``.
+
+    ``model`` is the ``DeltaModel`` of ``spec.sex``; ``progress(done, total)`` is called after
+    each frame when given.
+    """
+    from delta_core.io.recording import RecordingWriter
+
+    spec.check()
+    streams = np.random.SeedSequence(spec.seed).spawn(5)
+    rng_subject, rng_texture, rng_motion, rng_background = (
+        np.random.default_rng(s) for s in streams[:4])
+    frame_rngs = [np.random.default_rng(s) for s in streams[4].spawn(spec.frames)]
+    body = make_body(model, spec, rng_subject, rng_texture)
+    motion = MOTIONS[spec.motion](spec.frames, model.joint_names, rng_motion)
+    studio = make_studio(spec)
+    cam = studio.camera_from_room
+    truth: list[dict] = []
+    with RecordingWriter(Path(out), manifest_head(spec)) as writer:
+        writer.add_background(*render_frame(studio, spec, rng_background, None, None))
+        for i, (t_ms, theta, trans, rng) in enumerate(
+                zip(motion.t_ms, motion.theta, motion.trans, frame_rngs, strict=True)):
+            frame = pose_frame(model.fine.parents, body, theta, trans)
+            depth, color = render_frame(studio, spec, rng, body, cam.apply(frame.vertices))
+            index = writer.add_frame(float(t_ms), depth, color)
+            skin = np.concatenate([np.einsum("ab,jbc->jac", cam.rotation, frame.skin[:, :, :3]),
+                                   (cam.apply(frame.skin[:, :, 3]))[:, :, None]], axis=2)
+            truth.append({"index": index, "t_ms": float(t_ms),
+                          "joints_m": _rounded(cam.apply(frame.joints)),
+                          "skin_matrices": _rounded(skin), "theta": _rounded(theta, 9),
+                          "trans": _rounded(frame.trans, 9)})
+            if progress is not None:
+                progress(i + 1, spec.frames)
+        write_ground_truth(writer, model, body, truth, cam)
+    return Path(out)

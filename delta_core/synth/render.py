@@ -1,0 +1,138 @@
+"""Ray-cast rendering of triangle meshes through pinhole cameras (open3d ``RaycastingScene``).
+
+Rays leave a camera with directions of unit z in that camera's frame, so the hit distance is
+the depth along the optical axis. Meshes and rays are given in the depth camera's frame
+(OpenCV: x right, y down, z forward, metres); the colour camera is reached through its
+``StereoRig`` transform. Surface attributes (texture coordinates, vertex normals) are looked
+up from the hit triangle and its barycentric coordinates.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from delta_core.geometry.camera import Intrinsics, pixel_rays
+
+
+@dataclass(frozen=True)
+class TriMesh:
+    """A triangle mesh: ``vertices (V,3)`` metres, ``faces (F,3)`` int."""
+
+    vertices: np.ndarray
+    faces: np.ndarray
+
+
+@dataclass(frozen=True)
+class Hits:
+    """What each of N rays hit.
+
+    ``z (N,)`` depth along the casting camera's optical axis (``inf`` = nothing), ``mesh (N,)``
+    index into the cast meshes (-1 = nothing), ``triangle (N,)``, ``bary (N,2)`` (the point is
+    ``(1-u-v) a + u b + v c``), ``normal (N,3)`` unit face normal turned towards the ray origin,
+    ``points (N,3)`` in the depth camera's frame, ``cos_incidence (N,)`` between ray and normal.
+    """
+
+    z: np.ndarray
+    mesh: np.ndarray
+    triangle: np.ndarray
+    bary: np.ndarray
+    normal: np.ndarray
+    points: np.ndarray
+    cos_incidence: np.ndarray
+
+
+def pixel_grid_rays(intr: Intrinsics, width: int, height: int, supersample: int = 1) -> np.ndarray:
+    """Ray directions (H, W, S, 3) with z = 1 through each pixel; ``S = supersample**2`` rays
+    on a regular grid over the pixel footprint (``supersample = 1``: the pixel centre)."""
+    offsets = (np.arange(supersample) + 0.5) / supersample - 0.5
+    ou, ov = np.meshgrid(offsets, offsets)
+    u, v = np.meshgrid(np.arange(width, dtype=np.float64), np.arange(height, dtype=np.float64))
+    pu = u[:, :, None] + ou.ravel()[None, None, :]
+    pv = v[:, :, None] + ov.ravel()[None, None, :]
+    rays = pixel_rays(np.stack([pu.ravel(), pv.ravel()], axis=1), intr)
+    return rays.reshape(height, width, supersample * supersample, 3)
+
+
+def cast(meshes: Sequence[TriMesh], origin: np.ndarray, directions: np.ndarray) -> Hits:
+    """Cast rays from ``origin`` (3,) or (N,3) along ``directions (N,3)`` against ``meshes``.
+
+    With directions of unit z in a camera's frame the hit parameter ``z`` is that camera's depth.
+    """
+    import open3d as o3d
+
+    scene = o3d.t.geometry.RaycastingScene()
+    for mesh in meshes:
+        scene.add_triangles(np.ascontiguousarray(mesh.vertices, dtype=np.float32),
+                            np.ascontiguousarray(mesh.faces, dtype=np.uint32))
+    directions = np.asarray(directions, dtype=np.float64)
+    origin = np.asarray(origin, dtype=np.float64)
+    rays = np.concatenate([np.broadcast_to(origin, directions.shape), directions], axis=1)
+    out = scene.cast_rays(o3d.core.Tensor(rays.astype(np.float32)))
+    t = out["t_hit"].numpy().astype(np.float64)
+    geometry = out["geometry_ids"].numpy()
+    hit = geometry != scene.INVALID_ID
+    mesh_index = np.where(hit, geometry.astype(np.int64), -1)
+    triangle = np.where(hit, out["primitive_ids"].numpy(), 0).astype(np.int64)
+    normal = out["primitive_normals"].numpy().astype(np.float64)
+    length = np.linalg.norm(directions, axis=1)
+    facing = np.einsum("ij,ij->i", normal, directions) / length
+    normal = np.where((facing > 0)[:, None], -normal, normal)
+    points = origin + directions * np.where(hit, t, 0.0)[:, None]
+    return Hits(z=np.where(hit, t, np.inf), mesh=mesh_index, triangle=triangle,
+                bary=out["primitive_uvs"].numpy().astype(np.float64), normal=normal,
+                points=points, cos_incidence=np.where(hit, np.abs(facing), 0.0))
+
+
+def interpolate(values: np.ndarray, faces: np.ndarray, triangle: np.ndarray,
+                bary: np.ndarray) -> np.ndarray:
+    """Per-corner attribute ``values (V,k)`` indexed by ``faces (F,3)`` at hits -> (N,k)."""
+    corners = values[faces[triangle]]  # (N,3,k)
+    w = np.stack([1.0 - bary[:, 0] - bary[:, 1], bary[:, 0], bary[:, 1]], axis=1)
+    return np.einsum("nc,nck->nk", w, corners)
+
+
+def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Unit area-weighted vertex normals (V,3) of ``vertices (V,3)``, ``faces (F,3)`` (CCW out)."""
+    import trimesh
+
+    return np.asarray(trimesh.Trimesh(vertices, faces, process=False).vertex_normals)
+
+
+def sample_texture(image: np.ndarray, uv: np.ndarray) -> np.ndarray:
+    """Bilinear lookup of ``image (T,T',C)`` at ``uv (N,2)`` in [0,1] (v up) -> (N,C) float."""
+    height, width = image.shape[:2]
+    x = np.clip(uv[:, 0] * width - 0.5, 0, width - 1)
+    y = np.clip((1.0 - uv[:, 1]) * height - 0.5, 0, height - 1)
+    x0, y0 = np.floor(x).astype(np.int64), np.floor(y).astype(np.int64)
+    x1, y1 = np.minimum(x0 + 1, width - 1), np.minimum(y0 + 1, height - 1)
+    fx, fy = (x - x0)[:, None], (y - y0)[:, None]
+    img = np.asarray(image, dtype=np.float64)
+    top = img[y0, x0] * (1 - fx) + img[y0, x1] * fx
+    bottom = img[y1, x0] * (1 - fx) + img[y1, x1] * fx
+    return top * (1 - fy) + bottom * fy
+
+
+def lambert(albedo: np.ndarray, normal: np.ndarray, points: np.ndarray, light: np.ndarray,
+            ambient: float = 0.35) -> np.ndarray:
+    """Linear radiance (N,3) of ``albedo (N,3)`` lit by a point ``light (3,)`` plus ambient;
+    ``normal (N,3)`` unit, ``points (N,3)`` metres, both in one frame."""
+    to_light = light - points
+    to_light /= np.maximum(np.linalg.norm(to_light, axis=1, keepdims=True), 1e-9)
+    diffuse = np.clip(np.einsum("ij,ij->i", normal, to_light), 0.0, None)
+    return albedo * (ambient + (1.0 - ambient) * diffuse)[:, None]
+
+
+def to_srgb8(linear: np.ndarray) -> np.ndarray:
+    """Linear intensities in [0, 1] -> 8-bit sRGB (same shape)."""
+    c = np.clip(linear, 0.0, 1.0)
+    srgb = np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1 / 2.4) - 0.055)
+    return np.round(srgb * 255.0).astype(np.uint8)
+
+
+def from_srgb8(srgb: np.ndarray) -> np.ndarray:
+    """8-bit sRGB -> linear intensities in [0, 1] float64 (same shape)."""
+    c = np.asarray(srgb, dtype=np.float64) / 255.0
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
