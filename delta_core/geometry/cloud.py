@@ -60,10 +60,10 @@ def _subsample(n: int, max_points: int | None, rng: np.random.Generator) -> np.n
 def _near_background(model: BackgroundModel, lo: np.ndarray, hi: np.ndarray,
                      box: tuple[slice, slice]) -> np.ndarray:
     """Measured background points (M, 3) in the image ``box`` within [lo, hi] (3D box)."""
-    depth = np.where(model.measured[box], model.depth_m[box], 0.0)
-    points = model.rays[box] * depth[..., None]
-    inside = (depth > 0) & np.all((points >= lo) & (points <= hi), axis=-1)
-    return points[inside].astype(np.float32)
+    depth = model.depth_m[box]
+    v, u = np.nonzero(model.measured[box] & (depth >= lo[2]) & (depth <= hi[2]))
+    points = model.rays[box][v, u] * depth[v, u, None]
+    return points[np.all((points >= lo) & (points <= hi), axis=1)].astype(np.float32)
 
 
 def frame_cloud(depth_m: np.ndarray, color: np.ndarray | None,
@@ -90,9 +90,9 @@ def frame_cloud(depth_m: np.ndarray, color: np.ndarray | None,
                           np.zeros((0, 2), np.int32), empty)
     crop = (slice(rows[0], rows[-1] + 1), slice(cols[0], cols[-1] + 1))
     grid = model.rays[crop] * np.where(mask[crop], depth_m[crop], 0.0)[..., None]
-    normals_grid = grid_normals(grid, mask[crop])
+    normals = grid_normals(grid, mask[crop])
     v, u = np.nonzero(mask[crop])
-    points, normals = grid[v, u], normals_grid[v, u]
+    points = grid[v, u]
     pixels = np.stack([u + cols[0], v + rows[0]], axis=1).astype(np.int32)
 
     # background near the person: an image box widened by the margin at the nearest depth

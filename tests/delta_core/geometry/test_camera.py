@@ -1,6 +1,6 @@
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from delta_core.geometry.camera import (
@@ -35,6 +35,9 @@ def test_pinhole_backprojection_is_exact():
 @given(k1=st.floats(-0.3, 0.3), k2=st.floats(-0.3, 0.3), k3=st.floats(-0.1, 0.1),
        p1=st.floats(-0.005, 0.005), p2=st.floats(-0.005, 0.005))
 def test_undistort_inverts_distort(k1, k2, k3, p1, p2):
+    # a real lens's radial map r -> r (1 + k1 r^2 + k2 r^4 + k3 r^6) is monotonic over the image
+    r2 = np.linspace(0, 0.61, 50)
+    assume(np.all(1 + 3 * k1 * r2 + 5 * k2 * r2**2 + 7 * k3 * r2**3 > 0.2))
     intr = Intrinsics(365.5, 365.5, 255.5, 211.5, k1, k2, p1, p2, k3)
     grid = np.stack(np.meshgrid(np.linspace(-0.6, 0.6, 9), np.linspace(-0.5, 0.5, 7)), -1)
     xy = grid.reshape(-1, 2)

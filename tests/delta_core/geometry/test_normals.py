@@ -19,7 +19,7 @@ def test_plane_normal_is_recovered_and_faces_the_camera():
     n /= np.linalg.norm(n)
     points = plane_grid(n, -2.0)
     normals = grid_normals(points, np.ones(points.shape[:2], bool))
-    np.testing.assert_allclose(normals.reshape(-1, 3), np.tile(n, (400, 1)), atol=1e-5)
+    np.testing.assert_allclose(normals, np.tile(n, (400, 1)), atol=1e-5)
 
 
 def test_depth_jumps_and_missing_neighbours_are_not_crossed():
@@ -28,7 +28,8 @@ def test_depth_jumps_and_missing_neighbours_are_not_crossed():
     points = np.where((np.arange(20) < 10)[None, :, None], near, far)
     valid = np.ones((20, 20), bool)
     valid[5, 5] = False
-    normals = grid_normals(points, valid)
+    normals = np.zeros((20, 20, 3))
+    normals[valid] = grid_normals(points, valid)
     np.testing.assert_allclose(normals[:, :10][valid[:, :10]], [[0, 0, -1]] * 199, atol=1e-5)
     np.testing.assert_allclose(normals[:, 10:], np.broadcast_to([0, 0.6, -0.8], (20, 10, 3)),
                                atol=1e-5)
@@ -40,6 +41,5 @@ def test_isolated_points_point_to_the_camera():
     valid = np.zeros((3, 3), bool)
     valid[1, 1] = True
     normals = grid_normals(points, valid)
-    np.testing.assert_allclose(normals[1, 1], [0.0, -0.6, -0.8], atol=1e-6)
-    assert np.isfinite(normals).all()
-    np.testing.assert_allclose(np.linalg.norm(normals, axis=-1), 1.0, atol=1e-6)
+    assert normals.shape == (1, 3)
+    np.testing.assert_allclose(normals[0], [0.0, -0.6, -0.8], atol=1e-6)
