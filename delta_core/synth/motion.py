@@ -69,7 +69,7 @@ def turn_walk(n: int, joint_names: tuple[str, ...], rng: np.random.Generator) ->
     turning = f < 0.6
     walk = np.clip((f - 0.6) / 0.4, 0.0, 1.0)
     pose = _Pose(n, joint_names)
-    pose.add(joint_names[0], 1, np.where(turning, 2 * np.pi * f / 0.6, 0.0))
+    pose.add(joint_names[0], 1, 2 * np.pi * np.minimum(f / 0.6, 1.0))
     _arms_down(pose, rng.uniform(0.0, 0.2))
     _gait(pose, 2 * np.pi * 0.9 * t / 1000.0, np.where(turning, 0.0, 1.0))
     trans = np.stack([np.zeros(n), np.zeros(n), 0.8 * walk], axis=1)
