@@ -29,6 +29,11 @@ class ImageHeader:
     pixel_type: str
 
 
+def _one_line(message: str) -> str:
+    """OpenImageIO's multi-line error text as one line."""
+    return "; ".join(line.strip() for line in message.splitlines() if line.strip())
+
+
 def _open(path: Path, label: str) -> oiio.ImageInput:
     if not path.is_file():
         raise RecordingError(f"{label}: missing image (every listed file must exist)")
@@ -73,10 +78,6 @@ def _check_size(header: ImageHeader, size: tuple[int, int], label: str, kind: st
     if (header.width, header.height) != tuple(size):
         raise RecordingError(f"{label}: {kind} image is {header.width}x{header.height}, the "
                              f"manifest declares {size[0]}x{size[1]}")
-
-
-def _one_line(message: str) -> str:
-    return "; ".join(line.strip() for line in message.splitlines() if line.strip())
 
 
 def _decode(inp: oiio.ImageInput, channels: int, pixel_type: str, label: str) -> np.ndarray:

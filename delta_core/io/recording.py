@@ -379,6 +379,8 @@ def open_recording(path: Path, *, limits: ArchiveLimits | None = None,
     (default: the system's), removed by :meth:`Recording.close`.
     """
     path = Path(path)
+    if path.name == MANIFEST_NAME and path.is_file():
+        path = path.parent
     if path.is_dir():
         root = _find_root(path)
         return Recording(root, _load(root))
@@ -426,17 +428,20 @@ def quantise_depth(depth_m: np.ndarray, unit_m: float) -> np.ndarray:
 class RecordingWriter:
     """Write a recording folder: images as they come, ``recording.json`` on :meth:`close`.
 
-    ``manifest_without_frames`` is everything but ``background`` and ``frames`` (which must be
-    absent or empty). Colour images are JPEG (``color_suffix=".jpg"``) or PNG (``".png"``).
-    Used as a context manager, the manifest is written only when the block succeeds.
+    ``manifest_without_frames`` is everything but ``background`` and ``frames`` (in a dict
+    they must be absent or empty; a ``Manifest``'s are left out). Colour images are JPEG
+    (``color_suffix=".jpg"``) or PNG (``".png"``). Used as a context manager, the manifest is
+    written only when the block succeeds.
     """
 
     def __init__(self, root: Path, manifest_without_frames: dict[str, Any] | Manifest, *,
                  color_suffix: str = ".jpg"):
-        head = (manifest_without_frames.model_dump() if isinstance(manifest_without_frames,
-                BaseModel) else dict(manifest_without_frames))
-        if head.pop("background", None) or head.pop("frames", None):
-            raise ValueError("manifest_without_frames must not list background or frames")
+        if isinstance(manifest_without_frames, BaseModel):  # e.g. another recording's
+            head = manifest_without_frames.model_dump(exclude={"background", "frames"})
+        else:
+            head = dict(manifest_without_frames)
+            if head.pop("background", None) or head.pop("frames", None):
+                raise ValueError("manifest_without_frames must not list background or frames")
         try:
             self.head = ManifestHead.model_validate(head)
         except ValidationError as exc:
@@ -487,10 +492,11 @@ class RecordingWriter:
         if not math.isfinite(t_ms) or (self._frames and t_ms < self._frames[-1]["t_ms"]):
             raise ValueError(f"t_ms {t_ms} must be finite and non-decreasing")
         index = len(self._frames)
-        entry = {"index": index, "t_ms": float(t_ms), "depth": f"frames/{index:06d}_depth.png",
-                 "color": f"frames/{index:06d}_color{self._suffix}"}
-        self._write_pair(entry["depth"], entry["color"], depth_m, color)
-        self._frames.append(entry)
+        depth_name = f"frames/{index:06d}_depth.png"
+        color_name = f"frames/{index:06d}_color{self._suffix}"
+        self._write_pair(depth_name, color_name, depth_m, color)
+        self._frames.append({"index": index, "t_ms": float(t_ms), "depth": depth_name,
+                             "color": color_name})
         return index
 
     def ground_truth_path(self, name: str) -> Path:

@@ -254,3 +254,13 @@ def test_manifest_model_round_trips_through_json(tmp_path):
     m = Manifest.model_validate_json((root / "recording.json").read_text())
     again = Manifest.model_validate_json(m.model_dump_json())
     assert again == m and again.depth.intrinsics.fx == 30.0
+
+
+def test_writer_copies_the_head_of_another_recording(tmp_path):
+    with (open_recording(write(tmp_path / "rec")) as rec,
+          RecordingWriter(tmp_path / "copy", rec.manifest, color_suffix=".png") as w):
+        w.add_background(rec.background_depth_m(), rec.background_color())
+        w.add_frame(0.0, rec.depth_m(1), rec.color(1))
+    with open_recording(tmp_path / "copy" / "recording.json") as copy:
+        assert len(copy) == 1 and copy.manifest.model_extra["future_field"] == {"kept": True}
+        np.testing.assert_array_equal(copy.color(0), frame_images(1)[1])
