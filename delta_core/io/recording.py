@@ -15,6 +15,7 @@ import os
 import shutil
 import tempfile
 import warnings
+import weakref
 from pathlib import Path, PurePosixPath
 from typing import Annotated, Any, Literal
 
@@ -276,7 +277,9 @@ class Recording:
     def __init__(self, root: Path, manifest: Manifest, *, temp_dir: Path | None = None):
         self.root = root
         self.manifest = manifest
-        self._temp_dir = temp_dir
+        # the unpack folder goes with the object even if close() is never called
+        self._cleanup = (weakref.finalize(self, shutil.rmtree, temp_dir, True)
+                         if temp_dir is not None else None)
         self._background_depth: np.ndarray | None = None
         self._background_color: np.ndarray | None = None
 
@@ -291,9 +294,8 @@ class Recording:
 
     def close(self) -> None:
         """Remove the temporary unpack folder of an archive, if any."""
-        if self._temp_dir is not None:
-            shutil.rmtree(self._temp_dir, ignore_errors=True)
-            self._temp_dir = None
+        if self._cleanup is not None:
+            self._cleanup()
 
     def path(self, name: str) -> Path:
         """Path of a file the manifest names (checked to stay inside when opened)."""

@@ -264,3 +264,14 @@ def test_writer_copies_the_head_of_another_recording(tmp_path):
     with open_recording(tmp_path / "copy" / "recording.json") as copy:
         assert len(copy) == 1 and copy.manifest.model_extra["future_field"] == {"kept": True}
         np.testing.assert_array_equal(copy.color(0), frame_images(1)[1])
+
+
+def test_unpack_folder_goes_with_an_unclosed_recording(tmp_path):
+    import gc
+
+    archive = pack_recording(write(tmp_path / "rec"), tmp_path / "rec.zip")
+    rec = open_recording(archive, workdir=tmp_path / "work")
+    assert len(list((tmp_path / "work").iterdir())) == 1
+    del rec
+    gc.collect()
+    assert list((tmp_path / "work").iterdir()) == []
