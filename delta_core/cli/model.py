@@ -85,7 +85,7 @@ def _show(args: argparse.Namespace) -> int:
 
     from delta_core.io.model_file import SEXES, load_model
     from delta_core.model import rest_vertices, vertex_normals
-    from delta_core.model.preview import render_front, tile
+    from delta_core.model.preview import render_front, surface_points, tile
 
     rows = []
     for sex in SEXES:
@@ -96,9 +96,11 @@ def _show(args: argparse.Namespace) -> int:
                 shapes.append(jnp.zeros(k + 1).at[k].set(s))
         verts = [np.asarray(rest_vertices(body, b)) for b in shapes]
         lo, hi = np.min([v.min(0) for v in verts], 0), np.max([v.max(0) for v in verts], 0)
-        rows.append([render_front(v, np.asarray(vertex_normals(jnp.asarray(v), body.faces)), 360,
-                                  (lo[0] - 0.02, hi[0] + 0.02, lo[1] - 0.02, hi[1] + 0.02))
-                     for v in verts])
+        faces = np.asarray(body.faces)
+        extent = (lo[0] - 0.02, hi[0] + 0.02, lo[1] - 0.02, hi[1] + 0.02)
+        rows.append([render_front(*surface_points(
+            v, np.asarray(vertex_normals(jnp.asarray(v), body.faces)), faces), 360, extent)
+            for v in verts])
     image = (tile(rows) * 255).astype(np.uint8)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     out = oiio.ImageBuf(oiio.ImageSpec(image.shape[1], image.shape[0], 1, oiio.UINT8))

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy import sparse
 
 from delta_core.model import phenotype
 
@@ -82,42 +83,113 @@ def joint_selector(rig: dict[str, dict], names: tuple[str, ...], groups: dict[st
     return out
 
 
-def target_matrix(sources, names: list[str], rows: np.ndarray) -> np.ndarray:
-    """Dense offsets ``(len(names), len(rows)*3)`` of the targets on base vertices ``rows``."""
+@dataclass(frozen=True)
+class Targets:
+    """Target offsets ``(T, M)`` (metres; M = 3 x vertices) as a dense block of the first ``Td``
+    targets (the macro targets touch every vertex) and a sparse CSR block of the rest (local
+    targets touch a few hundred vertices)."""
+
+    dense: np.ndarray
+    sparse: sparse.csr_array
+
+    @property
+    def n_dense(self) -> int:
+        return self.dense.shape[0]
+
+    def combine(self, weights: np.ndarray) -> np.ndarray:
+        """``weights (N,T) @ targets`` -> ``(N,M)``."""
+        nd = self.n_dense
+        return weights[:, :nd] @ self.dense + (self.sparse.T @ weights[:, nd:].T).T
+
+    def transpose_apply(self, m: np.ndarray) -> np.ndarray:
+        """``targets.T @ m (T,k)`` -> ``(M,k)``."""
+        nd = self.n_dense
+        return self.dense.T @ m[:nd] + self.sparse.T @ m[nd:]
+
+    def gram(self) -> np.ndarray:
+        """``targets @ targets.T`` -> ``(T,T)``."""
+        dd = self.dense @ self.dense.T
+        sd = np.asarray(self.sparse @ self.dense.T)
+        ss = (self.sparse @ self.sparse.T).toarray()
+        return np.block([[dd, sd.T], [sd, ss]])
+
+    def columns(self, cols: np.ndarray | slice, scale: np.ndarray | None = None) -> Targets:
+        """The columns ``cols`` only, optionally multiplied by ``scale`` per column."""
+        dense, sp = self.dense[:, cols], self.sparse[:, cols]
+        if scale is not None:
+            dense, sp = dense * scale, sparse.csr_array(sp.multiply(scale[None, :]))
+        return Targets(dense, sparse.csr_array(sp))
+
+
+def target_matrix(sources, names: list[str], rows: np.ndarray, n_dense: int) -> Targets:
+    """Offsets of the targets ``names`` on base vertices ``rows``; the first ``n_dense`` names
+    go to the dense block."""
     pos = np.full(len(sources.base), -1, dtype=np.int64)
     pos[rows] = np.arange(len(rows))
-    out = np.zeros((len(names), len(rows), 3))
+    dense = np.zeros((n_dense, len(rows), 3))
+    r, c, v = [], [], []
     for i, name in enumerate(names):
         t = sources.targets[name]
         p = pos[t.index]
         ok = p >= 0
-        out[i, p[ok]] = t.offsets[ok]
-    return out.reshape(len(names), -1)
+        if i < n_dense:
+            dense[i, p[ok]] = t.offsets[ok]
+        else:
+            cols = (p[ok, None] * 3 + np.arange(3)).reshape(-1)
+            r.append(np.full(len(cols), i - n_dense))
+            c.append(cols)
+            v.append(t.offsets[ok].reshape(-1))
+    shape = (len(names) - n_dense, len(rows) * 3)
+    if r:
+        sp = sparse.csr_array((np.concatenate(v), (np.concatenate(r), np.concatenate(c))),
+                              shape=shape)
+    else:
+        sp = sparse.csr_array(shape)
+    return Targets(dense.reshape(n_dense, len(rows) * 3), sp)
 
 
 def sample_weights(sources, sex: str, n: int, rng: np.random.Generator,
-                   body_mods, face_mods) -> tuple[list[str], np.ndarray]:
-    """Target names and weights ``(n, T)`` of ``n`` random adult bodies of ``sex``."""
+                   body_mods, face_mods) -> tuple[list[str], np.ndarray, int]:
+    """Target names, weights ``(n, T)`` of ``n`` random adult bodies of ``sex`` (the height
+    slider of each solved for its drawn stature), and the number of macro targets, which come
+    first."""
     macro = sorted(k for k, t in sources.targets.items()
                    if phenotype.macro_target_levels(k) is not None and len(t.index))
     sliders = phenotype.sample_adults(sex, n, rng)
-    w_macro = phenotype.macro_weights(sliders, macro)
     local = phenotype.local_weights(
         body_mods, phenotype.sample_local(body_mods, n, BODY_SIGMA, rng))
     local.update(phenotype.local_weights(
         face_mods, phenotype.sample_local(face_mods, n, FACE_SIGMA, rng)))
     local_names = sorted(k for k in local if k in sources.targets)
     names = macro + local_names
-    weights = np.concatenate([w_macro, np.stack([local[k] for k in local_names], 1)], axis=1)
+    w_local = np.stack([local[k] for k in local_names], 1)
+
+    def weights_at(height: np.ndarray) -> np.ndarray:
+        w_macro = phenotype.macro_weights(dict(sliders, height=height), macro)
+        return np.concatenate([w_macro, w_local], axis=1)
+
+    body_y = sources.base[sources.body_index, 1]
+    order = np.argsort(body_y, kind="stable")
+    ends = sources.body_index[np.concatenate([order[:400], order[-400:]])]
+    t_y = target_matrix(sources, names, ends, len(macro)).columns(slice(1, None, 3))
+    base_y = sources.base[ends, 1]
+
+    def stature(height: float) -> np.ndarray:
+        y = base_y + t_y.combine(weights_at(np.full(n, height)))
+        return y.max(axis=1) - y.min(axis=1)
+
+    height = phenotype.solve_height(sliders["stature"], stature(0.0), stature(0.5), stature(1.0))
+    weights = weights_at(height)
     used = np.any(weights != 0.0, axis=0)
-    return [k for k, u in zip(names, used, strict=True) if u], weights[:, used]
+    n_macro = int(used[: len(macro)].sum())
+    return [k for k, u in zip(names, used, strict=True) if u], weights[:, used], n_macro
 
 
-def pca_in_target_space(weights: np.ndarray, targets: np.ndarray, k: int) -> ShapeSpace:
+def pca_in_target_space(weights: np.ndarray, targets: Targets, k: int) -> ShapeSpace:
     """PCA of the samples ``weights (N,T) @ targets (T,M)`` without forming them."""
     mean_w = weights.mean(axis=0)
     cov_w = np.cov(weights, rowvar=False).reshape(weights.shape[1], weights.shape[1])
-    gram = targets @ targets.T
+    gram = targets.gram()
     lam, u = np.linalg.eigh(gram)
     keep = lam > lam.max() * 1e-12
     lam, u = lam[keep], u[:, keep]
@@ -126,11 +198,11 @@ def pca_in_target_space(weights: np.ndarray, targets: np.ndarray, k: int) -> Sha
     var, vecs = np.linalg.eigh(middle)
     order = np.argsort(var)[::-1]
     var, vecs = np.clip(var[order], 0.0, None), vecs[:, order]
-    basis = targets.T @ (u / np.sqrt(lam)) @ vecs[:, :k]  # (M,k)
+    basis = targets.transpose_apply((u / np.sqrt(lam)) @ vecs[:, :k])  # (M,k)
     basis /= np.linalg.norm(basis, axis=0)
     sign = np.sign(basis[np.argmax(np.abs(basis), axis=0), np.arange(basis.shape[1])])
     total = var.sum()
-    return ShapeSpace(mean_w @ targets, basis * sign, var[:k], var[:k] / total)
+    return ShapeSpace(targets.combine(mean_w[None])[0], basis * sign, var[:k], var[:k] / total)
 
 
 def fit_regressor(samples: np.ndarray, joints: np.ndarray, rest: np.ndarray,
@@ -264,20 +336,20 @@ def build_model(sources, sex: str, pose_prior, config: BuildConfig = BuildConfig
     body_mods = phenotype.local_modifiers(sources.catalogue, phenotype.BODY_GROUPS)
     face_mods = phenotype.local_modifiers(sources.catalogue, phenotype.FACE_GROUPS)
     n_all = config.n_train + config.n_test
-    names, weights = sample_weights(sources, sex, n_all, rng, body_mods, face_mods)
-    targets = target_matrix(sources, names, rows)
+    names, weights, n_macro = sample_weights(sources, sex, n_all, rng, body_mods, face_mods)
+    targets = target_matrix(sources, names, rows, n_macro)
     base = sources.base[rows].reshape(-1)
 
-    # ground every body: a per-sample translation in y, as one more "target"
+    # ground every body: a per-sample translation in y, as one more (dense) "target"
     low = np.argsort(sources.base[body, 1], kind="stable")[:400] * 3 + 1
-    feet_y = base[low] + weights @ targets[:, low]
-    ground = np.zeros((1, targets.shape[1]))
+    feet_y = base[low] + targets.columns(low).combine(weights)
+    ground = np.zeros((1, targets.dense.shape[1]))
     ground[0, 1::3] = 1.0
-    targets = np.concatenate([targets, ground])
-    weights = np.concatenate([weights, -feet_y.min(axis=1, keepdims=True)], axis=1)
+    targets = Targets(np.concatenate([targets.dense, ground]), targets.sparse)
+    weights = np.insert(weights, n_macro, -feet_y.min(axis=1), axis=1)
 
     train, test = weights[: config.n_train], weights[config.n_train:]
-    t_body = targets[:, : n_v * 3]
+    t_body = targets.columns(slice(0, n_v * 3))
     space = pca_in_target_space(train, t_body, BODY_COMPONENTS)
     template = base[: n_v * 3] + space.mean
 
@@ -286,12 +358,12 @@ def build_model(sources, sex: str, pose_prior, config: BuildConfig = BuildConfig
     head_w = phenotype.local_weights(face_mods, head_vals)
     head_names = sorted(k for k in head_w if k in sources.targets)
     w_head = np.stack([head_w[k] for k in head_names], 1)
-    t_head = target_matrix(sources, head_names, body).reshape(len(head_names), n_v, 3)
-    t_head = (t_head * head_mask[None, :, None]).reshape(len(head_names), -1)
+    t_head = target_matrix(sources, head_names, body, 0).columns(
+        slice(None), np.repeat(head_mask, 3).astype(np.float64))
     head = pca_in_target_space(w_head, t_head, HEAD_COMPONENTS)
 
     # held-out reconstruction
-    x_test = test @ t_body + base[: n_v * 3] - template
+    x_test = t_body.combine(test) + base[: n_v * 3] - template
     res_body = x_test - (x_test @ space.basis) @ space.basis.T
     both = np.concatenate([space.basis, head.basis], axis=1)
     coef, *_ = np.linalg.lstsq(both, x_test.T, rcond=None)
@@ -302,13 +374,13 @@ def build_model(sources, sex: str, pose_prior, config: BuildConfig = BuildConfig
         return np.stack([verts_rows[:, row_of[s]].mean(axis=1) for s in selectors], axis=1)
 
     reg_w = train[:REGRESSOR_SAMPLES]
-    x_reg = (base + reg_w @ targets).reshape(len(reg_w), -1, 3)
+    x_reg = (base + targets.combine(reg_w)).reshape(len(reg_w), -1, 3)
     j_reg = joints_of(x_reg)
     rest = template.reshape(n_v, 3)
     fine_reg = fit_regressor(x_reg[:, :n_v], j_reg, rest, j_reg.mean(0), REGRESSOR_SUPPORT)
-    x_tst = (base + test @ targets).reshape(len(test), -1, 3)
+    x_tst = (base + targets.combine(test)).reshape(len(test), -1, 3)
     j_true = joints_of(x_tst)
-    j_fine = np.einsum("jv,nvc->njc", fine_reg, x_tst[:, :n_v])
+    j_fine = fine_reg @ x_tst[:, :n_v]
 
     # coarse resolution
     c_verts, c_faces = decimate(rest, sources.faces, COARSE_TRIANGLES)
@@ -321,9 +393,9 @@ def build_model(sources, sex: str, pose_prior, config: BuildConfig = BuildConfig
     skin = skin_weights_of(sources, joint_names)
     c_skin = to_coarse(skin)
     coarse_reg = fit_regressor(to_coarse(x_reg[:, :n_v].transpose(1, 0, 2)).transpose(1, 0, 2),
-                               np.einsum("jv,nvc->njc", fine_reg, x_reg[:, :n_v]),
+                               fine_reg @ x_reg[:, :n_v],
                                to_coarse(rest), j_reg.mean(0), COARSE_SUPPORT)
-    j_coarse = np.einsum("jv,nvc->njc", coarse_reg,
+    j_coarse = np.matmul(coarse_reg,
                          to_coarse(x_tst[:, :n_v].transpose(1, 0, 2)).transpose(1, 0, 2))
 
     def mm(a: np.ndarray, b: np.ndarray) -> float:

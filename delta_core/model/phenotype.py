@@ -25,6 +25,8 @@ LEVELS: dict[str, tuple[tuple[float, ...], tuple[str, ...]]] = {
     "firmness": ((0.0, 0.5, 1.0), ("minfirmness", "averagefirmness", "maxfirmness")),
 }
 RACES = ("african", "asian", "caucasian")
+#: Adult stature (m), mean and standard deviation per sex, that the height slider is solved for.
+STATURE = {"female": (1.63, 0.07), "male": (1.77, 0.075)}
 #: Local-target groups of ``target.json`` varied for the body space and for the head space.
 BODY_GROUPS = ("arms", "breast", "buttocks", "feet", "hands", "hip", "legs", "neck", "pelvis",
                "stomach", "torso")
@@ -35,9 +37,10 @@ _LEVEL_OF.update({r: "race" for r in RACES})
 
 
 def age_slider(years: np.ndarray) -> np.ndarray:
-    """MakeHuman's age slider for ``years``: 1 y -> 0, 11 y -> 0.1875, 25 y -> 0.5, 90 y -> 1."""
+    """MakeHuman's age slider for ``years`` (``Human.setAgeYears``): 1 y -> 0, 25 y -> 0.5,
+    90 y -> 1, linear in between."""
     years = np.asarray(years, dtype=np.float64)
-    return np.interp(years, [1.0, 11.0, 25.0, 90.0], [0.0, 0.1875, 0.5, 1.0])
+    return np.interp(years, [1.0, 25.0, 90.0], [0.0, 0.5, 1.0])
 
 
 def level_weights(var: str, values: np.ndarray) -> dict[str, np.ndarray]:
@@ -131,18 +134,20 @@ def sample_local(mods: list[LocalModifier], n: int, sigma: float,
 
 def sample_adults(sex: str, n: int, rng: np.random.Generator,
                   ages: tuple[float, float] = (18.0, 70.0)) -> dict[str, np.ndarray]:
-    """``n`` random adult slider settings of ``sex``: ages uniform in ``ages`` years, muscle,
-    weight, height, proportions, breast shape around average, a random race mix."""
+    """``n`` random adult slider settings of ``sex`` (gender slider 0 or 1): ages uniform in
+    ``ages`` years; muscle, weight, proportions, breast shape around average; a random race
+    mix; ``height`` is 0.5 here and ``stature`` (m) the drawn standing height that
+    :func:`solve_height` fits it to."""
     def around(mean: float, sd: float) -> np.ndarray:
         return np.clip(rng.normal(mean, sd, n), 0.0, 1.0)
 
-    gender = rng.uniform(0.0, 0.15, n) if sex == "female" else rng.uniform(0.85, 1.0, n)
     sliders = {
-        "gender": gender,
+        "gender": np.full(n, float(sex == "male")),
         "age": age_slider(rng.uniform(*ages, n)),
         "muscle": around(0.5, 0.2),
         "weight": around(0.5, 0.2),
-        "height": around(0.5, 0.25),
+        "height": np.full(n, 0.5),
+        "stature": STATURE[sex][0] + STATURE[sex][1] * np.clip(rng.normal(0, 1, n), -2.5, 2.5),
         "proportions": rng.uniform(0.25, 1.0, n),
         "cupsize": around(0.5, 0.2),
         "firmness": around(0.5, 0.2),
@@ -150,3 +155,12 @@ def sample_adults(sex: str, n: int, rng: np.random.Generator,
     race = rng.dirichlet(np.ones(len(RACES)), n)
     sliders.update({r: race[:, i] for i, r in enumerate(RACES)})
     return sliders
+
+
+def solve_height(stature: np.ndarray, at_min: np.ndarray, at_mid: np.ndarray,
+                 at_max: np.ndarray) -> np.ndarray:
+    """Height slider values (N,) in [0, 1] giving ``stature (N,)``, from each body's stature at
+    slider 0, 0.5 and 1 (the height targets are linear on each half of the slider)."""
+    low = 0.5 * (stature - at_min) / np.maximum(at_mid - at_min, 1e-9)
+    high = 0.5 + 0.5 * (stature - at_mid) / np.maximum(at_max - at_mid, 1e-9)
+    return np.clip(np.where(stature < at_mid, low, high), 0.0, 1.0)
