@@ -12,6 +12,7 @@ import importlib
 #: ``(label, "module:function")``; each function takes ``CoreSettings`` and returns a message.
 SETUP_STEPS: tuple[tuple[str, str], ...] = (
     ("assets", "delta_core.io.assets:setup_step"),
+    ("models", "delta_core.io.model_file:setup_step"),
 )
 
 
