@@ -92,6 +92,14 @@ def main() -> None:
 
             t0 = time.perf_counter()
             for _ in range(args.passes):
+                for _, depth, _ in rec.frames(color=False, prefetch=2):
+                    mask = foreground_mask(depth, model)
+                    backproject(np.where(mask, depth, 0), m.depth.intrinsics)
+            rate("  the same, decoding ahead on 2 threads (Recording.frames)", n,
+                 time.perf_counter() - t0)
+
+            t0 = time.perf_counter()
+            for _ in range(args.passes):
                 for i in frames:
                     frame_cloud(rec.depth_m(i), None, model, m)
             rate("load + frame_cloud (no colour: + normals, P_bg)", n, time.perf_counter() - t0)
@@ -100,6 +108,12 @@ def main() -> None:
             for i in frames:
                 frame_cloud(rec.depth_m(i), rec.color(i), model, m)
             rate("load depth + colour + frame_cloud with colour", len(rec),
+                 time.perf_counter() - t0)
+
+            t0 = time.perf_counter()
+            for _, depth, color in rec.frames(prefetch=2):
+                frame_cloud(depth, color, model, m)
+            rate("  the same, decoding ahead on 2 threads (Recording.frames)", len(rec),
                  time.perf_counter() - t0)
 
 

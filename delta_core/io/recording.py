@@ -16,6 +16,9 @@ import shutil
 import tempfile
 import warnings
 import weakref
+from collections import deque
+from collections.abc import Iterator
+from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path, PurePosixPath
 from typing import Annotated, Any, Literal
 
@@ -315,6 +318,28 @@ class Recording:
     def color(self, i: int) -> np.ndarray:
         """Colour of frame ``i``: (Hc, Wc, 3) uint8 sRGB."""
         return self._color(self.manifest.frames[i].color)
+
+    def frames(self, *, color: bool = True,
+               prefetch: int = 2) -> Iterator[tuple[int, np.ndarray, np.ndarray | None]]:
+        """Every frame in order as ``(i, depth_m(i), color(i) or None)``.
+
+        Up to ``prefetch`` frames are decoded ahead on worker threads (image decoding runs
+        outside the GIL), so memory stays bounded; ``prefetch=0`` decodes in the caller.
+        """
+        def load(i: int) -> tuple[int, np.ndarray, np.ndarray | None]:
+            return i, self.depth_m(i), self.color(i) if color else None
+
+        if prefetch <= 0:
+            yield from map(load, range(len(self)))
+            return
+        with ThreadPoolExecutor(max_workers=prefetch) as pool:
+            pending: deque[Future[tuple[int, np.ndarray, np.ndarray | None]]] = deque()
+            for i in range(len(self)):
+                pending.append(pool.submit(load, i))
+                if len(pending) > prefetch:
+                    yield pending.popleft().result()
+            while pending:
+                yield pending.popleft().result()
 
     def background_depth_m(self) -> np.ndarray:
         """(H, W) float32 metres: per-pixel median of the measured background values, 0 = none."""

@@ -275,3 +275,18 @@ def test_unpack_folder_goes_with_an_unclosed_recording(tmp_path):
     del rec
     gc.collect()
     assert list((tmp_path / "work").iterdir()) == []
+
+
+@pytest.mark.parametrize("prefetch", [0, 2])
+def test_frames_iterates_in_order_with_prefetch(tmp_path, prefetch):
+    root = write(tmp_path / "rec", frames=5)
+    with open_recording(root) as rec:
+        seen = [(i, depth, color) for i, depth, color in rec.frames(prefetch=prefetch)]
+        assert [i for i, _, _ in seen] == [0, 1, 2, 3, 4]
+        for i, depth, color in seen:
+            np.testing.assert_array_equal(depth, rec.depth_m(i))
+            np.testing.assert_array_equal(color, rec.color(i))
+        assert all(c is None for _, _, c in rec.frames(color=False, prefetch=prefetch))
+        (root / manifest_of(root)["frames"][3]["depth"]).unlink()
+        with pytest.raises(RecordingError, match=r"000003_depth\.png: missing image"):
+            list(rec.frames(prefetch=prefetch))
