@@ -92,15 +92,19 @@ class _Budget:
         self.files = 0
         self.names: set[PurePosixPath] = set()
 
-    def admit(self, name: PurePosixPath, declared: int) -> None:
-        """Account for a member of ``declared`` bytes before decoding it."""
-        if name in self.names:
-            raise RecordingError(f"{self.name}: member {name} is listed twice")
-        self.names.add(name)
+    def count(self) -> None:
+        """Account for one more member (files and folders alike)."""
         self.files += 1
         if self.files > self.limits.max_files:
             raise RecordingError(f"{self.name}: more than {self.limits.max_files} files "
                                  "(archive limit)")
+
+    def admit(self, name: PurePosixPath, declared: int) -> None:
+        """Account for a file member of ``declared`` bytes before decoding it."""
+        if name in self.names:
+            raise RecordingError(f"{self.name}: member {name} is listed twice")
+        self.names.add(name)
+        self.count()
         if declared > self.limits.max_file_bytes:
             raise RecordingError(f"{self.name}: member {name} declares {declared} bytes, over the "
                                  f"per-file limit of {self.limits.max_file_bytes}")
@@ -149,6 +153,7 @@ def _extract_zip(archive: Path, dest: Path, budget: _Budget) -> None:
             if info.flag_bits & 0x1:
                 raise RecordingError(f"{archive.name}: member {info.filename} is encrypted")
             if info.is_dir():
+                budget.count()
                 continue
             budget.admit(name, info.file_size)
             if (info.file_size > budget.limits.ratio_floor_bytes and info.file_size
@@ -203,6 +208,7 @@ def _extract_tar(archive: Path, kind: ArchiveKind, dest: Path, budget: _Budget) 
             for member in _tar_members(tf, archive.name):
                 name = safe_member_name(member.name, archive.name)
                 if member.isdir():
+                    budget.count()
                     dest.joinpath(*name.parts).mkdir(parents=True, exist_ok=True)
                     continue
                 budget.admit(name, member.size)  # declared in the header, before the data

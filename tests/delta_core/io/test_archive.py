@@ -114,6 +114,13 @@ def test_file_count_and_per_file_limits(tmp_path):
     z = make_zip(tmp_path / "many.zip", [(f"f{k}", b"x") for k in range(11)])
     assert_refused(z, tmp_path / "out", "more than 10 files",
                    ArchiveLimits(max_files=10))
+    dirs = []
+    for k in range(11):
+        info = tarfile.TarInfo(f"d{k}")
+        info.type = tarfile.DIRTYPE
+        dirs.append((info, None))
+    assert_refused(make_tar(tmp_path / "dirs.tar", dirs), tmp_path / "out3", "more than 10 files",
+                   ArchiveLimits(max_files=10))
     t = make_tar(tmp_path / "big.tar", [(file_info("big.bin", 5000), bytes(5000))])
     assert_refused(t, tmp_path / "out2", "member big.bin declares 5000 bytes, over the per-file "
                                          "limit of 4096", ArchiveLimits(max_file_bytes=4096))
