@@ -162,6 +162,11 @@ class ManifestHead(_Open):
     color: ColorStream
     depth_to_color: DepthToColor
 
+    @field_validator("subject", mode="before")
+    @classmethod
+    def _no_subject(cls, value: Any) -> Any:
+        return {} if value is None else value  # "subject": null is the same as no subject
+
     @field_validator("format")
     @classmethod
     def _format(cls, value: str) -> str:
@@ -230,10 +235,10 @@ class Manifest(ManifestHead):
 
 def _error_line(err: ValidationError) -> str:
     first = err.errors(include_url=False)[0]
-    where = ".".join(str(part) for part in first["loc"]) or "top level"
+    where = ".".join(str(part) for part in first["loc"])
     message = first["msg"].removeprefix("Value error, ")
     more = f" (and {err.error_count() - 1} more problems)" if err.error_count() > 1 else ""
-    return f"{where}: {message}{more}"
+    return f"{where}: {message}{more}" if where else f"{message}{more}"
 
 
 def parse_manifest(data: bytes | str | dict[str, Any], label: str = MANIFEST_NAME) -> Manifest:

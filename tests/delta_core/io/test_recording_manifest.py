@@ -47,6 +47,10 @@ def parses_or_refuses(data) -> Manifest | None:
 def test_the_valid_manifest_parses():
     m = parse_manifest(json.dumps(VALID))
     assert len(m.frames) == 2 and m.depth_size == (512, 424)
+    no_subject = {k: v for k, v in VALID.items() if k != "subject"}
+    assert parse_manifest(no_subject).subject.sex is None
+    assert parse_manifest({**VALID, "subject": None}).subject.sex is None
+    assert parse_manifest({**VALID, "subject": {}}).subject.sex is None
 
 
 @settings(max_examples=100, deadline=None)
