@@ -29,7 +29,9 @@ TEXTURE_SIZES = (512, 1024, 2048)
 
 def write_glb(mesh: RiggedMesh, *, animation: Animation | None = None,
               texture_size: int | None = None) -> bytes:
-    """GLB file content of ``mesh``; ``animation`` becomes the glTF animation "recording".
+    """GLB file content of ``mesh``; ``animation`` becomes the glTF animation "recording"
+    (its rotations are relative to the rest pose, so the mesh must not be baked in another
+    pose: ``extras["pose"]``, when present, must be "a-pose").
 
     texture_size: side in pixels the texture and normal map are resampled to (square), or None
     to keep them as they are.
@@ -37,6 +39,9 @@ def write_glb(mesh: RiggedMesh, *, animation: Animation | None = None,
     if animation is not None and animation.rotations.shape[1] != len(mesh.joint_names):
         raise ValueError(f"animation has {animation.rotations.shape[1]} joints, "
                          f"the mesh {len(mesh.joint_names)}")
+    if animation is not None and mesh.extras.get("pose", "a-pose") != "a-pose":
+        raise ValueError("an animation needs the rest (A-pose) bind pose, the mesh is baked in "
+                         f"pose {mesh.extras['pose']!r}")
     builder = _Builder()
     primitive = _primitive(builder, mesh, texture_size)
     n_joints = len(mesh.joint_names)

@@ -9,7 +9,9 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
+import pygltflib as gl
 import pytest
+from scipy.spatial.transform import Rotation
 
 from delta_core.export.rigged_mesh import RiggedMesh
 
@@ -38,6 +40,74 @@ def tube(radius: float, length: float, rings: int, segments: int
             uv_faces += [[t0, u0, u1], [t0, u1, t1]]
     return (vertices.astype(np.float32), np.array(faces, np.int32), uvs.astype(np.float32),
             np.array(uv_faces, np.int32))
+
+
+_DTYPES = {gl.FLOAT: np.float32, gl.UNSIGNED_INT: np.uint32, gl.UNSIGNED_SHORT: np.uint16,
+           gl.UNSIGNED_BYTE: np.uint8}
+_WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
+
+
+def _read_accessor(gltf: gl.GLTF2, index: int) -> np.ndarray:
+    accessor = gltf.accessors[index]
+    view = gltf.bufferViews[accessor.bufferView]
+    blob = gltf.binary_blob()
+    start = view.byteOffset + (accessor.byteOffset or 0)
+    data = np.frombuffer(blob, _DTYPES[accessor.componentType],
+                         accessor.count * _WIDTH[accessor.type], start)
+    return data.reshape(accessor.count, -1) if _WIDTH[accessor.type] > 1 else data
+
+
+def _local_matrix(node: gl.Node, rotation=None, translation=None) -> np.ndarray:
+    m = np.eye(4)
+    m[:3, :3] = Rotation.from_quat(rotation if rotation is not None
+                                   else (node.rotation or [0, 0, 0, 1])).as_matrix()
+    m[:3, 3] = translation if translation is not None else (node.translation or [0, 0, 0])
+    return m
+
+
+def _skin_glb(glb: bytes, frame: int | None) -> np.ndarray:
+    """Vertices of the file's mesh posed by the glTF skinning equations, from the file alone:
+    joint matrix = world(joint) @ inverseBindMatrix, vertex = sum_k w_k joint_matrix_k @ p.
+    ``frame`` picks the animation's keyframe, None keeps the nodes' own transforms."""
+    gltf = gl.GLTF2.load_from_bytes(glb)
+    prim = gltf.meshes[0].primitives[0]
+    positions = _read_accessor(gltf, prim.attributes.POSITION).astype(np.float64)
+    joints = _read_accessor(gltf, prim.attributes.JOINTS_0).astype(int)
+    weights = _read_accessor(gltf, prim.attributes.WEIGHTS_0).astype(np.float64)
+    skin = gltf.skins[0]
+    ibm = _read_accessor(gltf, skin.inverseBindMatrices).reshape(-1, 4, 4).transpose(0, 2, 1)
+    animated: dict[tuple[int, str], np.ndarray] = {}
+    if frame is not None:
+        anim = gltf.animations[0]
+        for channel in anim.channels:
+            values = _read_accessor(gltf, anim.samplers[channel.sampler].output)
+            animated[(channel.target.node, channel.target.path)] = values[frame]
+    parent = {c: i for i, n in enumerate(gltf.nodes) for c in n.children}
+    world: dict[int, np.ndarray] = {}
+
+    def world_of(i: int) -> np.ndarray:
+        if i not in world:
+            local = _local_matrix(gltf.nodes[i], animated.get((i, "rotation")),
+                                 animated.get((i, "translation")))
+            world[i] = world_of(parent[i]) @ local if i in parent else local
+        return world[i]
+
+    joint_matrices = np.stack([world_of(j) @ ibm[k] for k, j in enumerate(skin.joints)])
+    homogeneous = np.concatenate([positions, np.ones((len(positions), 1))], axis=1)
+    blended = np.einsum("vk,vkab->vab", weights, joint_matrices[joints])
+    return np.einsum("vab,vb->va", blended, homogeneous)[:, :3]
+
+
+@pytest.fixture(scope="session")
+def read_accessor() -> Callable[[gl.GLTF2, int], np.ndarray]:
+    """``read_accessor(gltf, index)``: an accessor's data as a numpy array."""
+    return _read_accessor
+
+
+@pytest.fixture(scope="session")
+def skin_glb() -> Callable[[bytes, int | None], np.ndarray]:
+    """``skin_glb(glb, frame)``: the file's mesh posed by the glTF skinning equations."""
+    return _skin_glb
 
 
 @pytest.fixture()

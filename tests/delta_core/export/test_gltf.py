@@ -15,62 +15,6 @@ from delta_core.export.rigged_mesh import Animation
 
 pytestmark = pytest.mark.unit
 
-_DTYPES = {gl.FLOAT: np.float32, gl.UNSIGNED_INT: np.uint32, gl.UNSIGNED_SHORT: np.uint16,
-           gl.UNSIGNED_BYTE: np.uint8}
-_WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
-
-
-def read_accessor(gltf: gl.GLTF2, index: int) -> np.ndarray:
-    accessor = gltf.accessors[index]
-    view = gltf.bufferViews[accessor.bufferView]
-    blob = gltf.binary_blob()
-    start = view.byteOffset + (accessor.byteOffset or 0)
-    data = np.frombuffer(blob, _DTYPES[accessor.componentType],
-                         accessor.count * _WIDTH[accessor.type], start)
-    return data.reshape(accessor.count, -1) if _WIDTH[accessor.type] > 1 else data
-
-
-def local_matrix(node: gl.Node, rotation=None, translation=None) -> np.ndarray:
-    m = np.eye(4)
-    m[:3, :3] = Rotation.from_quat(rotation if rotation is not None
-                                   else (node.rotation or [0, 0, 0, 1])).as_matrix()
-    m[:3, 3] = translation if translation is not None else (node.translation or [0, 0, 0])
-    return m
-
-
-def skin_glb(glb: bytes, frame: int | None) -> np.ndarray:
-    """Vertices of the file's mesh posed by the glTF skinning equations, from the file alone:
-    joint matrix = world(joint) @ inverseBindMatrix, vertex = sum_k w_k joint_matrix_k @ p.
-    ``frame`` picks the animation's keyframe, None keeps the nodes' own transforms."""
-    gltf = gl.GLTF2.load_from_bytes(glb)
-    prim = gltf.meshes[0].primitives[0]
-    positions = read_accessor(gltf, prim.attributes.POSITION).astype(np.float64)
-    joints = read_accessor(gltf, prim.attributes.JOINTS_0).astype(int)
-    weights = read_accessor(gltf, prim.attributes.WEIGHTS_0).astype(np.float64)
-    skin = gltf.skins[0]
-    ibm = read_accessor(gltf, skin.inverseBindMatrices).reshape(-1, 4, 4).transpose(0, 2, 1)
-    animated: dict[tuple[int, str], np.ndarray] = {}
-    if frame is not None:
-        anim = gltf.animations[0]
-        for channel in anim.channels:
-            values = read_accessor(gltf, anim.samplers[channel.sampler].output)
-            animated[(channel.target.node, channel.target.path)] = values[frame]
-    parent = {c: i for i, n in enumerate(gltf.nodes) for c in n.children}
-    world: dict[int, np.ndarray] = {}
-
-    def world_of(i: int) -> np.ndarray:
-        if i not in world:
-            local = local_matrix(gltf.nodes[i], animated.get((i, "rotation")),
-                                 animated.get((i, "translation")))
-            world[i] = world_of(parent[i]) @ local if i in parent else local
-        return world[i]
-
-    joint_matrices = np.stack([world_of(j) @ ibm[k] for k, j in enumerate(skin.joints)])
-    homogeneous = np.concatenate([positions, np.ones((len(positions), 1))], axis=1)
-    blended = np.einsum("vk,vkab->vab", weights, joint_matrices[joints])
-    return np.einsum("vab,vb->va", blended, homogeneous)[:, :3]
-
-
 def bend_animation(frames: int = 5, degrees: float = 90.0, shift=(0.0, 0.0, 0.0)) -> Animation:
     """The forearm (joint 1) bending about +Z from 0 to ``degrees``, the root moving by
     ``shift`` over the frames."""
@@ -106,7 +50,7 @@ def test_validator_reports_errors_it_is_given(make_arm, gltf_validate):
     assert report["issues"]["numErrors"] > 0
 
 
-def test_round_trip_through_pygltflib(make_arm):
+def test_round_trip_through_pygltflib(make_arm, read_accessor):
     mesh = make_arm()
     gltf = gl.GLTF2.load_from_bytes(write_glb(mesh))
     prim = gltf.meshes[0].primitives[0]
@@ -130,7 +74,7 @@ def test_round_trip_through_pygltflib(make_arm):
     assert len(positions) == len(mesh.vertices) + 25
 
 
-def test_tangents_follow_u_and_handedness_follows_v(make_arm):
+def test_tangents_follow_u_and_handedness_follows_v(make_arm, read_accessor):
     gltf = gl.GLTF2.load_from_bytes(write_glb(make_arm()))
     prim = gltf.meshes[0].primitives[0]
     p = read_accessor(gltf, prim.attributes.POSITION)
@@ -155,14 +99,14 @@ def test_loads_in_trimesh_with_the_same_vertex_count(make_arm):
     np.testing.assert_allclose(loaded.vertices, mesh.vertices[vertex_index], atol=1e-6)
 
 
-def test_bind_pose_skin_is_identity(make_arm):
+def test_bind_pose_skin_is_identity(make_arm, skin_glb):
     mesh = make_arm()
     glb = write_glb(mesh)
     vertex_index, _, _ = split_uv_seams(mesh.faces, mesh.uv_faces)
     np.testing.assert_allclose(skin_glb(glb, None), mesh.vertices[vertex_index], atol=1e-6)
 
 
-def test_animation_bends_the_forearm_about_its_joint(make_arm):
+def test_animation_bends_the_forearm_about_its_joint(make_arm, skin_glb, read_accessor):
     mesh = make_arm()
     shift = np.array([0.1, -0.2, 0.3])
     glb = write_glb(mesh, animation=bend_animation(shift=shift))
