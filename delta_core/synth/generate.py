@@ -201,20 +201,38 @@ def pose_frame(parents: tuple[int, ...], body: Body, theta: np.ndarray,
 
 
 @dataclass(frozen=True)
+class View:
+    """A camera's rays: ``origin (3,)`` and ``rays (N,3)`` in the depth-camera frame, the same
+    in the room frame (``room_origin``, ``room_rays``); directions have unit camera z."""
+
+    origin: np.ndarray
+    rays: np.ndarray
+    room_origin: np.ndarray
+    room_rays: np.ndarray
+
+
+def _view(origin: np.ndarray, rays: np.ndarray, cam: scene.Rigid) -> View:
+    room = cam.inverse()
+    return View(origin.astype(np.float32), rays.astype(np.float32),
+                room.apply(origin).astype(np.float32), (rays @ room.rotation.T).astype(np.float32))
+
+
+@dataclass(frozen=True)
 class Studio:
-    """The room and the sensor, fixed over a recording (depth-camera frame).
+    """The room and the sensor, fixed over a recording.
 
     ``surfaces`` the room's, ``room_meshes`` the same in the depth-camera frame,
-    ``camera_from_room`` their transform, ``depth_rays (H,W,S,3)``, ``color_rays (N,3)`` from
-    ``color_origin (3,)``, ``light (3,)`` the point light.
+    ``camera_from_room`` their transform, ``depth`` the depth camera's rays (``depth_shape``
+    (H, W, S): S sub-samples per pixel), ``color`` the colour camera's, ``light (3,)`` the
+    point light (depth-camera frame).
     """
 
     surfaces: tuple[scene.Surface, ...]
     room_meshes: tuple[render.TriMesh, ...]
     camera_from_room: scene.Rigid
-    depth_rays: np.ndarray
-    color_rays: np.ndarray
-    color_origin: np.ndarray
+    depth: View
+    depth_shape: tuple[int, int, int]
+    color: View
     light: np.ndarray
 
 
@@ -223,23 +241,24 @@ def make_studio(spec: SynthSpec) -> Studio:
     surfaces = scene.room_surfaces()
     cam = spec.placement.camera_from_room()
     meshes = tuple(render.TriMesh(cam.apply(s.mesh.vertices), s.mesh.faces) for s in surfaces)
-    s = 1 if spec.clean else SUPERSAMPLE
-    depth_rays = render.pixel_grid_rays(DEPTH_INTRINSICS, *DEPTH_SIZE, s)
+    depth_rays = render.pixel_grid_rays(DEPTH_INTRINSICS, *DEPTH_SIZE,
+                                        1 if spec.clean else SUPERSAMPLE)
     # colour rays: through the colour camera (X_color = X_depth + t), expressed in depth frame
     color_rays = render.pixel_grid_rays(color_intrinsics(spec.color_size), *spec.color_size)
-    return Studio(surfaces, meshes, cam, depth_rays, color_rays.reshape(-1, 3),
-                  -DEPTH_TO_COLOR_M, cam.apply(spec.placement.light_room))
+    return Studio(surfaces, meshes, cam, _view(np.zeros(3), depth_rays.reshape(-1, 3), cam),
+                  depth_rays.shape[:3], _view(-DEPTH_TO_COLOR_M, color_rays.reshape(-1, 3), cam),
+                  cam.apply(spec.placement.light_room))
 
 
-def _albedo(hits: render.Hits, studio: Studio, body: Body | None) -> np.ndarray:
-    """Linear albedo (N,3) at each hit (0 where nothing was hit)."""
-    albedo = np.zeros((len(hits.z), 3))
-    room_from_camera = studio.camera_from_room.inverse()
+def _albedo(hits: render.Hits, view: View, studio: Studio, body: Body | None) -> np.ndarray:
+    """Linear albedo (N,3) float32 at each hit of ``view``'s rays (0 where nothing was hit)."""
+    albedo = np.zeros((len(hits.z), 3), dtype=np.float32)
     for i, surface in enumerate(studio.surfaces):
-        on = hits.mesh == i
-        albedo[on] = scene.room_albedo(surface.name, room_from_camera.apply(hits.points[on]))
+        on = np.flatnonzero(hits.mesh == i)
+        points = view.room_origin + view.room_rays[on] * hits.z[on, None]
+        albedo[on] = scene.room_albedo(surface.name, points)
     if body is not None:
-        on = hits.mesh == len(studio.surfaces)
+        on = np.flatnonzero(hits.mesh == len(studio.surfaces))
         uv = render.interpolate(body.uvs, body.uv_faces, hits.triangle[on], hits.bary[on])
         albedo[on] = render.sample_texture(body.albedo, uv)
     return albedo
@@ -252,29 +271,30 @@ def render_frame(studio: Studio, spec: SynthSpec, rng: np.random.Generator, body
     meshes = list(studio.room_meshes)
     if body is not None and vertices_cam is not None:
         meshes.append(render.TriMesh(vertices_cam, body.faces))
-    h, w, s, _ = studio.depth_rays.shape
-    hits = render.cast(meshes, np.zeros(3), studio.depth_rays.reshape(-1, 3))
+    h, w, s = studio.depth_shape
+    hits = render.cast(meshes, studio.depth.origin, studio.depth.rays)
     if spec.clean:
         depth = sensor.ideal_depth(hits.z.reshape(h, w), spec.noise)
     else:
-        reflectance = 0.3 + 0.7 * _albedo(hits, studio, body).mean(axis=1)
+        reflectance = 0.3 + 0.7 * _albedo(hits, studio.depth, studio, body).mean(axis=1)
         incidence = np.arccos(np.clip(hits.cos_incidence, 0.0, 1.0))
         depth = sensor.measure_depth(hits.z.reshape(h, w, s), incidence.reshape(h, w, s),
                                      reflectance.reshape(h, w, s), rng, spec.noise)
-    hits = render.cast(meshes, studio.color_origin, studio.color_rays)
+    hits = render.cast(meshes, studio.color.origin, studio.color.rays)
     normal = hits.normal
     if body is not None and vertices_cam is not None:
         on = hits.mesh == len(studio.surfaces)
         smooth = render.vertex_normals(vertices_cam, body.faces)
         n = render.interpolate(smooth, body.faces, hits.triangle[on], hits.bary[on])
         n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
-        facing = np.einsum("ij,ij->i", n, studio.color_rays[on]) > 0
+        facing = np.einsum("ij,ij->i", n, studio.color.rays[on]) > 0
         normal = normal.copy()
         normal[on] = np.where(facing[:, None], -n, n)
-    linear = render.lambert(_albedo(hits, studio, body), normal, hits.points, studio.light)
+    linear = render.lambert(_albedo(hits, studio.color, studio, body), normal, hits.points,
+                            studio.light)
     color = render.to_srgb8(linear)
     if not spec.clean:
-        noisy = color + rng.normal(0.0, 1.5, color.shape)
+        noisy = color + 1.5 * rng.standard_normal(color.shape, dtype=np.float32)
         color = np.clip(np.round(noisy), 0, 255).astype(np.uint8)
     cw, ch = spec.color_size
     return depth, color.reshape(ch, cw, 3)

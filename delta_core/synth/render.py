@@ -60,6 +60,7 @@ def cast(meshes: Sequence[TriMesh], origin: np.ndarray, directions: np.ndarray) 
     """Cast rays from ``origin`` (3,) or (N,3) along ``directions (N,3)`` against ``meshes``.
 
     With directions of unit z in a camera's frame the hit parameter ``z`` is that camera's depth.
+    Float32 throughout (open3d's precision).
     """
     import open3d as o3d
 
@@ -67,23 +68,25 @@ def cast(meshes: Sequence[TriMesh], origin: np.ndarray, directions: np.ndarray) 
     for mesh in meshes:
         scene.add_triangles(np.ascontiguousarray(mesh.vertices, dtype=np.float32),
                             np.ascontiguousarray(mesh.faces, dtype=np.uint32))
-    directions = np.asarray(directions, dtype=np.float64)
-    origin = np.asarray(origin, dtype=np.float64)
-    rays = np.concatenate([np.broadcast_to(origin, directions.shape), directions], axis=1)
-    out = scene.cast_rays(o3d.core.Tensor(rays.astype(np.float32)))
-    t = out["t_hit"].numpy().astype(np.float64)
+    directions = np.asarray(directions, dtype=np.float32)
+    origin = np.asarray(origin, dtype=np.float32)
+    rays = np.empty((len(directions), 6), dtype=np.float32)
+    rays[:, :3] = origin
+    rays[:, 3:] = directions
+    out = scene.cast_rays(o3d.core.Tensor(rays))
+    t = out["t_hit"].numpy()
     geometry = out["geometry_ids"].numpy()
     hit = geometry != scene.INVALID_ID
-    mesh_index = np.where(hit, geometry.astype(np.int64), -1)
-    triangle = np.where(hit, out["primitive_ids"].numpy(), 0).astype(np.int64)
-    normal = out["primitive_normals"].numpy().astype(np.float64)
-    length = np.linalg.norm(directions, axis=1)
-    facing = np.einsum("ij,ij->i", normal, directions) / length
-    normal = np.where((facing > 0)[:, None], -normal, normal)
+    normal = out["primitive_normals"].numpy()
+    inv_length = 1.0 / np.sqrt(np.einsum("ij,ij->i", directions, directions))
+    facing = np.einsum("ij,ij->i", normal, directions) * inv_length
+    normal[facing > 0] *= -1.0
     points = origin + directions * np.where(hit, t, 0.0)[:, None]
-    return Hits(z=np.where(hit, t, np.inf), mesh=mesh_index, triangle=triangle,
-                bary=out["primitive_uvs"].numpy().astype(np.float64), normal=normal,
-                points=points, cos_incidence=np.where(hit, np.abs(facing), 0.0))
+    return Hits(z=np.where(hit, t, np.inf).astype(np.float32),
+                mesh=np.where(hit, geometry.astype(np.int64), -1),
+                triangle=np.where(hit, out["primitive_ids"].numpy(), 0).astype(np.int64),
+                bary=out["primitive_uvs"].numpy(), normal=normal, points=points,
+                cos_incidence=np.where(hit, np.abs(facing), 0.0).astype(np.float32))
 
 
 def interpolate(values: np.ndarray, faces: np.ndarray, triangle: np.ndarray,
@@ -126,10 +129,17 @@ def lambert(albedo: np.ndarray, normal: np.ndarray, points: np.ndarray, light: n
 
 
 def to_srgb8(linear: np.ndarray) -> np.ndarray:
-    """Linear intensities in [0, 1] -> 8-bit sRGB (same shape)."""
-    c = np.clip(linear, 0.0, 1.0)
+    """Linear intensities in [0, 1] -> 8-bit sRGB (same shape), via a 16-bit lookup table."""
+    return _SRGB_LUT[np.round(np.clip(linear, 0.0, 1.0) * 65535.0).astype(np.uint16)]
+
+
+def _srgb_lut() -> np.ndarray:
+    c = np.linspace(0.0, 1.0, 65536)
     srgb = np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1 / 2.4) - 0.055)
     return np.round(srgb * 255.0).astype(np.uint8)
+
+
+_SRGB_LUT = _srgb_lut()
 
 
 def from_srgb8(srgb: np.ndarray) -> np.ndarray:
