@@ -11,6 +11,7 @@ Target: >= 60 frames/s for load + back-project + background subtraction at 512x4
 from __future__ import annotations
 
 import argparse
+import resource
 import tempfile
 import time
 from pathlib import Path
@@ -115,6 +116,8 @@ def main() -> None:
                 frame_cloud(depth, color, model, m)
             rate("  the same, decoding ahead on 2 threads (Recording.frames)", len(rec),
                  time.perf_counter() - t0)
+    peak_mib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print(f"peak resident memory: {peak_mib:.0f} MiB (frames are decoded one at a time)")
 
 
 if __name__ == "__main__":
