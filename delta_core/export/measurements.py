@@ -56,6 +56,16 @@ DEFINITIONS: dict[str, str] = {
 }
 
 _STEP = 0.005  # metres between the levels a band is searched at
+METHOD = ("convex-hull girths of planar sections around rig landmarks, lengths between surface "
+          "and joint landmarks, on the rest (A-pose) mesh; see delta_core.export.measurements")
+
+
+def measurement_report(values: dict[str, float]) -> dict:
+    """The JSON document of measurements: values (metres, rounded to 0.1 mm), their
+    definitions and the method, for ``avatar.json`` and ``measurements.json``."""
+    return {"units": "metres", "method": METHOD,
+            "values": {k: round(float(v), 4) for k, v in values.items()},
+            "definitions": {k: DEFINITIONS[k] for k in values if k in DEFINITIONS}}
 
 
 @dataclass(frozen=True)
