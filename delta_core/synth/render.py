@@ -65,15 +65,17 @@ def cast(meshes: Sequence[TriMesh], origin: np.ndarray, directions: np.ndarray) 
     import open3d as o3d
 
     scene = o3d.t.geometry.RaycastingScene()
-    for mesh in meshes:
-        scene.add_triangles(np.ascontiguousarray(mesh.vertices, dtype=np.float32),
-                            np.ascontiguousarray(mesh.faces, dtype=np.uint32))
+    buffers = [(np.ascontiguousarray(m.vertices, dtype=np.float32),
+                np.ascontiguousarray(m.faces, dtype=np.uint32)) for m in meshes]  # kept alive
+    for vertices, faces in buffers:
+        scene.add_triangles(o3d.core.Tensor.from_numpy(vertices),
+                            o3d.core.Tensor.from_numpy(faces))
     directions = np.asarray(directions, dtype=np.float32)
     origin = np.asarray(origin, dtype=np.float32)
     rays = np.empty((len(directions), 6), dtype=np.float32)
     rays[:, :3] = origin
     rays[:, 3:] = directions
-    out = scene.cast_rays(o3d.core.Tensor(rays))
+    out = scene.cast_rays(o3d.core.Tensor.from_numpy(rays))
     t = out["t_hit"].numpy()
     geometry = out["geometry_ids"].numpy()
     hit = geometry != scene.INVALID_ID

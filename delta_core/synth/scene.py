@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from delta_core.synth.render import TriMesh
 
@@ -63,7 +64,7 @@ class Surface:
     mesh: TriMesh
 
 
-def _quad(corners: np.ndarray) -> TriMesh:
+def _quad(corners: ArrayLike) -> TriMesh:
     """A planar quad from 4 corners in order (4,3)."""
     return TriMesh(np.asarray(corners, dtype=np.float64), np.array([[0, 1, 2], [0, 2, 3]]))
 

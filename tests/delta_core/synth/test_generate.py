@@ -86,6 +86,30 @@ def test_clean_foreground_lies_on_the_true_posed_surface(clean_recording):
     assert np.percentile(dist, 95) < 0.01
 
 
+def test_noisy_depth_is_kinect_like_around_the_true_surface(noisy_recording):
+    """Background-subtracted points scatter by ~1-2 mm around the true surface (Kinect v2 at
+    2 m), almost every body pixel is measured, the background has grazing-angle holes."""
+    import open3d as o3d
+
+    from delta_core.geometry.background import background_model, foreground_mask
+
+    with open_recording(noisy_recording) as rec:
+        background = rec.background_depth_m()
+        depth = rec.depth_m(0)
+    points, _ = backproject(
+        np.where(foreground_mask(depth, background_model(background, DEPTH_INTRINSICS)),
+                 depth, 0.0), DEPTH_INTRINSICS)
+    verts, faces = _posed_scan(noisy_recording, 0)
+    scene = o3d.t.geometry.RaycastingScene()
+    scene.add_triangles(verts.astype(np.float32), faces.astype(np.uint32))
+    dist = scene.compute_distance(o3d.core.Tensor(points.astype(np.float32))).numpy()
+    assert 0.5e-3 < np.median(dist) < 2.5e-3
+    assert np.percentile(dist, 95) < 8e-3
+    assert 0.0 < (background == 0).mean() < 0.1  # dropouts, no return at grazing floor
+    mm = depth[depth > 0].astype(np.float64) * 1000.0
+    assert np.allclose(mm, np.round(mm), atol=1e-3)  # whole millimetres
+
+
 def test_ground_truth_joints_project_onto_the_person(noisy_recording):
     doc = json.loads((noisy_recording / "ground_truth" / "frames.json").read_text())
     with open_recording(noisy_recording) as rec:
