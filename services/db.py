@@ -20,11 +20,16 @@ from services.models import Base
 def make_engine(database_url: str) -> Engine:
     """An engine for ``database_url``; SQLite files get their folder, WAL and a busy timeout."""
     url = make_url(database_url)
+    # No cap on overflow connections: a capped pool deadlocks the gateway under load (requests
+    # holding a connection wait for a pool thread to serialise their response while every pool
+    # thread waits for a connection). Put PgBouncer in front of PostgreSQL to bound them.
+    pool = {"pool_size": 10, "max_overflow": -1}
     if url.get_backend_name() != "sqlite":
-        return create_engine(url, pool_pre_ping=True)
+        return create_engine(url, pool_pre_ping=True, **pool)
     if url.database and url.database != ":memory:":
         Path(url.database).parent.mkdir(parents=True, exist_ok=True)
-    engine = create_engine(url, connect_args={"timeout": 30, "check_same_thread": False})
+    engine = create_engine(url, connect_args={"timeout": 30, "check_same_thread": False},
+                           **pool)
 
     @event.listens_for(engine, "connect")
     def _sqlite_pragmas(dbapi_conn, _record) -> None:

@@ -12,6 +12,7 @@ from fastapi.responses import JSONResponse
 
 from delta_core import __version__
 from delta_core.errors import DeltaError, RecordingError
+from services.api.deps import KeyCache
 from services.api.ratelimit import make_buckets
 from services.api.routes import avatars, jobs, sessions, uploads
 from services.api.settings import ApiSettings
@@ -56,6 +57,7 @@ def create_app(settings: ApiSettings | None = None) -> FastAPI:
     app.state.db = session_factory(engine)
     app.state.storage = open_storage(settings)
     app.state.celery = create_celery(settings)
+    app.state.keys = KeyCache()
     app.state.buckets = make_buckets(settings.broker_url, settings.rate_limit_per_s,
                                      settings.rate_limit_burst)
     if settings.cors_origins:

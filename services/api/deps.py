@@ -3,12 +3,14 @@ the Celery sender, and the caller's API key checked for a scope and its rate lim
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator
+import time
+from collections.abc import AsyncIterator, Callable
 from typing import Annotated
 
 from celery import Celery
 from fastapi import Depends, Header, HTTPException, Request, status
 from sqlalchemy.orm import Session
+from starlette.concurrency import run_in_threadpool
 
 from services.api.settings import ApiSettings
 from services.keys import has_scope, verify_key
@@ -20,9 +22,13 @@ def get_settings(request: Request) -> ApiSettings:
     return request.app.state.settings
 
 
-def get_db(request: Request) -> Iterator[Session]:
-    with request.app.state.db() as db:
+async def get_db(request: Request) -> AsyncIterator[Session]:
+    """A session per request, closed when the route function returns."""
+    db = request.app.state.db()
+    try:
         yield db
+    finally:
+        db.close()
 
 
 def get_storage(request: Request) -> LocalStore | S3Store:
@@ -34,7 +40,7 @@ def get_celery(request: Request) -> Celery:
 
 
 SettingsDep = Annotated[ApiSettings, Depends(get_settings)]
-DbDep = Annotated[Session, Depends(get_db)]
+DbDep = Annotated[Session, Depends(get_db, scope="function")]
 StorageDep = Annotated[LocalStore | S3Store, Depends(get_storage)]
 CeleryDep = Annotated[Celery, Depends(get_celery)]
 
@@ -47,10 +53,36 @@ def _presented_key(x_api_key: str | None, authorization: str | None) -> str | No
     return None
 
 
-def require(*scopes: str) -> Callable[..., ApiKey]:
-    """A dependency admitting a live key holding any of ``scopes`` (``admin`` holds all)."""
+class KeyCache:
+    """Verified keys for ``ttl_s`` seconds, saving a database read per request; a revoked
+    key stops working within ``ttl_s``."""
 
-    def check(request: Request, db: DbDep,
+    def __init__(self, ttl_s: float = 5.0):
+        self.ttl_s, self._keys = ttl_s, {}
+
+    async def get(self, factory, presented: str) -> ApiKey | None:
+        now = time.monotonic()
+        hit = self._keys.get(presented)
+        if hit is not None and hit[1] > now:
+            return hit[0]
+        key = await run_in_threadpool(self._verify, factory, presented)
+        if len(self._keys) > 10_000:
+            self._keys.clear()
+        self._keys[presented] = (key, now + self.ttl_s)
+        return key
+
+    @staticmethod
+    def _verify(factory, presented: str) -> ApiKey | None:
+        with factory() as db:  # its own session: the connection returns at once
+            return verify_key(db, presented)
+
+
+def require(*scopes: str) -> Callable[..., ApiKey]:
+    """A dependency admitting a live key holding any of ``scopes`` (``admin`` holds all).
+
+    Async: a cached key costs no thread hop and no database read."""
+
+    async def check(request: Request,
               x_api_key: Annotated[str | None, Header()] = None,
               authorization: Annotated[str | None, Header()] = None) -> ApiKey:
         presented = _presented_key(x_api_key, authorization)
@@ -58,14 +90,14 @@ def require(*scopes: str) -> Callable[..., ApiKey]:
             raise HTTPException(status.HTTP_401_UNAUTHORIZED,
                                 "missing API key (send X-API-Key or Authorization: Bearer)",
                                 headers={"WWW-Authenticate": "Bearer"})
-        key = verify_key(db, presented)
+        key = await request.app.state.keys.get(request.app.state.db, presented)
         if key is None:
             raise HTTPException(status.HTTP_401_UNAUTHORIZED, "unknown or revoked API key",
                                 headers={"WWW-Authenticate": "Bearer"})
         if not any(has_scope(key, s) for s in scopes):
             raise HTTPException(status.HTTP_403_FORBIDDEN,
                                 f"this API key lacks the scope {' or '.join(scopes)}")
-        if not request.app.state.buckets.allow(key.id):
+        if not await request.app.state.buckets.allow(key.id):
             raise HTTPException(status.HTTP_429_TOO_MANY_REQUESTS,
                                 "rate limit exceeded for this API key; slow down",
                                 headers={"Retry-After": "1"})

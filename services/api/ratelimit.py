@@ -25,14 +25,14 @@ return allowed
 
 
 class MemoryBuckets:
-    """Token buckets in this process."""
+    """Token buckets in this process (``allow`` is async only to match ``RedisBuckets``)."""
 
     def __init__(self, rate_per_s: float, burst: int):
         self.rate, self.burst = rate_per_s, burst
         self._buckets: dict[str, tuple[float, float]] = {}
         self._lock = threading.Lock()
 
-    def allow(self, key: str) -> bool:
+    async def allow(self, key: str) -> bool:
         now = time.monotonic()
         with self._lock:
             tokens, ts = self._buckets.get(key, (float(self.burst), now))
@@ -46,19 +46,19 @@ class RedisBuckets:
     """Token buckets in Redis, shared by all gateway processes."""
 
     def __init__(self, redis_url: str, rate_per_s: float, burst: int):
-        import redis
+        import redis.asyncio
 
         self.rate, self.burst = rate_per_s, burst
-        self._redis = redis.Redis.from_url(redis_url, socket_timeout=0.5,
-                                           socket_connect_timeout=0.5)
+        self._redis = redis.asyncio.Redis.from_url(redis_url, socket_timeout=0.5,
+                                                   socket_connect_timeout=0.5)
         self._script = self._redis.register_script(_LUA)
 
-    def allow(self, key: str) -> bool:
+    async def allow(self, key: str) -> bool:
         import redis
 
         try:
-            return bool(self._script(keys=[f"delta:ratelimit:{key}"],
-                                     args=[self.rate, self.burst, time.time()]))
+            return bool(await self._script(keys=[f"delta:ratelimit:{key}"],
+                                           args=[self.rate, self.burst, time.time()]))
         except redis.RedisError as exc:
             log.warning("rate limit not enforced, Redis unreachable: %s", exc)
             return True

@@ -51,9 +51,15 @@ def list_jobs(db: DbDep, _: ReadKey,
                    offset=offset)
 
 
+def _job_public(factory, job_id: str) -> JobPublic:
+    with factory() as db:
+        return JobPublic.of(load_job(db, job_id))
+
+
 @router.get("/{job_id}", summary="A job: state, current stage, per-stage progress and timings.")
-def get_job(job_id: str, db: DbDep, _: ReadKey) -> JobPublic:
-    return JobPublic.of(load_job(db, job_id))
+async def get_job(job_id: str, request: Request, _: ReadKey) -> JobPublic:
+    # async with one thread hop for the read: this is what dashboards poll
+    return await run_in_threadpool(_job_public, request.app.state.db, job_id)
 
 
 @router.post("/{job_id}/cancel", summary="Cancel a queued or running job.",
@@ -86,16 +92,10 @@ def retry_job(job_id: str, db: DbDep, celery: CeleryDep, _: UploadKey) -> JobPub
             responses={200: {"content": {"text/event-stream": {}}}})
 def job_events(job_id: str, request: Request, db: DbDep, _: ReadKey) -> StreamingResponse:
     load_job(db, job_id)
-    factory = request.app.state.db
-
-    def snapshot() -> JobPublic:
-        with factory() as s:
-            return JobPublic.of(load_job(s, job_id))
-
     async def stream() -> AsyncIterator[str]:
         last = None
         while not await request.is_disconnected():
-            job = await run_in_threadpool(snapshot)
+            job = await run_in_threadpool(_job_public, request.app.state.db, job_id)
             body = job.model_dump_json()
             if body != last:
                 last = body
