@@ -159,3 +159,49 @@ def test_upload_cut_at_half_resumes_where_it_stopped(service_env, tmp_path, reco
         assert (stored / "recording.tar").read_bytes() == data
     finally:
         svc.stop()
+
+
+def test_redis_restart_loses_no_job(service_env, tmp_path, recording_tar, redis_server):
+    """Broker down: finalise answers 503 with JSON and the job is kept as failed; once Redis is
+    back (same data), a retry reaches the same worker, which reconnected by itself."""
+    service_env.update(DELTA_BROKER_URL=redis_server.url, DELTA_EMBEDDED_WORKER="false")
+    svc = Service(service_env, tmp_path / "svc")
+    try:
+        svc.serve()
+        svc.worker()
+        key = svc.key("upload")
+        h = {"X-API-Key": key}
+
+        def finalised(expect: int) -> httpx.Response:
+            sid = httpx.post(svc.base + "/v1/sessions", json={}, headers=h).json()["id"]
+            httpx.put(f"{svc.base}/v1/sessions/{sid}/recording",
+                      content=recording_tar.read_bytes(), headers=h).raise_for_status()
+            r = httpx.post(f"{svc.base}/v1/sessions/{sid}/finalise", headers=h, timeout=60)
+            assert r.status_code == expect, r.text
+            return r
+
+        first = wait_job(svc.base, key, finalised(202).json()["id"])
+        assert first["stages"], first  # the worker ran it
+        redis_server.stop()
+        down = finalised(503)
+        assert "broker unreachable" in down.json()["detail"]
+        assert httpx.get(svc.base + "/readyz").status_code == 503
+        failed = httpx.get(f"{svc.base}/v1/jobs",
+                           params={"state": "failed"}, headers=h).json()["items"]
+        stuck = next(j for j in failed if "broker unreachable" in (j["error"] or ""))
+        redis_server.start()
+        _wait_ready(svc.base)
+        r = httpx.post(f"{svc.base}/v1/jobs/{stuck['id']}/retry", headers=h)
+        assert r.status_code == 202, r.text
+        again = wait_job(svc.base, key, stuck["id"])
+        assert again["stages"] and again["attempts"] == 2, (again, svc.logs())
+        check_outcome(svc, again)
+    finally:
+        svc.stop()
+
+
+def _wait_ready(base: str, timeout_s: float = 30) -> None:
+    deadline = time.monotonic() + timeout_s
+    while httpx.get(base + "/readyz").status_code != 200:
+        assert time.monotonic() < deadline, httpx.get(base + "/readyz").json()
+        time.sleep(0.5)
