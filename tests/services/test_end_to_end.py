@@ -7,6 +7,8 @@ from __future__ import annotations
 import base64
 import importlib.util
 import socket
+import subprocess
+import sys
 import time
 from pathlib import Path
 from urllib.parse import urlparse
@@ -24,15 +26,20 @@ JOB_TIMEOUT_S = 900 if HAS_PIPELINE else 120
 
 
 def _recording(tmp_path: Path, recording_tar: Path) -> Path:
-    """A shared fixture recording when ``../shared`` is there, else the tiny built one."""
+    """Without the pipeline, the tiny built recording (only its handling is under test); with
+    it, a shared fixture when ``../shared`` is there, else a short ``delta synth`` one."""
+    from delta_core.io.recording import pack_recording
     from tests.conftest import SHARED
 
+    if not HAS_PIPELINE:
+        return recording_tar
     fixture = SHARED / "fixtures" / "static8-m101"
-    if HAS_PIPELINE and fixture.is_dir():
-        from delta_core.io.recording import pack_recording
-
-        return pack_recording(fixture, tmp_path / "static8.tar")
-    return recording_tar
+    if not fixture.is_dir():
+        fixture = tmp_path / "synth"
+        subprocess.run([sys.executable, "-m", "delta_core", "synth", "--motion", "static8",
+                        "--frames", "8", "--color-size", "480x270", str(fixture)], check=True,
+                       timeout=600)
+    return pack_recording(fixture, tmp_path / "recording.tar.zst")
 
 
 def tus_upload(base: str, key: str, session_id: str, path: Path, chunk: int) -> str:
@@ -205,3 +212,39 @@ def _wait_ready(base: str, timeout_s: float = 30) -> None:
     while httpx.get(base + "/readyz").status_code != 200:
         assert time.monotonic() < deadline, httpx.get(base + "/readyz").json()
         time.sleep(0.5)
+
+
+@pytest.mark.skipif(not HAS_PIPELINE, reason="needs delta_core.pipeline for a stage to kill")
+def test_worker_killed_mid_stage_job_still_completes(service_env, tmp_path, recording_tar,
+                                                     redis_server):
+    service_env.update(DELTA_BROKER_URL=redis_server.url, DELTA_EMBEDDED_WORKER="false",
+                       DELTA_VISIBILITY_TIMEOUT_S="10")
+    svc = Service(service_env, tmp_path / "svc")
+    try:
+        svc.serve()
+        worker = svc.worker()
+        key = svc.key("upload")
+        h = {"X-API-Key": key}
+        sid = httpx.post(svc.base + "/v1/sessions", json={}, headers=h).json()["id"]
+        tus_upload(svc.base, key, sid, _recording(tmp_path, recording_tar), chunk=1 << 22)
+        job_id = httpx.post(f"{svc.base}/v1/sessions/{sid}/finalise", headers=h,
+                            timeout=120).json()["id"]
+        deadline = time.monotonic() + JOB_TIMEOUT_S
+        while True:  # until a stage has made progress
+            job = httpx.get(f"{svc.base}/v1/jobs/{job_id}", headers=h).json()
+            stage = job["current_stage"]
+            if stage and 0 < job["stages"][stage]["progress"] < 1:
+                break
+            assert job["state"] in ("queued", "running") and time.monotonic() < deadline, job
+            time.sleep(0.2)
+        svc.kill(worker)
+        svc.worker()
+        job = wait_job(svc.base, key, job_id)
+        assert job["state"] == "succeeded", (job, svc.logs())
+        check_outcome(svc, job)
+        listed = httpx.get(f"{svc.base}/v1/jobs", params={"session_id": sid}, headers=h).json()
+        assert listed["total"] == 1
+        work = Path(service_env["DELTA_DATA_DIR"]) / "objects" / "jobs" / job_id / "work"
+        assert not list(work.rglob(".upload-*"))  # no half-written objects left behind
+    finally:
+        svc.stop()
