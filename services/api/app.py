@@ -1,12 +1,15 @@
 """The FastAPI application factory: probes, the ``/v1`` routers, error bodies.
 
-Every error is a JSON body ``{"detail": "..."}`` naming the problem: ``HTTPException`` from
-routes and dependencies, ``RecordingError`` as 422 and other ``DeltaError`` as 400.
+Every error is a JSON body ``{"detail": "..."}`` naming the problem in one line:
+``HTTPException`` from routes and dependencies, invalid requests as 422 (with the full
+``errors`` list beside), ``RecordingError`` as 422 and other ``DeltaError`` as 400.
 """
 
 from __future__ import annotations
 
 from fastapi import FastAPI, Request
+from fastapi.encoders import jsonable_encoder
+from fastapi.exceptions import RequestValidationError
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.responses import JSONResponse
 
@@ -66,6 +69,14 @@ def create_app(settings: ApiSettings | None = None) -> FastAPI:
                            expose_headers=TUS_HEADERS)
     for module in (sessions, uploads, jobs, avatars):
         app.include_router(module.router)
+
+    @app.exception_handler(RequestValidationError)
+    def _invalid_request(request: Request, exc: RequestValidationError) -> JSONResponse:
+        first = exc.errors()[0]
+        where = ".".join(str(p) for p in first.get("loc", ()))
+        more = f" (and {len(exc.errors()) - 1} more)" if len(exc.errors()) > 1 else ""
+        return JSONResponse({"detail": f"{where}: {first['msg']}{more}",
+                             "errors": jsonable_encoder(exc.errors())}, status_code=422)
 
     @app.exception_handler(DeltaError)
     def _delta_error(request: Request, exc: DeltaError) -> JSONResponse:

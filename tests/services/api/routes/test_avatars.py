@@ -43,7 +43,7 @@ def test_bad_export_options_and_unknown_avatars(gateway):
     aid = _avatar(gw)
     r = gw.client.get(f"/v1/avatars/{aid}.glb", params={"pose": "sideways"},
                       headers=gw.h("read"))
-    assert r.status_code == 422
+    assert r.status_code == 422 and r.json()["detail"].startswith("query.pose: String should")
     r = gw.client.get(f"/v1/avatars/{aid}.glb", params={"texture_size": 10},
                       headers=gw.h("read"))
     assert r.status_code == 422
