@@ -31,8 +31,9 @@ def write_obj_zip(mesh: RiggedMesh) -> bytes:
         files[NORMAL_MAP_NAME] = png_bytes(mesh.normal_map)
     out = io.BytesIO()
     with zipfile.ZipFile(out, "w", compression=zipfile.ZIP_DEFLATED) as archive:
-        for name, data in files.items():
-            archive.writestr(name, data)
+        for name, data in files.items():  # PNGs are compressed already
+            archive.writestr(name, data, compress_type=zipfile.ZIP_STORED
+                             if name.endswith(".png") else zipfile.ZIP_DEFLATED)
     return out.getvalue()
 
 
