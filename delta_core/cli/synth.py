@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+ARCHIVE_SUFFIXES = (".tar", ".tar.zst", ".zip")
+
 
 def _size(text: str) -> tuple[int, int]:
     try:
@@ -19,7 +21,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     from delta_core.synth.motion import MOTIONS
 
     p = sub.add_parser("synth", help="write a synthetic RGB-D recording with ground truth")
-    p.add_argument("out", type=Path, help="output folder (must not exist or be empty)")
+    p.add_argument("out", type=Path, help="output folder (must not exist or be empty), or an "
+                                          "archive path ending in .tar, .tar.zst or .zip")
     p.add_argument("--motion", choices=tuple(MOTIONS), default="turn-walk",
                    help="turn-walk: 360 degree turn then walk closer; static8: A-pose at 45 "
                         "degree steps; free: free arm and leg motion; partial-exit: walks partly "
@@ -49,6 +52,17 @@ def _run(args: argparse.Namespace) -> int:
     def progress(done: int, total: int) -> None:
         print(f"\rsynth: frame {done}/{total}", end="" if done < total else "\n", flush=True)
 
-    root = generate(args.out, spec, model, progress)
+    if args.out.name.lower().endswith(ARCHIVE_SUFFIXES):
+        import tempfile
+
+        from delta_core.errors import RecordingError
+        from delta_core.io.recording import pack_recording
+
+        if args.out.exists():
+            raise RecordingError(f"{args.out}: output archive exists")
+        with tempfile.TemporaryDirectory(dir=args.out.parent) as tmp:
+            root = pack_recording(generate(Path(tmp) / "rec", spec, model, progress), args.out)
+    else:
+        root = generate(args.out, spec, model, progress)
     print(f"synth: wrote {root} ({spec.frames} frames, {time.monotonic() - t0:.1f} s)")
     return 0

@@ -328,7 +328,8 @@ def write_ground_truth(writer, model, body: Body, frames: list[dict], cam: scene
 
     mesh = trimesh.Trimesh(body.rest, body.faces, vertex_colors=_vertex_colors(body),
                            process=False)
-    mesh.export(writer.ground_truth_path("scan.ply"), file_type="ply", encoding="binary")
+    mesh.export(writer.ground_truth_path("scan.ply"), file_type="ply", encoding="binary",
+                vertex_normal=True)
     joints, weights = _top4(body.skin_weights)
     with writer.ground_truth_path("scan_skin.npz").open("wb") as f:
         np.savez(f, joints=joints, weights=weights, joint_names=np.array(model.joint_names))

@@ -143,15 +143,18 @@ def paint(surface: TexelSurface, rest_joints: np.ndarray, joint_names: tuple[str
     if candidates.size and n_stamps:
         flat_p, flat_n = p.reshape(-1, 3), surface.normals.reshape(-1, 3)
         flat_img = image.reshape(-1, 3)
-        cand_p = flat_p[candidates]
+        by_x = candidates[np.argsort(flat_p[candidates, 0], kind="stable")]
+        xs = flat_p[by_x, 0]
         for centre in rng.choice(candidates, size=n_stamps, replace=False):
-            radius = rng.uniform(0.015, 0.025)
+            radius = rng.uniform(0.015, 0.03)
             n = flat_n[centre]
             t1 = np.cross(n, [0.0, 1.0, 0.0] if abs(n[1]) < 0.9 else [1.0, 0.0, 0.0])
             t1 /= np.linalg.norm(t1)
             t2 = np.cross(n, t1)
-            box = np.abs(cand_p - flat_p[centre]).max(axis=1) < radius * 1.5
-            near = candidates[box]
+            c = flat_p[centre]
+            lo, hi = np.searchsorted(xs, [c[0] - 1.5 * radius, c[0] + 1.5 * radius])
+            slab = by_x[lo:hi]
+            near = slab[np.abs(flat_p[slab] - c).max(axis=1) < radius * 1.5]
             near = near[flat_n[near] @ n > 0.5]
             d = flat_p[near] - flat_p[centre]
             ink = _stamp_pattern(int(rng.integers(4)), d @ t1, d @ t2, radius)

@@ -31,6 +31,18 @@ def test_synth_writes_a_recording(female_model, tmp_path, capsys):
     assert "not empty" in capsys.readouterr().err
 
 
+@pytest.mark.slow
+def test_synth_writes_an_archive(female_model, tmp_path):
+    from delta_core.io.recording import open_recording
+
+    archive = tmp_path / "rec.tar.zst"
+    assert main(["synth", str(archive), "--motion", "partial-exit", "--frames", "1",
+                 "--color-size", "64x36", "--sex", "female"]) == 0
+    with open_recording(archive) as rec:
+        assert len(rec) == 1 and rec.manifest.synth["motion"] == "partial-exit"
+    assert [p.name for p in tmp_path.iterdir()] == ["rec.tar.zst"]  # no leftovers
+
+
 @pytest.mark.unit
 def test_synth_refuses_a_bad_colour_size(tmp_path, capsys):
     with pytest.raises(SystemExit) as exc:
