@@ -1,4 +1,4 @@
-"""The FastAPI application factory: probes, the ``/v1`` routers, error bodies.
+"""The FastAPI application factory: probes and metrics, the ``/v1`` routers, error bodies.
 
 Every error is a JSON body ``{"detail": "..."}`` naming the problem in one line:
 ``HTTPException`` from routes and dependencies, invalid requests as 422 (with the full
@@ -11,11 +11,13 @@ from fastapi import FastAPI, Request
 from fastapi.encoders import jsonable_encoder
 from fastapi.exceptions import RequestValidationError
 from fastapi.middleware.cors import CORSMiddleware
-from fastapi.responses import JSONResponse
+from fastapi.responses import JSONResponse, Response
+from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 
 from delta_core import __version__
 from delta_core.errors import DeltaError, RecordingError
 from services.api.deps import KeyCache
+from services.api.metrics import Metrics, MetricsMiddleware
 from services.api.ratelimit import make_buckets
 from services.api.routes import avatars, jobs, sessions, uploads
 from services.api.settings import ApiSettings
@@ -63,6 +65,8 @@ def create_app(settings: ApiSettings | None = None) -> FastAPI:
     app.state.keys = KeyCache()
     app.state.buckets = make_buckets(settings.broker_url, settings.rate_limit_per_s,
                                      settings.rate_limit_burst)
+    app.state.metrics = Metrics(app.state.db)
+    app.add_middleware(MetricsMiddleware, metrics=app.state.metrics)
     if settings.cors_origins:
         app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins,
                            allow_methods=["*"], allow_headers=["*"],
@@ -93,5 +97,11 @@ def create_app(settings: ApiSettings | None = None) -> FastAPI:
                     + _broker_problems(app.state.celery))
         body = {"status": "ok" if not problems else "unavailable", "problems": problems}
         return JSONResponse(body, status_code=200 if not problems else 503)
+
+    @app.get("/metrics", tags=["probes"], summary="Prometheus metrics.",
+             response_class=Response)
+    def metrics() -> Response:
+        return Response(generate_latest(app.state.metrics.registry),
+                        media_type=CONTENT_TYPE_LATEST)
 
     return app
