@@ -175,3 +175,21 @@ def test_bad_requests_are_refused():
         SynthSpec(frames=0).check()
     with pytest.raises(SynthError, match="colour size"):
         SynthSpec(color_size=(4, 4)).check()
+
+
+@pytest.mark.fixtures
+def test_ground_truth_follows_the_shared_fixtures_conventions(noisy_recording, shared_fixtures):
+    """Evaluation code written against the shared fixtures reads our ground truth too."""
+    ours = json.loads((noisy_recording / "ground_truth" / "frames.json").read_text())
+    for fixture in sorted(p for p in shared_fixtures.iterdir() if (p / "ground_truth").is_dir()):
+        theirs = json.loads((fixture / "ground_truth" / "frames.json").read_text())
+        assert set(theirs) <= set(ours)
+        assert ours["joints"] == theirs["joints"] and ours["parents"] == theirs["parents"]
+        assert {"index", "t_ms", "joints_m", "skin_matrices"} <= set(ours["frames"][0])
+        assert np.asarray(ours["frames"][0]["skin_matrices"]).shape == np.asarray(
+            theirs["frames"][0]["skin_matrices"]).shape
+        with np.load(fixture / "ground_truth" / "scan_skin.npz") as a, np.load(
+                noisy_recording / "ground_truth" / "scan_skin.npz") as b:
+            assert set(a.files) == set(b.files)
+            assert all(a[k].dtype == b[k].dtype and a[k].shape[1:] == b[k].shape[1:]
+                       for k in a.files)
