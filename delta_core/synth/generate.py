@@ -62,6 +62,8 @@ class SynthSpec:
             raise SynthError(f"unknown motion {self.motion!r}; choose one of {', '.join(MOTIONS)}")
         if self.frames < 1:
             raise SynthError(f"--frames must be at least 1, not {self.frames}")
+        if self.seed < 0:
+            raise SynthError(f"--seed must be a non-negative integer, not {self.seed}")
         if self.sex not in ("female", "male"):
             raise SynthError(f"--sex must be female or male, not {self.sex!r}")
         w, h = self.color_size

@@ -173,6 +173,8 @@ def test_bad_requests_are_refused():
         SynthSpec(motion="moonwalk").check()
     with pytest.raises(SynthError, match="frames"):
         SynthSpec(frames=0).check()
+    with pytest.raises(SynthError, match="seed"):
+        SynthSpec(seed=-1).check()
     with pytest.raises(SynthError, match="colour size"):
         SynthSpec(color_size=(4, 4)).check()
 
