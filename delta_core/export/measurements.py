@@ -221,20 +221,29 @@ def armpit_height(body: _Body, chest: np.ndarray, shoulders: list[np.ndarray]) -
 
 def bust_level(body: _Body, waist_y: float, armpit_y: float, inside_xz: np.ndarray) -> float:
     """Level of the bust point: where the trunk reaches furthest forward (largest z) between
-    half-way from the waist to the armpits and the armpits."""
+    half-way from the waist to the armpits and the armpits (the middle of the levels within
+    1 mm of that, where the front is flat)."""
     levels = np.arange(armpit_y, 0.5 * (waist_y + armpit_y) - 1e-9, -_STEP)
-    return float(levels[int(np.argmax(_fronts(body, levels, inside_xz)))])
+    fronts = _fronts(body, levels, inside_xz)
+    top = int(np.argmax(fronts))
+    near = fronts >= fronts[top] - 0.001  # a flat chest: the middle of the plateau
+    lo, hi = top, top
+    while lo > 0 and near[lo - 1]:
+        lo -= 1
+    while hi < len(levels) - 1 and near[hi + 1]:
+        hi += 1
+    return float(0.5 * (levels[lo] + levels[hi]))
 
 
 def underbust_level(body: _Body, bust_y: float, waist_y: float, inside_xz: np.ndarray
                     ) -> float:
     """Level of the under-bust fold: going down from the bust point, the first level below
-    which the front of the trunk stops receding (by 0.5 mm per 5 mm), within 15 cm and not
-    below the waist."""
+    which the front of the trunk (averaged over 3 levels) stops receding (by 0.5 mm) for the
+    next 1 cm, within 15 cm and not below the waist."""
     levels = np.arange(bust_y, max(bust_y - 0.15, waist_y) - 1e-9, -_STEP)
-    fronts = _fronts(body, levels, inside_xz)
-    for k in range(1, len(levels) - 1):
-        if fronts[k + 1] >= fronts[k] - 0.0005:
+    fronts = np.convolve(_fronts(body, levels, inside_xz), np.ones(3) / 3, mode="same")
+    for k in range(1, len(levels) - 3):
+        if np.all(fronts[k + 1:k + 3] >= fronts[k] - 0.0005):
             return float(levels[k])
     return float(levels[-1])
 
