@@ -49,3 +49,22 @@ def test_bad_export_options_and_unknown_avatars(gateway):
     assert r.status_code == 422
     r = gw.client.get("/v1/avatars/nope.ply", headers=gw.h("read"))
     assert r.status_code == 404 and "nope" in r.json()["detail"]
+
+
+@pytest.mark.integration
+def test_s3_downloads_are_presigned_redirects(tmp_path, seaweedfs):
+    import httpx
+
+    from tests.services.api.conftest import make_gateway
+
+    gw = make_gateway(tmp_path, storage_url=f"s3://{seaweedfs.bucket}/t",
+                      s3_endpoint_url=seaweedfs.endpoint, s3_access_key=seaweedfs.access_key,
+                      s3_secret_key=seaweedfs.secret_key, download_ttl_s=60)
+    aid = _avatar(gw)
+    r = gw.client.get(f"/v1/avatars/{aid}.glb", headers=gw.h("read"), follow_redirects=False)
+    assert r.status_code == 307
+    url = r.headers["location"]
+    assert url.startswith(seaweedfs.endpoint) and ("Expires=" in url or "X-Amz-Expires" in url)
+    body = httpx.get(url)
+    assert body.status_code == 200 and body.content.startswith(b"glTF")
+    assert httpx.get(url.replace("Signature=", "Signature=x")).status_code == 403
