@@ -6,7 +6,7 @@ import tempfile
 from pathlib import Path
 
 from fastapi import APIRouter, HTTPException, Request, status
-from sqlalchemy import select
+from sqlalchemy import select, update
 from starlette.requests import ClientDisconnect
 
 from services.api.deps import CeleryDep, DbDep, ReadKey, SettingsDep, StorageDep, UploadKey
@@ -108,8 +108,14 @@ def finalise(session_id: str, db: DbDep, store: StorageDep, celery: CeleryDep,
     if session.state != "uploaded" or not session.recording_key:
         raise HTTPException(status.HTTP_409_CONFLICT, "no complete recording uploaded yet")
     validate_stored(store, session.recording_key)
+    claimed = db.execute(update(ScanSession).where(
+        ScanSession.id == session.id, ScanSession.state == "uploaded",
+        ScanSession.recording_key == session.recording_key).values(state="finalised"))
+    if claimed.rowcount != 1:  # finalised or re-uploaded by a concurrent request meanwhile
+        db.rollback()
+        raise HTTPException(status.HTTP_409_CONFLICT, "the session changed while its recording "
+                            "was validated; try again")
     job = Job(session_id=session.id, stages={})
-    session.state = "finalised"
     db.add(job)
     db.commit()
     queue_job(db, celery, job, list(PIPELINE))
