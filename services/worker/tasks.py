@@ -74,7 +74,8 @@ def _progress_reporter(ctx: WorkerContext, job_id: str, stage: str):
 
 
 def _begin(ctx: WorkerContext, job_id: str, stage: str) -> tuple[str, str | None] | None:
-    """Mark ``stage`` running; None when there is nothing to do (done, cancelled, gone)."""
+    """Mark ``stage`` running and return the recording key and sex; None when the stage is
+    already done; ``Ignore`` (the chain stops) when the job is final or gone."""
     with transaction(ctx.db) as db:
         job = db.get(Job, job_id)
         if job is None or job.state in FINAL_JOB_STATES:
