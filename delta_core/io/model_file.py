@@ -36,9 +36,9 @@ def _arrays_of(model) -> dict[str, np.ndarray]:
         value = getattr(model, f.name)
         if f.name in _ARRAY_GROUPS:
             for g in fields(value):
-                if not g.metadata.get("static"):
+                if not g.metadata.get("static") and getattr(value, g.name) is not None:
                     out[f"{f.name}/{g.name}"] = np.asarray(getattr(value, g.name))
-        elif not f.metadata.get("static"):
+        elif not f.metadata.get("static") and value is not None:
             out[f.name] = np.asarray(value)
     return out
 
@@ -80,7 +80,13 @@ def read_model_file(path: Path):
     """Load a model file into a :class:`~delta_core.model.DeltaModel` of ``jnp`` arrays."""
     import jax.numpy as jnp
 
-    from delta_core.model.body import BodyModel, DeltaModel, PosePrior, StaticDict
+    from delta_core.model.body import (
+        BodyModel,
+        DeltaModel,
+        PosePrior,
+        StaticDict,
+        with_sparse_weights,
+    )
 
     header = read_header(path)
     if header.get("format_version") != FORMAT_VERSION:
@@ -96,8 +102,8 @@ def read_model_file(path: Path):
 
     parents = tuple(header["parents"])
     return DeltaModel(
-        fine=BodyModel(**take("fine"), parents=parents),
-        coarse=BodyModel(**take("coarse"), parents=parents),
+        fine=with_sparse_weights(BodyModel(**take("fine"), parents=parents)),
+        coarse=with_sparse_weights(BodyModel(**take("coarse"), parents=parents)),
         coarse_idx=jnp.asarray(arrays["coarse_idx"]),
         coarse_bary=jnp.asarray(arrays["coarse_bary"]),
         uvs=jnp.asarray(arrays["uvs"]), uv_faces=jnp.asarray(arrays["uv_faces"]),

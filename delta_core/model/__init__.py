@@ -10,6 +10,7 @@ from delta_core.model.body import (
     rest_joints,
     rest_vertices,
     vertex_normals,
+    with_sparse_weights,
 )
 from delta_core.model.priors import (
     joint_limit_residuals,
@@ -32,4 +33,5 @@ __all__ = [
     "rest_vertices",
     "shape_prior_residuals",
     "vertex_normals",
+    "with_sparse_weights",
 ]

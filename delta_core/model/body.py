@@ -16,6 +16,7 @@ from dataclasses import dataclass, field, fields, replace
 
 import jax
 import jax.numpy as jnp
+import numpy as np
 
 from delta_core.model.rotation import axis_angle_to_matrix
 
@@ -40,6 +41,11 @@ class BodyModel:
     shape_std (K,) metres, so ``beta ~ N(0, I)``; head_dirs (V,3,Kh) / head_std (Kh,) the
     head-only space, same convention; faces (F,3) int32; skin_weights (V,J) rows summing to 1;
     joint_regressor (J,V) rows summing to 1; parents (J,) static, ``parents[j] < j``, root -1.
+
+    Optional sparse copy, filled by :func:`with_sparse_weights` (``load_model`` does) and then
+    used by :func:`rest_joints` for speed: regressor_index/regressor_values (J,R) the nonzero
+    regressor weights per joint (zero-padded). Skinning stays dense: a (V,J) matmul is faster
+    on the CPU than gathering the few nonzero weights per vertex.
     """
 
     template: jax.Array
@@ -51,11 +57,30 @@ class BodyModel:
     skin_weights: jax.Array
     joint_regressor: jax.Array
     parents: tuple[int, ...] = _static()
+    regressor_index: jax.Array | None = None
+    regressor_values: jax.Array | None = None
 
     def with_dtype(self, dtype) -> BodyModel:
         """The same model with its float arrays cast to ``dtype`` (e.g. ``jnp.float64``)."""
+        ints = ("faces", "parents", "regressor_index")
         return replace(self, **{f.name: getattr(self, f.name).astype(dtype) for f in fields(self)
-                                if f.name not in ("faces", "parents")})
+                                if f.name not in ints and getattr(self, f.name) is not None})
+
+
+def _row_sparse(dense: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Nonzeros of each row of ``dense (N,M)`` as zero-padded ``(N,S)`` index and value arrays."""
+    nonzero = dense != 0
+    width = max(int(nonzero.sum(axis=1).max()), 1)
+    order = np.argsort(~nonzero, axis=1, kind="stable")[:, :width]
+    values = np.take_along_axis(dense, order, axis=1) * np.take_along_axis(nonzero, order, 1)
+    return order.astype(np.int32), values
+
+
+def with_sparse_weights(body: BodyModel) -> BodyModel:
+    """``body`` with the sparse copy of its joint regressor filled in."""
+    r_idx, r_val = _row_sparse(np.asarray(body.joint_regressor))
+    return replace(body, regressor_index=jnp.asarray(r_idx),
+                   regressor_values=jnp.asarray(r_val, body.template.dtype))
 
 
 @jax.tree_util.register_dataclass
@@ -116,7 +141,9 @@ def rest_vertices(body: BodyModel, beta: jax.Array, beta_head: jax.Array | None 
 
 def rest_joints(body: BodyModel, rest: jax.Array) -> jax.Array:
     """Rest joint positions (J,3) regressed from rest vertices ``rest (V,3)``."""
-    return body.joint_regressor @ rest
+    if body.regressor_index is None:
+        return body.joint_regressor @ rest
+    return jnp.einsum("jr,jrc->jc", body.regressor_values, rest[body.regressor_index])
 
 
 def _global_transforms(parents: tuple[int, ...], rot: jax.Array,

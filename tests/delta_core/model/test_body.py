@@ -15,7 +15,7 @@ from delta_core.model import (
     vertex_normals,
 )
 
-from .conftest import toy_body, toy_model
+from .conftest import SIDES, toy_body, toy_model
 
 pytestmark = pytest.mark.unit
 
@@ -150,3 +150,17 @@ def test_model_is_a_pytree_usable_under_jit(x64):
     model = toy_model()
     f = jax.jit(lambda m, v: coarse_from_fine(m, v))
     np.testing.assert_allclose(f(model, model.fine.template), model.coarse.template, atol=1e-12)
+
+
+def test_sparse_regressor_copy_gives_the_same_joints(x64):
+    from delta_core.model import with_sparse_weights
+
+    body = toy_body()
+    sparse = with_sparse_weights(body)
+    assert sparse.regressor_index.shape[1] == SIDES
+    rest = rest_vertices(body, jnp.array([1.0, -1.0, 0.5, 0.2]))
+    np.testing.assert_allclose(rest_joints(sparse, rest), rest_joints(body, rest), atol=1e-12)
+    theta = jnp.asarray(np.random.default_rng(4).normal(0, 0.3, (3, 3)))
+    for a, b in zip(pose_vertices(sparse, rest, theta, jnp.zeros(3)),
+                    pose_vertices(body, rest, theta, jnp.zeros(3)), strict=True):
+        np.testing.assert_allclose(a, b, atol=1e-12)
