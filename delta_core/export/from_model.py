@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from typing import Any
 
+import jax.numpy as jnp
 import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
@@ -50,7 +51,7 @@ def rigged_mesh_from_model(model: DeltaModel, beta, beta_head=None, offsets=None
         rest = np.einsum("vkc,vk->vc", fine_rest[np.asarray(model.coarse_idx)],
                          np.asarray(model.coarse_bary, np.float64))
         uvs, uv_faces = coarse_uvs(model)
-    joints = np.asarray(rest_joints(body, rest), np.float64)
+    joints = np.asarray(rest_joints(body, jnp.asarray(rest, jnp.float32)), np.float64)
     if isinstance(pose, str) and pose == "a-pose":
         vertices, pose_name = rest, "a-pose"
     else:
@@ -60,8 +61,8 @@ def rigged_mesh_from_model(model: DeltaModel, beta, beta_head=None, offsets=None
             raise ValueError(f"pose must be 'a-pose', 't-pose' or a (J, 3) array, got {pose!r}")
         else:
             theta, pose_name = np.asarray(pose, np.float32), "custom"
-        posed, posed_joints = pose_vertices(body, rest.astype(np.float32), theta.astype(np.float32),
-                                             np.zeros(3, np.float32))
+        posed, posed_joints = pose_vertices(body, jnp.asarray(rest, jnp.float32),
+                                            jnp.asarray(theta, jnp.float32), jnp.zeros(3))
         vertices, joints = np.asarray(posed, np.float64), np.asarray(posed_joints, np.float64)
     offset = np.array([-joints[0, 0], -vertices[:, 1].min(), -joints[0, 2]])
     extras: dict[str, Any] = {

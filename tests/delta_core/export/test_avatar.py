@@ -1,0 +1,83 @@
+"""Export with the download options, on the real Delta model (skips without model files)."""
+
+from __future__ import annotations
+
+import io
+import zipfile
+
+import numpy as np
+import pygltflib as gl
+import pytest
+import trimesh
+from scipy.ndimage import gaussian_filter
+
+from delta_core.errors import AssetError, DeltaError
+from delta_core.export.avatar import ExportOptionError, FittedAvatar, export_avatar, measure_avatar
+from delta_core.export.measurements import DEFINITIONS
+
+pytestmark = pytest.mark.slow
+
+
+@pytest.fixture(scope="module")
+def model():
+    from delta_core.io.model_file import load_model
+
+    try:
+        return load_model("female")
+    except AssetError as exc:
+        pytest.skip(f"no built model files: {exc}")
+
+
+@pytest.fixture(scope="module")
+def avatar(model) -> FittedAvatar:
+    rng = np.random.default_rng(7)
+    joints = len(model.joint_names)
+    displacement = gaussian_filter(rng.normal(size=(128, 128)), 4.0)
+    return FittedAvatar(
+        beta=np.array([0.5, -0.3]), beta_head=None, offsets=None,
+        theta=rng.normal(0, 0.2, (3, joints, 3)), trans=rng.normal(0, 0.1, (3, 3)), fps=15.0,
+        texture=rng.integers(0, 256, (128, 128, 3), dtype=np.uint8),
+        displacement=0.002 * displacement / np.abs(displacement).max())
+
+
+def test_glb_with_animation_and_texture_size(model, avatar, gltf_validate):
+    glb = export_avatar(model, avatar, "glb", lod=2, texture_size=512, animation=True)
+    report = gltf_validate(glb)
+    assert report["issues"]["numErrors"] == 0, report["issues"]["messages"]
+    sizes = {(r["image"]["width"], r["image"]["height"]) for r in report["info"]["resources"]
+             if "image" in r}
+    assert sizes == {(512, 512)}
+    gltf = gl.GLTF2.load_from_bytes(glb)
+    assert gltf.materials[0].normalTexture is not None
+    assert gltf.accessors[gltf.animations[0].samplers[0].input].max == [pytest.approx(2 / 15)]
+
+
+def test_frame_pose_obj_and_ply(model, avatar, gltf_validate):
+    glb = export_avatar(model, avatar, pose=1)
+    assert gltf_validate(glb)["issues"]["numErrors"] == 0
+    assert gl.GLTF2.load_from_bytes(glb).asset.extras["pose"] == "custom"
+    obj = export_avatar(model, avatar, "obj", pose="t-pose", texture_size=512)
+    with zipfile.ZipFile(io.BytesIO(obj)) as archive:
+        assert {"avatar.obj", "avatar.mtl", "avatar_texture.png", "avatar_normal.png"} <= set(
+            archive.namelist())
+    ply = trimesh.load(io.BytesIO(export_avatar(model, avatar, "ply")), file_type="ply",
+                       process=False)
+    assert len(ply.vertices) == model.fine.template.shape[0]
+    assert ply.visual.vertex_colors[:, :3].std() > 10  # sampled from the random texture
+
+
+@pytest.mark.parametrize("options, message", [
+    (dict(fmt="fbx"), "unknown format"), (dict(lod=0), "level of detail 0"),
+    (dict(texture_size=300), "texture size 300"), (dict(pose="sitting"), "unknown pose"),
+    (dict(pose=3), "frame 3 does not exist"), (dict(fmt="ply", animation=True), "only in GLB"),
+    (dict(pose="t-pose", animation=True), "needs the a-pose")])
+def test_bad_options_are_refused_with_a_reason(model, avatar, options, message):
+    with pytest.raises(ExportOptionError, match=message) as caught:
+        export_avatar(model, avatar, **options)
+    assert isinstance(caught.value, DeltaError)
+
+
+def test_measure_avatar(model, avatar):
+    values = measure_avatar(model, avatar)
+    assert set(values) == set(DEFINITIONS)
+    assert 1.4 < values["height"] < 2.0 and 0.5 < values["waist_girth"] < values["hip_girth"]
