@@ -23,6 +23,7 @@ from delta_core.errors import DeltaError
 from delta_core.geometry.camera import Intrinsics
 from delta_core.synth import render, scene, sensor, subject, texture
 from delta_core.synth.motion import MOTIONS
+from delta_core.synth.posing import pose_frame
 
 DEPTH_SIZE = (512, 424)
 DEPTH_INTRINSICS = Intrinsics(fx=365.5, fy=365.5, cx=255.5, cy=211.5)
@@ -149,57 +150,6 @@ def make_body(model, spec: SynthSpec, rng_subject: np.random.Generator,
     albedo = texture.paint(texels, joints, model.joint_names, texture.random_outfit(rng_texture),
                            rng_texture)
     return Body(rest, faces, uvs, uv_faces, weights, joints, albedo, drawn)
-
-
-def skin_matrices(parents: tuple[int, ...], rest_joints: np.ndarray, theta: np.ndarray,
-                  trans: np.ndarray) -> np.ndarray:
-    """Per-joint 3x4 ``[R|t]`` (J,3,4) taking rest points to posed ones, in numpy.
-
-    The forward kinematics of :func:`delta_core.model.pose_vertices` (same convention; a test
-    checks they agree) without its JIT compile time: ``rest_joints (J,3)``, ``theta (J,3)``
-    axis-angles, ``trans (3,)`` metres.
-    """
-    from scipy.spatial.transform import Rotation
-
-    local = Rotation.from_rotvec(np.asarray(theta, dtype=np.float64)).as_matrix()
-    rot = np.empty_like(local)
-    pos = np.empty_like(rest_joints)
-    for j, p in enumerate(parents):
-        if p < 0:
-            rot[j], pos[j] = local[j], rest_joints[j]
-        else:
-            rot[j] = rot[p] @ local[j]
-            pos[j] = pos[p] + rot[p] @ (rest_joints[j] - rest_joints[p])
-    t = pos + trans - np.einsum("jab,jb->ja", rot, rest_joints)
-    return np.concatenate([rot, t[:, :, None]], axis=2)
-
-
-def skin(weights: np.ndarray, rest: np.ndarray, matrices: np.ndarray) -> np.ndarray:
-    """Linear blend skinning: ``weights (V,J)``, ``rest (V,3)``, ``matrices (J,3,4)`` -> (V,3)."""
-    blend = (weights @ matrices.reshape(len(matrices), 12)).reshape(-1, 3, 4)
-    return np.einsum("vab,vb->va", blend[:, :, :3], rest) + blend[:, :, 3]
-
-
-@dataclass(frozen=True)
-class PosedFrame:
-    """One frame in the room frame: ``vertices (V,3)``, ``joints (J,3)``, ``skin (J,3,4)``
-    (``posed = sum_k w_k (R_k x + t_k)`` for rest points ``x``), ``trans (3,)`` used."""
-
-    vertices: np.ndarray
-    joints: np.ndarray
-    skin: np.ndarray
-    trans: np.ndarray
-
-
-def pose_frame(parents: tuple[int, ...], body: Body, theta: np.ndarray,
-               trans: np.ndarray) -> PosedFrame:
-    """Pose ``body``, then lower or raise it so that its lowest vertex touches the floor."""
-    matrices = skin_matrices(parents, body.rest_joints, theta, trans)
-    verts = skin(body.skin_weights, body.rest, matrices)
-    lift = np.array([0.0, -verts[:, 1].min(), 0.0])
-    matrices[:, :, 3] += lift
-    joints = np.einsum("jab,jb->ja", matrices[:, :, :3], body.rest_joints) + matrices[:, :, 3]
-    return PosedFrame(verts + lift, joints, matrices, np.asarray(trans) + lift)
 
 
 @dataclass(frozen=True)
@@ -376,7 +326,8 @@ def generate(out: Path, spec: SynthSpec, model, progress=None) -> Path:
         writer.add_background(*render_frame(studio, spec, rng_background, None, None))
         for i, (t_ms, theta, trans, rng) in enumerate(
                 zip(motion.t_ms, motion.theta, motion.trans, frame_rngs, strict=True)):
-            frame = pose_frame(model.fine.parents, body, theta, trans)
+            frame = pose_frame(model.fine.parents, body.rest, body.rest_joints,
+                               body.skin_weights, theta, trans)
             depth, color = render_frame(studio, spec, rng, body, cam.apply(frame.vertices))
             index = writer.add_frame(float(t_ms), depth, color)
             skin = np.concatenate([np.einsum("ab,jbc->jac", cam.rotation, frame.skin[:, :, :3]),

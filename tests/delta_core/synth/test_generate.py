@@ -15,8 +15,6 @@ from delta_core.synth.generate import (
     SynthError,
     SynthSpec,
     generate,
-    skin,
-    skin_matrices,
 )
 from delta_core.synth.scene import RoomLayout, SensorPlacement
 
@@ -146,25 +144,6 @@ def test_clean_subject_has_no_detail(clean_recording, noisy_recording):
     assert clean["detail_rms_mm"] == 0.0
     assert 0.5 < noisy["detail_rms_mm"] < 4.0
     assert clean["beta"] == noisy["beta"]  # same seed, same body shape
-
-
-def test_numpy_skinning_agrees_with_the_model(female_model):
-    import jax.numpy as jnp
-
-    from delta_core.model import pose_vertices, rest_joints
-
-    fine = female_model.fine
-    rest = np.asarray(fine.template, dtype=np.float64)
-    theta = np.random.default_rng(0).normal(scale=0.3, size=(len(fine.parents), 3))
-    trans = np.array([0.1, 0.2, -0.3])
-    want, want_joints = pose_vertices(fine, jnp.asarray(rest, jnp.float32),
-                                      jnp.asarray(theta, jnp.float32), jnp.asarray(trans))
-    joints = np.asarray(rest_joints(fine, jnp.asarray(rest, jnp.float32)), dtype=np.float64)
-    m = skin_matrices(fine.parents, joints, theta, trans)
-    got = skin(np.asarray(fine.skin_weights, dtype=np.float64), rest, m)
-    assert np.abs(got - np.asarray(want)).max() < 1e-4
-    got_joints = np.einsum("jab,jb->ja", m[:, :, :3], joints) + m[:, :, 3]
-    assert np.abs(got_joints - np.asarray(want_joints)).max() < 1e-4
 
 
 @pytest.mark.unit
