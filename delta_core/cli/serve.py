@@ -37,10 +37,11 @@ def _run(args: argparse.Namespace) -> int:
     port = args.port or settings.port
     worker = None
     if settings.embedded_worker and not args.no_worker:
-        worker = subprocess.Popen([sys.executable, "-m", "delta_core", "worker"])
+        worker = subprocess.Popen([sys.executable, "-m", "delta_core", "worker"],
+                                  preexec_fn=_die_with_parent)
     print(f"delta: serving on http://{host}:{port} (storage {settings.storage_url}, "
           f"{'one embedded worker' if worker else 'no worker here'})", flush=True)
-    try:
+    try:  # uvicorn re-raises SIGTERM/SIGINT after its shutdown: _die_with_parent covers that
         uvicorn.run(create_app(settings), host=host, port=port, log_level="info")
     finally:
         if worker is not None:
@@ -50,3 +51,12 @@ def _run(args: argparse.Namespace) -> int:
             except subprocess.TimeoutExpired:
                 worker.kill()
     return 0
+
+
+def _die_with_parent() -> None:
+    """In the embedded worker before exec: get SIGTERM when the gateway process ends (Linux)."""
+    import ctypes
+    import signal
+
+    pr_set_pdeathsig = 1
+    ctypes.CDLL(None, use_errno=True).prctl(pr_set_pdeathsig, signal.SIGTERM)

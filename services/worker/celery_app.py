@@ -8,7 +8,7 @@ Tasks (``services.worker.tasks``) take ids, never arrays; they are idempotent so
 from __future__ import annotations
 
 from celery import Celery
-from kombu import Queue
+from kombu import Exchange, Queue
 
 from services.settings import ServiceSettings
 from services.worker.settings import WorkerSettings
@@ -23,7 +23,8 @@ def create_celery(settings: ServiceSettings | None = None) -> Celery:
     celery = Celery("delta", broker=settings.broker_url, include=["services.worker.tasks"])
     limit = getattr(settings, "stage_time_limit_s", None)
     celery.conf.update(
-        task_queues=[Queue(q) for q in QUEUES],
+        # one direct exchange per queue: a task sent to a queue reaches that queue only
+        task_queues=[Queue(q, Exchange(q, type="direct"), routing_key=q) for q in QUEUES],
         task_create_missing_queues=False,
         task_default_queue="stage1",
         task_acks_late=True,
