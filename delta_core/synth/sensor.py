@@ -9,10 +9,11 @@ the structured-light model of Nguyen, Izadi, Lovell, "Modeling Kinect Sensor Noi
 
 with ``theta`` the incidence angle between the ray and the surface normal. The other effects
 follow the time-of-flight principle: surfaces seen at grazing angles return too little light
-(no measurement, with a rising dropout probability before the hard limit); a pixel whose
-footprint straddles a depth edge integrates both returns and reports an amplitude-weighted
-in-between depth (a "flying" pixel) unless the driver's edge filter drops it; random isolated
-dropouts; the working range 0.5-4.5 m; the driver's 1 mm integer output.
+(no measurement, with a rising dropout probability before the hard limit), and so do dark or
+far ones (weak amplitude); a pixel whose footprint straddles a depth edge integrates both
+returns and reports an amplitude-weighted in-between depth (a "flying" pixel) unless the
+driver's edge filter drops it; random isolated dropouts; the working range 0.5-4.5 m; the
+driver's 1 mm integer output.
 
 Pure numpy over per-pixel sub-samples of the ideal depth: ``(H, W, S)`` arrays, ``S`` rays per
 pixel footprint (``S = 1`` gives no mixed pixels).
@@ -39,6 +40,9 @@ class ToFNoise:
     """Spread of a pixel's sub-sample depths that makes it a mixed pixel."""
     flying_keep: float = 0.35
     """Fraction of mixed pixels that survive the driver's edge filter (the rest read 0)."""
+    min_amplitude: float = 0.015
+    """Return amplitude ``reflectance cos(theta) / z^2`` (z in m) below which the dropout
+    probability rises linearly to 1 at 0 (dark, far or oblique surfaces)."""
     min_range_m: float = 0.5
     max_range_m: float = 4.5
     unit_m: float = 0.001
@@ -84,7 +88,9 @@ def measure_depth(z_m: np.ndarray, incidence_rad: np.ndarray, reflectance: np.nd
     mixed = measured & (spread > noise.edge_jump_m)
     fade = np.clip((np.rad2deg(mean_theta) - noise.fade_deg)
                    / (noise.grazing_deg - noise.fade_deg), 0.0, 1.0)
-    measured &= rng.random(measured.shape) >= fade
+    weak = np.clip(1.0 - weight_sum / (returns.sum(axis=2) * noise.min_amplitude + 1e-12),
+                   0.0, 1.0)
+    measured &= rng.random(measured.shape) >= np.maximum(fade, weak)
     measured &= ~mixed | (rng.random(mixed.shape) < noise.flying_keep)
     measured &= rng.random(measured.shape) >= noise.dropout_rate
     depth = np.where(measured, mixed_z, 0.0)

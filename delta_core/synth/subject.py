@@ -1,7 +1,7 @@
 """A random synthetic subject: a body of the model's shape space plus personal surface detail.
 
 Real people are not in any PCA space. Two kinds of detail beyond it are added along the rest
-surface normals of the fine mesh: a smooth random field (a sum of plane waves of 4-15 cm
+surface normals of the fine mesh: a smooth random field (a sum of plane waves of 6-20 cm
 wavelength, peak ``fine_mm``) and a few local bulges or dents (Gaussian, 4-9 cm radius, up to
 ``local_mm``) on the torso and limbs, both damped on hands, feet and the head.
 """
@@ -44,7 +44,7 @@ def surface_detail(rest: np.ndarray, normals: np.ndarray, damping: np.ndarray,
     them per vertex, bulges are centred at vertices drawn from ``bulge_sites`` (indices)."""
     direction = rng.normal(size=(spec.n_waves, 3))
     direction /= np.linalg.norm(direction, axis=1, keepdims=True)
-    wavenumber = 2 * np.pi / rng.uniform(0.04, 0.15, spec.n_waves)
+    wavenumber = 2 * np.pi / rng.uniform(0.06, 0.2, spec.n_waves)
     phase = rng.uniform(0, 2 * np.pi, spec.n_waves)
     field = np.sin(rest @ (direction * wavenumber[:, None]).T + phase).sum(axis=1)
     field *= spec.fine_mm * 1e-3 / np.abs(field).max()

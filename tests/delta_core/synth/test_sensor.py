@@ -74,3 +74,12 @@ def test_ideal_depth_is_exact_up_to_quantisation():
 def test_same_seed_same_noise():
     assert np.array_equal(_plane(2.0, 10.0, seed=3), _plane(2.0, 10.0, seed=3))
     assert not np.array_equal(_plane(2.0, 10.0, seed=3), _plane(2.0, 10.0, seed=4))
+
+
+def test_weak_returns_from_dark_far_surfaces_drop_out():
+    shape = (200, 200, 1)
+    z, theta = np.full(shape, 4.2), np.zeros(shape)
+    dark = measure_depth(z, theta, np.full(shape, 0.15), np.random.default_rng(0))
+    bright = measure_depth(z, theta, np.full(shape, 0.9), np.random.default_rng(0))
+    assert (dark == 0).mean() > 0.3
+    assert (bright == 0).mean() < 0.01
