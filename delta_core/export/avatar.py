@@ -13,7 +13,7 @@ import numpy as np
 
 from delta_core.errors import DeltaError
 from delta_core.export.from_model import LODS, animation_from_poses, rigged_mesh_from_model
-from delta_core.export.gltf import TEXTURE_SIZES, write_glb
+from delta_core.export.gltf import write_glb
 from delta_core.export.images import resized_colour, resized_normal_map
 from delta_core.export.measurements import measurements
 from delta_core.export.normal_map import normal_map_from_displacement, uv_scale
@@ -22,6 +22,7 @@ from delta_core.export.ply import write_ply
 from delta_core.model import DeltaModel
 
 FORMATS = ("glb", "obj", "ply")
+TEXTURE_SIZES = (512, 1024, 2048)
 NAMED_POSES = ("a-pose", "t-pose")
 
 

@@ -24,7 +24,6 @@ from delta_core.export.tangents import vertex_normals, vertex_tangents
 
 ROUGHNESS = 0.8
 INFLUENCES = 4
-TEXTURE_SIZES = (512, 1024, 2048)
 
 
 def write_glb(mesh: RiggedMesh, *, animation: Animation | None = None,
@@ -209,6 +208,8 @@ class _Builder:
         self.images: list[gl.Image] = []
         self.textures: list[gl.Texture] = []
         self.materials: list[gl.Material] = []
+        self.samplers = [gl.Sampler(magFilter=gl.LINEAR, minFilter=gl.LINEAR_MIPMAP_LINEAR,
+                                    wrapS=gl.REPEAT, wrapT=gl.REPEAT)]
 
     def view(self, data: bytes, target: int | None = None) -> int:
         self.blob.extend(b"\0" * (-len(self.blob) % 4))
@@ -231,9 +232,6 @@ class _Builder:
         return len(self.accessors) - 1
 
     def texture(self, image: np.ndarray, name: str) -> int:
-        if not self.textures:
-            self.samplers = [gl.Sampler(magFilter=gl.LINEAR, minFilter=gl.LINEAR_MIPMAP_LINEAR,
-                                        wrapS=gl.REPEAT, wrapT=gl.REPEAT)]
         self.images.append(gl.Image(name=name, mimeType="image/png",
                                     bufferView=self.view(png_bytes(image))))
         self.textures.append(gl.Texture(name=name, sampler=0, source=len(self.images) - 1))
