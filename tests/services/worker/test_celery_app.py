@@ -1,0 +1,23 @@
+import pytest
+
+from services.settings import ServiceSettings
+from services.worker.celery_app import QUEUES, create_celery, stage_signature
+
+pytestmark = pytest.mark.unit
+
+
+def test_each_stage_reaches_its_own_queue_only(tmp_path):
+    celery = create_celery(ServiceSettings(data_dir=tmp_path))
+    bindings = {(q.exchange.name, q.routing_key) for q in celery.amqp.queues.values()}
+    assert bindings == {(q, q) for q in QUEUES}
+    sig = stage_signature(celery, "stage2", "job1")
+    assert sig.options["queue"] == "stage2" and sig.args == ("job1",) and sig.immutable
+    assert celery.conf.task_acks_late and celery.conf.task_reject_on_worker_lost
+
+
+def test_redis_broker_gets_the_visibility_timeout(tmp_path):
+    celery = create_celery(ServiceSettings(data_dir=tmp_path, broker_url="redis://h:1/0",
+                                           visibility_timeout_s=42))
+    assert celery.conf.broker_transport_options == {"visibility_timeout": 42}
+    local = create_celery(ServiceSettings(data_dir=tmp_path))
+    assert "visibility_timeout" not in (local.conf.broker_transport_options or {})
