@@ -76,14 +76,15 @@ def main() -> None:
     model = load_model(args.sex)
     stamps: list[float] = []
     with tempfile.TemporaryDirectory() as tmp:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         root = generate(Path(tmp) / "rec", spec, model,
                         progress=lambda done, total: stamps.append(time.perf_counter()))
-        total = time.perf_counter() - t0
+        total, cpu = time.perf_counter() - t0, time.process_time() - c0
         per_frame = (stamps[-1] - stamps[0]) / max(len(stamps) - 1, 1)
         print(f"synth {args.motion} x{args.frames} colour {w}x{h} "
               f"{'clean' if args.clean else 'noisy'}: total {total:.1f} s, set-up + first "
-              f"frame {stamps[0] - t0:.1f} s, {per_frame:.2f} s/frame after")
+              f"frame {stamps[0] - t0:.1f} s, {per_frame:.2f} s/frame after; CPU {cpu:.1f} s "
+              f"(all threads)")
         median, p95, share = realism(root)
         print(f"foreground points to the true surface: median {median:.2f} mm, p95 {p95:.2f} "
               f"mm; body pixels measured {100 * share:.1f} %")
