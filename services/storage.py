@@ -7,6 +7,7 @@ leaves a half-written object under the final key.
 
 from __future__ import annotations
 
+import builtins
 import os
 import shutil
 import tempfile
@@ -34,7 +35,7 @@ class ObjectStore(Protocol):
     def exists(self, key: str) -> bool: ...
     def delete_prefix(self, prefix: str) -> int: ...
     def list(self, prefix: str) -> Iterator[str]: ...
-    def check(self) -> list[str]: ...
+    def check(self) -> builtins.list[str]: ...
 
 
 class LocalStore:
@@ -82,7 +83,7 @@ class LocalStore:
             self.path(key).unlink(missing_ok=True)
         return len(keys)
 
-    def check(self) -> list[str]:
+    def check(self) -> builtins.list[str]:
         try:
             self.root.mkdir(parents=True, exist_ok=True)
             with tempfile.NamedTemporaryFile(dir=self.root, prefix=".upload-probe-"):
@@ -140,7 +141,7 @@ class S3Store:
         return self.client.generate_presigned_url(
             "get_object", Params={"Bucket": self.bucket, "Key": self._k(key)}, ExpiresIn=seconds)
 
-    def check(self) -> list[str]:
+    def check(self) -> builtins.list[str]:
         try:
             self.client.head_bucket(Bucket=self.bucket)
         except Exception as exc:  # any transport or auth failure makes us unready

@@ -4,7 +4,7 @@ the Celery sender, and the caller's API key checked for a scope and its rate lim
 from __future__ import annotations
 
 import time
-from collections.abc import AsyncIterator, Callable
+from collections.abc import AsyncIterator, Awaitable, Callable
 from typing import Annotated
 
 from celery import Celery
@@ -58,7 +58,8 @@ class KeyCache:
     key stops working within ``ttl_s``."""
 
     def __init__(self, ttl_s: float = 5.0):
-        self.ttl_s, self._keys = ttl_s, {}
+        self.ttl_s = ttl_s
+        self._keys: dict[str, tuple[ApiKey | None, float]] = {}
 
     async def get(self, factory, presented: str) -> ApiKey | None:
         now = time.monotonic()
@@ -77,7 +78,7 @@ class KeyCache:
             return verify_key(db, presented)
 
 
-def require(*scopes: str) -> Callable[..., ApiKey]:
+def require(*scopes: str) -> Callable[..., Awaitable[ApiKey]]:
     """A dependency admitting a live key holding any of ``scopes`` (``admin`` holds all).
 
     Async: a cached key costs no thread hop and no database read."""

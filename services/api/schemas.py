@@ -58,11 +58,12 @@ class JobPublic(BaseModel):
         stages = {k: StagePublic(**{f: v for f, v in rec.items() if f in StagePublic.model_fields})
                   for k, rec in (job.stages or {}).items()}
         done = sum(1.0 if s.state == "done" else s.progress for s in stages.values())
-        return cls(id=job.id, session_id=job.session_id, state=job.state,
-                   current_stage=job.current_stage, progress=round(done / len(PIPELINE), 4),
-                   stages=stages, error=job.error, attempts=job.attempts,
-                   avatar_id=job.avatar_id, created_at=job.created_at,
-                   updated_at=job.updated_at, finished_at=job.finished_at)
+        return cls.model_validate({
+            "id": job.id, "session_id": job.session_id, "state": job.state,
+            "current_stage": job.current_stage, "progress": round(done / len(PIPELINE), 4),
+            "stages": stages, "error": job.error, "attempts": job.attempts,
+            "avatar_id": job.avatar_id, "created_at": job.created_at,
+            "updated_at": job.updated_at, "finished_at": job.finished_at})
 
 
 class JobList(BaseModel):

@@ -44,7 +44,7 @@ def list_jobs(db: DbDep, _: ReadKey,
         where.append(Job.state == state)
     if session_id:
         where.append(Job.session_id == session_id)
-    total = db.scalar(select(func.count()).select_from(Job).where(*where))
+    total = db.scalar(select(func.count()).select_from(Job).where(*where)) or 0
     rows = db.scalars(select(Job).where(*where).order_by(Job.created_at.desc(), Job.id)
                       .limit(limit).offset(offset))
     return JobList(items=[JobPublic.of(j) for j in rows], total=total, limit=limit,

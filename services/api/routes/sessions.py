@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import tempfile
 from pathlib import Path
+from typing import cast
 
 from fastapi import APIRouter, HTTPException, Request, status
-from sqlalchemy import select, update
+from sqlalchemy import CursorResult, select, update
 from starlette.requests import ClientDisconnect
 
 from services.api.deps import CeleryDep, DbDep, ReadKey, SettingsDep, StorageDep, UploadKey
@@ -108,9 +109,9 @@ def finalise(session_id: str, db: DbDep, store: StorageDep, celery: CeleryDep,
     if session.state != "uploaded" or not session.recording_key:
         raise HTTPException(status.HTTP_409_CONFLICT, "no complete recording uploaded yet")
     validate_stored(store, session.recording_key)
-    claimed = db.execute(update(ScanSession).where(
+    claimed = cast(CursorResult, db.execute(update(ScanSession).where(
         ScanSession.id == session.id, ScanSession.state == "uploaded",
-        ScanSession.recording_key == session.recording_key).values(state="finalised"))
+        ScanSession.recording_key == session.recording_key).values(state="finalised")))
     if claimed.rowcount != 1:  # finalised or re-uploaded by a concurrent request meanwhile
         db.rollback()
         raise HTTPException(status.HTTP_409_CONFLICT, "the session changed while its recording "
