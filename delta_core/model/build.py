@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import jax
+import jax.numpy as jnp
 import numpy as np
 from scipy import sparse
 
@@ -248,9 +250,10 @@ def embed(points: np.ndarray, verts: np.ndarray,
     import open3d as o3d
 
     scene = o3d.t.geometry.RaycastingScene()
-    scene.add_triangles(o3d.core.Tensor(verts.astype(np.float32)),
-                        o3d.core.Tensor(faces.astype(np.uint32)))
-    hit = scene.compute_closest_points(o3d.core.Tensor(points.astype(np.float32)))
+    tensor = o3d.core.Tensor
+    scene.add_triangles(tensor(verts.astype(np.float32)),  # type: ignore[call-overload]
+                        tensor(faces.astype(np.uint32)))  # type: ignore[call-overload]
+    hit = scene.compute_closest_points(tensor(points.astype(np.float32)))  # type: ignore[call-overload]
     tri = faces[hit["primitive_ids"].numpy().astype(np.int64)]
     uv = hit["primitive_uvs"].numpy().astype(np.float64)
     # refine the barycentrics in float64 by projecting onto the found triangle's plane
@@ -270,6 +273,14 @@ def _barycentric(p, a, b, c):
     v = (d11 * d20 - d01 * d21) / den
     w = (d00 * d21 - d01 * d20) / den
     return np.stack([1 - v - w, v, w], axis=1)
+
+
+def _f32(a: np.ndarray) -> jax.Array:
+    return jnp.asarray(a, jnp.float32)
+
+
+def _i32(a: np.ndarray) -> jax.Array:
+    return jnp.asarray(a, jnp.int32)
 
 
 def _mapper(idx: np.ndarray, bary: np.ndarray):
@@ -401,20 +412,19 @@ def build_model(sources, sex: str, pose_prior, config: BuildConfig = BuildConfig
     def mm(a: np.ndarray, b: np.ndarray) -> float:
         return float(np.linalg.norm(a - b, axis=-1).mean() * 1000.0)
 
-    f32 = np.float32
     fine = BodyModel(
-        template=rest.astype(f32), shape_dirs=shape_dirs.astype(f32), shape_std=sigma.astype(f32),
-        head_dirs=head_dirs.astype(f32), head_std=head_sigma.astype(f32),
-        faces=sources.faces.astype(np.int32), skin_weights=skin.astype(f32),
-        joint_regressor=fine_reg.astype(f32), parents=parents)
+        template=_f32(rest), shape_dirs=_f32(shape_dirs), shape_std=_f32(sigma),
+        head_dirs=_f32(head_dirs), head_std=_f32(head_sigma),
+        faces=_i32(sources.faces), skin_weights=_f32(skin),
+        joint_regressor=_f32(fine_reg), parents=parents)
     coarse = BodyModel(
-        template=to_coarse(rest).astype(f32),
-        shape_dirs=to_coarse(shape_dirs[..., :COARSE_COMPONENTS]).astype(f32),
-        shape_std=sigma[:COARSE_COMPONENTS].astype(f32),
-        head_dirs=to_coarse(head_dirs).astype(f32), head_std=head_sigma.astype(f32),
-        faces=c_faces.astype(np.int32),
-        skin_weights=(c_skin / c_skin.sum(1, keepdims=True)).astype(f32),
-        joint_regressor=coarse_reg.astype(f32), parents=parents)
+        template=_f32(to_coarse(rest)),
+        shape_dirs=_f32(to_coarse(shape_dirs[..., :COARSE_COMPONENTS])),
+        shape_std=_f32(sigma[:COARSE_COMPONENTS]),
+        head_dirs=_f32(to_coarse(head_dirs)), head_std=_f32(head_sigma),
+        faces=_i32(c_faces),
+        skin_weights=_f32(c_skin / c_skin.sum(1, keepdims=True)),
+        joint_regressor=_f32(coarse_reg), parents=parents)
     meta = StaticDict(
         sex=sex, seed=config.seed, n_train=config.n_train, n_test=config.n_test,
         n_head=config.n_head, n_targets=len(names), n_head_targets=len(head_names),
@@ -429,7 +439,7 @@ def build_model(sources, sex: str, pose_prior, config: BuildConfig = BuildConfig
         heldout_coarse_joint_error_mm=round(mm(j_coarse, j_fine), 3),
         height_m=round(float(rest[:, 1].max() - rest[:, 1].min()), 4),
     )
-    return DeltaModel(fine=fine, coarse=coarse, coarse_idx=c_idx, coarse_bary=c_bary.astype(f32),
-                      uvs=sources.uvs.astype(f32), uv_faces=sources.uv_faces.astype(np.int32),
-                      head_mask=head_mask, pose_prior=pose_prior, sex=sex,
+    return DeltaModel(fine=fine, coarse=coarse, coarse_idx=_i32(c_idx), coarse_bary=_f32(c_bary),
+                      uvs=_f32(sources.uvs), uv_faces=_i32(sources.uv_faces),
+                      head_mask=jnp.asarray(head_mask), pose_prior=pose_prior, sex=sex,
                       joint_names=joint_names, meta=meta)
