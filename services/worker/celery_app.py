@@ -14,6 +14,9 @@ from services.settings import ServiceSettings
 from services.worker.settings import WorkerSettings
 
 QUEUES = ("stage1", "stage2", "stage3", "export")
+#: The gateway gives up publishing after about a second: its caller gets a 503 instead.
+GATEWAY_RETRY = {"max_retries": 2, "interval_start": 0.2, "interval_step": 0.3,
+                 "interval_max": 0.5}
 
 
 def create_celery(settings: ServiceSettings | None = None) -> Celery:
@@ -38,6 +41,9 @@ def create_celery(settings: ServiceSettings | None = None) -> Celery:
         accept_content=["json"],
         broker_connection_retry_on_startup=True,
         broker_connection_max_retries=None,
+        # a worker publishing the next stage of a chain rides out a broker restart (~1 min)
+        task_publish_retry_policy={"max_retries": 30, "interval_start": 0.5,
+                                   "interval_step": 0.5, "interval_max": 2.0},
     )
     if settings.broker_url.startswith(("redis://", "rediss://")):
         celery.conf.broker_transport_options = {"visibility_timeout": settings.visibility_timeout_s}
@@ -53,4 +59,5 @@ def send_job(celery: Celery, job_id: str, stages: list[str]) -> None:
     """Queue ``stages`` of a job as one chain: each stage starts when the one before is done."""
     from celery import chain
 
-    chain(*(stage_signature(celery, s, job_id) for s in stages)).apply_async()
+    chain(*(stage_signature(celery, s, job_id) for s in stages)).apply_async(
+        retry_policy=GATEWAY_RETRY)
