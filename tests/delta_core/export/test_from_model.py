@@ -53,8 +53,8 @@ def core_posed(body, mesh, theta, trans, weights=None):
     if weights is not None:
         body = dataclasses.replace(body, skin_weights=weights)
     offset = np.asarray(mesh.extras["offset_m"])
-    rest = mesh.vertices.astype(np.float64) - offset
-    verts, _ = pose_vertices(body, rest, theta, trans)
+    rest = (mesh.vertices.astype(np.float64) - offset).astype(np.float32)
+    verts, _ = pose_vertices(body, rest, np.float32(theta), np.float32(trans))
     return np.asarray(verts, np.float64) + offset
 
 
