@@ -7,6 +7,7 @@ mutated in place, so that SQLAlchemy sees the change.
 
 from __future__ import annotations
 
+from datetime import datetime
 from typing import Any
 
 from services.models import FINAL_JOB_STATES, Job, utcnow
@@ -30,13 +31,29 @@ def remaining_stages(job: Job) -> list[str]:
 
 
 def start_stage(job: Job, stage: str) -> None:
+    now = utcnow().isoformat()
     job.state, job.current_stage = "running", stage
-    _set_stage(job, stage, state="running", progress=0.0, message="",
-               started_at=utcnow().isoformat(), finished_at=None, seconds=None)
+    _set_stage(job, stage, state="running", progress=0.0, message="", started_at=now,
+               heartbeat=now, finished_at=None, seconds=None)
+
+
+def heartbeat(job: Job, stage: str) -> None:
+    """The worker running ``stage`` is alive (see ``stage_alive``)."""
+    _set_stage(job, stage, heartbeat=utcnow().isoformat())
+
+
+def stage_alive(job: Job, stage: str, stale_s: float) -> bool:
+    """``stage`` runs on a worker that gave a heartbeat less than ``stale_s`` seconds ago."""
+    record = (job.stages or {}).get(stage, {})
+    if record.get("state") != "running" or not record.get("heartbeat"):
+        return False
+    age = utcnow() - datetime.fromisoformat(record["heartbeat"])
+    return age.total_seconds() < stale_s
 
 
 def report_progress(job: Job, stage: str, fraction: float, message: str) -> None:
-    _set_stage(job, stage, progress=min(max(float(fraction), 0.0), 1.0), message=message)
+    _set_stage(job, stage, progress=min(max(float(fraction), 0.0), 1.0), message=message,
+               heartbeat=utcnow().isoformat())
 
 
 def finish_stage(job: Job, stage: str, seconds: float, stats: dict[str, Any]) -> None:

@@ -10,7 +10,10 @@ from __future__ import annotations
 
 import logging
 import tempfile
+import threading
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
@@ -34,6 +37,9 @@ TRANSIENT = (ConnectionError, TimeoutError, EndpointConnectionError, ConnectTime
              OperationalError)
 MAX_RETRIES = 5
 PROGRESS_EVERY_S = 0.5
+#: A running stage's worker writes a heartbeat this often; one silent for STALE_S is dead.
+HEARTBEAT_S = 5.0
+STALE_S = 20.0
 
 
 class JobCancelled(Exception):
@@ -73,9 +79,35 @@ def _progress_reporter(ctx: WorkerContext, job_id: str, stage: str):
     return report
 
 
-def _begin(ctx: WorkerContext, job_id: str, stage: str) -> tuple[str, str | None] | None:
+@contextmanager
+def _heartbeat(ctx: WorkerContext, job_id: str, stage: str) -> Iterator[None]:
+    """Beat every ``HEARTBEAT_S`` while the block runs, from a thread: the stage itself may
+    report no progress for a long while."""
+    stop = threading.Event()
+
+    def beat() -> None:
+        while not stop.wait(HEARTBEAT_S):
+            try:
+                with transaction(ctx.db) as db:
+                    job = db.get(Job, job_id)
+                    if job is not None and job.current_stage == stage:
+                        jobs.heartbeat(job, stage)
+            except OperationalError as exc:  # a locked or unreachable database: next beat
+                log.warning("heartbeat of job %s failed: %s", job_id, exc)
+
+    thread = threading.Thread(target=beat, name=f"heartbeat-{job_id}", daemon=True)
+    thread.start()
+    try:
+        yield
+    finally:
+        stop.set()
+        thread.join()
+
+
+def _begin(task, ctx: WorkerContext, job_id: str, stage: str) -> tuple[str, str | None] | None:
     """Mark ``stage`` running and return the recording key and sex; None when the stage is
-    already done; ``Ignore`` (the chain stops) when the job is final or gone."""
+    already done; ``Ignore`` (the chain stops) when the job is final or gone; a later retry
+    while another live worker runs the stage (a message delivered twice)."""
     with transaction(ctx.db) as db:
         job = db.get(Job, job_id)
         if job is None or job.state in FINAL_JOB_STATES:
@@ -83,6 +115,8 @@ def _begin(ctx: WorkerContext, job_id: str, stage: str) -> tuple[str, str | None
             raise Ignore()
         if jobs.stage_done(job, stage):
             return None
+        if jobs.stage_alive(job, stage, STALE_S):
+            raise task.retry(countdown=STALE_S, max_retries=None)
         session = db.get(ScanSession, job.session_id)
         jobs.start_stage(job, stage)
         return session.recording_key, session.subject_sex
@@ -142,12 +176,13 @@ def _fail(ctx: WorkerContext, job_id: str, stage: str, message: str) -> None:
 def run_stage_task(task, job_id: str, stage: str) -> None:
     """The body of every stage task."""
     ctx = context()
-    begun = _begin(ctx, job_id, stage)
+    begun = _begin(task, ctx, job_id, stage)
     if begun is None:
         return
     t0 = time.monotonic()
     try:
-        stats = _run_stage(ctx, job_id, stage, *begun)
+        with _heartbeat(ctx, job_id, stage):
+            stats = _run_stage(ctx, job_id, stage, *begun)
     except JobCancelled:
         raise Ignore() from None
     except DeltaError as exc:

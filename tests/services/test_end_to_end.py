@@ -218,7 +218,7 @@ def _wait_ready(base: str, timeout_s: float = 30) -> None:
 def test_worker_killed_mid_stage_job_still_completes(service_env, tmp_path, recording_tar,
                                                      redis_server):
     service_env.update(DELTA_BROKER_URL=redis_server.url, DELTA_EMBEDDED_WORKER="false",
-                       DELTA_VISIBILITY_TIMEOUT_S="10")
+                       DELTA_VISIBILITY_TIMEOUT_S="30")  # > the stale-heartbeat retry delay
     svc = Service(service_env, tmp_path / "svc")
     try:
         svc.serve()
