@@ -3,8 +3,8 @@
 Every texel is mapped to the rest-pose surface point it covers (by casting rays at the UV
 layout, so any layout works) and painted by where that point is on the body: skin of a random
 tone, tight top and shorts, hair, and small high-contrast "body stamps" (checkers, rings,
-crosses, 3-5 cm) like the ink stamps on the subjects of Bogo et al. 2015. The image is linear
-albedo in [0, 1], ``(T, T, 3)``, row 0 at v = 1 (OpenGL uv, v up).
+crosses, stripes, 3-6 cm) like the ink stamps on the subjects of Bogo et al. 2015. The image
+is linear albedo in [0, 1], ``(T, T, 3)``, row 0 at v = 1 (OpenGL uv, v up).
 """
 
 from __future__ import annotations
@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.ndimage import distance_transform_edt
 
 from delta_core.synth.render import TriMesh, cast, interpolate
 
@@ -124,8 +125,10 @@ def paint(surface: TexelSurface, rest_joints: np.ndarray, joint_names: tuple[str
     # skin with slow tone variation
     wobble = 1.0 + 0.05 * np.sin(p[..., 0] * 17.0 + 1.3) * np.sin(y * 11.0 + p[..., 2] * 13.0)
     image = outfit.skin[None, None, :] * wobble[..., None]
-    top = _bone_mask(bone, joint_names, TORSO_BONES) & (y > hips_y + outfit.top_hem_m) & (
-        y < neck_y - 0.06)
+    arm_x = 0.5 * (abs(joint["LeftArm"][0]) + abs(joint["RightArm"][0]))  # shoulder heads
+    top = (_bone_mask(bone, joint_names, TORSO_BONES + ("LeftArm", "RightArm"))
+           & (y > hips_y + outfit.top_hem_m) & (y < neck_y - 0.06)
+           & (np.abs(p[..., 0] - joint["Hips"][0]) < arm_x))
     bottom = _bone_mask(bone, joint_names, PELVIS_BONES) & (y <= hips_y + outfit.top_hem_m) & (
         y > hips_y - outfit.shorts_cover * (hips_y - knee_y))
     head_top = p[..., 1][valid].max()
@@ -159,5 +162,8 @@ def paint(surface: TexelSurface, rest_joints: np.ndarray, joint_names: tuple[str
             d = flat_p[near] - flat_p[centre]
             ink = _stamp_pattern(int(rng.integers(4)), d @ t1, d @ t2, radius)
             flat_img[near[ink]] = INK
-    image[~valid] = outfit.skin
+    # texels outside the layout take their nearest painted neighbour's colour, so bilinear
+    # lookups along UV seams do not bleed a foreign colour in
+    rows, cols = distance_transform_edt(~valid, return_distances=False, return_indices=True)
+    image = image[rows, cols]
     return np.clip(image, 0.0, 1.0).astype(np.float32)

@@ -5,7 +5,8 @@ from delta_core.synth.texture import INK, Outfit, paint, texel_surface
 
 pytestmark = pytest.mark.unit
 
-NAMES = ("Hips", "Spine", "LeftUpLeg", "LeftLeg", "RightLeg", "Neck", "Head")
+NAMES = ("Hips", "Spine", "LeftUpLeg", "LeftLeg", "RightLeg", "Neck", "Head", "LeftArm",
+         "RightArm")
 #: A 1 m wide, 2 m tall "body" in the x-y plane, facing +z, laid out as the whole UV square.
 N = 41
 
@@ -37,7 +38,8 @@ def test_texels_map_onto_the_surface_they_cover():
 def test_paint_dresses_the_body_and_stamps_it():
     verts, faces, uvs, weights, normals = _sheet()
     surface = texel_surface(uvs, faces, verts, normals, faces, weights, 128)
-    joints = np.array([[0.5, y, 0.0] for y in (0.9, 1.2, 0.85, 0.45, 0.45, 1.6, 1.7)])
+    joints = np.array([[0.5, y, 0.0] for y in (0.9, 1.2, 0.85, 0.45, 0.45, 1.6, 1.7, 1.5, 1.5)])
+    joints[7:, 0] = [1.0, 0.0]  # shoulders at the sheet's edges
     outfit = Outfit(skin=np.array([0.5, 0.35, 0.25]), top=np.array([0.5, 0.0, 0.0]),
                     bottom=np.array([0.0, 0.0, 0.5]), hair=np.array([0.1, 0.05, 0.0]),
                     top_hem_m=0.1, shorts_cover=0.5)
