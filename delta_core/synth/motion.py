@@ -63,16 +63,20 @@ def _arms_down(pose: _Pose, amount: float) -> None:
 
 
 def turn_walk(n: int, joint_names: tuple[str, ...], rng: np.random.Generator) -> Motion:
-    """Turn 360 degrees in place (first 60 % of the time), then walk 0.8 m towards the sensor."""
+    """Turn 360 degrees in place (first 60 % of the time), walk 0.8 m towards the sensor
+    (to 85 %), then bow so the face comes closer (the paper's Seq. 1 protocol)."""
     t = _times(n, 12000.0)
     f = t / 12000.0
-    turning = f < 0.6
-    walk = np.clip((f - 0.6) / 0.4, 0.0, 1.0)
+    walking = (f >= 0.6) & (f < 0.85)
     pose = _Pose(n, joint_names)
     pose.add(joint_names[0], 1, 2 * np.pi * np.minimum(f / 0.6, 1.0))
     _arms_down(pose, rng.uniform(0.0, 0.2))
-    _gait(pose, 2 * np.pi * 0.9 * t / 1000.0, np.where(turning, 0.0, 1.0))
-    trans = np.stack([np.zeros(n), np.zeros(n), 0.8 * walk], axis=1)
+    _gait(pose, 2 * np.pi * 0.9 * t / 1000.0, walking.astype(float))
+    bow = np.clip((f - 0.85) / 0.12, 0.0, 1.0)
+    pose.add("Spine", 0, 0.3 * bow)
+    pose.add("Spine1", 0, 0.25 * bow)
+    pose.add("Head", 0, 0.2 * bow)
+    trans = np.stack([np.zeros(n), np.zeros(n), 0.8 * np.clip((f - 0.6) / 0.25, 0.0, 1.0)], 1)
     return Motion(t, pose.theta, trans)
 
 

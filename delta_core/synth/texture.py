@@ -148,7 +148,7 @@ def paint(surface: TexelSurface, rest_joints: np.ndarray, joint_names: tuple[str
         flat_img = image.reshape(-1, 3)
         by_x = candidates[np.argsort(flat_p[candidates, 0], kind="stable")]
         xs = flat_p[by_x, 0]
-        for centre in rng.choice(candidates, size=n_stamps, replace=False):
+        for centre in rng.choice(candidates, size=min(n_stamps, candidates.size), replace=False):
             radius = rng.uniform(0.015, 0.03)
             n = flat_n[centre]
             t1 = np.cross(n, [0.0, 1.0, 0.0] if abs(n[1]) < 0.9 else [1.0, 0.0, 0.0])

@@ -7,7 +7,7 @@ pytestmark = pytest.mark.unit
 
 #: The cmu_mb bone names the motions drive, root first (as the model orders them).
 NAMES = ("Hips", "LeftUpLeg", "RightUpLeg", "Spine", "LeftLeg", "RightLeg", "LeftArm",
-         "RightArm", "LeftForeArm", "RightForeArm", "Head")
+         "RightArm", "LeftForeArm", "RightForeArm", "Spine1", "Head")
 
 
 def _yaw(motion) -> np.ndarray:
@@ -31,14 +31,16 @@ def test_static8_turns_45_degrees_per_frame_in_a_pose():
     assert not m.theta[:, 1:].any() and not m.trans.any()
 
 
-def test_turn_walk_turns_a_full_circle_then_walks_towards_the_sensor():
+def test_turn_walk_turns_a_full_circle_then_walks_towards_the_sensor_and_bows():
     m = turn_walk(60, NAMES, np.random.default_rng(0))
     yaw = _yaw(m)
     assert yaw.max() == pytest.approx(2 * np.pi, abs=0.15)
     assert np.all(np.diff(yaw[: int(60 * 0.6)]) > 0)
     assert m.trans[0, 2] == 0.0 and m.trans[-1, 2] == pytest.approx(0.8, abs=0.05)
     legs = m.theta[:, NAMES.index("LeftUpLeg"), 0]
-    assert np.abs(legs[:30]).max() == 0.0 and np.abs(legs[40:]).max() > 0.1  # walks only later
+    assert np.abs(legs[:30]).max() == 0.0 and np.abs(legs[40:50]).max() > 0.1  # walks later
+    spine = m.theta[:, NAMES.index("Spine"), 0]
+    assert spine[:50].max() == 0.0 and spine[-1] > 0.25  # bows forward at the end
 
 
 def test_partial_exit_goes_sideways_and_comes_back():
