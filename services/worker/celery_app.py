@@ -28,6 +28,7 @@ def create_celery(settings: ServiceSettings | None = None) -> Celery:
     celery.conf.update(
         # one direct exchange per queue: a task sent to a queue reaches that queue only
         task_queues=[Queue(q, Exchange(q, type="direct"), routing_key=q) for q in QUEUES],
+        task_routes={f"delta.{q}": {"queue": q} for q in QUEUES},
         task_create_missing_queues=False,
         task_default_queue="stage1",
         task_acks_late=True,

@@ -208,8 +208,7 @@ def run_stage_task(task, job_id: str, stage: str) -> None:
 
 
 def _stage_task(stage: str):
-    @shared_task(bind=True, name=f"delta.{stage}", queue=stage, acks_late=True,
-                 max_retries=MAX_RETRIES)
+    @shared_task(bind=True, name=f"delta.{stage}", acks_late=True, max_retries=MAX_RETRIES)
     def task(self, job_id: str) -> None:
         run_stage_task(self, job_id, stage)
 

@@ -209,7 +209,7 @@ def _complete(db, store, upload: Upload, path: Path) -> None:
         path.unlink(missing_ok=True)
         if isinstance(exc, HTTPException):
             raise
-        raise HTTPException(status.HTTP_422_UNPROCESSABLE_ENTITY,
+        raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT,
                             f"{exc}; the upload is dropped") from None
     upload.completed_at = utcnow()
     db.commit()
