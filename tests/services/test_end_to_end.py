@@ -126,7 +126,7 @@ def test_redis_and_s3_end_to_end(service_env, tmp_path, recording_tar, redis_ser
         svc.stop()
 
 
-def test_upload_cut_at_half_resumes_where_it_stopped(service_env, tmp_path, recording_tar):
+def test_upload_cut_at_half_resumes_after_a_gateway_restart(service_env, tmp_path, recording_tar):
     service_env["DELTA_EMBEDDED_WORKER"] = "false"
     svc = Service(service_env, tmp_path / "svc")
     try:
@@ -155,6 +155,10 @@ def test_upload_cut_at_half_resumes_where_it_stopped(service_env, tmp_path, reco
                 break
             time.sleep(0.2)
         assert offset == half
+        gateway = svc.procs[0]  # the gateway restarts in between: offsets live in the database
+        gateway.terminate()
+        gateway.wait(20)
+        svc.serve()
         uploader = tus.TusClient(svc.base + "/v1/uploads/", headers=h).uploader(
             file_path=str(recording_tar), url=url, chunk_size=len(data))
         assert uploader.offset == half  # tuspy asked the server where to go on
