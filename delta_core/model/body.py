@@ -148,14 +148,23 @@ def rest_joints(body: BodyModel, rest: jax.Array) -> jax.Array:
 
 def _global_transforms(parents: tuple[int, ...], rot: jax.Array,
                        joints: jax.Array) -> tuple[jax.Array, jax.Array]:
-    """World rotations (J,3,3) and posed joint positions (J,3) along the kinematic chain."""
-    g_rot = [rot[0]]
-    g_pos = [joints[0]]
-    for j in range(1, len(parents)):
-        p = parents[j]
-        g_rot.append(g_rot[p] @ rot[j])
-        g_pos.append(g_pos[p] + g_rot[p] @ (joints[j] - joints[p]))
-    return jnp.stack(g_rot), jnp.stack(g_pos)
+    """World rotations (J,3,3) and posed joint positions (J,3) along the kinematic chain.
+
+    Pointer jumping: each step composes every joint's transform with that of its current
+    ancestor pointer and doubles the pointer, so ``log2(depth)`` batched steps replace a
+    sequential walk over the joints (a few large ops instead of many tiny ones)."""
+    n = len(parents)
+    par = np.array([p if p >= 0 else n for p in parents])  # n: an identity sentinel
+    offsets = joints - joints[np.where(par < n, par, 0)] * (par < n)[:, None]
+    g_rot = jnp.concatenate([rot, jnp.eye(3, dtype=rot.dtype)[None]])
+    g_pos = jnp.concatenate([offsets, jnp.zeros((1, 3), joints.dtype)])
+    pointer = np.append(par, n)
+    while np.any(pointer[:n] < n):
+        r_anc = g_rot[pointer]
+        g_pos = jnp.einsum("jab,jb->ja", r_anc, g_pos) + g_pos[pointer]
+        g_rot = r_anc @ g_rot
+        pointer = pointer[pointer]
+    return g_rot[:n], g_pos[:n]
 
 
 def pose_vertices(body: BodyModel, rest: jax.Array, theta: jax.Array,
@@ -165,9 +174,11 @@ def pose_vertices(body: BodyModel, rest: jax.Array, theta: jax.Array,
     joints = rest_joints(body, rest)
     g_rot, g_pos = _global_transforms(body.parents, axis_angle_to_matrix(theta), joints)
     g_trans = g_pos - jnp.einsum("jab,jb->ja", g_rot, joints)
-    blend = body.skin_weights @ jnp.concatenate(
-        [g_rot.reshape(-1, 9), g_trans], axis=1)  # (V,12)
-    verts = jnp.einsum("vab,vb->va", blend[:, :9].reshape(-1, 3, 3), rest) + blend[:, 9:]
+    per_joint = jnp.concatenate([g_rot.reshape(-1, 9), g_trans], axis=1)  # (J,12)
+    blend = per_joint.T @ body.skin_weights.T  # (12,V); this layout is the fast one on CPU
+    x, y, z = rest[:, 0], rest[:, 1], rest[:, 2]
+    verts = jnp.stack([blend[3 * a] * x + blend[3 * a + 1] * y + blend[3 * a + 2] * z
+                       + blend[9 + a] for a in range(3)], axis=1)
     return verts + trans, g_pos + trans
 
 
