@@ -125,6 +125,19 @@ def test_ground_truth_joints_project_onto_the_person(noisy_recording):
             assert np.mean(np.asarray(near) > 0.1) > 0.9  # on the person, not the room
 
 
+def test_partial_exit_leaves_the_field_of_view_partly(female_model, small_spec, tmp_path):
+    spec = replace(small_spec, motion="partial-exit", frames=4, clean=True, texture_size=64,
+                   color_size=(64, 36))
+    root = generate(tmp_path / "exit", spec, female_model)
+    doc = json.loads((root / "ground_truth" / "frames.json").read_text())
+    inside = []
+    for frame in doc["frames"]:
+        uv = project(np.asarray(frame["joints_m"]), DEPTH_INTRINSICS)
+        inside.append(((uv >= 0) & (uv < [512, 424])).all(axis=1).mean())
+    assert inside[0] == 1.0
+    assert 0.1 < min(inside) < 0.9  # partly out of view, partly still in
+
+
 def test_same_seed_same_files(female_model, small_spec, tmp_path):
     spec = replace(small_spec, frames=1, motion="free", texture_size=128, color_size=(64, 36))
     a = generate(tmp_path / "a", spec, female_model)
