@@ -14,6 +14,8 @@ class ApiSettings(ServiceSettings):
     port: int = Field(8000, ge=1, le=65535, description="TCP port uvicorn binds.")
     cors_origins: list[str] = Field(default_factory=list, description="Allowed dashboard origins.")
     max_upload_mb: int = Field(2048, ge=1, description="Largest accepted recording, in MiB.")
+    upload_expiry_h: int = Field(
+        72, ge=1, description="Hours an incomplete resumable upload is kept.")
     rate_limit_per_s: float = Field(50.0, gt=0, description="Requests per second per API key.")
     rate_limit_burst: int = Field(500, ge=1, description="Requests a key may make at once.")
     embedded_worker: bool = Field(

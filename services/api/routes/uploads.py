@@ -1,11 +1,13 @@
 """``/v1/uploads/``: resumable uploads by the tus 1.0.0 protocol (https://tus.io/protocols/
-resumable-upload) with the creation, termination and checksum extensions.
+resumable-upload) with the creation, termination, checksum and expiration extensions.
 
 Creation needs the metadata ``session_id`` (a session that is not finalised). Bytes are
 appended to a partial file in the gateway's spool folder, chunk by chunk, never held in
 memory; a chunk whose ``Upload-Checksum`` does not match, or that was cut off while a checksum
 was announced, is discarded. When the last byte arrives the file becomes the session's
-recording in storage, or, when it is not an archive, is refused and removed.
+recording in storage, or, when it is not an archive, is refused and removed. Incomplete uploads
+expire after ``upload_expiry_h`` (410 Gone; their partial files go when the next upload is
+created).
 """
 
 from __future__ import annotations
@@ -14,9 +16,12 @@ import base64
 import binascii
 import fcntl
 import hashlib
+from datetime import datetime, timedelta
+from email.utils import format_datetime
 from pathlib import Path
 
 from fastapi import APIRouter, HTTPException, Request, Response, status
+from sqlalchemy import select
 from starlette.concurrency import run_in_threadpool
 from starlette.requests import ClientDisconnect
 
@@ -28,7 +33,7 @@ from services.api.schemas import ErrorPublic
 from services.models import Upload, utcnow
 
 TUS_VERSION = "1.0.0"
-EXTENSIONS = "creation,termination,checksum"
+EXTENSIONS = "creation,termination,checksum,expiration"
 CHECKSUMS = ("sha1", "sha256", "md5")
 CHECKSUM_MISMATCH = 460
 
@@ -64,12 +69,32 @@ def _part(settings, upload_id: str) -> Path:
     return spool_dir(settings) / f"{upload_id}.part"
 
 
-def _load(db, upload_id: str) -> Upload:
+def _expires(upload: Upload, settings) -> datetime:
+    return upload.created_at + timedelta(hours=settings.upload_expiry_h)
+
+
+def _expires_header(upload: Upload, settings) -> dict[str, str]:
+    return {"Upload-Expires": format_datetime(_expires(upload, settings), usegmt=True)}
+
+
+def _load(db, upload_id: str, settings) -> Upload:
     upload = db.get(Upload, upload_id)
     if upload is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no upload {upload_id!r}",
                             headers=_tus_headers())
+    if upload.completed_at is None and _expires(upload, settings) < utcnow():
+        raise HTTPException(status.HTTP_410_GONE, "the upload expired; start a new one",
+                            headers=_tus_headers())
     return upload
+
+
+def _purge_expired(db, settings) -> None:
+    """Drop incomplete uploads older than ``upload_expiry_h`` and their partial files."""
+    cutoff = utcnow() - timedelta(hours=settings.upload_expiry_h)
+    for upload in db.scalars(select(Upload).where(Upload.completed_at.is_(None),
+                                                  Upload.created_at < cutoff)):
+        _part(settings, upload.id).unlink(missing_ok=True)
+        db.delete(upload)
 
 
 @router.options("/", status_code=204, summary="tus: the server's capabilities.")
@@ -103,18 +128,22 @@ def create_upload(request: Request, db: DbDep, settings: SettingsDep, _: UploadK
     if session.state == "finalised":
         raise HTTPException(status.HTTP_409_CONFLICT, "the session is finalised; its recording "
                             "can no longer change")
-    upload = Upload(session_id=session.id, length=length, offset=0, meta=meta)
+    _purge_expired(db, settings)
+    upload = Upload(session_id=session.id, length=length, offset=0, meta=meta,
+                    created_at=utcnow())
     db.add(upload)
     db.commit()
     _part(settings, upload.id).touch()
     return Response(status_code=201, headers=_tus_headers(
-        Location=f"/v1/uploads/{upload.id}", **{"Upload-Offset": "0"}))
+        Location=f"/v1/uploads/{upload.id}", **{"Upload-Offset": "0"},
+        **_expires_header(upload, settings)))
 
 
 @router.head("/{upload_id}", summary="tus: how many bytes have arrived.")
-def head_upload(upload_id: str, request: Request, db: DbDep, _: UploadKey) -> Response:
+def head_upload(upload_id: str, request: Request, db: DbDep, settings: SettingsDep,
+                _: UploadKey) -> Response:
     _require_tus(request)
-    upload = _load(db, upload_id)
+    upload = _load(db, upload_id, settings)
     return Response(status_code=200, headers=_tus_headers(
         **{"Upload-Offset": str(upload.offset), "Upload-Length": str(upload.length)}))
 
@@ -143,7 +172,7 @@ async def patch_upload(upload_id: str, request: Request, db: DbDep, settings: Se
     if request.headers.get("content-type") != "application/offset+octet-stream":
         raise HTTPException(status.HTTP_415_UNSUPPORTED_MEDIA_TYPE,
                             "Content-Type must be application/offset+octet-stream")
-    upload = await run_in_threadpool(_load, db, upload_id)
+    upload = await run_in_threadpool(_load, db, upload_id, settings)
     try:
         offset = int(request.headers["upload-offset"])
     except (KeyError, ValueError):
@@ -190,7 +219,9 @@ async def patch_upload(upload_id: str, request: Request, db: DbDep, settings: Se
         await run_in_threadpool(_complete, db, store, upload, path)
     else:
         await run_in_threadpool(db.commit)
-    return Response(status_code=204, headers=_tus_headers(**{"Upload-Offset": str(end)}))
+    expiry = _expires_header(upload, settings) if end < upload.length else {}
+    return Response(status_code=204, headers=_tus_headers(**{"Upload-Offset": str(end)},
+                                                          **expiry))
 
 
 def _complete(db, store, upload: Upload, path: Path) -> None:
@@ -220,7 +251,7 @@ def _complete(db, store, upload: Upload, path: Path) -> None:
 def delete_upload(upload_id: str, request: Request, db: DbDep, settings: SettingsDep,
                   _: UploadKey) -> Response:
     _require_tus(request)
-    upload = _load(db, upload_id)
+    upload = _load(db, upload_id, settings)
     _part(settings, upload.id).unlink(missing_ok=True)
     db.delete(upload)
     db.commit()

@@ -40,7 +40,8 @@ def sid(gateway) -> str:
 def test_options_announce_the_extensions(gateway):
     r = gateway.client.options("/v1/uploads/")
     assert r.status_code == 204 and r.headers["tus-version"] == "1.0.0"
-    assert set(r.headers["tus-extension"].split(",")) == {"creation", "termination", "checksum"}
+    assert set(r.headers["tus-extension"].split(",")) == {"creation", "termination", "checksum",
+                                                          "expiration"}
     assert "sha1" in r.headers["tus-checksum-algorithm"]
 
 
@@ -105,3 +106,27 @@ def test_termination_removes_the_partial_file(gateway, sid):
     assert gw.client.delete(url, headers=gw.h(**TUS)).status_code == 204
     assert not any((gw.settings.data_dir / "uploads").glob("*.part"))
     assert gw.client.head(url, headers=gw.h(**TUS)).status_code == 404
+
+
+def test_incomplete_uploads_expire_and_are_purged(gateway, sid):
+    from datetime import timedelta
+
+    from services.db import transaction
+    from services.models import Upload
+
+    gw = gateway
+    r = _create(gw, sid, 100)
+    assert r.headers["upload-expires"].endswith("GMT")
+    url = r.headers["location"]
+    assert _patch(gw, url, 0, b"z" * 10).status_code == 204
+    upload_id = url.rsplit("/", 1)[1]
+    with transaction(gw.client.app.state.db) as db:
+        up = db.get(Upload, upload_id)
+        up.created_at = up.created_at - timedelta(hours=gw.settings.upload_expiry_h + 1)
+    r = gw.client.head(url, headers=gw.h(**TUS))
+    assert r.status_code == 410
+    assert _patch(gw, url, 10, b"z").status_code == 410
+    part = gw.settings.data_dir / "uploads" / f"{upload_id}.part"
+    assert part.exists()
+    _create(gw, sid, 100)  # creating the next upload purges expired ones
+    assert not part.exists() and gw.client.head(url, headers=gw.h(**TUS)).status_code == 404
