@@ -8,7 +8,8 @@ from collections.abc import AsyncIterator, Awaitable, Callable
 from typing import Annotated
 
 from celery import Celery
-from fastapi import Depends, Header, HTTPException, Request, status
+from fastapi import Depends, HTTPException, Request, Security, status
+from fastapi.security import APIKeyHeader, HTTPAuthorizationCredentials, HTTPBearer
 from sqlalchemy.orm import Session
 from starlette.concurrency import run_in_threadpool
 
@@ -45,12 +46,10 @@ StorageDep = Annotated[LocalStore | S3Store, Depends(get_storage)]
 CeleryDep = Annotated[Celery, Depends(get_celery)]
 
 
-def _presented_key(x_api_key: str | None, authorization: str | None) -> str | None:
-    if x_api_key:
-        return x_api_key
-    if authorization and authorization.lower().startswith("bearer "):
-        return authorization[7:].strip()
-    return None
+#: Both ways of sending a key, as OpenAPI security schemes (checked by ``require``).
+API_KEY_HEADER = APIKeyHeader(name="X-API-Key", auto_error=False,
+                              description="An API key: dk_<id>_<secret>.")
+BEARER = HTTPBearer(auto_error=False, description="The same API key as a bearer token.")
 
 
 class KeyCache:
@@ -84,9 +83,10 @@ def require(*scopes: str) -> Callable[..., Awaitable[ApiKey]]:
     Async: a cached key costs no thread hop and no database read."""
 
     async def check(request: Request,
-              x_api_key: Annotated[str | None, Header()] = None,
-              authorization: Annotated[str | None, Header()] = None) -> ApiKey:
-        presented = _presented_key(x_api_key, authorization)
+                    x_api_key: Annotated[str | None, Security(API_KEY_HEADER)] = None,
+                    bearer: Annotated[HTTPAuthorizationCredentials | None, Security(BEARER)]
+                    = None) -> ApiKey:
+        presented = x_api_key or (bearer.credentials if bearer else None)
         if not presented:
             raise HTTPException(status.HTTP_401_UNAUTHORIZED,
                                 "missing API key (send X-API-Key or Authorization: Bearer)",
