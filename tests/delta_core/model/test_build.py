@@ -159,3 +159,13 @@ def test_coarse_shape_equals_mapped_fine_shape_and_joints_agree(small_model):
         err = np.linalg.norm(np.asarray(rest_joints(m.coarse, coarse) - rest_joints(m.fine, fine)),
                              axis=1)
         assert err.mean() < 0.01
+
+
+@pytest.mark.fixtures
+def test_joint_order_matches_the_fixtures_ground_truth(sources, shared_fixtures):
+    import json
+
+    names, parents = build.bone_order(sources.rig)
+    for frames in sorted(shared_fixtures.glob("*/ground_truth/frames.json")):
+        truth = json.loads(frames.read_text())
+        assert list(names) == truth["joints"] and list(parents) == truth["parents"]
