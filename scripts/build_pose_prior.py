@@ -3,7 +3,10 @@
 For each cmu_mb joint the BVH rotations (rest = the converter's T-pose, world-aligned frames)
 are re-expressed relative to the model's rest A-pose: with ``C_j`` the smallest rotation taking
 the model's rest bone direction to the BVH rest bone direction, the model-frame local rotation
-is ``theta_j = C_parent^-1 R_j C_j`` (so the posed bone directions agree). Over every 4th frame
+is ``theta_j = C_parent^-1 R_j C_j`` (so the posed bone directions agree). ``C_j`` is applied to
+the limb bones only (``LIMBS``: where T-pose and A-pose differ); the trunk, neck, head, hip and
+clavicle bones keep ``C_j = I``, since their rest directions differ by skeleton proportions,
+not by pose, and aligning them would move the model's hip and shoulder joints. Over every 4th frame
 (30 Hz) of all clips: mean and covariance of the axis-angles of the 30 non-root joints, plus a
 variance floor, and per-component joint limits (data range, widened; wide where data are thin).
 
@@ -29,6 +32,10 @@ STRIDE = 4  # 120 Hz -> 30 Hz
 VAR_FLOOR = 0.05**2  # rad^2 added to the covariance diagonal
 LIMIT_MARGIN = 0.15  # rad beyond the data range
 LIMIT_MIN_HALF_WIDTH = 0.35  # rad around the mean, at least, where data are thin
+#: Bones whose rest direction is aligned (T-pose -> A-pose); all others keep C = I.
+LIMBS = frozenset(f"{side}{bone}" for side in ("Left", "Right") for bone in (
+    "UpLeg", "Leg", "Foot", "ToeBase", "Arm", "ForeArm", "Hand", "FingerBase", "HandFinger1"
+)) | {"LThumb", "RThumb"}
 #: bvh_max joint names -> cmu_mb names (bvh_mb uses cmu_mb names; LFingers = LeftHandFinger1).
 MAX_NAMES = {
     "LeftHip": "LeftUpLeg", "LeftKnee": "LeftLeg", "LeftAnkle": "LeftFoot",
@@ -144,7 +151,8 @@ def clip_thetas(path: Path, names, parents, heads, tails, rename) -> np.ndarray:
             best = min(kids, key=lambda k: np.linalg.norm(
                 heads[model_index[b_names[k]]] - tails[j]))
             d_bvh = offsets[best]
-        corr.append(min_rotation(tails[j] - heads[j], d_bvh))
+        corr.append(min_rotation(tails[j] - heads[j], d_bvh) if name in LIMBS
+                    else Rotation.identity())
     start = 1 if np.allclose(motion[0, 3:], 0.0, atol=1e-6) else 0
     sel = np.arange(start, motion.shape[0], STRIDE)
     out = np.zeros((len(sel), len(names), 3))
