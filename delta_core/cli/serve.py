@@ -7,6 +7,7 @@ gateway and stops with it, so one command runs the whole service on one machine.
 from __future__ import annotations
 
 import argparse
+import time
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -15,12 +16,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--port", type=int, help="port to bind (default DELTA_PORT or 8000)")
     p.add_argument("--no-worker", action="store_true",
                    help="do not start a worker beside the gateway (workers run elsewhere)")
+    p.add_argument("--demo", action="store_true",
+                   help="once up, send a delta synth recording through the service and print "
+                        "where its avatar can be downloaded")
     p.set_defaults(func=_run)
 
 
 def _run(args: argparse.Namespace) -> int:
     import subprocess
     import sys
+    import threading
 
     import uvicorn
     from pydantic import ValidationError
@@ -41,6 +46,9 @@ def _run(args: argparse.Namespace) -> int:
                                   preexec_fn=_die_with_parent)
     print(f"delta: serving on http://{host}:{port} (storage {settings.storage_url}, "
           f"{'one embedded worker' if worker else 'no worker here'})", flush=True)
+    if args.demo:
+        threading.Thread(target=_demo, args=(f"http://{host}:{port}", settings),
+                         daemon=True).start()
     try:  # uvicorn re-raises SIGTERM/SIGINT after its shutdown: _die_with_parent covers that
         uvicorn.run(create_app(settings), host=host, port=port, log_level="info")
     finally:
@@ -51,6 +59,23 @@ def _run(args: argparse.Namespace) -> int:
             except subprocess.TimeoutExpired:
                 worker.kill()
     return 0
+
+
+def _demo(base: str, settings) -> None:
+    import httpx
+
+    from services.demo import run_demo
+
+    for _ in range(300):  # until the gateway answers
+        try:
+            if httpx.get(base + "/healthz").status_code == 200:
+                break
+        except httpx.HTTPError:
+            time.sleep(0.2)
+    try:
+        run_demo(base, settings, say=lambda line: print(line, flush=True))
+    except Exception as exc:  # the demo is a show: say what went wrong, keep serving
+        print(f"demo: failed: {type(exc).__name__}: {exc}", flush=True)
 
 
 def _die_with_parent() -> None:

@@ -218,8 +218,17 @@ class Service:
 
 @pytest.fixture()
 def service_env(tmp_path: Path) -> dict[str, str]:
+    """Environment of service processes whose state is in ``tmp_path``; the body-model assets
+    and model files are linked from this machine's data folder (what ``delta setup`` made)."""
+    from delta_core.settings import CoreSettings
+
+    real, data = CoreSettings(), tmp_path / "data"
+    data.mkdir()
+    for name in ("assets", "models"):
+        if (real.data_dir / name).exists():
+            (data / name).symlink_to(real.data_dir / name)
     env = dict(os.environ)
     env.update(DELTA_ENV="test", DELTA_SECRET_KEY="test-secret-not-default",
-               DELTA_DATA_DIR=str(tmp_path / "data"), PYTHONUNBUFFERED="1")
+               DELTA_DATA_DIR=str(data), PYTHONUNBUFFERED="1")
     env.pop("DELTA_DEBUG", None)
     return env

@@ -17,6 +17,7 @@ import httpx
 import pytest
 from tusclient import client as tus
 
+from services.demo import SYNTH_ARGS
 from tests.services.conftest import Service
 
 pytestmark = [pytest.mark.integration, pytest.mark.slow]
@@ -34,12 +35,12 @@ def _recording(tmp_path: Path, recording_tar: Path) -> Path:
     if not HAS_PIPELINE:
         return recording_tar
     fixture = SHARED / "fixtures" / "static8-m101"
-    if not fixture.is_dir():
-        fixture = tmp_path / "synth"
-        subprocess.run([sys.executable, "-m", "delta_core", "synth", "--motion", "static8",
-                        "--frames", "8", "--color-size", "480x270", str(fixture)], check=True,
-                       timeout=600)
-    return pack_recording(fixture, tmp_path / "recording.tar.zst")
+    if fixture.is_dir():
+        return pack_recording(fixture, tmp_path / "recording.tar.zst")
+    archive = tmp_path / "synth.tar.zst"
+    subprocess.run([sys.executable, "-m", "delta_core", "synth", *SYNTH_ARGS, str(archive)],
+                   check=True, timeout=600)
+    return archive
 
 
 def tus_upload(base: str, key: str, session_id: str, path: Path, chunk: int) -> str:
