@@ -8,8 +8,10 @@ from typing import cast
 
 from fastapi import APIRouter, HTTPException, Request, status
 from sqlalchemy import CursorResult, select, update
+from starlette.concurrency import run_in_threadpool
 from starlette.requests import ClientDisconnect
 
+from services import jobs
 from services.api.deps import CeleryDep, DbDep, ReadKey, SettingsDep, StorageDep, UploadKey
 from services.api.recordings import spool_dir, store_recording, validate_stored
 from services.api.schemas import ErrorPublic, JobPublic, SessionCreate, SessionPublic
@@ -34,7 +36,7 @@ def queue_job(db, celery, job: Job, stages: list[str]) -> None:
     try:
         send_job(celery, job.id, stages)
     except Exception as exc:  # kombu raises transport-specific errors
-        job.state, job.error = "failed", f"could not queue the job, broker unreachable: {exc}"
+        jobs.fail(job, None, f"could not queue the job, broker unreachable: {exc}")
         db.commit()
         raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE, job.error) from None
 
@@ -59,8 +61,6 @@ def get_session(session_id: str, db: DbDep, _: ReadKey) -> SessionPublic:
                        422: {"model": ErrorPublic}})
 async def put_recording(session_id: str, request: Request, db: DbDep, store: StorageDep,
                         settings: SettingsDep, _: UploadKey) -> SessionPublic:
-    from starlette.concurrency import run_in_threadpool
-
     session = load_session(db, session_id)
     if session.state == "finalised":
         raise HTTPException(status.HTTP_409_CONFLICT, "the session is finalised; its recording "
