@@ -1,6 +1,7 @@
 """Job state transitions, shared by the gateway (cancel, retry) and the workers (stages).
 
-A job runs ``PIPELINE`` in order; each name is also the Celery queue of its task. Per-stage
+A job runs its ``plan`` in order: the reconstruction stages up to a chosen one, then
+``export`` (``PIPELINE`` in full); each name is also the Celery queue of its task. Per-stage
 records live in ``Job.stages`` (see ``services.models``); the column is reassigned, never
 mutated in place, so that SQLAlchemy sees the change.
 """
@@ -15,6 +16,15 @@ from services.models import FINAL_JOB_STATES, Job, utcnow
 PIPELINE = ("stage1", "stage2", "stage3", "export")
 
 
+def plan_until(last_stage: str) -> list[str]:
+    """The reconstruction stages up to ``last_stage``, then ``export``."""
+    return [*PIPELINE[:PIPELINE.index(last_stage) + 1], "export"]
+
+
+def plan_of(job: Job) -> list[str]:
+    return list(job.plan or PIPELINE)
+
+
 def _set_stage(job: Job, stage: str, **fields: Any) -> None:
     stages = dict(job.stages or {})
     stages[stage] = {**stages.get(stage, {}), **fields}
@@ -26,8 +36,8 @@ def stage_done(job: Job, stage: str) -> bool:
 
 
 def remaining_stages(job: Job) -> list[str]:
-    """Stages not yet done, in pipeline order."""
-    return [s for s in PIPELINE if not stage_done(job, s)]
+    """Stages of the plan not yet done, in order."""
+    return [s for s in plan_of(job) if not stage_done(job, s)]
 
 
 def start_stage(job: Job, stage: str) -> None:
@@ -59,7 +69,7 @@ def report_progress(job: Job, stage: str, fraction: float, message: str) -> None
 def finish_stage(job: Job, stage: str, seconds: float, stats: dict[str, Any]) -> None:
     _set_stage(job, stage, state="done", progress=1.0, finished_at=utcnow().isoformat(),
                seconds=round(seconds, 3), stats=stats)
-    if stage == PIPELINE[-1]:
+    if stage == plan_of(job)[-1]:
         job.state, job.current_stage, job.finished_at = "succeeded", None, utcnow()
 
 

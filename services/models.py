@@ -46,7 +46,7 @@ class UTCDateTime(TypeDecorator):
 
 
 class Base(DeclarativeBase):
-    type_annotation_map = {datetime: UTCDateTime, dict[str, Any]: JSON}
+    type_annotation_map = {datetime: UTCDateTime, dict[str, Any]: JSON, list[str]: JSON}
 
 
 class ApiKey(Base):
@@ -94,12 +94,13 @@ class Upload(Base):
 
 
 class Job(Base):
-    """The reconstruction of one session: stages run in order on the workers."""
+    """The reconstruction of one session: the stages of ``plan`` run in order on the workers."""
 
     __tablename__ = "jobs"
     id: Mapped[str] = mapped_column(String(16), primary_key=True, default=new_id)
     session_id: Mapped[str] = mapped_column(ForeignKey("scan_sessions.id"), index=True)
     state: Mapped[str] = mapped_column(String(16), default="queued", index=True)
+    plan: Mapped[list[str]] = mapped_column(default=list)  # its stages, in order
     current_stage: Mapped[str | None] = mapped_column(String(16), default=None)
     stages: Mapped[dict[str, Any]] = mapped_column(default=dict)
     error: Mapped[str | None] = mapped_column(Text, default=None)

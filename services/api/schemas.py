@@ -7,7 +7,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from services.jobs import PIPELINE
+from services.jobs import plan_of
 from services.models import Job
 
 
@@ -43,6 +43,7 @@ class JobPublic(BaseModel):
     id: str
     session_id: str
     state: Literal["queued", "running", "succeeded", "failed", "cancelled"]
+    plan: list[str] = Field(description="The stages this job runs, in order.")
     current_stage: str | None
     progress: float = Field(ge=0, le=1, description="Overall, stages weighted equally.")
     stages: dict[str, StagePublic]
@@ -57,10 +58,13 @@ class JobPublic(BaseModel):
     def of(cls, job: Job) -> JobPublic:
         stages = {k: StagePublic(**{f: v for f, v in rec.items() if f in StagePublic.model_fields})
                   for k, rec in (job.stages or {}).items()}
-        done = sum(1.0 if s.state == "done" else s.progress for s in stages.values())
+        plan = plan_of(job)
+        done = sum(1.0 if s.state == "done" else s.progress
+                   for k, s in stages.items() if k in plan)
         return cls.model_validate({
             "id": job.id, "session_id": job.session_id, "state": job.state,
-            "current_stage": job.current_stage, "progress": round(done / len(PIPELINE), 4),
+            "current_stage": job.current_stage, "progress": round(done / len(plan), 4),
+            "plan": plan,
             "stages": stages, "error": job.error, "attempts": job.attempts,
             "avatar_id": job.avatar_id, "created_at": job.created_at,
             "updated_at": job.updated_at, "finished_at": job.finished_at})

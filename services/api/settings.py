@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Literal
+
 from pydantic import Field
 
 from services.settings import ServiceSettings
@@ -14,6 +16,8 @@ class ApiSettings(ServiceSettings):
     port: int = Field(8000, ge=1, le=65535, description="TCP port uvicorn binds.")
     cors_origins: list[str] = Field(default_factory=list, description="Allowed dashboard origins.")
     max_upload_mb: int = Field(2048, ge=1, description="Largest accepted recording, in MiB.")
+    until_stage: Literal["stage1", "stage2", "stage3"] = Field(
+        "stage3", description="Last reconstruction stage of new jobs (then the export).")
     upload_expiry_h: int = Field(
         72, ge=1, description="Hours an incomplete resumable upload is kept.")
     rate_limit_per_s: float = Field(50.0, gt=0, description="Requests per second per API key.")

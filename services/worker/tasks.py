@@ -8,6 +8,7 @@ I/O errors are retried with back-off; anything else fails the job as an internal
 
 from __future__ import annotations
 
+import json
 import logging
 import tempfile
 import threading
@@ -131,10 +132,11 @@ def _run_stage(ctx: WorkerContext, job_id: str, stage: str, recording_key: str,
         work = Path(tmp) / "work"
         before = download_prefix(ctx.store, prefix, work)
         report = _progress_reporter(ctx, job_id, stage)
-        if stage == "export":
-            glb = pipeline.export_avatar(work, "glb")
-            (work / "avatar.glb").write_bytes(glb)
-            stats = {"glb_bytes": len(glb)}
+        if stage == "export":  # avatar/{avatar.glb, avatar.json, poses.json}
+            paths = pipeline.write_outputs(work, work / "avatar")
+            doc = json.loads(paths["json"].read_text())
+            stats = {"glb_bytes": paths["glb"].stat().st_size,
+                     "measurements": doc.get("measurements_m", {})}
         else:
             from delta_core.io.recording import open_recording
 
@@ -156,7 +158,7 @@ def _finish(ctx: WorkerContext, job_id: str, stage: str, seconds: float, stats: 
             if avatar is None:
                 avatar = Avatar(job_id=job_id, session_id=job.session_id)
                 db.add(avatar)
-            avatar.glb_key = f"{work_prefix(job_id)}/avatar.glb"
+            avatar.glb_key = f"{work_prefix(job_id)}/avatar/avatar.glb"
             avatar.work_prefix = work_prefix(job_id)
             all_stats = {s: r.get("stats", {}) for s, r in job.stages.items()}
             avatar.stats = all_stats

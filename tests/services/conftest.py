@@ -229,6 +229,8 @@ def service_env(tmp_path: Path) -> dict[str, str]:
             (data / name).symlink_to(real.data_dir / name)
     env = dict(os.environ)
     env.update(DELTA_ENV="test", DELTA_SECRET_KEY="test-secret-not-default",
-               DELTA_DATA_DIR=str(data), PYTHONUNBUFFERED="1")
+               DELTA_DATA_DIR=str(data), PYTHONUNBUFFERED="1",
+               # the pipeline implements stage 1 so far (stages 2 and 3 raise FitError)
+               DELTA_UNTIL_STAGE="stage1")
     env.pop("DELTA_DEBUG", None)
     return env

@@ -88,15 +88,22 @@ def check_outcome(svc: Service, job: dict) -> None:
         assert "pipeline is not available" in job["error"], job["error"]
         return
     assert job["state"] == "succeeded", (job, svc.logs())
-    assert all(job["stages"][s]["state"] == "done" for s in ("stage1", "stage2", "stage3"))
+    assert all(job["stages"][s]["state"] == "done" for s in job["plan"])
+    assert job["plan"][-1] == "export" and job["progress"] == 1.0
     read = {"X-API-Key": svc.key("read")}
-    glb = httpx.get(f"{svc.base}/v1/avatars/{job['avatar_id']}.glb", headers=read,
-                    follow_redirects=True, timeout=120)
+    aid = job["avatar_id"]
+    glb = httpx.get(f"{svc.base}/v1/avatars/{aid}.glb", headers=read, follow_redirects=True,
+                    timeout=120)
     assert glb.status_code == 200 and glb.content[:4] == b"glTF"
     import pygltflib
 
     gltf = pygltflib.GLTF2.load_from_bytes(glb.content)
     assert gltf.meshes and gltf.skins
+    meta = httpx.get(f"{svc.base}/v1/avatars/{aid}", headers=read).json()
+    assert meta["measurements"], meta
+    poses = httpx.get(f"{svc.base}/v1/avatars/{aid}/poses", headers=read,
+                      follow_redirects=True).json()
+    assert len(poses["frames"]) == job["stages"]["stage1"]["stats"]["frames_used"]
 
 
 def test_embedded_default_end_to_end(service_env, tmp_path, recording_tar):

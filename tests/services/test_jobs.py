@@ -26,6 +26,19 @@ def test_stages_run_in_order_to_success():
     assert not jobs.cancel(job) and not jobs.reset_for_retry(job)
 
 
+def test_a_plan_ends_with_the_export():
+    assert jobs.plan_until("stage1") == ["stage1", "export"]
+    assert jobs.plan_until("stage3") == list(jobs.PIPELINE)
+    job = _job()
+    job.plan = jobs.plan_until("stage1")
+    jobs.start_stage(job, "stage1")
+    jobs.finish_stage(job, "stage1", 1.0, {})
+    assert job.state == "running" and jobs.remaining_stages(job) == ["export"]
+    jobs.start_stage(job, "export")
+    jobs.finish_stage(job, "export", 1.0, {})
+    assert job.state == "succeeded"
+
+
 def test_failed_job_retries_from_its_first_unfinished_stage():
     job = _job()
     jobs.start_stage(job, "stage1")

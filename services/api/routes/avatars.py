@@ -11,7 +11,7 @@ import hashlib
 import json
 import tempfile
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, HTTPException, Query, status
 from fastapi.responses import FileResponse, RedirectResponse, Response
@@ -35,9 +35,10 @@ FORMATS = {"glb": ("glb", "model/gltf-binary"), "obj.zip": ("obj", "application/
 class ExportOptions(BaseModel):
     """Export options, as query parameters; all absent: the avatar as the export stage made it."""
 
-    lod: Annotated[int | None, Field(ge=0, le=4, description="Level of detail, 0 = finest.")] \
+    lod: Annotated[Literal[1, 2] | None, Field(description="Level of detail: 1 fine, 2 coarse.")] \
         = None
-    texture_size: Annotated[int | None, Field(ge=64, le=8192, description="Texture side, px.")] \
+    texture_size: Annotated[Literal[512, 1024, 2048] | None,
+                            Field(description="Texture side in pixels (default: as fitted).")] \
         = None
     pose: Annotated[str | None, Field(pattern=r"^(a-pose|t-pose|\d+)$",
                                       description="a-pose, t-pose or a frame index.")] = None
@@ -60,7 +61,8 @@ def load_avatar(db, avatar_id: str) -> Avatar:
 def _public(avatar: Avatar) -> AvatarPublic:
     return AvatarPublic(id=avatar.id, job_id=avatar.job_id, session_id=avatar.session_id,
                         created_at=avatar.created_at, measurements=avatar.measurements,
-                        downloads={s: f"/v1/avatars/{avatar.id}.{s}" for s in FORMATS})
+                        downloads={**{s: f"/v1/avatars/{avatar.id}.{s}" for s in FORMATS},
+                                   "poses": f"/v1/avatars/{avatar.id}/poses"})
 
 
 def _export(store, avatar: Avatar, fmt: str, kwargs: dict[str, Any], key: str) -> None:
@@ -87,7 +89,11 @@ def _download(avatar_id: str, suffix: str, options: ExportOptions,
         key = f"{avatar.work_prefix}/exports/{digest[:16]}.{suffix}"
         if not store.exists(key):
             _export(store, avatar, fmt, kwargs, key)
-    filename = f"avatar-{avatar.id}.{suffix}"
+    return _send(store, key, media_type, f"avatar-{avatar.id}.{suffix}", settings)
+
+
+def _send(store, key: str, media_type: str, filename: str, settings) -> Response:
+    """Stream ``key`` from a local store; redirect to a short-lived presigned URL on S3."""
     if isinstance(store, LocalStore):
         return FileResponse(store.path(key), media_type=media_type, filename=filename)
     return RedirectResponse(store.presign(key, settings.download_ttl_s), status_code=307)
@@ -116,6 +122,18 @@ def get_avatar(avatar_id: str, db: DbDep, _: DownloadKey) -> AvatarPublic:
     return _public(load_avatar(db, avatar_id))
 
 
-@router.get("/{avatar_id}/measurements", summary="Body measurements of the avatar.")
+@router.get("/{avatar_id}/measurements", summary="Body measurements of the avatar (metres).")
 def get_measurements(avatar_id: str, db: DbDep, _: DownloadKey) -> dict[str, Any]:
     return load_avatar(db, avatar_id).measurements
+
+
+@router.get("/{avatar_id}/poses", summary="Per-frame poses: joints in depth-camera "
+            "coordinates (metres) and pose parameters.", response_class=Response,
+            responses={200: {"content": {"application/json": {}}}})
+def get_poses(avatar_id: str, db: DbDep, store: StorageDep, settings: SettingsDep,
+              _: DownloadKey) -> Response:
+    avatar = load_avatar(db, avatar_id)
+    key = f"{avatar.work_prefix}/avatar/poses.json"
+    if not store.exists(key):
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"avatar {avatar_id!r} has no poses")
+    return _send(store, key, "application/json", f"poses-{avatar.id}.json", settings)

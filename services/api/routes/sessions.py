@@ -15,7 +15,6 @@ from services import jobs
 from services.api.deps import CeleryDep, DbDep, ReadKey, SettingsDep, StorageDep, UploadKey
 from services.api.recordings import spool_dir, store_recording, validate_stored
 from services.api.schemas import ErrorPublic, JobPublic, SessionCreate, SessionPublic
-from services.jobs import PIPELINE
 from services.models import Job, ScanSession
 from services.worker.celery_app import send_job
 
@@ -100,7 +99,7 @@ async def put_recording(session_id: str, request: Request, db: DbDep, store: Sto
              responses={409: {"model": ErrorPublic}, 422: {"model": ErrorPublic},
                         503: {"model": ErrorPublic}})
 def finalise(session_id: str, db: DbDep, store: StorageDep, celery: CeleryDep,
-             _: UploadKey) -> JobPublic:
+             settings: SettingsDep, _: UploadKey) -> JobPublic:
     session = load_session(db, session_id)
     if session.state == "finalised":
         job_id = db.scalar(select(Job.id).where(Job.session_id == session.id))
@@ -116,8 +115,8 @@ def finalise(session_id: str, db: DbDep, store: StorageDep, celery: CeleryDep,
         db.rollback()
         raise HTTPException(status.HTTP_409_CONFLICT, "the session changed while its recording "
                             "was validated; try again")
-    job = Job(session_id=session.id, stages={})
+    job = Job(session_id=session.id, stages={}, plan=jobs.plan_until(settings.until_stage))
     db.add(job)
     db.commit()
-    queue_job(db, celery, job, list(PIPELINE))
+    queue_job(db, celery, job, job.plan)
     return JobPublic.of(job)

@@ -38,6 +38,16 @@ def test_metadata_measurements_and_streamed_glb(gateway):
     assert f"avatar-{aid}.glb" in glb.headers["content-disposition"]
 
 
+def test_poses_are_served_when_the_export_wrote_them(gateway):
+    gw = gateway
+    aid = _avatar(gw)
+    assert gw.client.get(f"/v1/avatars/{aid}/poses", headers=gw.h("read")).status_code == 404
+    gw.client.app.state.storage.put_file("jobs/j1/work/avatar/poses.json",
+                                         io.BytesIO(b'{"frames": [{"index": 0}]}'))
+    r = gw.client.get(f"/v1/avatars/{aid}/poses", headers=gw.h("read"))
+    assert r.status_code == 200 and r.json() == {"frames": [{"index": 0}]}
+
+
 def test_bad_export_options_and_unknown_avatars(gateway):
     gw = gateway
     aid = _avatar(gw)
