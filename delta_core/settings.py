@@ -26,6 +26,11 @@ class CoreSettings(BaseSettings):
         return self.data_dir / "assets"
 
     @property
+    def jax_cache_dir(self) -> Path:
+        """JAX's persistent compilation cache."""
+        return self.data_dir / "jax-cache"
+
+    @property
     def models_dir(self) -> Path:
         """Built Delta model files (one per sex)."""
         return self.data_dir / "models"

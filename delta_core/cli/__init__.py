@@ -28,6 +28,8 @@ COMMAND_MODULES: tuple[str, ...] = (
     "keys",
     "synth",
     "inspect",
+    "reconstruct",
+    "evaluate",
 )
 
 

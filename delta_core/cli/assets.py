@@ -9,7 +9,8 @@ from pathlib import Path
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("assets", help="fetch or locate the body-model source assets")
     cmds = p.add_subparsers(title="actions", metavar="ACTION", required=True)
-    fetch = cmds.add_parser("fetch", help="download (once), verify and unpack the anny wheel's data")
+    fetch = cmds.add_parser("fetch",
+                            help="download (once), verify and unpack the anny wheel's data")
     fetch.add_argument("--wheel", type=Path, help="use this already downloaded wheel (offline)")
     fetch.set_defaults(func=_fetch)
     path = cmds.add_parser("path", help="print where the unpacked assets are")

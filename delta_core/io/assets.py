@@ -68,7 +68,8 @@ def download_wheel(pin: WheelPin, dest: Path) -> Path:
     wheel = dest / pin.filename
     if result.returncode != 0 or not wheel.is_file():
         last = (result.stderr.strip().splitlines() or ["no output"])[-1]
-        raise AssetError(f"could not download {pin.name}=={pin.version} from the package index: {last}")
+        raise AssetError(f"could not download {pin.name}=={pin.version} from the package "
+                         f"index: {last}")
     return wheel
 
 

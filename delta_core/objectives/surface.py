@@ -1,9 +1,11 @@
 """Posed model surface points at correspondences, evaluated without posing the whole mesh.
 
-A correspondence is a triangle (three vertex ids) and barycentric weights. Only the 3·N
-vertices involved are shaped and skinned (with each vertex's strongest ``M`` skin weights), so
-the cost of a residual and of its Jacobian scales with the number of data points, not with the
-mesh resolution. Joints follow the shape linearly (the regressor is folded into
+A correspondence is a triangle (three vertex ids) and barycentric weights. Template, shape
+components and skin weights are interpolated at the point once per correspondence round
+(outside the jit); inside, only those N points are shaped and skinned (with their ``M``
+strongest weights), so a residual and its Jacobian cost O(N), not O(mesh). At a vertex this is
+exact linear blend skinning; inside a triangle it blends the weights instead of the skinned
+corners, a second-order difference. Joints follow the shape linearly (the regressor is folded into
 ``joint_dirs``). Model frame as in :mod:`delta_core.model.body`; ``camera_rotation`` maps it
 into the depth camera's frame (x right, y down, z forward).
 """
@@ -40,20 +42,12 @@ class SkinnedSurface:
     joint_template: jax.Array
     joint_dirs: jax.Array
     joint_head_dirs: jax.Array
-    weight_ids: jax.Array
-    weight_vals: jax.Array
     parents: tuple[int, ...] = field(metadata=dict(static=True))
 
 
-def skinned_surface(body: BodyModel, n_shape: int, n_head: int,
-                    max_influences: int = 8) -> SkinnedSurface:
+def skinned_surface(body: BodyModel, n_shape: int, n_head: int) -> SkinnedSurface:
     """Precompute a :class:`SkinnedSurface` using the first ``n_shape`` body and ``n_head``
     head components (numpy, once per model and resolution; keeps the body's float dtype)."""
-    w = np.asarray(body.skin_weights)
-    m = min(max_influences, w.shape[1])
-    ids = np.argsort(-w, axis=1)[:, :m]
-    vals = np.take_along_axis(w, ids, axis=1)
-    vals = vals / vals.sum(axis=1, keepdims=True)
     reg = np.asarray(body.joint_regressor)
     sd = np.asarray(body.shape_dirs)[..., :n_shape]
     hd = np.asarray(body.head_dirs)[..., :n_head]
@@ -64,7 +58,6 @@ def skinned_surface(body: BodyModel, n_shape: int, n_head: int,
         joint_template=jnp.asarray(reg @ np.asarray(body.template), f32),
         joint_dirs=jnp.asarray(np.einsum("jv,vck->jck", reg, sd), f32),
         joint_head_dirs=jnp.asarray(np.einsum("jv,vck->jck", reg, hd), f32),
-        weight_ids=jnp.asarray(ids, jnp.int32), weight_vals=jnp.asarray(vals, f32),
         parents=tuple(body.parents))
 
 
@@ -74,28 +67,58 @@ def rest_joints_of(s: SkinnedSurface, beta: jax.Array, beta_head: jax.Array) -> 
             + jnp.einsum("jck,k->jc", s.joint_head_dirs, beta_head))
 
 
-def surface_points(s: SkinnedSurface, beta: jax.Array, beta_head: jax.Array, theta: jax.Array,
-                   trans: jax.Array, vertex_ids: jax.Array, bary: jax.Array,
-                   camera_rotation: jax.Array) -> tuple[jax.Array, jax.Array, jax.Array]:
-    """Posed surface points in the camera frame.
+@jax.tree_util.register_dataclass
+@dataclass(frozen=True)
+class SurfaceSamples:
+    """Model surface points at correspondences, in the rest pose, linear in the shape.
 
-    beta (K,), beta_head (Kh,), theta (J,3) axis-angles, trans (3,) camera-frame translation,
-    vertex_ids (N,3), bary (N,3), camera_rotation (3,3) -> points (N,3), unit triangle
-    normals (N,3), posed joints (J,3), all in the camera frame, metres.
+    rest (N,3) template positions; dirs (N,3,K) and head_dirs (N,3,Kh) their shape
+    components; weight_ids / weight_vals (N,M) skin weights; all interpolated barycentrically
+    from the triangle's vertices. The rest point of shape β is ``rest + dirs·β + head_dirs·β_h``.
     """
-    ids = vertex_ids.reshape(-1)
-    rest = (s.template[ids] + jnp.einsum("nck,k->nc", s.shape_dirs[ids], beta)
-            + jnp.einsum("nck,k->nc", s.head_dirs[ids], beta_head))          # (3N,3)
+
+    rest: jax.Array
+    dirs: jax.Array
+    head_dirs: jax.Array
+    weight_ids: jax.Array
+    weight_vals: jax.Array
+
+
+def surface_samples(s: SkinnedSurface, body_weights: np.ndarray, vertex_ids: np.ndarray,
+                    bary: np.ndarray, max_influences: int = 4) -> SurfaceSamples:
+    """Interpolate the model at triangles ``vertex_ids (N,3)`` with ``bary (N,3)`` (numpy,
+    outside the jit); ``body_weights (V,J)`` the dense skin weights; the ``max_influences``
+    strongest interpolated weights are kept, renormalised."""
+    b = bary[..., None]
+    rest = (np.asarray(s.template)[vertex_ids] * b).sum(1)
+    dirs = np.einsum("nk,nkcq->ncq", bary,
+                     np.asarray(s.shape_dirs)[vertex_ids])
+    head = np.einsum("nk,nkcq->ncq", bary, np.asarray(s.head_dirs)[vertex_ids])
+    w = np.einsum("nk,nkj->nj", bary, body_weights[vertex_ids])
+    m = min(max_influences, w.shape[1])
+    ids = np.argpartition(-w, m - 1, axis=1)[:, :m]
+    vals = np.take_along_axis(w, ids, axis=1)
+    vals = vals / np.maximum(vals.sum(axis=1, keepdims=True), 1e-12)
+    dt = s.template.dtype
+    return SurfaceSamples(jnp.asarray(rest, dt), jnp.asarray(dirs, dt), jnp.asarray(head, dt),
+                          jnp.asarray(ids, jnp.int32), jnp.asarray(vals, dt))
+
+
+def posed_samples(s: SkinnedSurface, samples: SurfaceSamples, beta: jax.Array,
+                  beta_head: jax.Array, theta: jax.Array, trans: jax.Array,
+                  camera_rotation: jax.Array) -> tuple[jax.Array, jax.Array]:
+    """Posed sample points (N,3) and posed joints (J,3) in the camera frame, metres.
+
+    beta (K,), beta_head (Kh,), theta (J,3) axis-angles, trans (3,) camera-frame
+    translation, camera_rotation (3,3) model-to-camera rotation.
+    """
+    rest = (samples.rest + jnp.einsum("nck,k->nc", samples.dirs, beta)
+            + jnp.einsum("nck,k->nc", samples.head_dirs, beta_head))
     joints = rest_joints_of(s, beta, beta_head)
     g_rot, g_pos = _global_transforms(s.parents, axis_angle_to_matrix(theta), joints)
     g_trans = g_pos - jnp.einsum("jab,jb->ja", g_rot, joints)
-    w_ids, w = s.weight_ids[ids], s.weight_vals[ids]                          # (3N,M)
-    rot = jnp.einsum("nm,nmab->nab", w, g_rot[w_ids])
-    tr = jnp.einsum("nm,nma->na", w, g_trans[w_ids])
+    w = samples.weight_vals
+    rot = jnp.einsum("nm,nmab->nab", w, g_rot[samples.weight_ids])
+    tr = jnp.einsum("nm,nma->na", w, g_trans[samples.weight_ids])
     posed = (jnp.einsum("nab,nb->na", rot, rest) + tr) @ camera_rotation.T + trans
-    tri = posed.reshape(-1, 3, 3)
-    points = jnp.einsum("nk,nkc->nc", bary, tri)
-    n = jnp.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
-    n2 = jnp.sum(n * n, axis=-1, keepdims=True)
-    normals = n * jax.lax.rsqrt(jnp.where(n2 > 1e-20, n2, 1.0))
-    return points, normals, g_pos @ camera_rotation.T + trans
+    return posed, g_pos @ camera_rotation.T + trans

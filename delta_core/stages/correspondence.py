@@ -37,7 +37,8 @@ class Correspondences:
 
     vertex_ids: (N,3) int32 vertices of the matched triangle; bary: (N,3) float32 barycentric
     weights; targets: (N,3) data points; weights: (N,) 1 for a used match, 0 for padding,
-    background-explained or too-far points; distances: (N,) closest-point distance (m).
+    background-explained or too-far points; distances: (N,) closest-point distance (m);
+    normals: (N,3) unit normals of the matched triangles (outward for counter-clockwise faces).
     """
 
     vertex_ids: np.ndarray
@@ -45,6 +46,9 @@ class Correspondences:
     targets: np.ndarray
     weights: np.ndarray
     distances: np.ndarray
+    normals: np.ndarray
+
+    FIELDS = ("vertex_ids", "bary", "targets", "weights", "distances", "normals")
 
 
 def _scene(vertices: np.ndarray, faces: np.ndarray) -> o3d.t.geometry.RaycastingScene:
@@ -72,7 +76,7 @@ def match(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray, grid: Pin
     if n == 0 or len(face_ids) == 0:
         z = np.zeros((n, 3), np.float32)
         return Correspondences(np.zeros((n, 3), np.int32), z, points.astype(np.float32),
-                               np.zeros(n, np.float32), np.full(n, np.inf, np.float32))
+                               np.zeros(n, np.float32), np.full(n, np.inf, np.float32), z)
     sub = faces[face_ids]
     out = _scene(vertices, sub).compute_closest_points(
         o3d.core.Tensor(np.ascontiguousarray(points, np.float32)))
@@ -86,7 +90,8 @@ def match(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray, grid: Pin
         d_bg, _ = background.query(points, distance_upper_bound=max_distance)
         weights[d_bg < dist] = 0.0
     return Correspondences(sub[prim].astype(np.int32), bary.astype(np.float32),
-                           points.astype(np.float32), weights, dist.astype(np.float32))
+                           points.astype(np.float32), weights, dist.astype(np.float32),
+                           out["primitive_normals"].numpy().astype(np.float32))
 
 
 def pad(c: Correspondences, size: int, rng: np.random.Generator) -> Correspondences:
@@ -94,12 +99,12 @@ def pad(c: Correspondences, size: int, rng: np.random.Generator) -> Corresponden
     n = len(c.targets)
     if n >= size:
         keep = np.sort(rng.choice(n, size, replace=False))
-        return Correspondences(*(a[keep] for a in (c.vertex_ids, c.bary, c.targets, c.weights,
-                                                   c.distances)))
+        return Correspondences(*(getattr(c, f)[keep] for f in Correspondences.FIELDS))
     extra = size - n
 
     def grow(a: np.ndarray, fill: float) -> np.ndarray:
         return np.concatenate([a, np.full((extra, *a.shape[1:]), fill, a.dtype)])
 
     return Correspondences(grow(c.vertex_ids, 0), grow(c.bary, 1.0 / 3.0), grow(c.targets, 0.0),
-                           grow(c.weights, 0.0), grow(c.distances, np.inf))
+                           grow(c.weights, 0.0), grow(c.distances, np.inf),
+                           grow(c.normals, 0.0))

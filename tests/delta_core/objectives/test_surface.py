@@ -7,7 +7,12 @@ import pytest
 import trimesh
 
 from delta_core.model import BodyModel, pose_vertices, rest_vertices
-from delta_core.objectives.surface import MODEL_TO_CAMERA, skinned_surface, surface_points
+from delta_core.objectives.surface import (
+    MODEL_TO_CAMERA,
+    posed_samples,
+    skinned_surface,
+    surface_samples,
+)
 
 pytestmark = pytest.mark.unit
 
@@ -16,6 +21,7 @@ def chain_model(seed: int = 0) -> BodyModel:
     """A capsule along +Y with a 3-joint chain, random weights (<= 3 per vertex) and shapes."""
     rng = np.random.default_rng(seed)
     mesh = trimesh.creation.capsule(height=1.0, radius=0.1, count=[12, 12])
+    mesh = mesh.subdivide_to_size(max_edge=0.04)  # the capsule's sides are 1 m triangles
     v = np.asarray(mesh.vertices)[:, [0, 2, 1]] + [0, 0.6, 0]  # axis along y, y in [0, 1.2]
     j_y = np.array([0.1, 0.5, 0.9])
     w = np.exp(-((v[:, 1:2] - j_y[None]) ** 2) / 0.02)
@@ -27,53 +33,56 @@ def chain_model(seed: int = 0) -> BodyModel:
         reg[j, near] = 1 / 8
     f = np.float64
     return BodyModel(
-        template=jnp.asarray(v, f), shape_dirs=jnp.asarray(rng.normal(size=(len(v), 3, 4)) * 0.01),
-        shape_std=jnp.ones(4), head_dirs=jnp.asarray(rng.normal(size=(len(v), 3, 2)) * 0.01),
+        template=jnp.asarray(v, f), shape_dirs=jnp.asarray(rng.normal(size=(len(v), 3, 4)) * 0.002),
+        shape_std=jnp.ones(4), head_dirs=jnp.asarray(rng.normal(size=(len(v), 3, 2)) * 0.002),
         head_std=jnp.ones(2), faces=jnp.asarray(mesh.faces, jnp.int32),
         skin_weights=jnp.asarray(w, f), joint_regressor=jnp.asarray(reg, f), parents=(-1, 0, 1))
 
 
-def test_matches_full_skinning_in_camera_frame():
+def test_exact_at_vertices_close_inside_triangles():
     with jax.enable_x64(True):
         body = chain_model()
         rng = np.random.default_rng(1)
         beta, beta_h = jnp.asarray(rng.normal(size=4)), jnp.asarray(rng.normal(size=2))
         theta = jnp.asarray(rng.normal(size=(3, 3)) * 0.4)
         trans = jnp.array([0.1, 0.2, 2.0])
+        cam = jnp.asarray(MODEL_TO_CAMERA)
         faces = np.asarray(body.faces)
-        tri = rng.integers(0, len(faces), 50)
-        bary = rng.dirichlet(np.ones(3), 50)
-        s = skinned_surface(body, 4, 2, max_influences=3)
-        pts, nrm, joints = surface_points(s, beta, beta_h, theta, trans, jnp.asarray(faces[tri]),
-                                          jnp.asarray(bary), jnp.asarray(MODEL_TO_CAMERA))
+        tri = faces[rng.integers(0, len(faces), 50)]
+        s = skinned_surface(body, 4, 2)
         rest = rest_vertices(body, beta, beta_h)
         verts, j_full = pose_vertices(body, rest, theta, jnp.zeros(3))
         verts = np.asarray(verts) @ MODEL_TO_CAMERA.T + np.asarray(trans)
-        expect = np.einsum("nk,nkc->nc", bary, verts[faces[tri]])
+        weights = np.asarray(body.skin_weights)
+        corner = np.eye(3)[rng.integers(0, 3, 50)]
+        smp = surface_samples(s, weights, tri, corner, max_influences=3)
+        pts, joints = posed_samples(s, smp, beta, beta_h, theta, trans, cam)
+        expect = verts[tri[np.arange(50), corner.argmax(1)]]
         np.testing.assert_allclose(pts, expect, atol=1e-9)
         np.testing.assert_allclose(joints, np.asarray(j_full) @ MODEL_TO_CAMERA.T + trans,
                                    atol=1e-9)
-        np.testing.assert_allclose(np.linalg.norm(nrm, axis=1), 1.0, atol=1e-9)
-        e1, e2 = (verts[faces[tri]][:, k] - verts[faces[tri]][:, 0] for k in (1, 2))
-        np.testing.assert_allclose(np.einsum("nc,nc->n", nrm, e1), 0, atol=1e-9)
-        np.testing.assert_allclose(np.einsum("nc,nc->n", nrm, e2), 0, atol=1e-9)
+        bary = rng.dirichlet(np.ones(3), 50)
+        pts, _ = posed_samples(s, surface_samples(s, weights, tri, bary, 3), beta, beta_h,
+                               theta, trans, cam)
+        inside = np.einsum("nk,nkc->nc", bary, verts[tri])
+        assert np.abs(np.asarray(pts) - inside).max() < 0.01  # second order in triangle size
 
 
 def test_jacobian_matches_finite_differences():
     with jax.enable_x64(True):
         body = chain_model(2)
-        s = skinned_surface(body, 4, 2, max_influences=3)
+        s = skinned_surface(body, 4, 2)
         faces = np.asarray(body.faces)
-        ids, bary = jnp.asarray(faces[:20]), jnp.full((20, 3), 1 / 3)
+        smp = surface_samples(s, np.asarray(body.skin_weights), faces[:20], np.full((20, 3), 1 / 3))
         cam = jnp.asarray(MODEL_TO_CAMERA)
 
-        def f(theta):
-            return surface_points(s, jnp.zeros(4), jnp.zeros(2), theta.reshape(3, 3),
-                                  jnp.zeros(3), ids, bary, cam)[0].reshape(-1)
+        def f(x):
+            return posed_samples(s, smp, x[9:13], jnp.zeros(2), x[:9].reshape(3, 3),
+                                 jnp.zeros(3), cam)[0].reshape(-1)
 
-        x0 = jnp.asarray(np.random.default_rng(3).normal(size=9) * 0.3)
+        x0 = jnp.asarray(np.random.default_rng(3).normal(size=13) * 0.3)
         jac = jax.jacfwd(f)(x0)
         eps = 1e-6
         fd = np.stack([(f(x0.at[i].add(eps)) - f(x0.at[i].add(-eps))) / (2 * eps)
-                       for i in range(9)], axis=1)
+                       for i in range(13)], axis=1)
         np.testing.assert_allclose(jac, fd, atol=1e-6)

@@ -1,0 +1,72 @@
+"""``delta evaluate DIR --recording RECORDING``: accuracy against the recording's ground truth
+(registration error of the avatar, tracking error of the joints) and a heat-map PNG."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("evaluate", help="compare a reconstruction with ground truth")
+    p.add_argument("dir", type=Path, help="output folder of `delta reconstruct`")
+    p.add_argument("--recording", type=Path, required=True, help="the recording it came from")
+    p.add_argument("--heat-map", type=Path, help="PNG path (default DIR/error_heat_map.png)")
+    p.set_defaults(func=_run)
+
+
+def _run(args: argparse.Namespace) -> int:
+    import numpy as np
+    import trimesh
+    from PIL import Image
+
+    from delta_core.errors import DeltaError
+    from delta_core.evaluation import heat_map_image, register, tracking_error
+    from delta_core.io.jax_cache import enable_compilation_cache
+    from delta_core.io.recording import open_recording
+    from delta_core.pipeline import load_fitted
+    from delta_core.settings import CoreSettings
+
+    enable_compilation_cache(CoreSettings().jax_cache_dir)
+    model, avatar, stats = load_fitted(args.dir / "work")
+    with open_recording(args.recording) as rec:
+        gt = rec.ground_truth_dir()
+        if gt is None or not (gt / "scan.ply").is_file():
+            raise DeltaError(f"{args.recording}: no ground_truth/scan.ply to evaluate against")
+        scan = trimesh.load(gt / "scan.ply", process=False)
+        frames_doc = json.loads((gt / "frames.json").read_text()) \
+            if (gt / "frames.json").is_file() else None
+    reg = register(model, avatar.beta, avatar.beta_head, np.asarray(scan.vertices),
+                   np.asarray(scan.faces))
+    report = {"registration": {"scan_to_avatar_mm": reg.scan_to_avatar_mm,
+                               "avatar_to_scan_mm": reg.avatar_to_scan_mm,
+                               "symmetric_mean_mm": reg.symmetric_mean_mm,
+                               "height_difference_mm": reg.height_difference_mm,
+                               "max_joint_change_deg": reg.max_joint_change_deg}}
+    if frames_doc is not None:
+        z = np.load(args.dir / "work" / "stage1.npz")
+        names = list(model.joint_names)
+        order = [frames_doc["joints"].index(n) for n in names if n in frames_doc["joints"]]
+        keep = [names.index(frames_doc["joints"][k]) for k in order]
+        est = {int(i): z["joints"][k][keep] for k, i in enumerate(z["frames"])}
+        true = {int(f["index"]): np.asarray(f["joints_m"])[order] for f in frames_doc["frames"]}
+        report["tracking"] = tracking_error(est, true)
+    heat = args.heat_map or args.dir / "error_heat_map.png"
+    Image.fromarray(heat_map_image(np.asarray(scan.vertices), reg.scan_errors_m)).save(heat)
+    report["heat_map"] = str(heat)
+    (args.dir / "evaluation.json").write_text(json.dumps(report, indent=1))
+    r = report["registration"]
+    print(f"registration (scan→avatar): mean {r['scan_to_avatar_mm']['mean']:.2f} mm, median "
+          f"{r['scan_to_avatar_mm']['median']:.2f}, p95 {r['scan_to_avatar_mm']['p95']:.2f}")
+    print(f"avatar→scan mean {r['avatar_to_scan_mm']['mean']:.2f} mm; symmetric "
+          f"{r['symmetric_mean_mm']:.2f} mm; height difference "
+          f"{r['height_difference_mm']:+.1f} mm; max joint change "
+          f"{r['max_joint_change_deg']:.1f}°")
+    if "tracking" in report and report["tracking"]["frames"]:
+        t = report["tracking"]
+        print(f"tracking: mean {t['mean_mm']:.1f} mm over {t['frames']} frames, worst frame "
+              f"{t['worst_frame']} {t['worst_frame_mean_mm']:.1f} mm, max joint "
+              f"{t['max_joint_mm']:.1f} mm")
+    print(f"heat map: {heat}; report: {args.dir / 'evaluation.json'}")
+    return 0

@@ -1,0 +1,46 @@
+"""``delta reconstruct RECORDING --out DIR``: the pipeline in-process, with a progress bar per
+stage; writes ``avatar.glb``, ``avatar.json``, ``poses.json`` and the stages' work files."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("reconstruct", help="reconstruct an avatar from a recording")
+    p.add_argument("recording", type=Path, help="recording folder or .tar/.tar.zst/.zip")
+    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.add_argument("--until", choices=("stage1", "stage2", "stage3"), default="stage1",
+                   help="last stage to run (default stage1)")
+    p.add_argument("--sex", choices=("female", "male"),
+                   help="body model (default: the recording's subject.sex, else fit both)")
+    p.set_defaults(func=_run)
+
+
+def _run(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from delta_core.errors import DeltaError
+    from delta_core.io.jax_cache import enable_compilation_cache
+    from delta_core.pipeline import STAGES, run_stage, write_outputs
+    from delta_core.settings import CoreSettings
+
+    if not args.recording.exists():
+        raise DeltaError(f"{args.recording}: no such recording")
+    enable_compilation_cache(CoreSettings().jax_cache_dir)
+    work = args.out / "work"
+    for stage in STAGES[: STAGES.index(args.until) + 1]:
+        with tqdm(total=100, desc=stage, unit="%", bar_format="{desc}: {bar} {n:.0f}% {postfix}"
+                  ) as bar:
+            def progress(fraction: float, message: str, bar=bar) -> None:
+                bar.n = round(100 * fraction, 1)
+                bar.set_postfix_str(message)
+
+            stats = run_stage(stage, args.recording, work, sex=args.sex, progress=progress)
+            bar.n = 100
+        print(f"{stage}: {stats['frames_used']}/{stats['frames']} frames, mean residual "
+              f"{stats['mean_residual_mm']:.1f} mm, {stats['timings']['total_s']:.1f} s")
+    for kind, path in write_outputs(work, args.out).items():
+        print(f"{kind}: {path}")
+    return 0

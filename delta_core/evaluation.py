@@ -1,0 +1,189 @@
+"""Accuracy against ground truth, as the paper measures it (Sec. 5).
+
+Registration error: for every ground-truth scan vertex, the distance to the closest point on
+the avatar's surface, after the avatar's pose and a rigid transform (no scale) are adjusted to
+minimise it. The pose adjustment is kept plausible: hands, fingers and toes fixed, every other
+joint within ``max_joint_deg`` of the avatar's A-pose (a smooth bound), and a rotation prior.
+Also the reverse (avatar-to-scan) distance, their symmetric mean and the standing-height
+difference. Tracking error: per-joint distances between estimated and true joints per frame.
+Frames: the scan and the avatar in the model's y-up frame (metres); joints in the depth
+camera's frame.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import open3d as o3d
+
+from delta_core.model import DeltaModel, pose_vertices, rest_vertices
+from delta_core.objectives.robust import geman_mcclure_residual
+from delta_core.objectives.surface import posed_samples, skinned_surface, surface_samples
+from delta_core.solvers import LeastSquaresSettings, least_squares
+from delta_core.stages.correspondence import match
+
+FIXED_JOINTS = ("LeftHand", "RightHand", "LThumb", "LeftFingerBase", "LeftHandFinger1",
+                "RThumb", "RightFingerBase", "RightHandFinger1", "LeftToeBase", "RightToeBase")
+
+
+@dataclass(frozen=True)
+class RegistrationSettings:
+    max_joint_deg: float = 25.0   # bound on every adjusted joint's rotation from the A-pose
+    prior_weight: float = 1.0     # rotation prior, per radian, relative to data per 1000 points
+    n_points: int = 4000          # scan vertices used while fitting (all are measured)
+    rounds: int = 5
+    lm_iterations: int = 8
+    sigma_m: float = 0.02         # robust scale of the fit
+    fixed_joints: tuple[str, ...] = FIXED_JOINTS
+
+
+@dataclass(frozen=True)
+class Registration:
+    """Distances (mm) scan→avatar and avatar→scan after the adjustment; the adjusted avatar
+    vertices (V,3); per-scan-vertex errors (S,) in metres; max joint change (deg)."""
+
+    scan_to_avatar_mm: dict[str, float]
+    avatar_to_scan_mm: dict[str, float]
+    symmetric_mean_mm: float
+    height_difference_mm: float
+    max_joint_change_deg: float
+    vertices: np.ndarray
+    scan_errors_m: np.ndarray
+
+
+def _summary(d: np.ndarray) -> dict[str, float]:
+    mm = d * 1000.0
+    return {"mean": float(mm.mean()), "median": float(np.median(mm)),
+            "p95": float(np.percentile(mm, 95)), "max": float(mm.max())}
+
+
+def _distances(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    scene = o3d.t.geometry.RaycastingScene()
+    scene.add_triangles(o3d.core.Tensor(vertices.astype(np.float32)),
+                        o3d.core.Tensor(faces.astype(np.uint32)))
+    return scene.compute_distance(o3d.core.Tensor(points.astype(np.float32))).numpy()
+
+
+def bounded_rotations(phi: jax.Array, max_angle: float) -> jax.Array:
+    """Map free ``phi (...,3)`` to axis-angles of norm < ``max_angle`` (radians), smoothly and
+    NaN-safe at zero: ``θ = φ · a·tanh(|φ|/a)/|φ|``."""
+    n2 = jnp.sum(phi * phi, axis=-1, keepdims=True)
+    small = n2 < 1e-12
+    n = jnp.sqrt(jnp.where(small, 1.0, n2))
+    scale = jnp.where(small, 1.0 - n2 / (3 * max_angle**2), max_angle * jnp.tanh(n / max_angle) / n)
+    return phi * scale
+
+
+def register(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray | None,
+             scan_vertices: np.ndarray, scan_faces: np.ndarray,
+             settings: RegistrationSettings = RegistrationSettings(),
+             seed: int = 0) -> Registration:
+    """Adjust the avatar (A-pose, y-up) to the scan and measure the registration error."""
+    body = model.fine
+    names = model.joint_names
+    adjust = np.array([j for j, n in enumerate(names) if n not in settings.fixed_joints and j],
+                      np.int32)
+    n_j = len(names)
+    kh = 0 if beta_head is None else len(beta_head)
+    beta_j = jnp.asarray(beta, jnp.float32)
+    head_j = jnp.asarray(beta_head if kh else np.zeros(0), jnp.float32)
+    surf = skinned_surface(body, len(beta), kh)
+    faces = np.asarray(body.faces)
+    weights = np.asarray(body.skin_weights)
+    eye = jnp.eye(3, dtype=jnp.float32)
+    max_angle = np.radians(settings.max_joint_deg)
+    data_scale = np.sqrt(1000.0 / settings.n_points) / 0.01
+    prior_scale = np.sqrt(settings.prior_weight)
+
+    def theta_of(p: dict) -> jax.Array:
+        theta = jnp.zeros((n_j, 3), jnp.float32).at[0].set(p["root"])
+        return theta.at[adjust].set(bounded_rotations(p["phi"], max_angle))
+
+    def residuals(p: dict, d: tuple) -> jax.Array:
+        smp, nrm, tgt, w = d
+        pts, _ = posed_samples(surf, smp, beta_j, head_j, theta_of(p), p["trans"], eye)
+        r = jnp.sum(nrm * (tgt - pts), axis=-1)
+        data = geman_mcclure_residual(r, settings.sigma_m) * w * data_scale
+        return jnp.concatenate([data, theta_of(p)[adjust].reshape(-1) * prior_scale])
+
+    solve = jax.jit(lambda p, d: least_squares(
+        residuals, p, d, settings=LeastSquaresSettings(max_iter=settings.lm_iterations)).params)
+    rest = rest_vertices(body, beta_j, head_j if kh else None)
+
+    @jax.jit
+    def posed(p: dict) -> jax.Array:
+        return pose_vertices(body, rest, theta_of(p), p["trans"])[0]
+
+    rng = np.random.default_rng(seed)
+    pick = rng.choice(len(scan_vertices), min(settings.n_points, len(scan_vertices)),
+                      replace=False)
+    targets = scan_vertices[pick].astype(np.float32)
+    params = {"root": jnp.zeros(3), "trans": jnp.zeros(3),
+              "phi": jnp.zeros((len(adjust), 3))}
+    for _ in range(settings.rounds):
+        verts = np.asarray(posed(params))
+        c = match(targets, verts, faces, None, max_distance=0.1, visible_only=False)
+        smp = surface_samples(surf, weights, c.vertex_ids, c.bary)
+        params = solve(params, (smp, jnp.asarray(c.normals), jnp.asarray(targets),
+                                jnp.asarray(c.weights)))
+    verts = np.asarray(posed(params))
+    fwd = _distances(scan_vertices, verts, faces)
+    rev = _distances(verts, scan_vertices, scan_faces)
+    rest_np = np.asarray(rest)
+    height = (np.ptp(rest_np[:, 1]) - np.ptp(scan_vertices[:, 1])) * 1000.0
+    change = np.degrees(np.linalg.norm(np.asarray(theta_of(params))[adjust], axis=1).max())
+    fwd_s, rev_s = _summary(fwd), _summary(rev)
+    return Registration(fwd_s, rev_s, 0.5 * (fwd_s["mean"] + rev_s["mean"]), float(height),
+                        float(change), verts, fwd)
+
+
+def tracking_error(estimated: dict[int, np.ndarray], truth: dict[int, np.ndarray]
+                   ) -> dict[str, float]:
+    """Per-joint distances (mm) over the frames both have: ``estimated`` / ``truth`` map a
+    frame index to joints (J,3), same joint order. Mean over all, worst frame's mean, max."""
+    common = sorted(set(estimated) & set(truth))
+    if not common:
+        return {"frames": 0}
+    per_frame = [np.linalg.norm(estimated[i] - truth[i], axis=1) * 1000.0 for i in common]
+    means = [float(e.mean()) for e in per_frame]
+    return {"frames": len(common), "mean_mm": float(np.mean(means)),
+            "worst_frame_mean_mm": float(np.max(means)),
+            "worst_frame": int(common[int(np.argmax(means))]),
+            "max_joint_mm": float(np.max([e.max() for e in per_frame]))}
+
+
+def heat_colors(errors_m: np.ndarray, top_mm: float = 10.0) -> np.ndarray:
+    """Blue (0 mm) → cyan → green → yellow → red (≥ ``top_mm``) as (N,3) uint8."""
+    t = np.clip(errors_m * 1000.0 / top_mm, 0.0, 1.0)
+    stops = np.array([[0, 0, 255], [0, 255, 255], [0, 255, 0], [255, 255, 0], [255, 0, 0]],
+                     float)
+    x = t * 4
+    i = np.minimum(x.astype(int), 3)
+    f = (x - i)[:, None]
+    return ((1 - f) * stops[i] + f * stops[i + 1]).astype(np.uint8)
+
+
+def heat_map_image(vertices: np.ndarray, errors_m: np.ndarray, height_px: int = 600
+                   ) -> np.ndarray:
+    """Front and back orthographic views (y up) of the scan's vertices coloured by error, as
+    one (H, 2W, 3) uint8 image on white; nearest point wins per pixel."""
+    colors = heat_colors(errors_m)
+    lo, hi = vertices.min(0), vertices.max(0)
+    scale = (height_px - 20) / max(hi[1] - lo[1], 1e-6)
+    width = int((hi[0] - lo[0]) * scale) + 20
+    panels = []
+    for side in (1.0, -1.0):  # front: viewer on +z; back: on -z, mirrored
+        img = np.full((height_px, width, 3), 255, np.uint8)
+        u = ((vertices[:, 0] * side - (lo[0] if side > 0 else -hi[0])) * scale + 10).astype(int)
+        v = ((hi[1] - vertices[:, 1]) * scale + 10).astype(int)
+        z = vertices[:, 2] * side
+        order = np.argsort(z)
+        for du in (0, 1):
+            for dv in (0, 1):
+                uu, vv = np.clip(u + du, 0, width - 1), np.clip(v + dv, 0, height_px - 1)
+                img[vv[order], uu[order]] = colors[order]  # sorted: nearer points written last
+        panels.append(img)
+    return np.concatenate(panels, axis=1)

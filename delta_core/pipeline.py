@@ -1,0 +1,181 @@
+"""The reconstruction pipeline as stages over a work folder: the drivers that connect the
+recording reader, the fitting stages and the avatar export. Used in-process by
+``delta reconstruct`` and, one stage per task, by the Celery workers.
+
+Work folder: ``stage1.npz`` + ``stage1.json`` after stage 1 (shape, per-frame poses and fit
+statistics). Each stage reads the recording and the earlier stages' files and writes its own,
+so stages can run on different machines with the folder synced through object storage.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Callable
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+
+from delta_core.errors import DeltaError, FitError
+
+STAGES = ("stage1", "stage2", "stage3")
+Progress = Callable[[float, str], None]
+
+#: Named joints of ``poses.json`` -> the model's cmu_mb joints (a joint is its bone's head).
+NAMED_JOINTS = {
+    "pelvis": "Hips", "spine": "Spine", "neck": "Neck", "head": "Head",
+    "left_shoulder": "LeftArm", "right_shoulder": "RightArm",
+    "left_elbow": "LeftForeArm", "right_elbow": "RightForeArm",
+    "left_wrist": "LeftHand", "right_wrist": "RightHand",
+    "left_hip": "LeftUpLeg", "right_hip": "RightUpLeg",
+    "left_knee": "LeftLeg", "right_knee": "RightLeg",
+    "left_ankle": "LeftFoot", "right_ankle": "RightFoot",
+}
+
+
+def run_stage(stage: str, recording_dir: Path, work_dir: Path, *, sex: str | None = None,
+              progress: Progress | None = None) -> dict:
+    """Run one stage on the recording (folder or archive); returns its JSON-able statistics."""
+    if stage not in STAGES:
+        raise DeltaError(f"unknown stage {stage!r} (stages: {', '.join(STAGES)})")
+    if stage != "stage1":
+        raise FitError(f"{stage} is not implemented yet: only stage1 can run (use --until "
+                       "stage1)")
+    work_dir.mkdir(parents=True, exist_ok=True)
+    return _stage1(recording_dir, work_dir, sex, progress)
+
+
+def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
+            progress: Progress | None) -> dict:
+    from delta_core.geometry.background import background_model
+    from delta_core.geometry.cloud import frame_cloud
+    from delta_core.io.model_file import load_model
+    from delta_core.io.recording import open_recording
+    from delta_core.stages.correspondence import PinholeGrid
+    from delta_core.stages.stage1 import run_stage1
+
+    started = time.perf_counter()
+    with open_recording(Path(recording_dir)) as rec:
+        manifest = rec.manifest
+        rig = manifest.rig
+        sexes = [sex or manifest.subject.sex] if (sex or manifest.subject.sex) else ["female",
+                                                                                      "male"]
+        bg = background_model(rec.background_depth_m(), rig.depth)
+        clouds = []
+        for i in range(len(rec)):
+            clouds.append(frame_cloud(rec.depth_m(i), None, bg, rig, max_points=6000, seed=i))
+            if progress:
+                progress(0.1 * (i + 1) / len(rec), f"frame {i + 1}/{len(rec)} read")
+        frames = [f.index for f in manifest.frames]
+        t_ms = [f.t_ms for f in manifest.frames]
+        fps = manifest.fps
+    load_s = time.perf_counter() - started
+    intr = rig.depth
+    d = manifest.depth
+    grid = PinholeGrid.from_intrinsics(intr.fx, intr.fy, intr.cx, intr.cy, d.width, d.height)
+    best = None
+    for k, s in enumerate(sexes):
+        def step(f: float, msg: str, k: int = k, s: str = s) -> None:
+            if progress:
+                progress(0.1 + 0.9 * (k + f) / len(sexes), f"{s}: {msg}")
+
+        result = run_stage1(load_model(s), clouds, frames, grid, progress=step)
+        score = float(np.nanmean([f.residual_mm for f in result.fits]))
+        if best is None or score < best[2]:
+            best = (s, result, score)
+    sex_used, result, _ = best
+    t_by_index = dict(zip(frames, t_ms, strict=True))
+    np.savez(work_dir / "stage1.npz", beta=result.beta, beta_head=result.beta_head,
+             theta=result.theta, trans=result.trans, joints=result.joints,
+             frames=np.asarray(result.frames), t_ms=np.asarray([t_by_index[i]
+                                                                for i in result.frames]))
+    stats = {
+        "stage": "stage1", "sex": sex_used, "fps": fps, "frames": len(frames),
+        "frames_used": len(result.frames), "skipped_frames": list(result.skipped),
+        "fits": [asdict(f) for f in result.fits],
+        "timings": {"load_s": load_s, **result.timings,
+                    "total_s": time.perf_counter() - started},
+        "mean_residual_mm": float(np.nanmean([f.residual_mm for f in result.fits])),
+        "mean_inlier_ratio": float(np.mean([f.inlier_ratio for f in result.fits])),
+        "reinitialised_frames": [f.index for f in result.fits if f.reinitialised],
+    }
+    (work_dir / "stage1.json").write_text(json.dumps(stats, indent=1))
+    return stats
+
+
+def completed_stages(work_dir: Path) -> list[str]:
+    return [s for s in STAGES if (work_dir / f"{s}.json").is_file()]
+
+
+def load_fitted(work_dir: Path):
+    """The model and :class:`~delta_core.export.avatar.FittedAvatar` of a work folder.
+
+    Poses are converted to the model's y-up frame (translation ``MODEL_TO_CAMERAᵀ t``)."""
+    from delta_core.export.avatar import FittedAvatar
+    from delta_core.io.model_file import load_model
+    from delta_core.objectives.surface import MODEL_TO_CAMERA
+
+    stats_path, arrays_path = work_dir / "stage1.json", work_dir / "stage1.npz"
+    if not stats_path.is_file() or not arrays_path.is_file():
+        raise FitError(f"{work_dir} holds no stage-1 result (stage1.npz, stage1.json)")
+    stats = json.loads(stats_path.read_text())
+    z = np.load(arrays_path)
+    avatar = FittedAvatar(beta=z["beta"], beta_head=z["beta_head"], offsets=None,
+                          theta=z["theta"], trans=z["trans"] @ MODEL_TO_CAMERA,
+                          fps=float(stats["fps"]))
+    return load_model(stats["sex"]), avatar, stats
+
+
+def export_avatar(work_dir: Path, fmt: str = "glb", **options) -> bytes:
+    """The avatar of a work folder as a file's bytes (options of
+    :func:`delta_core.export.avatar.export_avatar`: lod, texture_size, pose, animation)."""
+    from delta_core.export.avatar import export_avatar as export
+
+    model, avatar, _ = load_fitted(work_dir)
+    return export(model, avatar, fmt, **options)
+
+
+def poses_document(work_dir: Path) -> dict:
+    """``poses.json``: per frame, named and all model joints in depth-camera coordinates (m),
+    plus the pose parameters."""
+    from delta_core.io.model_file import load_model
+
+    stats = json.loads((work_dir / "stage1.json").read_text())
+    z = np.load(work_dir / "stage1.npz")
+    names = list(load_model(stats["sex"]).joint_names)
+    frames = []
+    for k, index in enumerate(z["frames"]):
+        joints = z["joints"][k]
+        frames.append({
+            "index": int(index), "t_ms": float(z["t_ms"][k]),
+            "joints": {n: joints[names.index(j)].round(5).tolist()
+                       for n, j in NAMED_JOINTS.items()},
+            "joints_m": joints.round(5).tolist(),
+            "theta": z["theta"][k].round(6).tolist(), "trans_m": z["trans"][k].round(5).tolist(),
+        })
+    return {"frame": "depth camera (x right, y down, z forward), metres",
+            "joint_names": names, "named_joints": NAMED_JOINTS, "fps": stats["fps"],
+            "frames": frames}
+
+
+def write_outputs(work_dir: Path, out_dir: Path) -> dict[str, Path]:
+    """``avatar.glb`` (rigged, A-pose), ``avatar.json`` and ``poses.json`` into ``out_dir``."""
+    from delta_core.export.avatar import measure_avatar
+
+    model, avatar, stats = load_fitted(work_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths = {"glb": out_dir / "avatar.glb", "json": out_dir / "avatar.json",
+             "poses": out_dir / "poses.json"}
+    paths["glb"].write_bytes(export_avatar(work_dir, "glb"))
+    stages = {s: json.loads((work_dir / f"{s}.json").read_text())
+              for s in completed_stages(work_dir)}
+    doc = {"sex": stats["sex"], "model_version": model.meta.get("version"),
+           "beta": avatar.beta.tolist(),
+           "beta_head": None if avatar.beta_head is None else avatar.beta_head.tolist(),
+           "measurements_m": measure_avatar(model, avatar),
+           "stages": {s: {k: v for k, v in st.items() if k != "fits"} for s, st in stages.items()},
+           "fits": {s: st.get("fits") for s, st in stages.items()}}
+    paths["json"].write_text(json.dumps(doc, indent=1))
+    paths["poses"].write_text(json.dumps(poses_document(work_dir)))
+    return paths

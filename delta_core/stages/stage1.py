@@ -1,0 +1,474 @@
+"""Stage 1 (paper Sec. 4, objective 3): pose and shape per 3-frame interval, coarse to fine.
+
+The sequence is cut into intervals of ``n' = 3`` consecutive usable frames sliding by one. In
+each interval one shape and three poses minimise
+
+    λ_S Σ_i E_S(M(S_j(β), θ^i); P^i, P_bg) + λ_vel E_vel + λ_θ Σ_i E_θ(θ^i) + λ_β E_β(β)
+
+first with the coarse model (resolution 2, 10 shape components), then from there with the fine
+one (resolution 1, 20 body + 20 head components). E_S is a Geman–McClure penalty of
+point-to-plane distances to the closest *visible* model point, with background points P_bg
+competing (:mod:`delta_core.stages.correspondence`); correspondences are recomputed between
+Levenberg–Marquardt solves. Each interval starts from the previous one; the first tries the
+body facing towards and away from the sensor. The output is the mean of the fine shape
+coefficients over intervals and, per frame, the mean of its (up to three) pose estimates.
+
+Poses: ``theta (J,3)`` axis-angles of the model's joints (``theta[0]`` the body's orientation
+relative to upright-facing-the-sensor); ``trans (3,)`` in the depth camera's frame, metres:
+camera-frame vertices are ``MODEL_TO_CAMERA @ pose_vertices(...) + trans``.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+from jax.flatten_util import ravel_pytree
+from scipy.spatial import cKDTree
+from scipy.spatial.transform import Rotation
+
+from delta_core.errors import FitError
+from delta_core.geometry.cloud import FrameCloud
+from delta_core.model import (
+    BodyModel,
+    DeltaModel,
+    joint_limit_residuals,
+    pose_prior_residuals,
+    pose_vertices,
+    rest_vertices,
+)
+from delta_core.objectives.robust import geman_mcclure_residual
+from delta_core.objectives.surface import (
+    MODEL_TO_CAMERA,
+    SkinnedSurface,
+    SurfaceSamples,
+    posed_samples,
+    skinned_surface,
+    surface_samples,
+)
+from delta_core.objectives.velocity import velocity_residuals
+from delta_core.solvers import LeastSquaresSettings, least_squares
+from delta_core.stages.correspondence import Correspondences, PinholeGrid, match, pad
+
+Progress = Callable[[float, str], None]
+
+#: Joints kept at their rest rotation in stage 1 (hands, fingers and toes: too few points).
+FROZEN_JOINTS = ("LThumb", "LeftFingerBase", "LeftHandFinger1", "RThumb", "RightFingerBase",
+                 "RightHandFinger1", "LeftToeBase", "RightToeBase", "LeftHand", "RightHand")
+
+
+@dataclass(frozen=True)
+class Level:
+    """One resolution's solve: model resolution (1 fine, 2 coarse), shape components, data
+    points per frame, correspondence rounds, LM iterations per round, robust scale σ (m)."""
+
+    resolution: int
+    n_shape: int
+    n_head: int
+    n_points: int
+    rounds: int
+    lm_iterations: int
+    sigma_m: float
+
+
+@dataclass(frozen=True)
+class Stage1Settings:
+    """Weights and sizes of stage 1 (energies are sums of squared residuals)."""
+
+    coarse: Level = Level(2, 10, 0, 1200, 5, 6, 0.05)
+    fine: Level = Level(1, 20, 20, 2000, 3, 6, 0.02)
+    #: rounds for intervals after the first (warm start)
+    warm_rounds: tuple[int, int] = (3, 2)
+    noise_m: float = 0.01          # data residuals are divided by this
+    data_weight: float = 1.0       # λ_S, per 1000 data points
+    pose_weight: float = 2.0       # λ_θ on the whitened Mahalanobis residuals
+    shape_weight: float = 1.0      # λ_β
+    limit_weight: float = 1000.0   # joint limits (residual in radians)
+    velocity_rad: float = 0.05     # E_vel residuals divided by this (rad per frame²)
+    velocity_m: float = 0.02       # translation second differences divided by this (m)
+    max_match_m: float = 0.25      # correspondences farther than this are ignored
+    visibility_stride: int = 2     # depth pixels between visibility rays
+    min_points: int = 300          # frames with fewer foreground points are skipped
+    inlier_m: float = 0.03         # a point within this of the model surface is an inlier
+    min_inlier_ratio: float = 0.5  # below: the fit of a frame has failed -> re-initialise
+    frozen_joints: tuple[str, ...] = FROZEN_JOINTS
+    seed: int = 0
+
+
+@dataclass(frozen=True)
+class FrameFit:
+    """Fit statistics of one frame: mean distance (mm) of its matched points to the visible
+    model surface, and the fraction of its points within ``inlier_m``."""
+
+    index: int
+    residual_mm: float
+    inlier_ratio: float
+    reinitialised: bool = False
+
+
+@dataclass(frozen=True)
+class Stage1Result:
+    """Shape ``beta (20,)``, ``beta_head (20,)``; per used frame ``theta (T,J,3)``, ``trans
+    (T,3)``, camera-frame ``joints (T,J,3)``; ``frames`` the used frame indices; ``skipped``
+    the frames with too few points; ``fits`` per-frame statistics; ``timings`` seconds."""
+
+    beta: np.ndarray
+    beta_head: np.ndarray
+    theta: np.ndarray
+    trans: np.ndarray
+    joints: np.ndarray
+    frames: tuple[int, ...]
+    skipped: tuple[int, ...]
+    fits: tuple[FrameFit, ...]
+    timings: dict[str, float] = field(default_factory=dict)
+
+
+@jax.tree_util.register_dataclass
+@dataclass(frozen=True)
+class IntervalData:
+    """Correspondences of the T frames of an interval, N per frame: ``samples`` the model
+    surface at the matches (fields (T,N,...)); normals (T,N,3) of the matched triangles (held
+    fixed within a solve); targets (T,N,3) data points; weights (T,N); sigma () robust scale
+    (m); scales (6,) the residual scales of data, pose prior, joint limits, shape prior, pose
+    and translation velocity (arguments, not constants: other weights need no recompiling)."""
+
+    samples: SurfaceSamples
+    normals: jax.Array
+    targets: jax.Array
+    weights: jax.Array
+    sigma: jax.Array
+    scales: jax.Array
+
+
+class _LevelSolver:
+    """Jitted functions of one resolution, compiled once and reused by every interval.
+
+    Parameters of an interval: ``beta (K,)``, ``beta_head (Kh,)``, ``theta (T,Jf,3)`` (the
+    free joints), ``trans (T,3)``. The Jacobian is assembled per frame: a frame's data
+    residuals depend only on the shape and that frame's pose.
+    """
+
+    def __init__(self, model: DeltaModel, level: Level, settings: Stage1Settings,
+                 free: np.ndarray):
+        self.level = level
+        body: BodyModel = model.fine if level.resolution == 1 else model.coarse
+        self.body = body
+        self.faces = np.asarray(body.faces)
+        self.skin_weights = np.asarray(body.skin_weights)
+        self.surface: SkinnedSurface = skinned_surface(body, level.n_shape, level.n_head)
+        n_joints = len(body.parents)
+        cam = jnp.asarray(MODEL_TO_CAMERA, jnp.float32)
+        prior = model.pose_prior
+        free_j = jnp.asarray(free)
+        s = settings
+        self.scales = jnp.asarray([
+            np.sqrt(s.data_weight * 1000.0 / level.n_points) / s.noise_m,
+            np.sqrt(s.pose_weight), np.sqrt(s.limit_weight), np.sqrt(s.shape_weight),
+            1.0 / s.velocity_rad, 1.0 / s.velocity_m], jnp.float32)
+
+        def full_pose(theta_free: jax.Array) -> jax.Array:  # (Jf,3) -> (J,3)
+            return jnp.zeros((n_joints, 3), theta_free.dtype).at[free_j].set(theta_free)
+
+        def frame_residuals(beta, beta_head, theta_t, trans_t, smp, nrm, tgt, w, sigma, scale):
+            pts, _ = posed_samples(self.surface, smp, beta, beta_head, full_pose(theta_t),
+                                   trans_t, cam)
+            r = jnp.sum(nrm * (tgt - pts), axis=-1)
+            return geman_mcclure_residual(r, sigma) * w * scale
+
+        def data_residuals(p: dict, d: IntervalData) -> jax.Array:
+            return jax.vmap(frame_residuals, in_axes=(None, None, 0, 0, 0, 0, 0, 0, None, None))(
+                p["beta"], p["beta_head"], p["theta"], p["trans"], d.samples, d.normals,
+                d.targets, d.weights, d.sigma, d.scales[0]).reshape(-1)
+
+        def prior_residuals(p: dict, sc: jax.Array) -> jax.Array:
+            theta = jax.vmap(full_pose)(p["theta"])
+            parts = [jax.vmap(lambda th: pose_prior_residuals(prior, th))(theta).reshape(-1)
+                     * sc[1],
+                     jax.vmap(lambda th: joint_limit_residuals(prior, th))(theta).reshape(-1)
+                     * sc[2],
+                     jnp.concatenate([p["beta"], p["beta_head"]]) * sc[3]]
+            if theta.shape[0] >= 3:
+                parts.append(velocity_residuals(p["theta"]).reshape(-1) * sc[4])
+                parts.append(velocity_residuals(p["trans"]).reshape(-1) * sc[5])
+            return jnp.concatenate(parts)
+
+        def residuals(p: dict, d: IntervalData) -> jax.Array:
+            return jnp.concatenate([data_residuals(p, d), prior_residuals(p, d.scales)])
+
+        def jacobian(flat: jax.Array, d: IntervalData, unravel) -> jax.Array:
+            """(m, n) in ravel order (beta, beta_head, theta, trans), block-sparse per frame."""
+            p = unravel(flat)
+            t = p["trans"].shape[0]
+            jac_frame = jax.jacfwd(frame_residuals, argnums=(0, 1, 2, 3))
+            jb, jh, jth, jtr = jax.vmap(
+                jac_frame, in_axes=(None, None, 0, 0, 0, 0, 0, 0, None, None))(
+                p["beta"], p["beta_head"], p["theta"], p["trans"], d.samples, d.normals,
+                d.targets, d.weights, d.sigma, d.scales[0])
+            n_pts = jb.shape[1]
+            eye = jnp.eye(t, dtype=flat.dtype)
+            jth = jnp.einsum("tnp,ts->tnsp", jth.reshape(t, n_pts, -1), eye).reshape(
+                t, n_pts, -1)
+            jtr = jnp.einsum("tnp,ts->tnsp", jtr, eye).reshape(t, n_pts, -1)
+            j_data = jnp.concatenate([jb, jh, jth, jtr], axis=-1).reshape(t * n_pts, -1)
+            j_prior = jax.jacfwd(lambda f: prior_residuals(unravel(f), d.scales))(flat)
+            return jnp.concatenate([j_data, j_prior])
+
+        lm = LeastSquaresSettings(max_iter=level.lm_iterations, tol=1e-5)
+
+        @jax.jit
+        def solve(p: dict, d: IntervalData):
+            unravel = ravel_pytree(p)[1]
+            sol = least_squares(residuals, p, d, settings=lm,
+                                jac_fn=lambda f, d: jacobian(f, d, unravel))
+            return sol.params, sol.cost
+
+        @jax.jit
+        def cost(p: dict, d: IntervalData) -> jax.Array:
+            r = residuals(p, d)
+            return 0.5 * jnp.sum(r * r)
+
+        @jax.jit
+        def posed(p: dict) -> jax.Array:
+            kh = p["beta_head"].shape[0]
+            rest = rest_vertices(body, p["beta"], p["beta_head"] if kh else None)
+
+            def one(theta_t, trans_t):
+                return pose_vertices(body, rest, full_pose(theta_t), jnp.zeros(3))[0] @ cam.T \
+                    + trans_t
+
+            return jax.vmap(one)(p["theta"], p["trans"])
+
+        self.solve, self.cost, self.posed = solve, cost, posed
+        self.jacobian, self.residuals = jacobian, residuals
+
+    def interval_data(self, matches: Sequence[Correspondences]) -> IntervalData:
+        """Stack the (padded) matches of an interval's frames for the solver."""
+        smp = [surface_samples(self.surface, self.skin_weights, c.vertex_ids, c.bary)
+               for c in matches]
+        samples = jax.tree_util.tree_map(lambda *a: jnp.stack(a), *smp)
+        stack = {k: jnp.asarray(np.stack([getattr(c, k) for c in matches]))
+                 for k in ("normals", "targets", "weights")}
+        return IntervalData(samples=samples, **stack,
+                            sigma=jnp.asarray(self.level.sigma_m, jnp.float32),
+                            scales=self.scales)
+
+
+def _frozen_free(model: DeltaModel, frozen: Sequence[str]) -> np.ndarray:
+    names = model.joint_names
+    return np.array([j for j, n in enumerate(names) if n not in frozen], np.int32)
+
+
+def _correspond(solver: _LevelSolver, params: dict, clouds: Sequence[FrameCloud],
+                trees: Sequence[cKDTree | None], grid: PinholeGrid, settings: Stage1Settings,
+                rng: np.random.Generator) -> tuple[IntervalData, list[Correspondences]]:
+    verts = np.asarray(solver.posed(params))
+    raw = []
+    for t, cloud in enumerate(clouds):
+        pts = cloud.points
+        if len(pts) > solver.level.n_points:
+            pts = pts[np.sort(rng.choice(len(pts), solver.level.n_points, replace=False))]
+        raw.append(match(pts, verts[t], solver.faces, grid, background=trees[t],
+                         max_distance=settings.max_match_m))
+    padded = [pad(c, solver.level.n_points, rng) for c in raw]
+    return solver.interval_data(padded), raw
+
+
+def _fit(solver: _LevelSolver, params: dict, clouds, trees, grid, settings, rounds, rng):
+    """Alternate correspondences and LM solves; returns params, final cost and matches."""
+    for _ in range(rounds):
+        data, _ = _correspond(solver, params, clouds, trees, grid, settings, rng)
+        params, _ = solver.solve(params, data)
+    data, raw = _correspond(solver, params, clouds, trees, grid, settings, rng)
+    return params, float(solver.cost(params, data)), raw
+
+
+def _frame_fit(c: Correspondences, n_points: int, settings: Stage1Settings, index: int,
+               reinit: bool = False) -> FrameFit:
+    used = c.weights > 0
+    inl = used & (c.distances < settings.inlier_m)
+    mean = float(np.mean(c.distances[used])) * 1000 if used.any() else float("nan")
+    return FrameFit(index, mean, float(inl.sum() / max(n_points, 1)), reinit)
+
+
+def _to_fine(params: dict, level: Level) -> dict:
+    beta = jnp.zeros(level.n_shape).at[: params["beta"].shape[0]].set(params["beta"])
+    head = jnp.zeros(level.n_head).at[: params["beta_head"].shape[0]].set(params["beta_head"])
+    return {**params, "beta": beta, "beta_head": head}
+
+
+def _to_coarse(params: dict, level: Level) -> dict:
+    return {**params, "beta": params["beta"][: level.n_shape],
+            "beta_head": jnp.zeros(level.n_head)}
+
+
+def _initial_params(model: DeltaModel, clouds: Sequence[FrameCloud], free: np.ndarray,
+                    level: Level, yaw: float) -> dict:
+    """Mean shape, mean pose, turned by ``yaw`` about the vertical, at the clouds' centroid."""
+    theta = np.zeros((len(model.joint_names), 3), np.float32)
+    prior = model.pose_prior
+    theta[np.asarray(prior.joint_index)] = np.asarray(prior.mean).reshape(-1, 3)
+    theta[0] = [0.0, yaw, 0.0]
+    centre_model = np.asarray(model.coarse.template).mean(axis=0)
+    trans = []
+    for cloud in clouds:
+        c = np.median(cloud.points, axis=0) + [0.0, 0.0, 0.1]  # seen surface -> body centre
+        trans.append(c - MODEL_TO_CAMERA @ centre_model)
+    t = len(clouds)
+    return {"beta": jnp.zeros(level.n_shape), "beta_head": jnp.zeros(level.n_head),
+            "theta": jnp.asarray(np.repeat(theta[None, free], t, axis=0)),
+            "trans": jnp.asarray(np.asarray(trans, np.float32))}
+
+
+def _shift(params: dict, t_new: int) -> dict:
+    """Start the next interval: drop the first frame, extrapolate the new last one (root and
+    translation at constant velocity, other joints held)."""
+    th, tr = params["theta"], params["trans"]
+    nxt_th, nxt_tr = th[-1], tr[-1]
+    if th.shape[0] >= 2:  # constant velocity for the body's orientation and position only
+        nxt_th = nxt_th.at[0].set(2 * th[-1, 0] - th[-2, 0])
+        nxt_tr = 2 * tr[-1] - tr[-2]
+    th = jnp.concatenate([th[1:], nxt_th[None]])[-t_new:]
+    tr = jnp.concatenate([tr[1:], nxt_tr[None]])[-t_new:]
+    return {**params, "theta": th, "trans": tr}
+
+
+def _average_poses(estimates: list[tuple[np.ndarray, np.ndarray]]) -> tuple[np.ndarray,
+                                                                            np.ndarray]:
+    """Mean of pose estimates (theta (J,3), trans (3,)): rotations of the root averaged on
+    SO(3), other joints' axis-angles averaged, translations averaged."""
+    thetas = np.stack([e[0] for e in estimates])
+    root = Rotation.from_rotvec(thetas[:, 0]).mean().as_rotvec()
+    theta = thetas.mean(axis=0)
+    theta[0] = root
+    return theta, np.mean([e[1] for e in estimates], axis=0)
+
+
+def run_stage1(model: DeltaModel, clouds: Sequence[FrameCloud], frame_indices: Sequence[int],
+               grid: PinholeGrid, settings: Stage1Settings = Stage1Settings(),
+               progress: Progress | None = None) -> Stage1Result:
+    """Fit shape and per-frame pose to ``clouds`` (one per frame, depth-camera frame).
+
+    ``grid`` gives the visibility rays of the depth camera. Frames with fewer than
+    ``settings.min_points`` points are skipped and reported. Raises ``FitError`` when no frame
+    is usable.
+    """
+    timings: dict[str, float] = {"compile_s": 0.0, "fit_s": 0.0}
+    usable = [i for i, c in enumerate(clouds) if len(c) >= settings.min_points]
+    skipped = tuple(frame_indices[i] for i in range(len(clouds)) if i not in usable)
+    if not usable:
+        raise FitError(f"no frame has at least {settings.min_points} foreground points "
+                       f"(of {len(clouds)} frames): is the person in front of the sensor?")
+    rng = np.random.default_rng(settings.seed)
+    free = _frozen_free(model, settings.frozen_joints)
+    t0 = time.perf_counter()
+    coarse = _LevelSolver(model, settings.coarse, settings, free)
+    fine = _LevelSolver(model, settings.fine, settings, free)
+    timings["setup_s"] = time.perf_counter() - t0
+    trees = {i: cKDTree(clouds[i].background_points) if len(clouds[i].background_points)
+             else None for i in usable}
+    size = min(3, len(usable))
+    starts = list(range(len(usable) - size + 1))
+    estimates: dict[int, list[tuple[np.ndarray, np.ndarray]]] = {i: [] for i in usable}
+    betas: list[np.ndarray] = []
+    fits: dict[int, FrameFit] = {}
+    prev: dict | None = None
+    interval_times = []
+    for n, s in enumerate(starts):
+        frames = usable[s:s + size]
+        cl = [clouds[i] for i in frames]
+        tr = [trees[i] for i in frames]
+        t_start = time.perf_counter()
+        if prev is None:
+            params, raw, reinit = _first_interval(model, coarse, fine, cl, tr, grid, free,
+                                                  settings, rng)
+        else:
+            params, raw, reinit = _next_interval(model, coarse, fine, _shift(prev, size), cl,
+                                                 tr, grid, free, settings, rng)
+        interval_times.append(time.perf_counter() - t_start)
+        theta_full = np.zeros((len(frames), len(model.joint_names), 3), np.float32)
+        theta_full[:, free] = np.asarray(params["theta"])
+        for k, i in enumerate(frames):
+            estimates[i].append((theta_full[k], np.asarray(params["trans"][k])))
+            fits[i] = _frame_fit(raw[k], min(len(clouds[i]), fine.level.n_points), settings,
+                                 frame_indices[i], reinit)
+        betas.append(np.concatenate([np.asarray(params["beta"]),
+                                     np.asarray(params["beta_head"])]))
+        prev = params
+        if progress:
+            progress((n + 1) / len(starts), f"interval {n + 1}/{len(starts)}")
+    timings["fit_s"] = float(sum(interval_times))
+    timings["first_interval_s"] = interval_times[0]
+    if len(interval_times) > 1:
+        timings["interval_median_s"] = float(np.median(interval_times[1:]))
+    shape = np.mean(betas, axis=0)
+    beta, beta_head = shape[: settings.fine.n_shape], shape[settings.fine.n_shape:]
+    thetas, transes = zip(*(_average_poses(estimates[i]) for i in usable), strict=True)
+    theta, trans = np.stack(thetas).astype(np.float32), np.stack(transes).astype(np.float32)
+    joints = _camera_joints(model, beta, beta_head, theta, trans)
+    return Stage1Result(beta.astype(np.float32), beta_head.astype(np.float32), theta, trans,
+                        joints, tuple(frame_indices[i] for i in usable), skipped,
+                        tuple(fits[i] for i in usable), timings)
+
+
+def _camera_joints(model: DeltaModel, beta, beta_head, theta, trans) -> np.ndarray:
+    body = model.fine
+    rest = rest_vertices(body, jnp.asarray(beta), jnp.asarray(beta_head))
+    cam = jnp.asarray(MODEL_TO_CAMERA, jnp.float32)
+    joints = jax.vmap(lambda th: pose_vertices(body, rest, th, jnp.zeros(3))[1])(
+        jnp.asarray(theta))
+    return np.asarray(joints @ cam.T) + trans[:, None, :]
+
+
+def _coarse_then_fine(coarse, fine, params, cl, tr, grid, settings, rng, rounds):
+    params, _, _ = _fit(coarse, params, cl, tr, grid, settings, rounds[0], rng)
+    return _fit(fine, _to_fine(params, fine.level), cl, tr, grid, settings, rounds[1], rng)
+
+
+def _first_interval(model, coarse, fine, cl, tr, grid, free, settings, rng):
+    """Try facing towards and away from the sensor; keep the better fit."""
+    best = None
+    for yaw in (0.0, np.pi):
+        init = _initial_params(model, cl, free, coarse.level, yaw)
+        p, c, raw = _coarse_then_fine(coarse, fine, init, cl, tr, grid, settings, rng,
+                                      (coarse.level.rounds, fine.level.rounds))
+        if best is None or c < best[1]:
+            best = (p, c, raw)
+    return best[0], best[2], False
+
+
+def _failed(raw: Sequence[Correspondences], n_points: int, settings: Stage1Settings) -> bool:
+    last = raw[-1]
+    ok = (last.weights > 0) & (last.distances < settings.inlier_m)
+    return ok.sum() < settings.min_inlier_ratio * min(len(last.weights), n_points)
+
+
+def _next_interval(model, coarse, fine, start, cl, tr, grid, free, settings, rng):
+    """Warm start from the previous interval; re-initialise the orientation on failure."""
+    params, cost, raw = _coarse_then_fine(coarse, fine, _to_coarse(start, coarse.level), cl, tr,
+                                          grid, settings, rng, settings.warm_rounds)
+    if not _failed(raw, fine.level.n_points, settings):
+        return params, raw, False
+    best = (params, cost, raw)
+    root = Rotation.from_rotvec(np.asarray(start["theta"][-1, 0]))
+    for turn in (np.pi / 4, -np.pi / 4, np.pi / 2, -np.pi / 2, np.pi):
+        init = _initial_params(model, cl, free, coarse.level, 0.0)
+        yawed = (Rotation.from_rotvec([0.0, turn, 0.0]) * root).as_rotvec()
+        theta = np.asarray(init["theta"]).copy()
+        theta[:, 0] = yawed
+        init = {**init, "beta": start["beta"][: coarse.level.n_shape],
+                "theta": jnp.asarray(theta)}
+        p, c, r = _coarse_then_fine(coarse, fine, init, cl, tr, grid, settings, rng,
+                                    (coarse.level.rounds, fine.level.rounds))
+        if c < best[1]:
+            best = (p, c, r)
+    return best[0], best[2], True
+
+
+def with_points(settings: Stage1Settings, coarse: int, fine: int) -> Stage1Settings:
+    """The same settings with other data-point budgets per frame."""
+    return replace(settings, coarse=replace(settings.coarse, n_points=coarse),
+                   fine=replace(settings.fine, n_points=fine))

@@ -1,0 +1,86 @@
+"""Stage 1 on recordings made by the project's own generator from the Delta model itself."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from delta_core.errors import AssetError, FitError
+from delta_core.geometry.cloud import FrameCloud
+from delta_core.stages.correspondence import PinholeGrid
+from delta_core.stages.stage1 import run_stage1
+
+GRID = PinholeGrid.from_intrinsics(365.5, 365.5, 255.5, 211.5, 512, 424)
+
+
+def empty_cloud() -> FrameCloud:
+    z = np.zeros((0, 3), np.float32)
+    return FrameCloud(z, z, np.zeros((0, 3), np.uint8), np.zeros(0, bool),
+                      np.zeros((0, 2), np.int32), z)
+
+
+@pytest.fixture(scope="module")
+def male_model():
+    from delta_core.io.model_file import load_model
+
+    try:
+        return load_model("male")
+    except AssetError as exc:
+        pytest.skip(str(exc))
+
+
+@pytest.mark.unit
+def test_no_usable_frame_is_a_clear_error(male_model):
+    with pytest.raises(FitError, match="no frame has at least"):
+        run_stage1(male_model, [empty_cloud(), empty_cloud()], [0, 1], GRID)
+
+
+@pytest.fixture(scope="module")
+def clean_turn(male_model, tmp_path_factory):
+    """A clean (noise-free, no extra detail) recording: 6 frames of turning and walking."""
+    from delta_core.synth.generate import SynthSpec, generate
+
+    spec = SynthSpec(motion="turn-walk", frames=6, sex="male", seed=3, color_size=(160, 90),
+                     texture_size=256, clean=True)
+    return generate(tmp_path_factory.mktemp("stage1") / "clean", spec, male_model)
+
+
+@pytest.mark.slow
+def test_recovers_shape_and_pose_of_a_clean_model_recording(male_model, clean_turn):
+    from delta_core.geometry.background import background_model
+    from delta_core.geometry.cloud import frame_cloud
+    from delta_core.io.recording import open_recording
+    from delta_core.model import rest_vertices
+
+    with open_recording(clean_turn) as rec:
+        rig = rec.manifest.rig
+        bg = background_model(rec.background_depth_m(), rig.depth)
+        clouds = [frame_cloud(rec.depth_m(i), None, bg, rig, max_points=6000, seed=i)
+                  for i in range(len(rec))]
+    clouds.insert(3, empty_cloud())  # a frame where the person vanished: skipped, reported
+    indices = [0, 1, 2, 99, 3, 4, 5]
+    result = run_stage1(male_model, clouds, indices, GRID)
+    assert result.skipped == (99,)
+    assert result.frames == (0, 1, 2, 3, 4, 5)
+
+    truth = json.loads((clean_turn / "ground_truth" / "subject.json").read_text())
+    frames = json.loads((clean_turn / "ground_truth" / "frames.json").read_text())
+    names = list(male_model.joint_names)
+    order = [frames["joints"].index(n) for n in names]
+    errors = np.stack([np.linalg.norm(result.joints[k] - np.asarray(f["joints_m"])[order], axis=1)
+                       for k, f in enumerate(frames["frames"])])
+    assert errors.mean() < JOINT_MEAN_M and errors.max() < JOINT_MAX_M, errors.mean(axis=1)
+
+    body = male_model.fine
+    true_rest = np.asarray(rest_vertices(body, np.asarray(truth["beta"], np.float32),
+                                         np.asarray(truth["beta_head"], np.float32)))
+    fit_rest = np.asarray(rest_vertices(body, result.beta, result.beta_head))
+    shape_error = np.linalg.norm(true_rest - fit_rest, axis=1).mean()
+    assert shape_error < SHAPE_MEAN_M
+    assert all(f.inlier_ratio > 0.9 for f in result.fits)
+    assert np.isfinite(result.theta).all()
+
+
+JOINT_MEAN_M, JOINT_MAX_M, SHAPE_MEAN_M = 0.03, 0.10, 0.01
