@@ -38,6 +38,15 @@ def wait_http(url: str, timeout_s: float = 60.0, proc: subprocess.Popen | None =
     raise TimeoutError(f"{url} did not answer within {timeout_s} s")
 
 
+@pytest.fixture(scope="session", autouse=True)
+def jax_compilation_cache() -> Path:
+    """Compiled solvers are reused across tests and test runs (as ``delta`` itself does)."""
+    from delta_core.io.jax_cache import enable_compilation_cache
+    from delta_core.settings import CoreSettings
+
+    return enable_compilation_cache(CoreSettings().jax_cache_dir)
+
+
 @pytest.fixture(scope="session")
 def shared_fixtures() -> Path:
     """``../shared/fixtures``; tests that use it are skipped on a fresh clone without it."""
