@@ -79,9 +79,10 @@ def test_bone_order_takes_sorted_passes_and_puts_parents_first():
     rig = {"B": {"parent": "Root"}, "A": {"parent": "B"}, "Root": {"parent": ""},
            "C": {"parent": "Root"}}
     names, parents = build.bone_order(rig)
-    assert names == ("Root", "A", "B", "C") or names == ("Root", "B", "C", "A")
-    assert all(p < i for i, p in enumerate(parents))
-    assert parents[0] == -1
+    assert names == ("Root", "B", "C", "A")  # pass 1: Root; pass 2: B, C; pass 3: A
+    assert parents == (-1, 0, 0, 1)
+    with pytest.raises(ValueError, match="missing"):
+        build.bone_order({"A": {"parent": "Nobody"}})
 
 
 @pytest.fixture(scope="module")
