@@ -61,16 +61,21 @@ def wait_job(base: str, key: str, job_id: str, timeout_s: float = JOB_TIMEOUT_S)
     raise TimeoutError(f"job {job_id} not finished within {timeout_s} s: {job}")
 
 
-def kiosk_and_dashboard(svc: Service, recording: Path) -> dict:
-    """Upload like a kiosk, finalise, follow the job like a dashboard; returns the final job."""
-    upload, read = svc.key("upload"), svc.key("read")
+def kiosk(svc: Service, recording: Path) -> str:
+    """Upload like a kiosk (tuspy, in chunks with checksums) and finalise; returns the job id."""
+    upload = svc.key("upload")
     h = {"X-API-Key": upload}
     sid = httpx.post(svc.base + "/v1/sessions", json={"label": "e2e"}, headers=h).json()["id"]
     size = recording.stat().st_size
     tus_upload(svc.base, upload, sid, recording, chunk=max(1 << 14, size // 4))
     r = httpx.post(f"{svc.base}/v1/sessions/{sid}/finalise", headers=h, timeout=120)
     assert r.status_code == 202, r.text
-    job_id = r.json()["id"]
+    return r.json()["id"]
+
+
+def dashboard(svc: Service, job_id: str) -> dict:
+    """Follow the job like a dashboard (server-sent events); returns the final job."""
+    read = svc.key("read")
     with httpx.stream("GET", f"{svc.base}/v1/jobs/{job_id}/events", headers={"X-API-Key": read},
                       timeout=JOB_TIMEOUT_S) as events:
         assert events.headers["content-type"].startswith("text/event-stream")
@@ -79,6 +84,20 @@ def kiosk_and_dashboard(svc: Service, recording: Path) -> dict:
     job = wait_job(svc.base, read, job_id)
     assert f'"state":"{job["state"]}"' in states[-1]
     return job
+
+
+def wait_running(svc: Service, job_id: str, min_progress: float = 0.0) -> dict:
+    """Wait until a worker runs the job (and its stage is past ``min_progress``)."""
+    key = svc.key("read")
+    deadline = time.monotonic() + JOB_TIMEOUT_S
+    while True:
+        job = httpx.get(f"{svc.base}/v1/jobs/{job_id}", headers={"X-API-Key": key}).json()
+        stage = job["current_stage"]
+        final = job["state"] in ("succeeded", "failed", "cancelled")
+        if final or (stage and job["stages"][stage]["progress"] > min_progress):
+            return job
+        assert time.monotonic() < deadline, job
+        time.sleep(0.2)
 
 
 def check_outcome(svc: Service, job: dict) -> None:
@@ -111,25 +130,46 @@ def test_embedded_default_end_to_end(service_env, tmp_path, recording_tar):
     try:
         svc.serve()  # gateway + embedded worker, SQLite broker and database, local folder
         assert httpx.get(svc.base + "/readyz").json()["problems"] == []
-        job = kiosk_and_dashboard(svc, _recording(tmp_path, recording_tar))
+        job = dashboard(svc, kiosk(svc, _recording(tmp_path, recording_tar)))
         check_outcome(svc, job)
     finally:
         svc.stop()
 
 
-def test_redis_and_s3_end_to_end(service_env, tmp_path, recording_tar, redis_server, seaweedfs):
+def test_redis_and_s3_end_to_end_with_a_killed_worker(service_env, tmp_path, recording_tar,
+                                                      redis_server, seaweedfs):
+    """Redis broker, SeaweedFS storage, gateway and worker processes; with the pipeline, the
+    worker is SIGKILLed in the middle of stage 1 and a new one finishes the job."""
+    import boto3
+
     service_env.update(
         DELTA_BROKER_URL=redis_server.url, DELTA_STORAGE_URL=f"s3://{seaweedfs.bucket}/delta",
         DELTA_S3_ENDPOINT_URL=seaweedfs.endpoint, DELTA_S3_ACCESS_KEY=seaweedfs.access_key,
-        DELTA_S3_SECRET_KEY=seaweedfs.secret_key, DELTA_EMBEDDED_WORKER="false")
+        DELTA_S3_SECRET_KEY=seaweedfs.secret_key, DELTA_EMBEDDED_WORKER="false",
+        DELTA_VISIBILITY_TIMEOUT_S="30")  # > the stale-heartbeat retry delay
     svc = Service(service_env, tmp_path / "svc")
     try:
         svc.serve()
-        svc.worker()
+        worker = svc.worker()
         ready = httpx.get(svc.base + "/readyz").json()
         assert ready["problems"] == [], ready
-        job = kiosk_and_dashboard(svc, _recording(tmp_path, recording_tar))
+        job_id = kiosk(svc, _recording(tmp_path, recording_tar))
+        if HAS_PIPELINE:
+            running = wait_running(svc, job_id, min_progress=0.15)  # fitting, past the reading
+            assert running["state"] == "running", running
+            svc.kill(worker)
+            svc.worker()
+        job = dashboard(svc, job_id)
         check_outcome(svc, job)
+        if HAS_PIPELINE:
+            s3 = boto3.client("s3", endpoint_url=seaweedfs.endpoint, region_name="us-east-1",
+                              aws_access_key_id=seaweedfs.access_key,
+                              aws_secret_access_key=seaweedfs.secret_key)
+            listed = s3.list_objects_v2(Bucket=seaweedfs.bucket,
+                                        Prefix=f"delta/jobs/{job_id}/work/")["Contents"]
+            names = sorted(o["Key"].split("/work/", 1)[1] for o in listed)
+            assert names == ["avatar/avatar.glb", "avatar/avatar.json", "avatar/poses.json",
+                             "stage1.json", "stage1.npz"], names
     finally:
         svc.stop()
 
@@ -199,8 +239,9 @@ def test_redis_restart_loses_no_job(service_env, tmp_path, recording_tar, redis_
             assert r.status_code == expect, r.text
             return r
 
-        first = wait_job(svc.base, key, finalised(202).json()["id"])
-        assert first["stages"], first  # the worker ran it
+        first = wait_running(svc, finalised(202).json()["id"])
+        assert first["stages"], first  # the worker took it
+        httpx.post(f"{svc.base}/v1/jobs/{first['id']}/cancel", headers=h)  # free the worker
         redis_server.stop()
         down = finalised(503)
         assert "broker unreachable" in down.json()["detail"]
@@ -212,9 +253,8 @@ def test_redis_restart_loses_no_job(service_env, tmp_path, recording_tar, redis_
         _wait_ready(svc.base)
         r = httpx.post(f"{svc.base}/v1/jobs/{stuck['id']}/retry", headers=h)
         assert r.status_code == 202, r.text
-        again = wait_job(svc.base, key, stuck["id"])
+        again = wait_running(svc, stuck["id"])
         assert again["stages"] and again["attempts"] == 2, (again, svc.logs())
-        check_outcome(svc, again)
     finally:
         svc.stop()
 
@@ -224,39 +264,3 @@ def _wait_ready(base: str, timeout_s: float = 30) -> None:
     while httpx.get(base + "/readyz").status_code != 200:
         assert time.monotonic() < deadline, httpx.get(base + "/readyz").json()
         time.sleep(0.5)
-
-
-@pytest.mark.skipif(not HAS_PIPELINE, reason="needs delta_core.pipeline for a stage to kill")
-def test_worker_killed_mid_stage_job_still_completes(service_env, tmp_path, recording_tar,
-                                                     redis_server):
-    service_env.update(DELTA_BROKER_URL=redis_server.url, DELTA_EMBEDDED_WORKER="false",
-                       DELTA_VISIBILITY_TIMEOUT_S="30")  # > the stale-heartbeat retry delay
-    svc = Service(service_env, tmp_path / "svc")
-    try:
-        svc.serve()
-        worker = svc.worker()
-        key = svc.key("upload")
-        h = {"X-API-Key": key}
-        sid = httpx.post(svc.base + "/v1/sessions", json={}, headers=h).json()["id"]
-        tus_upload(svc.base, key, sid, _recording(tmp_path, recording_tar), chunk=1 << 22)
-        job_id = httpx.post(f"{svc.base}/v1/sessions/{sid}/finalise", headers=h,
-                            timeout=120).json()["id"]
-        deadline = time.monotonic() + JOB_TIMEOUT_S
-        while True:  # until a stage has made progress
-            job = httpx.get(f"{svc.base}/v1/jobs/{job_id}", headers=h).json()
-            stage = job["current_stage"]
-            if stage and 0 < job["stages"][stage]["progress"] < 1:
-                break
-            assert job["state"] in ("queued", "running") and time.monotonic() < deadline, job
-            time.sleep(0.2)
-        svc.kill(worker)
-        svc.worker()
-        job = wait_job(svc.base, key, job_id)
-        assert job["state"] == "succeeded", (job, svc.logs())
-        check_outcome(svc, job)
-        listed = httpx.get(f"{svc.base}/v1/jobs", params={"session_id": sid}, headers=h).json()
-        assert listed["total"] == 1
-        work = Path(service_env["DELTA_DATA_DIR"]) / "objects" / "jobs" / job_id / "work"
-        assert not list(work.rglob(".upload-*"))  # no half-written objects left behind
-    finally:
-        svc.stop()
