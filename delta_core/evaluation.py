@@ -166,24 +166,33 @@ def heat_colors(errors_m: np.ndarray, top_mm: float = 10.0) -> np.ndarray:
     return ((1 - f) * stops[i] + f * stops[i + 1]).astype(np.uint8)
 
 
-def heat_map_image(vertices: np.ndarray, errors_m: np.ndarray, height_px: int = 600
-                   ) -> np.ndarray:
-    """Front and back orthographic views (y up) of the scan's vertices coloured by error, as
-    one (H, 2W, 3) uint8 image on white; nearest point wins per pixel."""
-    colors = heat_colors(errors_m)
+def heat_map_image(vertices: np.ndarray, faces: np.ndarray, errors_m: np.ndarray,
+                   height_px: int = 600) -> np.ndarray:
+    """Front and back orthographic views (y up) of the scan mesh coloured by the per-vertex
+    error, ray-cast so that only the surface facing the viewer shows; (H, 2W, 3) uint8 on
+    white."""
     lo, hi = vertices.min(0), vertices.max(0)
     scale = (height_px - 20) / max(hi[1] - lo[1], 1e-6)
     width = int((hi[0] - lo[0]) * scale) + 20
+    scene = o3d.t.geometry.RaycastingScene()
+    scene.add_triangles(o3d.core.Tensor(vertices.astype(np.float32)),
+                        o3d.core.Tensor(faces.astype(np.uint32)))
+    uu, vv = np.meshgrid(np.arange(width), np.arange(height_px))
+    y = hi[1] - (vv - 10) / scale
     panels = []
-    for side in (1.0, -1.0):  # front: viewer on +z; back: on -z, mirrored
-        img = np.full((height_px, width, 3), 255, np.uint8)
-        u = ((vertices[:, 0] * side - (lo[0] if side > 0 else -hi[0])) * scale + 10).astype(int)
-        v = ((hi[1] - vertices[:, 1]) * scale + 10).astype(int)
-        z = vertices[:, 2] * side
-        order = np.argsort(z)
-        for du in (0, 1):
-            for dv in (0, 1):
-                uu, vv = np.clip(u + du, 0, width - 1), np.clip(v + dv, 0, height_px - 1)
-                img[vv[order], uu[order]] = colors[order]  # sorted: nearer points written last
-        panels.append(img)
+    for side in (1.0, -1.0):  # front: viewer on +z looking down -z; back: mirrored
+        x = (lo[0] + (uu - 10) / scale) if side > 0 else (hi[0] - (uu - 10) / scale)
+        origin = np.stack([x, y, np.full_like(x, side * (abs(lo[2]) + abs(hi[2]) + 1))], -1)
+        direction = np.broadcast_to([0.0, 0.0, -side], origin.shape)
+        hit = scene.cast_rays(o3d.core.Tensor(
+            np.concatenate([origin, direction], -1).reshape(-1, 6).astype(np.float32)))
+        prim = hit["primitive_ids"].numpy()
+        ok = prim != o3d.t.geometry.RaycastingScene.INVALID_ID
+        uv = hit["primitive_uvs"].numpy()[ok]
+        tri = faces[prim[ok].astype(np.int64)]
+        e = ((1 - uv[:, 0] - uv[:, 1]) * errors_m[tri[:, 0]] + uv[:, 0] * errors_m[tri[:, 1]]
+             + uv[:, 1] * errors_m[tri[:, 2]])
+        img = np.full((height_px * width, 3), 255, np.uint8)
+        img[ok] = heat_colors(e)
+        panels.append(img.reshape(height_px, width, 3))
     return np.concatenate(panels, axis=1)

@@ -53,7 +53,8 @@ def _run(args: argparse.Namespace) -> int:
         true = {int(f["index"]): np.asarray(f["joints_m"])[order] for f in frames_doc["frames"]}
         report["tracking"] = tracking_error(est, true)
     heat = args.heat_map or args.dir / "error_heat_map.png"
-    Image.fromarray(heat_map_image(np.asarray(scan.vertices), reg.scan_errors_m)).save(heat)
+    Image.fromarray(heat_map_image(np.asarray(scan.vertices), np.asarray(scan.faces),
+                                   reg.scan_errors_m)).save(heat)
     report["heat_map"] = str(heat)
     (args.dir / "evaluation.json").write_text(json.dumps(report, indent=1))
     r = report["registration"]

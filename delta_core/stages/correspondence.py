@@ -67,12 +67,17 @@ def visible_faces(vertices: np.ndarray, faces: np.ndarray, grid: PinholeGrid) ->
     return np.unique(hit.astype(np.int64))
 
 
-def match(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray, grid: PinholeGrid, *,
-          background: cKDTree | None = None, max_distance: float = 0.25,
-          visible_only: bool = True) -> Correspondences:
-    """Closest visible-surface point for each of ``points`` (N,3); see the module docstring."""
+def match(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray,
+          grid: PinholeGrid | None, *, background: cKDTree | None = None,
+          max_distance: float = 0.25, visible_only: bool = True,
+          face_ids: np.ndarray | None = None) -> Correspondences:
+    """Closest visible-surface point for each of ``points`` (N,3); see the module docstring.
+
+    ``face_ids``: the visible faces when already known (else computed from ``grid``)."""
     n = len(points)
-    face_ids = visible_faces(vertices, faces, grid) if visible_only else np.arange(len(faces))
+    if face_ids is None:
+        face_ids = (visible_faces(vertices, faces, grid) if visible_only
+                    else np.arange(len(faces)))
     if n == 0 or len(face_ids) == 0:
         z = np.zeros((n, 3), np.float32)
         return Correspondences(np.zeros((n, 3), np.int32), z, points.astype(np.float32),
@@ -92,6 +97,38 @@ def match(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray, grid: Pin
     return Correspondences(sub[prim].astype(np.int32), bary.astype(np.float32),
                            points.astype(np.float32), weights, dist.astype(np.float32),
                            out["primitive_normals"].numpy().astype(np.float32))
+
+
+def match_model_to_data(vertices: np.ndarray, faces: np.ndarray, face_ids: np.ndarray,
+                        data: cKDTree, data_normals: np.ndarray, size: int,
+                        rng: np.random.Generator, *, background: cKDTree | None = None,
+                        max_distance: float = 0.1) -> Correspondences:
+    """The reverse direction: up to ``size`` visible model vertices, each matched to its
+    nearest data point (target) with that point's normal. Penalises model parts the camera
+    would see where it saw nothing (e.g. a limb in free space in front of the body); a vertex
+    nearer to the background than to the person gets weight 0."""
+    ids = np.unique(faces[face_ids])
+    if len(ids) > size:
+        ids = np.sort(rng.choice(ids, size, replace=False))
+    v = vertices[ids]
+    dist, nearest = data.query(v, distance_upper_bound=max_distance)
+    found = np.isfinite(dist)
+    nearest = np.where(found, nearest, 0)
+    weights = found.astype(np.float32)
+    if background is not None and background.n > 0:
+        d_bg, _ = background.query(v, distance_upper_bound=max_distance)
+        weights[d_bg < dist] = 0.0
+    one_hot = np.zeros((len(ids), 3), np.float32)
+    one_hot[:, 0] = 1.0
+    return Correspondences(np.repeat(ids[:, None], 3, axis=1).astype(np.int32), one_hot,
+                           data.data[nearest].astype(np.float32), weights,
+                           np.where(found, dist, np.inf).astype(np.float32),
+                           data_normals[nearest].astype(np.float32))
+
+
+def concat(a: Correspondences, b: Correspondences) -> Correspondences:
+    return Correspondences(*(np.concatenate([getattr(a, f), getattr(b, f)])
+                             for f in Correspondences.FIELDS))
 
 
 def pad(c: Correspondences, size: int, rng: np.random.Generator) -> Correspondences:

@@ -52,7 +52,15 @@ from delta_core.objectives.surface import (
 )
 from delta_core.objectives.velocity import velocity_residuals
 from delta_core.solvers import LeastSquaresSettings, least_squares
-from delta_core.stages.correspondence import Correspondences, PinholeGrid, match, pad
+from delta_core.stages.correspondence import (
+    Correspondences,
+    PinholeGrid,
+    concat,
+    match,
+    match_model_to_data,
+    pad,
+    visible_faces,
+)
 
 Progress = Callable[[float, str], None]
 
@@ -85,7 +93,7 @@ class Stage1Settings:
     warm_rounds: tuple[int, int] = (3, 2)
     noise_m: float = 0.01          # data residuals are divided by this
     data_weight: float = 1.0       # λ_S, per 1000 data points
-    pose_weight: float = 2.0       # λ_θ on the whitened Mahalanobis residuals
+    pose_weight: float = 1.0       # λ_θ on the whitened Mahalanobis residuals
     shape_weight: float = 1.0      # λ_β
     limit_weight: float = 1000.0   # joint limits (residual in radians)
     velocity_rad: float = 0.05     # E_vel residuals divided by this (rad per frame²)
@@ -166,7 +174,7 @@ class _LevelSolver:
         free_j = jnp.asarray(free)
         s = settings
         self.scales = jnp.asarray([
-            np.sqrt(s.data_weight * 1000.0 / level.n_points) / s.noise_m,
+            np.sqrt(s.data_weight * 1000.0 / (1.5 * level.n_points)) / s.noise_m,
             np.sqrt(s.pose_weight), np.sqrt(s.limit_weight), np.sqrt(s.shape_weight),
             1.0 / s.velocity_rad, 1.0 / s.velocity_m], jnp.float32)
 
@@ -263,18 +271,27 @@ def _frozen_free(model: DeltaModel, frozen: Sequence[str]) -> np.ndarray:
 
 
 def _correspond(solver: _LevelSolver, params: dict, clouds: Sequence[FrameCloud],
-                trees: Sequence[cKDTree | None], grid: PinholeGrid, settings: Stage1Settings,
+                trees: Sequence[tuple], grid: PinholeGrid, settings: Stage1Settings,
                 rng: np.random.Generator) -> tuple[IntervalData, list[Correspondences]]:
+    """Both directions per frame: data→visible model (``n_points``, the paper's E_S) and
+    visible model→data (``n_points // 2``); returns the solver data and the data→model
+    matches (for statistics)."""
     verts = np.asarray(solver.posed(params))
-    raw = []
+    n_data, n_model = solver.level.n_points, solver.level.n_points // 2
+    raw, both = [], []
     for t, cloud in enumerate(clouds):
+        background, data_tree = trees[t]
         pts = cloud.points
-        if len(pts) > solver.level.n_points:
-            pts = pts[np.sort(rng.choice(len(pts), solver.level.n_points, replace=False))]
-        raw.append(match(pts, verts[t], solver.faces, grid, background=trees[t],
-                         max_distance=settings.max_match_m))
-    padded = [pad(c, solver.level.n_points, rng) for c in raw]
-    return solver.interval_data(padded), raw
+        if len(pts) > n_data:
+            pts = pts[np.sort(rng.choice(len(pts), n_data, replace=False))]
+        vis = visible_faces(verts[t], solver.faces, grid)
+        fwd = match(pts, verts[t], solver.faces, grid, background=background,
+                    max_distance=settings.max_match_m, face_ids=vis)
+        rev = match_model_to_data(verts[t], solver.faces, vis, data_tree, cloud.normals,
+                                  n_model, rng, background=background)
+        raw.append(fwd)
+        both.append(concat(pad(fwd, n_data, rng), pad(rev, n_model, rng)))
+    return solver.interval_data(both), raw
 
 
 def _fit(solver: _LevelSolver, params: dict, clouds, trees, grid, settings, rounds, rng):
@@ -368,8 +385,8 @@ def run_stage1(model: DeltaModel, clouds: Sequence[FrameCloud], frame_indices: S
     coarse = _LevelSolver(model, settings.coarse, settings, free)
     fine = _LevelSolver(model, settings.fine, settings, free)
     timings["setup_s"] = time.perf_counter() - t0
-    trees = {i: cKDTree(clouds[i].background_points) if len(clouds[i].background_points)
-             else None for i in usable}
+    trees = {i: (cKDTree(clouds[i].background_points) if len(clouds[i].background_points)
+                 else None, cKDTree(clouds[i].points)) for i in usable}
     size = min(3, len(usable))
     starts = list(range(len(usable) - size + 1))
     estimates: dict[int, list[tuple[np.ndarray, np.ndarray]]] = {i: [] for i in usable}
