@@ -132,6 +132,16 @@ def test_embedded_default_end_to_end(service_env, tmp_path, recording_tar):
         assert httpx.get(svc.base + "/readyz").json()["problems"] == []
         job = dashboard(svc, kiosk(svc, _recording(tmp_path, recording_tar)))
         check_outcome(svc, job)
+        if HAS_PIPELINE:  # other formats and options are exported on demand, then kept
+            read = {"X-API-Key": svc.key("read")}
+            url = f"{svc.base}/v1/avatars/{job['avatar_id']}"
+            ply = httpx.get(url + ".ply", headers=read, timeout=300)
+            assert ply.status_code == 200 and ply.content.startswith(b"ply")
+            posed = httpx.get(url + ".glb", params={"pose": "0", "lod": 2}, headers=read,
+                              timeout=300)
+            assert posed.status_code == 200 and posed.content[:4] == b"glTF"
+            bad = httpx.get(url + ".glb", params={"pose": "999"}, headers=read, timeout=300)
+            assert 400 <= bad.status_code < 500 and bad.json()["detail"], bad.text
     finally:
         svc.stop()
 
