@@ -11,7 +11,7 @@ import hashlib
 import json
 import tempfile
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any
 
 from fastapi import APIRouter, HTTPException, Query, status
 from fastapi.responses import FileResponse, RedirectResponse, Response
@@ -35,10 +35,10 @@ FORMATS = {"glb": ("glb", "model/gltf-binary"), "obj.zip": ("obj", "application/
 class ExportOptions(BaseModel):
     """Export options, as query parameters; all absent: the avatar as the export stage made it."""
 
-    lod: Annotated[Literal[1, 2] | None, Field(description="Level of detail: 1 fine, 2 coarse.")] \
-        = None
-    texture_size: Annotated[Literal[512, 1024, 2048] | None,
-                            Field(description="Texture side in pixels (default: as fitted).")] \
+    lod: Annotated[int | None, Field(ge=1, le=2, description="Level of detail: 1 fine, 2 "
+                                     "coarse.")] = None
+    texture_size: Annotated[int | None, Field(ge=16, le=8192, description="Texture side in "
+                                              "pixels: 512, 1024 or 2048 (default: as fitted).")] \
         = None
     pose: Annotated[str | None, Field(pattern=r"^(a-pose|t-pose|\d+)$",
                                       description="a-pose, t-pose or a frame index.")] = None

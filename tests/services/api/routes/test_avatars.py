@@ -57,6 +57,9 @@ def test_bad_export_options_and_unknown_avatars(gateway):
     r = gw.client.get(f"/v1/avatars/{aid}.glb", params={"texture_size": 10},
                       headers=gw.h("read"))
     assert r.status_code == 422
+    r = gw.client.get(f"/v1/avatars/{aid}.glb", params={"lod": "2"}, headers=gw.h("read"))
+    assert r.status_code == 400 and r.json()["detail"]  # export attempted: no fit in work/
+    assert not list(gw.client.app.state.storage.list("jobs/j1/work/exports"))
     r = gw.client.get("/v1/avatars/nope.ply", headers=gw.h("read"))
     assert r.status_code == 404 and "nope" in r.json()["detail"]
 
