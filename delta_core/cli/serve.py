@@ -23,6 +23,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
+    import signal
     import subprocess
     import sys
     import threading
@@ -49,7 +50,10 @@ def _run(args: argparse.Namespace) -> int:
     if args.demo:
         threading.Thread(target=_demo, args=(f"http://{host}:{port}", settings),
                          daemon=True).start()
-    try:  # uvicorn re-raises SIGTERM/SIGINT after its shutdown: _die_with_parent covers that
+    # uvicorn re-raises SIGTERM after its own shutdown: as SystemExit, so that the worker is
+    # stopped below (and _die_with_parent covers a gateway that is killed outright)
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))
+    try:
         uvicorn.run(create_app(settings), host=host, port=port, log_level="info")
     finally:
         if worker is not None:

@@ -3,6 +3,7 @@ processes (redis-server, SeaweedFS, ``delta serve``, ``delta worker``)."""
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import shutil
@@ -205,15 +206,17 @@ class Service:
                          for p in sorted(self.folder.glob("*.log")))
 
     def stop(self) -> None:
+        """SIGTERM every process group, then SIGKILL what is left (a worker finishing a stage,
+        an embedded worker among them): tests leave nothing running."""
         for proc in reversed(self.procs):
             if proc.poll() is None:
                 os.killpg(proc.pid, signal.SIGTERM)
         for proc in self.procs:
-            try:
+            with contextlib.suppress(subprocess.TimeoutExpired):
                 proc.wait(20)
-            except subprocess.TimeoutExpired:
+            with contextlib.suppress(ProcessLookupError):
                 os.killpg(proc.pid, signal.SIGKILL)
-                proc.wait(10)
+            proc.wait(10)
 
 
 @pytest.fixture()

@@ -1,6 +1,8 @@
 """``delta serve --demo``: a synthetic recording goes through the real service."""
 
 import importlib.util
+import os
+import signal
 import subprocess
 import sys
 import time
@@ -17,7 +19,7 @@ def test_demo_reports_the_outcome_of_its_job(service_env, tmp_path):
     log, port = tmp_path / "serve.log", free_port()
     proc = subprocess.Popen([sys.executable, "-m", "delta_core", "serve", "--demo", "--port",
                              str(port)], env=service_env, stdout=log.open("w"),
-                            stderr=subprocess.STDOUT)
+                            stderr=subprocess.STDOUT, start_new_session=True)
     try:
         # with the pipeline, until a worker runs the job (the end to end tests see it finish)
         goal = ": stage1 running" if HAS_PIPELINE else "pipeline is not available"
@@ -28,6 +30,6 @@ def test_demo_reports_the_outcome_of_its_job(service_env, tmp_path):
             assert proc.poll() is None and time.monotonic() < deadline, text[-3000:]
             time.sleep(1)
         assert "demo: uploaded session" in log.read_text()
-    finally:
-        proc.terminate()
+    finally:  # the worker is busy with the demo's job: stop the whole group
+        os.killpg(proc.pid, signal.SIGKILL)
         proc.wait(30)
