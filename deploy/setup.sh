@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Delta's one-command set-up for a fresh Debian/Ubuntu machine with Python >= 3.11.
 #
-#   bash deploy/setup.sh run    install everything, then serve on localhost (embedded defaults)
+#   bash deploy/setup.sh run    install everything, serve on localhost (embedded defaults) and run
+#                               the demo: a synthetic recording reconstructed into an avatar
 #   bash deploy/setup.sh test   install everything, then run the whole test suite (args go to pytest)
 #   bash deploy/setup.sh        install only
 #
@@ -64,7 +65,7 @@ fi
 
 case "$MODE" in
   install) say "done; run \`.venv/bin/delta --help\`" ;;
-  run) exec .venv/bin/delta serve "$@" ;;
+  run) exec .venv/bin/delta serve --demo "$@" ;;
   test) exec .venv/bin/python -m pytest "$@" ;;
   *) die "unknown mode '$MODE' (use: run, test or nothing)" ;;
 esac

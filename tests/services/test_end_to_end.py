@@ -139,7 +139,7 @@ def test_embedded_default_end_to_end(service_env, tmp_path, recording_tar):
             assert ply.status_code == 200 and ply.content.startswith(b"ply")
             posed = httpx.get(url + ".glb", params={"pose": "0", "lod": 2}, headers=read,
                               timeout=300)
-            assert posed.status_code == 200 and posed.content[:4] == b"glTF"
+            assert posed.status_code == 200 and posed.content[:4] == b"glTF", posed.text
             bad = httpx.get(url + ".glb", params={"pose": "999"}, headers=read, timeout=300)
             assert 400 <= bad.status_code < 500 and bad.json()["detail"], bad.text
     finally:
