@@ -41,11 +41,11 @@ if [ ! -x .venv/bin/python ]; then
   "$PY" -m venv .venv || die "could not create a virtual environment (Debian: apt-get install python3-venv)"
 fi
 .venv/bin/python -m pip install -q --disable-pip-version-check uv==0.13.14
-lock_sum=$(sha256sum requirements.lock pyproject.toml | sha256sum | cut -c1-16)
+lock_sum=$(sha256sum requirements.lock pyproject.toml clients/python/pyproject.toml | sha256sum | cut -c1-16)
 if [ "$(cat .venv/.delta-lock 2>/dev/null)" != "$lock_sum" ]; then
   say "installing locked Python packages (requirements.lock)"
   .venv/bin/uv pip sync -q --python .venv/bin/python requirements.lock
-  .venv/bin/uv pip install -q --python .venv/bin/python --no-deps -e .
+  .venv/bin/uv pip install -q --python .venv/bin/python --no-deps -e . -e clients/python
   echo "$lock_sum" > .venv/.delta-lock
 fi
 

@@ -7,11 +7,10 @@ from __future__ import annotations
 import subprocess
 import sys
 import tempfile
-import time
 from collections.abc import Callable
 from pathlib import Path
 
-import httpx
+from delta_client import DeltaClient, JobFailed
 
 from services.db import init_db, make_engine, session_factory, transaction
 from services.keys import create_key
@@ -28,7 +27,6 @@ def run_demo(base: str, settings: ServiceSettings, say: Callable[[str], None] = 
     init_db(engine)
     with transaction(session_factory(engine)) as db:
         _, key = create_key(db, "demo", ["upload", "read"])
-    h = {"X-API-Key": key}
     with tempfile.TemporaryDirectory(prefix="delta-demo-") as tmp:
         archive = Path(tmp) / "demo.tar.zst"
         say(f"demo: making a sample recording (delta synth {' '.join(SYNTH_ARGS)})")
@@ -37,25 +35,23 @@ def run_demo(base: str, settings: ServiceSettings, say: Callable[[str], None] = 
         if synth.returncode != 0:
             say(f"demo: failed: {synth.stderr.strip().splitlines()[-1:]}")
             return None
-        with httpx.Client(base_url=base, headers=h, timeout=600) as api:
-            sid = api.post("/v1/sessions", json={"label": "demo"}).raise_for_status().json()["id"]
-            with archive.open("rb") as f:
-                api.put(f"/v1/sessions/{sid}/recording", content=f).raise_for_status()
-            job = api.post(f"/v1/sessions/{sid}/finalise").raise_for_status().json()
+        seen: list[str] = []
+
+        def on_update(job: dict) -> None:
+            if job["current_stage"] and job["current_stage"] not in seen:
+                seen.append(job["current_stage"])
+                say(f"demo: job {job['id']}: {job['current_stage']} running")
+
+        with DeltaClient(base, key) as api:
+            sid = api.create_session("demo")
+            api.upload_recording(sid, archive)
+            job = api.finalise(sid)
             say(f"demo: uploaded session {sid}; job {job['id']} queued")
-            deadline, seen = time.monotonic() + timeout_s, None
-            while job["state"] not in ("succeeded", "failed", "cancelled"):
-                if time.monotonic() > deadline:
-                    say(f"demo: job {job['id']} not finished after {timeout_s:.0f} s")
-                    return None
-                time.sleep(1)
-                job = api.get(f"/v1/jobs/{job['id']}").raise_for_status().json()
-                if job["current_stage"] != seen and job["current_stage"]:
-                    seen = job["current_stage"]
-                    say(f"demo: job {job['id']}: {seen} running")
-    if job["state"] != "succeeded":
-        say(f"demo: job {job['id']} {job['state']}: {job['error']}")
-        return None
+            try:
+                job = api.wait(job["id"], timeout_s=timeout_s, on_update=on_update)
+            except (JobFailed, TimeoutError) as exc:
+                say(f"demo: {exc}")
+                return None
     avatar = job["avatar_id"]
     say(f"demo: avatar ready: curl -H 'X-API-Key: {key}' -o avatar.glb "
         f"{base}/v1/avatars/{avatar}.glb (view it in any glTF viewer)")
