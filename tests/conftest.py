@@ -47,6 +47,28 @@ def jax_compilation_cache() -> Path:
     return enable_compilation_cache(CoreSettings().jax_cache_dir)
 
 
+def _built_model(sex: str):
+    from delta_core.errors import AssetError
+    from delta_core.io.model_file import load_model
+
+    try:
+        return load_model(sex)
+    except AssetError as exc:
+        pytest.skip(f"no built model files: {exc}")
+
+
+@pytest.fixture(scope="session")
+def female_model():
+    """The built female Delta model; skips when ``delta setup`` has not built it."""
+    return _built_model("female")
+
+
+@pytest.fixture(scope="session")
+def male_model():
+    """The built male Delta model; skips when ``delta setup`` has not built it."""
+    return _built_model("male")
+
+
 @pytest.fixture(scope="session")
 def shared_fixtures() -> Path:
     """``../shared/fixtures``; tests that use it are skipped on a fresh clone without it."""

@@ -5,7 +5,6 @@ import subprocess
 import sys
 
 import pytest
-
 from delta_client import DeltaClient, DeltaClientError
 
 pytestmark = pytest.mark.integration

@@ -3,7 +3,6 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
-from delta_core.errors import AssetError
 from delta_core.evaluation import bounded_rotations, heat_map_image, register, tracking_error
 
 
@@ -41,14 +40,6 @@ def test_heat_map_shows_front_and_back_surfaces():
     assert blue(img[:, w:]) > 10 * max(red(img[:, w:]), 1)   # back face: none
 
 
-@pytest.fixture(scope="module")
-def male_model():
-    from delta_core.io.model_file import load_model
-
-    try:
-        return load_model("male")
-    except AssetError as exc:
-        pytest.skip(str(exc))
 
 
 @pytest.mark.slow

@@ -3,17 +3,6 @@ import json
 import pytest
 
 from delta_core.cli import main
-from delta_core.errors import AssetError
-
-
-@pytest.fixture(scope="module")
-def female_model():
-    from delta_core.io.model_file import load_model
-
-    try:
-        return load_model("female")
-    except AssetError as exc:
-        pytest.skip(str(exc))
 
 
 @pytest.mark.slow

@@ -11,7 +11,7 @@ import pytest
 import trimesh
 from scipy.ndimage import gaussian_filter
 
-from delta_core.errors import AssetError, DeltaError
+from delta_core.errors import DeltaError
 from delta_core.export.avatar import ExportOptionError, FittedAvatar, export_avatar, measure_avatar
 from delta_core.export.measurements import DEFINITIONS
 
@@ -19,13 +19,8 @@ pytestmark = pytest.mark.slow
 
 
 @pytest.fixture(scope="module")
-def model():
-    from delta_core.io.model_file import load_model
-
-    try:
-        return load_model("female")
-    except AssetError as exc:
-        pytest.skip(f"no built model files: {exc}")
+def model(female_model):
+    return female_model
 
 
 @pytest.fixture(scope="module")

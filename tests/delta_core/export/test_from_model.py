@@ -12,7 +12,6 @@ import numpy as np
 import pytest
 import trimesh
 
-from delta_core.errors import AssetError
 from delta_core.export.from_model import (
     animation_from_poses,
     coarse_uvs,
@@ -25,13 +24,8 @@ pytestmark = pytest.mark.slow
 
 
 @pytest.fixture(scope="module")
-def model():
-    from delta_core.io.model_file import load_model
-
-    try:
-        return load_model("male")
-    except AssetError as exc:
-        pytest.skip(f"no built model files: {exc}")
+def model(male_model):
+    return male_model
 
 
 @pytest.fixture(scope="module")

@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 
-from delta_core.errors import AssetError, FitError
+from delta_core.errors import FitError
 from delta_core.geometry.cloud import FrameCloud
 from delta_core.stages.correspondence import PinholeGrid
 from delta_core.stages.stage1 import FROZEN_JOINTS, run_stage1
@@ -21,14 +21,6 @@ def empty_cloud() -> FrameCloud:
                       np.zeros((0, 2), np.int32), z)
 
 
-@pytest.fixture(scope="module")
-def male_model():
-    from delta_core.io.model_file import load_model
-
-    try:
-        return load_model("male")
-    except AssetError as exc:
-        pytest.skip(str(exc))
 
 
 @pytest.mark.unit

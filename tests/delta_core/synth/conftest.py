@@ -7,19 +7,6 @@ from pathlib import Path
 
 import pytest
 
-from delta_core.errors import AssetError
-
-
-@pytest.fixture(scope="session")
-def female_model():
-    """The built female Delta model; skips when ``delta setup`` has not built it."""
-    from delta_core.io.model_file import load_model
-
-    try:
-        return load_model("female")
-    except AssetError as exc:
-        pytest.skip(str(exc))
-
 
 @pytest.fixture(scope="session")
 def small_spec():
