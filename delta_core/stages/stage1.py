@@ -94,7 +94,7 @@ class Stage1Settings:
     noise_m: float = 0.01          # data residuals are divided by this
     data_weight: float = 1.0       # λ_S, per 1000 data points
     pose_weight: float = 1.0       # λ_θ on the whitened Mahalanobis residuals
-    shape_weight: float = 1.0      # λ_β
+    shape_weight: float = 10.0     # λ_β
     limit_weight: float = 1000.0   # joint limits (residual in radians)
     velocity_rad: float = 0.05     # E_vel residuals divided by this (rad per frame²)
     velocity_m: float = 0.02       # translation second differences divided by this (m)

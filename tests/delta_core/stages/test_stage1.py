@@ -79,6 +79,6 @@ def test_recovers_shape_and_pose_of_a_clean_model_recording(male_model, clean_tu
 
 
 # Measured on this recording: per-frame body-joint means 12-25 mm, worst joint 140 mm (the far
-# arm's elbow), mean rest-shape vertex error 34 mm. The bounds guard against regressions; the
-# shape error is far from "close" and is the open part of issue 5.
+# arm's elbow), mean rest-shape vertex error 19 mm. The bounds guard against regressions; the
+# shape error is far from "close" and is an open part of issue 5.
 JOINT_MEAN_M, JOINT_MAX_M, SHAPE_MEAN_M = 0.04, 0.2, 0.05
