@@ -2,8 +2,9 @@
 
     .venv/bin/python benchmarks/bench_stage1.py [RECORDING] [--frames N]
 
-Without RECORDING it generates a clean 8-frame turn-walk recording with `delta synth`'s
-generator. Prints the compile/first-interval time and the median over later intervals, on
+Without RECORDING it generates a clean 24-frame turn-walk recording with `delta synth`'s
+generator (15° of turning per frame) and fits its first N frames. Prints the first interval's
+time (compilation or cache load, both orientations) and the median over later intervals, on
 whatever JAX backend is active (CPU here; a GPU when one is present).
 """
 
@@ -38,7 +39,7 @@ def main() -> None:
     if path is None:
         from delta_core.synth.generate import SynthSpec, generate
 
-        spec = SynthSpec(motion="turn-walk", frames=args.frames, sex="male", seed=5,
+        spec = SynthSpec(motion="turn-walk", frames=max(24, args.frames), sex="male", seed=5,
                          color_size=(160, 90), texture_size=256, clean=True)
         path = generate(Path(tmp.name) / "rec", spec, load_model("male"))
     with open_recording(path) as rec:
