@@ -146,8 +146,8 @@ def rest_joints(body: BodyModel, rest: jax.Array) -> jax.Array:
     return jnp.einsum("jr,jrc->jc", body.regressor_values, rest[body.regressor_index])
 
 
-def _global_transforms(parents: tuple[int, ...], rot: jax.Array,
-                       joints: jax.Array) -> tuple[jax.Array, jax.Array]:
+def global_transforms(parents: tuple[int, ...], rot: jax.Array,
+                      joints: jax.Array) -> tuple[jax.Array, jax.Array]:
     """World rotations (J,3,3) and posed joint positions (J,3) along the kinematic chain.
 
     Pointer jumping: each step composes every joint's transform with that of its current
@@ -172,7 +172,7 @@ def pose_vertices(body: BodyModel, rest: jax.Array, theta: jax.Array,
     """Linear blend skinning: ``rest (V,3)``, ``theta (J,3)`` axis-angles, ``trans (3,)`` ->
     posed vertices (V,3) and posed joints (J,3), metres."""
     joints = rest_joints(body, rest)
-    g_rot, g_pos = _global_transforms(body.parents, axis_angle_to_matrix(theta), joints)
+    g_rot, g_pos = global_transforms(body.parents, axis_angle_to_matrix(theta), joints)
     g_trans = g_pos - jnp.einsum("jab,jb->ja", g_rot, joints)
     per_joint = jnp.concatenate([g_rot.reshape(-1, 9), g_trans], axis=1)  # (J,12)
     blend = per_joint.T @ body.skin_weights.T  # (12,V); this layout is the fast one on CPU

@@ -18,7 +18,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from delta_core.model.body import BodyModel, _global_transforms
+from delta_core.model.body import BodyModel, global_transforms
 from delta_core.model.rotation import axis_angle_to_matrix
 
 #: Model (+Y up, facing +Z) to depth camera (y down, z forward): a person upright facing the
@@ -115,7 +115,7 @@ def posed_samples(s: SkinnedSurface, samples: SurfaceSamples, beta: jax.Array,
     rest = (samples.rest + jnp.einsum("nck,k->nc", samples.dirs, beta)
             + jnp.einsum("nck,k->nc", samples.head_dirs, beta_head))
     joints = rest_joints_of(s, beta, beta_head)
-    g_rot, g_pos = _global_transforms(s.parents, axis_angle_to_matrix(theta), joints)
+    g_rot, g_pos = global_transforms(s.parents, axis_angle_to_matrix(theta), joints)
     g_trans = g_pos - jnp.einsum("jab,jb->ja", g_rot, joints)
     w = samples.weight_vals
     rot = jnp.einsum("nm,nmab->nab", w, g_rot[samples.weight_ids])
