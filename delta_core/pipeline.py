@@ -59,8 +59,8 @@ def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
     with open_recording(Path(recording_dir)) as rec:
         manifest = rec.manifest
         rig = manifest.rig
-        sexes = [sex or manifest.subject.sex] if (sex or manifest.subject.sex) else ["female",
-                                                                                      "male"]
+        chosen = sex or manifest.subject.sex
+        sexes = [chosen] if chosen else ["female", "male"]  # unknown: fit both, keep the better
         bg = background_model(rec.background_depth_m(), rig.depth)
         clouds = []
         for i in range(len(rec)):

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import jax
 import jax.numpy as jnp
@@ -51,7 +51,7 @@ from delta_core.objectives.surface import (
     surface_samples,
 )
 from delta_core.objectives.velocity import velocity_residuals
-from delta_core.solvers import LeastSquaresSettings, least_squares
+from delta_core.solvers import LeastSquaresSettings, least_squares, solution_cost
 from delta_core.stages.correspondence import (
     Correspondences,
     PinholeGrid,
@@ -99,7 +99,6 @@ class Stage1Settings:
     velocity_rad: float = 0.05     # E_vel residuals divided by this (rad per frame²)
     velocity_m: float = 0.02       # translation second differences divided by this (m)
     max_match_m: float = 0.25      # correspondences farther than this are ignored
-    visibility_stride: int = 2     # depth pixels between visibility rays
     min_points: int = 300          # frames with fewer foreground points are skipped
     inlier_m: float = 0.03         # a point within this of the model surface is an inlier
     min_inlier_ratio: float = 0.5  # below: the fit of a frame has failed -> re-initialise
@@ -164,7 +163,6 @@ class _LevelSolver:
                  free: np.ndarray):
         self.level = level
         body: BodyModel = model.fine if level.resolution == 1 else model.coarse
-        self.body = body
         self.faces = np.asarray(body.faces)
         self.skin_weights = np.asarray(body.skin_weights)
         self.surface: SkinnedSurface = skinned_surface(body, level.n_shape, level.n_head)
@@ -234,10 +232,7 @@ class _LevelSolver:
                                 jac_fn=lambda f, d: jacobian(f, d, unravel))
             return sol.params, sol.cost
 
-        @jax.jit
-        def cost(p: dict, d: IntervalData) -> jax.Array:
-            r = residuals(p, d)
-            return 0.5 * jnp.sum(r * r)
+        cost = jax.jit(lambda p, d: solution_cost(residuals, p, d))
 
         @jax.jit
         def posed(p: dict) -> jax.Array:
@@ -251,7 +246,6 @@ class _LevelSolver:
             return jax.vmap(one)(p["theta"], p["trans"])
 
         self.solve, self.cost, self.posed = solve, cost, posed
-        self.jacobian, self.residuals = jacobian, residuals
 
     def interval_data(self, matches: Sequence[Correspondences]) -> IntervalData:
         """Stack the (padded) matches of an interval's frames for the solver."""
@@ -373,7 +367,7 @@ def run_stage1(model: DeltaModel, clouds: Sequence[FrameCloud], frame_indices: S
     ``settings.min_points`` points are skipped and reported. Raises ``FitError`` when no frame
     is usable.
     """
-    timings: dict[str, float] = {"compile_s": 0.0, "fit_s": 0.0}
+    timings: dict[str, float] = {}
     usable = [i for i, c in enumerate(clouds) if len(c) >= settings.min_points]
     skipped = tuple(frame_indices[i] for i in range(len(clouds)) if i not in usable)
     if not usable:
@@ -483,9 +477,3 @@ def _next_interval(model, coarse, fine, start, cl, tr, grid, free, settings, rng
         if c < best[1]:
             best = (p, c, r)
     return best[0], best[2], True
-
-
-def with_points(settings: Stage1Settings, coarse: int, fine: int) -> Stage1Settings:
-    """The same settings with other data-point budgets per frame."""
-    return replace(settings, coarse=replace(settings.coarse, n_points=coarse),
-                   fine=replace(settings.fine, n_points=fine))
