@@ -108,22 +108,41 @@ def completed_stages(work_dir: Path) -> list[str]:
     return [s for s in STAGES if (work_dir / f"{s}.json").is_file()]
 
 
+def latest_result(work_dir: Path) -> tuple[str, dict, dict[str, np.ndarray]]:
+    """The last completed stage of a work folder: its name, statistics and arrays.
+
+    Every stage's ``<stage>.npz`` holds the whole avatar so far: ``beta``, ``beta_head``,
+    per used frame ``theta (T,J,3)``, camera-frame ``trans (T,3)`` and ``joints (T,J,3)``,
+    ``frames``, ``t_ms``; from stage 2 on also ``offsets (V,3)`` (rest pose, metres) and
+    from stage 3 ``displacement (H,W)`` (metres along the normal, NaN outside the UV charts).
+    The texture is ``texture.png`` beside them (from stage 2 on)."""
+    done = [s for s in completed_stages(work_dir) if (work_dir / f"{s}.npz").is_file()]
+    if not done:
+        raise FitError(f"{work_dir} holds no stage result (stage1.npz, stage1.json)")
+    stage = done[-1]
+    stats = json.loads((work_dir / f"{stage}.json").read_text())
+    with np.load(work_dir / f"{stage}.npz") as z:
+        arrays = {k: z[k] for k in z.files}
+    return stage, stats, arrays
+
+
 def load_fitted(work_dir: Path):
-    """The model and :class:`~delta_core.export.avatar.FittedAvatar` of a work folder.
+    """The model and :class:`~delta_core.export.avatar.FittedAvatar` of a work folder's last
+    completed stage, and that stage's statistics.
 
     Poses are converted to the model's y-up frame (translation ``MODEL_TO_CAMERAᵀ t``)."""
     from delta_core.export.avatar import FittedAvatar
+    from delta_core.io.images import read_texture
     from delta_core.io.model_file import load_model
     from delta_core.objectives.surface import MODEL_TO_CAMERA
 
-    stats_path, arrays_path = work_dir / "stage1.json", work_dir / "stage1.npz"
-    if not stats_path.is_file() or not arrays_path.is_file():
-        raise FitError(f"{work_dir} holds no stage-1 result (stage1.npz, stage1.json)")
-    stats = json.loads(stats_path.read_text())
-    z = np.load(arrays_path)
-    avatar = FittedAvatar(beta=z["beta"], beta_head=z["beta_head"], offsets=None,
+    _, stats, z = latest_result(work_dir)
+    texture_path = work_dir / "texture.png"
+    avatar = FittedAvatar(beta=z["beta"], beta_head=z["beta_head"], offsets=z.get("offsets"),
                           theta=z["theta"], trans=z["trans"] @ MODEL_TO_CAMERA,
-                          fps=float(stats["fps"]))
+                          fps=float(stats["fps"]),
+                          texture=read_texture(texture_path) if texture_path.is_file() else None,
+                          displacement=z.get("displacement"))
     return load_model(stats["sex"]), avatar, stats
 
 
@@ -141,8 +160,7 @@ def poses_document(work_dir: Path) -> dict:
     plus the pose parameters."""
     from delta_core.io.model_file import load_model
 
-    stats = json.loads((work_dir / "stage1.json").read_text())
-    z = np.load(work_dir / "stage1.npz")
+    _, stats, z = latest_result(work_dir)
     names = list(load_model(stats["sex"]).joint_names)
     frames = []
     for k, index in enumerate(z["frames"]):

@@ -25,7 +25,7 @@ def _run(args: argparse.Namespace) -> int:
     from delta_core.evaluation import heat_map_image, register, tracking_error
     from delta_core.io.jax_cache import enable_compilation_cache
     from delta_core.io.recording import open_recording
-    from delta_core.pipeline import load_fitted
+    from delta_core.pipeline import latest_result, load_fitted
     from delta_core.settings import CoreSettings
 
     enable_compilation_cache(CoreSettings().jax_cache_dir)
@@ -45,7 +45,7 @@ def _run(args: argparse.Namespace) -> int:
                                "height_difference_mm": reg.height_difference_mm,
                                "max_joint_change_deg": reg.max_joint_change_deg}}
     if frames_doc is not None:
-        z = np.load(args.dir / "work" / "stage1.npz")
+        _, _, z = latest_result(args.dir / "work")
         names = list(model.joint_names)
         order = [frames_doc["joints"].index(n) for n in names if n in frames_doc["joints"]]
         keep = [names.index(frames_doc["joints"][k]) for k in order]

@@ -114,6 +114,20 @@ def read_color(path: Path, size: tuple[int, int], label: str | None = None) -> n
     return np.ascontiguousarray(pixels[:, :, :3])
 
 
+def read_texture(path: Path) -> np.ndarray:
+    """An 8-bit RGB image of any size (a texture map) -> (H, W, 3) uint8."""
+    label = str(path)
+    inp = _open(path, label)
+    try:
+        header = _header(inp)
+        pixels = _decode(inp, header.channels, "uint8", label)
+    finally:
+        inp.close()
+    if header.channels == 1:
+        return np.repeat(pixels, 3, axis=2)
+    return np.ascontiguousarray(pixels[:, :, :3])
+
+
 def _write(path: Path, pixels: np.ndarray, pixel_type: str, attributes: dict[str, object]) -> None:
     height, width = pixels.shape[:2]
     channels = 1 if pixels.ndim == 2 else pixels.shape[2]
