@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 from typing import Any, NamedTuple
 
 import jax
@@ -29,6 +30,10 @@ class LeastSquaresSettings:
     max_iter: int = 20
     tol: float = 1e-6          # stop when the gradient's L2 norm is below this
     damping: float = 1e-3      # initial LM damping, relative to max(diag(JᵀJ))
+    #: Matrix-free steps: (JᵀJ + λI)δ = Jᵀr by conjugate gradients on Jacobian-vector
+    #: products, for problems with many parameters (e.g. free-form meshes); ``jac_fn`` unused.
+    matrix_free: bool = False
+    cg_iterations: int = 50    # conjugate-gradient iterations per step when matrix-free
 
 
 class Solution(NamedTuple):
@@ -52,6 +57,15 @@ def least_squares(residual_fn: ResidualFn, params0: Params, args: Any = None, *,
 
     def flat_residuals(flat: jax.Array, args: Any) -> jax.Array:
         return residual_fn(unravel(flat), args)
+
+    if settings.matrix_free:
+        cg = partial(jaxopt.linear_solve.solve_cg, maxiter=settings.cg_iterations)
+        solver = jaxopt.LevenbergMarquardt(
+            residual_fun=flat_residuals, materialize_jac=False, solver=cg,
+            maxiter=settings.max_iter, tol=settings.tol, damping_parameter=settings.damping,
+            implicit_diff=False, jit=True)
+        flat, state = solver.run(flat0, args)
+        return Solution(unravel(flat), state.value, state.iter_num, state.error)
 
     if jac_fn is None:
         def jac_fn(flat: jax.Array, args: Any) -> jax.Array:

@@ -44,3 +44,19 @@ def test_linear_problem_solved_under_jit():
         return least_squares(lambda x, args: A @ x - args, jnp.zeros(5), b).params
 
     np.testing.assert_allclose(solve(b), x_true, atol=1e-4)
+
+
+def test_matrix_free_steps_solve_a_large_sparse_problem():
+    # a 1-D membrane: smoothness between neighbours plus a few anchored values (2,000 unknowns)
+    n = 2000
+    anchors = jnp.array([0, 700, 1999])
+    values = jnp.array([0.0, 1.0, -1.0])
+
+    def residuals(x, args):
+        return jnp.concatenate([10.0 * (x[anchors] - values), x[1:] - x[:-1]])
+
+    settings = LeastSquaresSettings(max_iter=30, matrix_free=True, cg_iterations=400, tol=1e-9)
+    sol = jax.jit(lambda x: least_squares(residuals, x, settings=settings))(jnp.zeros(n))
+    x = np.asarray(sol.params)
+    np.testing.assert_allclose(x[[0, 700, 1999]], [0.0, 1.0, -1.0], atol=0.02)
+    assert np.all(np.diff(x[:700]) >= -1e-4) and np.all(np.diff(x[700:]) <= 1e-4)
