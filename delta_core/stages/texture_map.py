@@ -1,0 +1,139 @@
+"""The texture map U (paper Sec. 4, stage 2): per texel, a blend of the colour frames.
+
+Every covered texel of the model's UV layout is a point on each frame's surface (an alignment
+T^t or the posed model). Where that point is seen by the colour camera (in front of it, inside
+the image, not hidden by the rest of the body), the frame contributes the colour at its
+projection, weighted by ``cos(angle between normal and viewing ray) ** power`` (views below
+``min_cos`` are dropped: at grazing angles a pixel smears over the surface). Colours are
+blended in linear light and stored as 8-bit sRGB, the glTF base-colour convention. Texels no
+frame saw, and those outside the UV charts, are filled from the nearest blended texel, so no
+seam or hole shows background colour. Positions in the colour camera's frame, metres.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+import numpy as np
+
+from delta_core.geometry.camera import Intrinsics, project
+from delta_core.geometry.uv_atlas import UvAtlas, pad_seams
+from delta_core.synth.render import from_srgb8, to_srgb8
+
+
+@dataclass(frozen=True)
+class TextureSettings:
+    """Blending: weight ``cos ** power`` for ``cos >= min_cos``; a texel point is hidden when
+    the body surface lies more than ``occlusion_m`` in front of it along the viewing ray."""
+
+    size: int = 2048
+    power: float = 2.0
+    min_cos: float = 0.3
+    occlusion_m: float = 0.004
+
+
+@dataclass(frozen=True)
+class TextureMap:
+    """``srgb (T,T,3)`` uint8 texture; ``weight (T,T)`` summed blend weights (0: no frame saw
+    the texel, filled from its neighbours)."""
+
+    srgb: np.ndarray
+    weight: np.ndarray
+
+
+def blend_weights(cos_view: np.ndarray, settings: TextureSettings) -> np.ndarray:
+    """Weights (N,) of views with ``cos_view (N,)`` between surface normal and the ray to
+    the camera."""
+    c = np.asarray(cos_view, np.float64)
+    return np.where(c >= settings.min_cos, np.clip(c, 0.0, 1.0) ** settings.power, 0.0)
+
+
+def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Unit area-weighted vertex normals (V,3) (counter-clockwise faces point out)."""
+    v = np.asarray(vertices, np.float64)
+    f = np.asarray(faces)
+    fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
+    n = np.zeros_like(v)
+    for k in range(3):
+        np.add.at(n, f[:, k], fn)
+    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+
+
+def bilinear(image: np.ndarray, xy: np.ndarray) -> np.ndarray:
+    """Bilinear lookup of ``image (H,W,C)`` at pixel coordinates ``xy (N,2)`` (x right, y
+    down, (0,0) the centre of the top-left pixel), clamped at the border -> (N,C) float64."""
+    h, w = image.shape[:2]
+    x = np.clip(xy[:, 0], 0, w - 1)
+    y = np.clip(xy[:, 1], 0, h - 1)
+    x0 = np.minimum(np.floor(x).astype(np.int64), w - 2)
+    y0 = np.minimum(np.floor(y).astype(np.int64), h - 2)
+    fx, fy = (x - x0)[:, None], (y - y0)[:, None]
+    img = np.asarray(image, np.float64)
+    top = img[y0, x0] * (1 - fx) + img[y0, x0 + 1] * fx
+    bottom = img[y0 + 1, x0] * (1 - fx) + img[y0 + 1, x0 + 1] * fx
+    return top * (1 - fy) + bottom * fy
+
+
+def view_contributions(points: np.ndarray, normals: np.ndarray, vertices: np.ndarray,
+                       faces: np.ndarray, image_linear: np.ndarray, intr: Intrinsics,
+                       settings: TextureSettings) -> tuple[np.ndarray, np.ndarray]:
+    """Colours (N,3) linear and weights (N,) of surface ``points (N,3)`` with unit
+    ``normals (N,3)`` seen by a camera at the origin with ``intr``; ``vertices``/``faces`` the
+    whole surface (occluder), ``image_linear (H,W,3)`` the frame in linear light."""
+    import open3d as o3d
+
+    dist = np.linalg.norm(points, axis=1)
+    to_cam = -points / np.maximum(dist, 1e-9)[:, None]
+    weights = blend_weights(np.einsum("nc,nc->n", normals, to_cam), settings)
+    xy = project(points, intr)
+    h, w = image_linear.shape[:2]
+    inside = ((points[:, 2] > 0) & (xy[:, 0] >= 0) & (xy[:, 0] <= w - 1) & (xy[:, 1] >= 0)
+              & (xy[:, 1] <= h - 1))
+    weights = np.where(inside, weights, 0.0)
+    cand = np.flatnonzero(weights > 0)
+    colours = np.zeros((len(points), 3))
+    if len(cand) == 0:
+        return colours, weights
+    scene = o3d.t.geometry.RaycastingScene()
+    scene.add_triangles(o3d.core.Tensor(np.ascontiguousarray(vertices, np.float32)),
+                        o3d.core.Tensor(np.ascontiguousarray(faces, np.uint32)))
+    rays = np.zeros((len(cand), 6), np.float32)
+    rays[:, 3:] = -to_cam[cand]
+    t_hit = scene.cast_rays(o3d.core.Tensor(rays))["t_hit"].numpy()
+    hidden = t_hit < dist[cand] - settings.occlusion_m
+    weights[cand[hidden]] = 0.0
+    seen = cand[~hidden]
+    colours[seen] = bilinear(image_linear, xy[seen])
+    return colours, weights
+
+
+def blend_texture(atlas: UvAtlas, faces: np.ndarray,
+                  frames: Iterable[tuple[np.ndarray, np.ndarray]], intr: Intrinsics,
+                  settings: TextureSettings = TextureSettings()) -> TextureMap:
+    """Blend ``frames``: pairs of the surface's ``vertices (V,3)`` in the colour camera's
+    frame and that frame's colour image ``(H,W,3)`` uint8 sRGB."""
+    ok = atlas.covered
+    face_ids, bary = atlas.face[ok], atlas.bary[ok]
+    total = np.zeros((len(face_ids), 3))
+    weight = np.zeros(len(face_ids))
+    for vertices, image in frames:
+        corners = np.asarray(vertices, np.float64)[faces[face_ids]]  # (N,3,3)
+        points = np.einsum("nk,nkc->nc", bary, corners)
+        vn = vertex_normals(vertices, faces)[faces[face_ids]]
+        normals = np.einsum("nk,nkc->nc", bary, vn)
+        normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
+        colours, w = view_contributions(points, normals, vertices, faces, from_srgb8(image),
+                                        intr, settings)
+        total += colours * w[:, None]
+        weight += w
+    size = atlas.size
+    linear = np.zeros((size, size, 3))
+    seen = np.zeros((size, size), bool)
+    linear[ok] = total / np.maximum(weight, 1e-12)[:, None]
+    seen[ok] = weight > 0
+    texture = to_srgb8(pad_seams(linear, seen)) if seen.any() else np.zeros((size, size, 3),
+                                                                          np.uint8)
+    w_map = np.zeros((size, size))
+    w_map[ok] = weight
+    return TextureMap(texture, w_map)
