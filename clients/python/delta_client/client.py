@@ -1,43 +1,49 @@
 """A thin client of the gateway's ``/v1`` routes, for kiosks, dashboards and third-party apps.
 
-Only HTTP: no dependency on the fitting core. Errors of the service (HTTP 4xx/5xx with a JSON
-``detail``) become :class:`DeltaClientError` carrying the status and that message.
+Only HTTP (httpx): no dependency on the fitting core. An error answer (HTTP 4xx/5xx with a JSON
+``detail``) becomes :class:`DeltaClientError` carrying the status, that message and the body;
+no answer at all becomes :class:`ServerUnreachable`.
 """
 
 from __future__ import annotations
 
+import json
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
 import httpx
 
-FINAL_STATES = ("succeeded", "failed", "cancelled")
+from delta_client.errors import DeltaClientError, JobFailed, ServerUnreachable
+from delta_client.models import Avatar, Job, JobList, Session, UploadResult
+from delta_client.retry import DEFAULT_BACKOFF, Backoff
+from delta_client.tus import UploadJournal, upload_file
+
+#: Avatar download formats (URL suffixes).
+FORMATS = ("glb", "obj.zip", "ply")
 
 
-class DeltaClientError(Exception):
-    """The service refused a request: ``status`` and its one-line ``detail``."""
-
-    def __init__(self, status: int, detail: str):
-        super().__init__(f"HTTP {status}: {detail}")
-        self.status, self.detail = status, detail
-
-
-class JobFailed(DeltaClientError):
-    """A job ended in ``failed`` or ``cancelled``; ``job`` is its last status."""
-
-    def __init__(self, job: dict[str, Any]):
-        super().__init__(200, f"job {job['id']} {job['state']}: {job.get('error')}")
-        self.job = job
+def _error(r: httpx.Response) -> DeltaClientError:
+    try:
+        body = r.json()
+    except ValueError:
+        body = {}
+    detail = body.get("detail") if isinstance(body, dict) else None
+    return DeltaClientError(r.status_code, str(detail or r.text or r.reason_phrase),
+                            body if isinstance(body, dict) else {})
 
 
 class DeltaClient:
-    """``DeltaClient("http://host:8000", api_key)``; usable as a context manager."""
+    """``DeltaClient("http://host:8000", api_key)``; usable as a context manager.
+
+    ``timeout_s`` bounds each request (connect, each read and write); ``transport`` replaces
+    httpx's network transport (tests)."""
 
     def __init__(self, base_url: str, api_key: str, *, timeout_s: float = 600.0,
                  transport: httpx.BaseTransport | None = None):
-        self._http = httpx.Client(base_url=base_url.rstrip("/"), timeout=timeout_s,
+        self.base_url = base_url.rstrip("/")
+        self._http = httpx.Client(base_url=self.base_url, timeout=timeout_s,
                                   headers={"X-API-Key": api_key}, transport=transport)
 
     def __enter__(self) -> DeltaClient:
@@ -50,62 +56,177 @@ class DeltaClient:
         self._http.close()
 
     def _call(self, method: str, path: str, **kw: Any) -> httpx.Response:
-        r = self._http.request(method, path, **kw)
+        try:
+            r = self._http.request(method, path, **kw)
+        except httpx.TransportError as exc:
+            raise ServerUnreachable(self.base_url, exc) from None
         if r.status_code >= 400:
-            try:
-                detail = r.json().get("detail", r.text)
-            except ValueError:
-                detail = r.text
-            raise DeltaClientError(r.status_code, str(detail))
+            raise _error(r)
         return r
 
+    # --- sessions and uploads -------------------------------------------------------------
+
     def health(self) -> dict[str, Any]:
+        """``GET /healthz``: ``{"status": "ok", "version": ...}``."""
         return self._call("GET", "/healthz").json()
 
-    def create_session(self, label: str | None = None) -> str:
-        """A new scan session's id."""
-        return self._call("POST", "/v1/sessions", json={"label": label}).json()["id"]
+    def create_session(self, label: str | None = None, subject_sex: str | None = None) -> str:
+        """A new scan session's id (``subject_sex`` female/male, absent: from the recording)."""
+        body = {"label": label, "subject_sex": subject_sex}
+        return self._call("POST", "/v1/sessions", json=body).json()["id"]
 
-    def upload_recording(self, session_id: str, archive: Path) -> None:
-        """Upload a recording archive (.tar, .tar.zst, .zip) in one request, streamed."""
+    def session(self, session_id: str) -> Session:
+        return Session.of(self._call("GET", f"/v1/sessions/{session_id}").json())
+
+    def upload_recording(self, session_id: str, archive: Path) -> Session:
+        """Upload a small recording archive (.tar, .tar.zst, .zip) in one streamed request."""
         with Path(archive).open("rb") as f:
-            self._call("PUT", f"/v1/sessions/{session_id}/recording", content=f)
+            r = self._call("PUT", f"/v1/sessions/{session_id}/recording", content=f)
+        return Session.of(r.json())
 
-    def finalise(self, session_id: str) -> dict[str, Any]:
-        """Validate the uploaded recording and queue its job; returns the job."""
-        return self._call("POST", f"/v1/sessions/{session_id}/finalise").json()
+    def upload(self, session_id: str, archive: Path, *, journal: Path | None = None,
+               chunk_bytes: int = 4 << 20, backoff: Backoff = DEFAULT_BACKOFF,
+               on_progress: Callable[[int, int], None] | None = None,
+               on_retry: Callable[[DeltaClientError, float], None] | None = None
+               ) -> UploadResult:
+        """Upload a recording archive resumably (tus, ``/v1/uploads/``) in chunks of
+        ``chunk_bytes``, retrying transient errors with ``backoff``.
 
-    def job(self, job_id: str) -> dict[str, Any]:
-        return self._call("GET", f"/v1/jobs/{job_id}").json()
+        With a ``journal`` file, a later call (after a crash or reboot) for the same file and
+        session sends only the bytes the server lacks. ``on_progress(offset, length)`` in
+        bytes; ``on_retry(error, wait_s)`` before each wait."""
+        return upload_file(self._call, "/v1/uploads/", archive, session_id,
+                           journal=UploadJournal(journal) if journal else None,
+                           chunk_bytes=chunk_bytes, backoff=backoff, on_progress=on_progress,
+                           on_retry=on_retry)
 
-    def wait(self, job_id: str, *, timeout_s: float = 3600.0, poll_s: float = 1.0,
-             on_update: Callable[[dict[str, Any]], None] | None = None) -> dict[str, Any]:
-        """Poll until the job ends; returns it when it succeeded, raises :class:`JobFailed`
-        otherwise and ``TimeoutError`` after ``timeout_s``."""
+    def upload_offset(self, upload_url: str) -> int:
+        """How many bytes of a tus upload the server holds."""
+        r = self._call("HEAD", upload_url, headers={"Tus-Resumable": "1.0.0"})
+        return int(r.headers["upload-offset"])
+
+    def finalise(self, session_id: str) -> Job:
+        """Validate the uploaded recording and queue its job."""
+        return Job.of(self._call("POST", f"/v1/sessions/{session_id}/finalise").json())
+
+    # --- jobs -----------------------------------------------------------------------------
+
+    def job(self, job_id: str) -> Job:
+        return Job.of(self._call("GET", f"/v1/jobs/{job_id}").json())
+
+    def job_url(self, job_id: str) -> str:
+        """The job's status URL (what a kiosk prints for the operator)."""
+        return f"{self.base_url}/v1/jobs/{job_id}"
+
+    def jobs(self, *, state: str | None = None, session_id: str | None = None,
+             limit: int = 50, offset: int = 0) -> JobList:
+        """Jobs, newest first, filtered by ``state`` and ``session_id``; one page."""
+        params = {k: v for k, v in (("state", state), ("session_id", session_id),
+                                    ("limit", limit), ("offset", offset)) if v is not None}
+        return JobList.of(self._call("GET", "/v1/jobs", params=params).json())
+
+    def cancel(self, job_id: str) -> Job:
+        """Cancel a queued or running job (409 when it already ended)."""
+        return Job.of(self._call("POST", f"/v1/jobs/{job_id}/cancel").json())
+
+    def retry(self, job_id: str) -> Job:
+        """Run a failed or cancelled job again from its first unfinished stage."""
+        return Job.of(self._call("POST", f"/v1/jobs/{job_id}/retry").json())
+
+    def events(self, job_id: str) -> Iterator[Job]:
+        """The job's server-sent events: its status now and at each change, until it ends."""
+        try:
+            with self._http.stream("GET", f"/v1/jobs/{job_id}/events") as r:
+                if r.status_code >= 400:
+                    r.read()
+                    raise _error(r)
+                for line in r.iter_lines():
+                    if line.startswith("data:"):
+                        yield Job.of(json.loads(line[5:]))
+        except httpx.TransportError as exc:
+            raise ServerUnreachable(self.base_url, exc) from None
+
+    def wait(self, job_id: str, *, timeout_s: float = 3600.0, poll_s: float = 0.5,
+             max_poll_s: float = 10.0, events: bool = False,
+             on_update: Callable[[Job], None] | None = None) -> Job:
+        """Follow the job until it ends; returns it when it succeeded, raises
+        :class:`JobFailed` when it failed or was cancelled, ``TimeoutError`` after
+        ``timeout_s``.
+
+        Polls every ``poll_s`` seconds, backing off by 1.5x up to ``max_poll_s`` while nothing
+        changes, or (``events``) listens to server-sent events, reconnecting when the stream
+        drops. ``on_update(job)`` hears of every change."""
         deadline = time.monotonic() + timeout_s
-        job = self.job(job_id)
-        while job["state"] not in FINAL_STATES:
+        last: Job | None = None
+        wait_s = poll_s
+        while True:
+            if events:
+                try:
+                    for job in self.events(job_id):
+                        if job != last and on_update:
+                            on_update(job)
+                        last = job
+                        if time.monotonic() > deadline:
+                            break
+                except ServerUnreachable:
+                    pass
+                job = last if last and last.finished else self.job(job_id)
+            else:
+                job = self.job(job_id)
+                if job != last:
+                    if on_update:
+                        on_update(job)
+                    wait_s = poll_s
+                else:
+                    wait_s = min(wait_s * 1.5, max_poll_s)
+                last = job
+            if job.finished:
+                if job.state != "succeeded":
+                    raise JobFailed(job)
+                return job
             if time.monotonic() > deadline:
                 raise TimeoutError(f"job {job_id} not finished after {timeout_s:.0f} s")
-            time.sleep(poll_s)
-            job = self.job(job_id)
-            if on_update:
-                on_update(job)
-        if job["state"] != "succeeded":
-            raise JobFailed(job)
-        return job
+            time.sleep(min(wait_s, max(0.0, deadline - time.monotonic())))
 
-    def download_avatar(self, avatar_id: str, dest: Path, fmt: str = "glb",
-                        **options: Any) -> Path:
-        """Save the avatar as ``fmt`` (glb, obj.zip, ply) with export options (lod,
-        texture_size, pose, animation) to ``dest``; follows presigned redirects."""
-        params = {k: str(v).lower() if isinstance(v, bool) else v for k, v in options.items()}
-        with self._http.stream("GET", f"/v1/avatars/{avatar_id}.{fmt}", params=params,
-                               follow_redirects=True) as r:
-            if r.status_code >= 400:
-                r.read()
-                raise DeltaClientError(r.status_code, r.json().get("detail", r.text))
-            with Path(dest).open("wb") as f:
-                for chunk in r.iter_bytes(1 << 20):
-                    f.write(chunk)
-        return Path(dest)
+    # --- avatars --------------------------------------------------------------------------
+
+    def avatar(self, avatar_id: str) -> Avatar:
+        return Avatar.of(self._call("GET", f"/v1/avatars/{avatar_id}").json())
+
+    def measurements(self, avatar_id: str) -> dict[str, Any]:
+        """Body measurements of the avatar, in metres."""
+        return self._call("GET", f"/v1/avatars/{avatar_id}/measurements").json()
+
+    def poses(self, avatar_id: str) -> dict[str, Any]:
+        """Per-frame poses: joints in depth-camera coordinates (metres), pose parameters."""
+        return self._call("GET", f"/v1/avatars/{avatar_id}/poses",
+                          follow_redirects=True).json()
+
+    def download_avatar(self, avatar_id: str, dest: Path, fmt: str = "glb", *,
+                        lod: int | None = None, texture_size: int | None = None,
+                        pose: str | int | None = None, animation: bool | None = None) -> Path:
+        """Save the avatar as ``fmt`` (glb, obj.zip, ply) to ``dest``, with export options:
+        ``lod`` 1 fine / 2 coarse, ``texture_size`` in pixels, ``pose`` a-pose, t-pose or a
+        frame index, ``animation`` the recorded motion (GLB). Follows presigned redirects;
+        ``dest`` appears only once complete."""
+        if fmt not in FORMATS:
+            raise ValueError(f"fmt must be one of {', '.join(FORMATS)}, not {fmt!r}")
+        options = {"lod": lod, "texture_size": texture_size, "pose": pose,
+                   "animation": None if animation is None else str(animation).lower()}
+        params = {k: v for k, v in options.items() if v is not None}
+        dest = Path(dest)
+        part = dest.with_name(dest.name + ".part")
+        try:
+            with self._http.stream("GET", f"/v1/avatars/{avatar_id}.{fmt}", params=params,
+                                   follow_redirects=True) as r:
+                if r.status_code >= 400:
+                    r.read()
+                    raise _error(r)
+                with part.open("wb") as f:
+                    for chunk in r.iter_bytes(1 << 20):
+                        f.write(chunk)
+        except httpx.TransportError as exc:
+            part.unlink(missing_ok=True)
+            raise ServerUnreachable(self.base_url, exc) from None
+        part.replace(dest)
+        return dest

@@ -1,0 +1,148 @@
+"""Typed results of the ``/v1`` API, built from its JSON bodies (``services/api/schemas.py``).
+
+Times are timezone-aware ``datetime``; progress is a fraction in [0, 1]. Each result can also
+be read like the JSON it came from (``job["state"]``), for callers written against dicts.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields
+from datetime import datetime
+from typing import Any
+
+FINAL_STATES = ("succeeded", "failed", "cancelled")
+
+
+def _time(value: str | None) -> datetime | None:
+    return datetime.fromisoformat(value) if value else None
+
+
+class _Readable:
+    """``result["name"]`` is ``result.name``."""
+
+    def __getitem__(self, name: str) -> Any:
+        if name not in {f.name for f in fields(self)}:  # type: ignore[arg-type]
+            raise KeyError(name)
+        return getattr(self, name)
+
+
+@dataclass(frozen=True)
+class Session(_Readable):
+    """A scan session: ``state`` open, uploaded or finalised."""
+
+    id: str
+    state: str
+    subject_sex: str | None
+    label: str | None
+    recording_bytes: int | None
+    created_at: datetime | None
+    updated_at: datetime | None
+
+    @classmethod
+    def of(cls, body: dict[str, Any]) -> Session:
+        return cls(id=body["id"], state=body["state"], subject_sex=body.get("subject_sex"),
+                   label=body.get("label"), recording_bytes=body.get("recording_bytes"),
+                   created_at=_time(body.get("created_at")),
+                   updated_at=_time(body.get("updated_at")))
+
+
+@dataclass(frozen=True)
+class Stage(_Readable):
+    """One stage of a job: ``state`` running, done, failed or cancelled; ``seconds`` of wall
+    time once finished."""
+
+    state: str
+    progress: float
+    message: str = ""
+    started_at: datetime | None = None
+    finished_at: datetime | None = None
+    seconds: float | None = None
+    stats: dict[str, Any] = field(default_factory=dict)
+
+    @classmethod
+    def of(cls, body: dict[str, Any]) -> Stage:
+        return cls(state=body["state"], progress=body.get("progress", 0.0),
+                   message=body.get("message", ""), started_at=_time(body.get("started_at")),
+                   finished_at=_time(body.get("finished_at")), seconds=body.get("seconds"),
+                   stats=body.get("stats") or {})
+
+
+@dataclass(frozen=True)
+class Job(_Readable):
+    """A reconstruction job: ``state`` queued, running, succeeded, failed or cancelled; the
+    stages of ``plan`` in order; ``avatar_id`` once it succeeded."""
+
+    id: str
+    session_id: str
+    state: str
+    plan: list[str]
+    current_stage: str | None
+    progress: float
+    stages: dict[str, Stage]
+    error: str | None
+    attempts: int
+    avatar_id: str | None
+    created_at: datetime | None
+    updated_at: datetime | None
+    finished_at: datetime | None
+
+    @property
+    def finished(self) -> bool:
+        return self.state in FINAL_STATES
+
+    @classmethod
+    def of(cls, body: dict[str, Any]) -> Job:
+        return cls(id=body["id"], session_id=body["session_id"], state=body["state"],
+                   plan=list(body.get("plan", [])), current_stage=body.get("current_stage"),
+                   progress=body.get("progress", 0.0),
+                   stages={k: Stage.of(v) for k, v in (body.get("stages") or {}).items()},
+                   error=body.get("error"), attempts=body.get("attempts", 0),
+                   avatar_id=body.get("avatar_id"), created_at=_time(body.get("created_at")),
+                   updated_at=_time(body.get("updated_at")),
+                   finished_at=_time(body.get("finished_at")))
+
+
+@dataclass(frozen=True)
+class JobList(_Readable):
+    """One page of jobs, newest first, and the ``total`` matching the filters."""
+
+    items: list[Job]
+    total: int
+    limit: int
+    offset: int
+
+    @classmethod
+    def of(cls, body: dict[str, Any]) -> JobList:
+        return cls(items=[Job.of(j) for j in body["items"]], total=body["total"],
+                   limit=body["limit"], offset=body["offset"])
+
+
+@dataclass(frozen=True)
+class Avatar(_Readable):
+    """A finished avatar: body ``measurements`` (metres) and ``downloads`` (format -> path)."""
+
+    id: str
+    job_id: str
+    session_id: str
+    created_at: datetime | None
+    measurements: dict[str, Any]
+    downloads: dict[str, str]
+
+    @classmethod
+    def of(cls, body: dict[str, Any]) -> Avatar:
+        return cls(id=body["id"], job_id=body["job_id"], session_id=body["session_id"],
+                   created_at=_time(body.get("created_at")),
+                   measurements=body.get("measurements") or {},
+                   downloads=body.get("downloads") or {})
+
+
+@dataclass(frozen=True)
+class UploadResult(_Readable):
+    """A finished resumable upload: its tus ``url``, ``length`` in bytes, the offset this call
+    started at (``resumed_from``, > 0 when bytes of an earlier try were on the server) and the
+    body bytes this call sent (``sent_bytes``, chunks sent again after an error included)."""
+
+    url: str
+    length: int
+    resumed_from: int
+    sent_bytes: int
