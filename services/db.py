@@ -1,7 +1,9 @@
 """The job database: SQLAlchemy 2 engine and sessions for any URL (SQLite file by default).
 
 SQLite is opened in WAL mode with a busy timeout so that the gateway and the workers, separate
-processes, can write to one file. Tables are created at start (``init_db``).
+processes, can write to one file. Tables are created at start (``init_db``); a database made
+before a column existed gets it added (there is no migration framework yet): rows from before
+tenants belong to the default tenant.
 """
 
 from __future__ import annotations
@@ -10,11 +12,11 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from sqlalchemy import Engine, create_engine, event
+from sqlalchemy import Engine, create_engine, event, inspect, text
 from sqlalchemy.engine import make_url
 from sqlalchemy.orm import Session, sessionmaker
 
-from services.models import Base
+from services.models import DEFAULT_TENANT, Base, Tenant, utcnow
 
 
 def make_engine(database_url: str) -> Engine:
@@ -43,8 +45,30 @@ def make_engine(database_url: str) -> Engine:
 
 
 def init_db(engine: Engine) -> None:
-    """Create missing tables (idempotent)."""
+    """Create missing tables and columns (idempotent)."""
     Base.metadata.create_all(engine)
+    _add_missing_columns(engine)
+
+
+def _add_missing_columns(engine: Engine) -> None:
+    """Add columns the tables lack (nullable, no constraint); fill ``tenant_id`` with the
+    default tenant."""
+    have = inspect(engine)
+    with engine.begin() as conn:
+        for table in Base.metadata.sorted_tables:
+            present = {c["name"] for c in have.get_columns(table.name)}
+            missing = [c for c in table.columns if c.name not in present]
+            for column in missing:
+                kind = column.type.compile(dialect=engine.dialect)
+                conn.execute(text(f"ALTER TABLE {table.name} ADD COLUMN {column.name} {kind}"))
+            if any(c.name == "tenant_id" for c in missing):
+                if conn.execute(text("SELECT 1 FROM tenants WHERE id = :t"),
+                                {"t": DEFAULT_TENANT}).first() is None:
+                    conn.execute(Tenant.__table__.insert().values(
+                        id=DEFAULT_TENANT, name=DEFAULT_TENANT, anonymise_faces=False,
+                        created_at=utcnow()))
+                conn.execute(text(f"UPDATE {table.name} SET tenant_id = :t "
+                                  "WHERE tenant_id IS NULL"), {"t": DEFAULT_TENANT})
 
 
 def session_factory(engine: Engine) -> sessionmaker[Session]:

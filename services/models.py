@@ -1,6 +1,9 @@
-"""Tables of the job database: API keys, scan sessions, uploads, jobs, avatars.
+"""Tables of the job database: tenants, API keys, scan sessions, uploads, jobs, avatars and the
+audit log.
 
-Ids are random hex strings; times are timezone-aware UTC. Per-stage job state is one JSON
+Every key and every row made through it belongs to one tenant (``tenant_id``); the gateway
+filters every read by it. Ids are random hex strings (tenant ids are chosen slugs); times are
+timezone-aware UTC. Per-stage job state is one JSON
 column ``stages``: ``{stage: {"state", "progress" (0..1), "message", "started_at",
 "finished_at", "seconds", "stats"}}``.
 """
@@ -11,7 +14,7 @@ import secrets
 from datetime import UTC, datetime
 from typing import Any
 
-from sqlalchemy import JSON, BigInteger, DateTime, ForeignKey, Integer, String, Text
+from sqlalchemy import JSON, BigInteger, Boolean, DateTime, ForeignKey, Integer, String, Text
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
 from sqlalchemy.types import TypeDecorator
 
@@ -20,7 +23,11 @@ JOB_STATES = ("queued", "running", "succeeded", "failed", "cancelled")
 FINAL_JOB_STATES = frozenset({"succeeded", "failed", "cancelled"})
 #: Session states, in order: created, a complete recording stored, validated and queued.
 SESSION_STATES = ("open", "uploaded", "finalised")
-SCOPES = ("upload", "read", "admin")
+#: Scopes of a key within its tenant (``admin`` holds the other two); ``operator`` manages
+#: tenants and grants nothing inside one.
+SCOPES = ("upload", "read", "admin", "operator")
+#: The tenant of keys made without naming one (the embedded default).
+DEFAULT_TENANT = "default"
 
 
 def new_id() -> str:
@@ -49,11 +56,28 @@ class Base(DeclarativeBase):
     type_annotation_map = {datetime: UTCDateTime, dict[str, Any]: JSON, list[str]: JSON}
 
 
+class Tenant(Base):
+    """An organisation (a shop, clinic, gym): owns keys and data, and its privacy settings.
+
+    Retention: recordings / avatars older than that many days are deleted (None: kept).
+    ``anonymise_faces``: downloads blur the face unless a request says otherwise."""
+
+    __tablename__ = "tenants"
+    id: Mapped[str] = mapped_column(String(40), primary_key=True)
+    name: Mapped[str] = mapped_column(String(200))
+    recording_retention_days: Mapped[int | None] = mapped_column(Integer, default=None)
+    avatar_retention_days: Mapped[int | None] = mapped_column(Integer, default=None)
+    anonymise_faces: Mapped[bool] = mapped_column(Boolean, default=False)
+    created_at: Mapped[datetime] = mapped_column(default=utcnow)
+    disabled_at: Mapped[datetime | None] = mapped_column(default=None)
+
+
 class ApiKey(Base):
     """A key is ``dk_<id>_<secret>``; only the SHA-256 of the whole key is stored."""
 
     __tablename__ = "api_keys"
     id: Mapped[str] = mapped_column(String(16), primary_key=True, default=new_id)
+    tenant_id: Mapped[str] = mapped_column(ForeignKey("tenants.id"), index=True)
     name: Mapped[str] = mapped_column(String(200))
     scopes: Mapped[str] = mapped_column(String(100))  # comma-separated subset of SCOPES
     key_hash: Mapped[str] = mapped_column(String(64))
@@ -70,11 +94,13 @@ class ScanSession(Base):
 
     __tablename__ = "scan_sessions"
     id: Mapped[str] = mapped_column(String(16), primary_key=True, default=new_id)
+    tenant_id: Mapped[str] = mapped_column(ForeignKey("tenants.id"), index=True)
     state: Mapped[str] = mapped_column(String(16), default="open", index=True)
     subject_sex: Mapped[str | None] = mapped_column(String(8), default=None)
     label: Mapped[str | None] = mapped_column(String(200), default=None)
     recording_key: Mapped[str | None] = mapped_column(String(300), default=None)
     recording_bytes: Mapped[int | None] = mapped_column(BigInteger, default=None)
+    recording_deleted_at: Mapped[datetime | None] = mapped_column(default=None)
     created_by: Mapped[str | None] = mapped_column(String(16), default=None)
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
     updated_at: Mapped[datetime] = mapped_column(default=utcnow, onupdate=utcnow)
@@ -85,6 +111,7 @@ class Upload(Base):
 
     __tablename__ = "uploads"
     id: Mapped[str] = mapped_column(String(32), primary_key=True, default=new_upload_id)
+    tenant_id: Mapped[str] = mapped_column(ForeignKey("tenants.id"), index=True)
     session_id: Mapped[str] = mapped_column(ForeignKey("scan_sessions.id"), index=True)
     length: Mapped[int] = mapped_column(BigInteger)
     offset: Mapped[int] = mapped_column(BigInteger, default=0)
@@ -98,6 +125,7 @@ class Job(Base):
 
     __tablename__ = "jobs"
     id: Mapped[str] = mapped_column(String(16), primary_key=True, default=new_id)
+    tenant_id: Mapped[str] = mapped_column(ForeignKey("tenants.id"), index=True)
     session_id: Mapped[str] = mapped_column(ForeignKey("scan_sessions.id"), index=True)
     state: Mapped[str] = mapped_column(String(16), default="queued", index=True)
     plan: Mapped[list[str]] = mapped_column(default=list)  # its stages, in order
@@ -116,6 +144,7 @@ class Avatar(Base):
 
     __tablename__ = "avatars"
     id: Mapped[str] = mapped_column(String(16), primary_key=True, default=new_id)
+    tenant_id: Mapped[str] = mapped_column(ForeignKey("tenants.id"), index=True)
     job_id: Mapped[str] = mapped_column(ForeignKey("jobs.id"), unique=True)
     session_id: Mapped[str] = mapped_column(ForeignKey("scan_sessions.id"), index=True)
     glb_key: Mapped[str] = mapped_column(String(300))
@@ -123,3 +152,19 @@ class Avatar(Base):
     measurements: Mapped[dict[str, Any]] = mapped_column(default=dict)
     stats: Mapped[dict[str, Any]] = mapped_column(default=dict)
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
+
+
+class AuditEvent(Base):
+    """Who (key id, tenant) did what (``action`` on ``object_kind`` ``object_id``) and when.
+
+    ``key_id`` is None for what the service did by itself (retention) or the command line."""
+
+    __tablename__ = "audit_events"
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    tenant_id: Mapped[str] = mapped_column(String(40), index=True)
+    key_id: Mapped[str | None] = mapped_column(String(16), default=None)
+    action: Mapped[str] = mapped_column(String(40), index=True)
+    object_kind: Mapped[str] = mapped_column(String(20))
+    object_id: Mapped[str] = mapped_column(String(40))
+    detail: Mapped[dict[str, Any]] = mapped_column(default=dict)
+    at: Mapped[datetime] = mapped_column(default=utcnow, index=True)

@@ -37,9 +37,16 @@ class ServiceSettings(BaseSettings):
     s3_access_key: str | None = None
     s3_secret_key: SecretStr | None = None
     s3_region: str = "us-east-1"
+    s3_sse: Literal["none", "AES256", "aws:kms"] = Field(
+        "none", description="Server-side encryption of every object written to S3 (encryption "
+        "at rest): none, AES256 (keys managed by the store) or aws:kms.")
+    s3_sse_kms_key_id: str | None = Field(
+        None, description="With s3_sse=aws:kms: the KMS key id (absent: the account default).")
     visibility_timeout_s: int = Field(
         3600, ge=1, description="Redis broker: a task unacknowledged this long (its worker "
         "died) is delivered again; must exceed the longest stage.")
+    retention_interval_s: int = Field(
+        3600, ge=60, description="How often Celery beat (delta beat) runs the retention task.")
     secret_key: SecretStr = Field(
         SecretStr(DEFAULT_SECRET), description="Signs download URLs; must be set in production.")
 

@@ -1,13 +1,16 @@
 """Object storage behind one small interface: a local folder or an S3-compatible bucket.
 
-Keys are ``/``-separated relative names (``recordings/<id>/recording.tar``). Writes go to a
-temporary name first and are renamed (local) or uploaded whole (S3), so a failed upload never
-leaves a half-written object under the final key.
+Keys are ``/``-separated relative names (``tenants/<tenant>/sessions/<id>/recording.tar``, see
+``services.tenants``). A prefix names a folder: ``list("a/b")`` and ``delete_prefix("a/b")``
+reach ``a/b/...``, never ``a/bc/...``. Writes go to a temporary name first and are renamed
+(local) or uploaded whole (S3), so a failed upload never leaves a half-written object under the
+final key. S3 objects are written with the configured server-side encryption.
 """
 
 from __future__ import annotations
 
 import builtins
+import contextlib
 import os
 import shutil
 import tempfile
@@ -33,6 +36,7 @@ class ObjectStore(Protocol):
     def put_file(self, key: str, src: BinaryIO) -> int: ...
     def open(self, key: str) -> BinaryIO: ...
     def exists(self, key: str) -> bool: ...
+    def delete(self, key: str) -> bool: ...
     def delete_prefix(self, prefix: str) -> int: ...
     def list(self, prefix: str) -> Iterator[str]: ...
     def check(self) -> builtins.list[str]: ...
@@ -69,6 +73,14 @@ class LocalStore:
     def exists(self, key: str) -> bool:
         return self.path(key).is_file()
 
+    def delete(self, key: str) -> bool:
+        """Remove one object; False when there was none."""
+        try:
+            self.path(key).unlink()
+        except FileNotFoundError:
+            return False
+        return True
+
     def list(self, prefix: str) -> Iterator[str]:
         base = self.root / prefix if prefix else self.root
         if not base.exists():
@@ -81,6 +93,10 @@ class LocalStore:
         keys = list(self.list(check_key(prefix)))
         for key in keys:
             self.path(key).unlink(missing_ok=True)
+        folder = self.root / prefix
+        for sub in sorted((p for p in folder.rglob("*") if p.is_dir()), reverse=True):
+            _remove_if_empty(sub)
+        _remove_if_empty(folder)
         return len(keys)
 
     def check(self) -> builtins.list[str]:
@@ -93,18 +109,33 @@ class LocalStore:
         return []
 
 
-class S3Store:
-    """Objects in an S3-compatible bucket (AWS, SeaweedFS, MinIO) through boto3."""
+def _remove_if_empty(folder: Path) -> None:
+    with contextlib.suppress(OSError):  # not empty, or not there
+        folder.rmdir()
 
-    def __init__(self, bucket: str, prefix: str, client):
+
+class S3Store:
+    """Objects in an S3-compatible bucket (AWS, SeaweedFS, MinIO) through boto3.
+
+    ``encryption``: the ``ServerSideEncryption`` of every object written ("AES256" or
+    "aws:kms", with ``kms_key_id``), or None."""
+
+    def __init__(self, bucket: str, prefix: str, client, encryption: str | None = None,
+                 kms_key_id: str | None = None):
         self.bucket, self.prefix, self.client = bucket, prefix.strip("/"), client
+        self.extra_args: dict[str, str] = {}
+        if encryption:
+            self.extra_args["ServerSideEncryption"] = encryption
+        if kms_key_id:
+            self.extra_args["SSEKMSKeyId"] = kms_key_id
 
     def _k(self, key: str) -> str:
         check_key(key)
         return f"{self.prefix}/{key}" if self.prefix else key
 
     def put_file(self, key: str, src: BinaryIO) -> int:
-        self.client.upload_fileobj(src, self.bucket, self._k(key))
+        self.client.upload_fileobj(src, self.bucket, self._k(key),
+                                   ExtraArgs=self.extra_args or None)
         return int(self.client.head_object(Bucket=self.bucket, Key=self._k(key))["ContentLength"])
 
     def open(self, key: str) -> BinaryIO:
@@ -122,10 +153,18 @@ class S3Store:
         except ClientError:
             return False
 
+    def delete(self, key: str) -> bool:
+        """Remove one object; False when there was none."""
+        found = self.exists(key)
+        if found:
+            self.client.delete_object(Bucket=self.bucket, Key=self._k(key))
+        return found
+
     def list(self, prefix: str) -> Iterator[str]:
         strip = len(self.prefix) + 1 if self.prefix else 0
+        folder = self._k(prefix) + "/" if prefix else (self.prefix + "/" if self.prefix else "")
         pages = self.client.get_paginator("list_objects_v2").paginate(
-            Bucket=self.bucket, Prefix=self._k(prefix) if prefix else self.prefix)
+            Bucket=self.bucket, Prefix=folder)
         for page in pages:
             for obj in page.get("Contents", []):
                 yield obj["Key"][strip:]
@@ -161,4 +200,6 @@ def open_storage(settings: ServiceSettings) -> LocalStore | S3Store:
         aws_access_key_id=settings.s3_access_key,
         aws_secret_access_key=settings.s3_secret_key.get_secret_value()
         if settings.s3_secret_key else None)
-    return S3Store(url.netloc, url.path, client)
+    return S3Store(url.netloc, url.path, client,
+                   encryption=None if settings.s3_sse == "none" else settings.s3_sse,
+                   kms_key_id=settings.s3_sse_kms_key_id)

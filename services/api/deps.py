@@ -1,5 +1,8 @@
 """Dependencies of the ``/v1`` routes as ``Annotated`` aliases: settings, database, storage,
-the Celery sender, and the caller's API key checked for a scope and its rate limit."""
+the Celery sender, and the caller's API key checked for a scope and its rate limit.
+
+Every key belongs to a tenant (``key.tenant_id``): routes must load and list only rows of that
+tenant, and answer a row of another tenant exactly like a missing one (404)."""
 
 from __future__ import annotations
 
@@ -111,3 +114,4 @@ UploadKey = Annotated[ApiKey, Depends(require("upload"))]
 ReadKey = Annotated[ApiKey, Depends(require("read", "upload"))]
 DownloadKey = Annotated[ApiKey, Depends(require("read"))]
 AdminKey = Annotated[ApiKey, Depends(require("admin"))]
+OperatorKey = Annotated[ApiKey, Depends(require("operator"))]

@@ -1,7 +1,7 @@
 """A session's recording archive in storage: stored whole or not at all, then validated.
 
 The archive kind is recognised from its first bytes (not its name) and kept as the key's
-suffix: ``sessions/<id>/recording.tar|.tar.zst|.zip``.
+suffix: ``tenants/<tenant>/sessions/<id>/recording.tar|.tar.zst|.zip``.
 """
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ from delta_core.errors import RecordingError
 from services.models import ScanSession
 from services.settings import ServiceSettings
 from services.storage import LocalStore, S3Store
+from services.tenants import session_prefix
 from services.worker.workdir import fetch_object
 
 _MAGIC = ((b"PK\x03\x04", ".zip"), (b"\x28\xb5\x2f\xfd", ".tar.zst"))
@@ -39,13 +40,13 @@ def spool_dir(settings: ServiceSettings) -> Path:
 
 def store_recording(store: LocalStore | S3Store, session: ScanSession, src: Path) -> None:
     """Put the complete file ``src`` in storage as ``session``'s recording, replacing the old."""
-    key = f"sessions/{session.id}/recording{archive_suffix(src)}"
+    key = f"{session_prefix(session.tenant_id, session.id)}/recording{archive_suffix(src)}"
     with src.open("rb") as f:
         size = store.put_file(key, f)
     old = session.recording_key
     session.recording_key, session.recording_bytes, session.state = key, size, "uploaded"
     if old and old != key:
-        store.delete_prefix(old)
+        store.delete(old)
 
 
 def validate_stored(store: LocalStore | S3Store, key: str) -> int:

@@ -25,6 +25,8 @@ class SessionPublic(BaseModel):
     subject_sex: str | None
     label: str | None
     recording_bytes: int | None = Field(description="Size of the stored recording archive.")
+    recording_deleted_at: datetime | None = Field(
+        None, description="When the recording was deleted (retention or request).")
     created_at: datetime
     updated_at: datetime
 
@@ -84,6 +86,62 @@ class AvatarPublic(BaseModel):
     created_at: datetime
     measurements: dict[str, Any]
     downloads: dict[str, str] = Field(description="Format -> download path.")
+
+
+class TenantSettings(BaseModel):
+    """Privacy settings of a tenant; absent fields are left as they are."""
+
+    model_config = ConfigDict(extra="forbid")
+    name: str | None = Field(None, min_length=1, max_length=200)
+    recording_retention_days: int | None = Field(
+        None, ge=1, description="Delete raw recordings this many days after their session "
+        "was created; null: keep them.")
+    avatar_retention_days: int | None = Field(
+        None, ge=1, description="Delete avatars this many days after they were made; null: "
+        "keep them.")
+    anonymise_faces: bool | None = Field(
+        None, description="Downloads blur the face unless a request says anonymise_face=false.")
+
+
+class TenantCreate(TenantSettings):
+    id: str = Field(pattern=r"^[a-z0-9][a-z0-9-]{0,39}$",
+                    description="A slug; also the tenant's storage prefix.")
+
+
+class TenantPublic(BaseModel):
+    model_config = ConfigDict(from_attributes=True)
+    id: str
+    name: str
+    recording_retention_days: int | None
+    avatar_retention_days: int | None
+    anonymise_faces: bool
+    created_at: datetime
+    disabled_at: datetime | None
+
+
+class PurgePublic(BaseModel):
+    tenant: TenantPublic
+    objects_removed: int = Field(description="Stored objects deleted.")
+
+
+class AuditEventPublic(BaseModel):
+    model_config = ConfigDict(from_attributes=True)
+    id: int
+    at: datetime
+    tenant_id: str
+    key_id: str | None = Field(description="The API key that acted; null: the service itself "
+                               "(retention) or the command line.")
+    action: str = Field(description="<kind>.<verb>, e.g. avatar.download, session.delete.")
+    object_kind: str
+    object_id: str
+    detail: dict[str, Any]
+
+
+class AuditList(BaseModel):
+    items: list[AuditEventPublic]
+    total: int
+    limit: int
+    offset: int
 
 
 class ErrorPublic(BaseModel):

@@ -3,6 +3,8 @@
 Tasks (``services.worker.tasks``) take ids, never arrays; they are idempotent so that
 ``acks_late`` is safe: a task whose worker died is delivered again (Redis: after
 ``visibility_timeout_s``). Job state lives in the job database, so no result backend is used.
+Celery beat (``delta beat``) sends ``delta.retention`` every ``retention_interval_s`` to the
+``export`` queue (short tasks).
 """
 
 from __future__ import annotations
@@ -28,7 +30,11 @@ def create_celery(settings: ServiceSettings | None = None) -> Celery:
     celery.conf.update(
         # one direct exchange per queue: a task sent to a queue reaches that queue only
         task_queues=[Queue(q, Exchange(q, type="direct"), routing_key=q) for q in QUEUES],
-        task_routes={f"delta.{q}": {"queue": q} for q in QUEUES},
+        task_routes={**{f"delta.{q}": {"queue": q} for q in QUEUES},
+                     "delta.retention": {"queue": "export"}},
+        beat_schedule={"retention": {"task": "delta.retention",
+                                     "schedule": float(settings.retention_interval_s),
+                                     "options": {"queue": "export"}}},
         task_create_missing_queues=False,
         task_default_queue="stage1",
         task_acks_late=True,

@@ -28,10 +28,11 @@ from sqlalchemy.orm import Session, sessionmaker
 from delta_core.errors import DeltaError
 from services import jobs
 from services.db import init_db, make_engine, session_factory, transaction
-from services.models import FINAL_JOB_STATES, Avatar, Job, ScanSession
+from services.models import FINAL_JOB_STATES, Avatar, Job, ScanSession, utcnow
 from services.storage import LocalStore, S3Store, open_storage
+from services.tenants import job_work_prefix
 from services.worker.settings import WorkerSettings
-from services.worker.workdir import download_prefix, fetch_object, upload_changed, work_prefix
+from services.worker.workdir import download_prefix, fetch_object, upload_changed
 
 log = logging.getLogger(__name__)
 TRANSIENT = (ConnectionError, TimeoutError, EndpointConnectionError, ConnectTimeoutError,
@@ -105,9 +106,10 @@ def _heartbeat(ctx: WorkerContext, job_id: str, stage: str) -> Iterator[None]:
         thread.join()
 
 
-def _begin(task, ctx: WorkerContext, job_id: str, stage: str) -> tuple[str, str | None] | None:
-    """Mark ``stage`` running and return the recording key and sex; None when the stage is
-    already done; ``Ignore`` (the chain stops) when the job is final or gone; a later retry
+def _begin(task, ctx: WorkerContext, job_id: str, stage: str
+           ) -> tuple[str, str, str | None] | None:
+    """Mark ``stage`` running and return the work prefix, recording key and sex; None when the
+    stage is already done; ``Ignore`` (the chain stops) when the job is final or gone; a later retry
     while another live worker runs the stage (a message delivered twice)."""
     with transaction(ctx.db) as db:
         job = db.get(Job, job_id)
@@ -120,14 +122,13 @@ def _begin(task, ctx: WorkerContext, job_id: str, stage: str) -> tuple[str, str 
             raise task.retry(countdown=STALE_S, max_retries=None)
         session = db.get(ScanSession, job.session_id)
         jobs.start_stage(job, stage)
-        return session.recording_key, session.subject_sex
+        return job_work_prefix(job.tenant_id, job.id), session.recording_key, session.subject_sex
 
 
-def _run_stage(ctx: WorkerContext, job_id: str, stage: str, recording_key: str,
+def _run_stage(ctx: WorkerContext, job_id: str, stage: str, prefix: str, recording_key: str,
                sex: str | None) -> dict:
     from delta_core import pipeline  # the fitting core: heavy, imported in the worker only
 
-    prefix = work_prefix(job_id)
     with tempfile.TemporaryDirectory(prefix=f"delta-{job_id}-{stage}-") as tmp:
         work = Path(tmp) / "work"
         before = download_prefix(ctx.store, prefix, work)
@@ -156,10 +157,12 @@ def _finish(ctx: WorkerContext, job_id: str, stage: str, seconds: float, stats: 
         if stage == "export":
             avatar = db.query(Avatar).filter_by(job_id=job_id).one_or_none()
             if avatar is None:
-                avatar = Avatar(job_id=job_id, session_id=job.session_id)
+                avatar = Avatar(job_id=job_id, session_id=job.session_id,
+                                tenant_id=job.tenant_id)
                 db.add(avatar)
-            avatar.glb_key = f"{work_prefix(job_id)}/avatar/avatar.glb"
-            avatar.work_prefix = work_prefix(job_id)
+            prefix = job_work_prefix(job.tenant_id, job_id)
+            avatar.glb_key = f"{prefix}/avatar/avatar.glb"
+            avatar.work_prefix = prefix
             all_stats = {s: r.get("stats", {}) for s, r in job.stages.items()}
             avatar.stats = all_stats
             avatar.measurements = next((st["measurements"] for st in all_stats.values()
@@ -222,3 +225,19 @@ stage1 = _stage_task("stage1")
 stage2 = _stage_task("stage2")
 stage3 = _stage_task("stage3")
 export = _stage_task("export")
+
+
+@shared_task(name="delta.retention", acks_late=True)
+def retention() -> dict:
+    """Delete what is past each tenant's retention now (run by Celery beat, see
+    ``services.worker.celery_app``); logs and returns what it removed."""
+    from services.retention import apply_retention
+
+    ctx = context()
+    with transaction(ctx.db) as db:
+        report = apply_retention(db, ctx.store, utcnow())
+    log.info("retention: %d recording(s) %s and %d avatar(s) %s deleted, %d objects",
+             len(report.recordings), report.recordings, len(report.avatars), report.avatars,
+             report.objects)
+    return {"recordings": report.recordings, "avatars": report.avatars,
+            "objects": report.objects}

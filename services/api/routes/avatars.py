@@ -3,6 +3,8 @@
 Downloads come from object storage: a short-lived presigned redirect (S3) or the file streamed
 (local folder). The default GLB is made by the export stage; other formats and export options
 are made on first request from the job's work folder and kept under a key derived from them.
+Only the caller's tenant's avatars exist here; a tenant whose ``anonymise_faces`` is on gets
+faces blurred unless a request sets ``anonymise_face=false``. Every download is audited.
 """
 
 from __future__ import annotations
@@ -13,13 +15,16 @@ import tempfile
 from pathlib import Path
 from typing import Annotated, Any
 
-from fastapi import APIRouter, HTTPException, Query, status
-from fastapi.responses import FileResponse, RedirectResponse, Response
+from fastapi import APIRouter, HTTPException, Query, Response, status
+from fastapi.responses import FileResponse, RedirectResponse
 from pydantic import BaseModel, Field
+from sqlalchemy import select
 
-from services.api.deps import DbDep, DownloadKey, SettingsDep, StorageDep
+from services import audit
+from services.api.deps import AdminKey, DbDep, DownloadKey, SettingsDep, StorageDep
 from services.api.schemas import AvatarPublic, ErrorPublic
-from services.models import Avatar
+from services.deletion import delete_avatar as delete_avatar_data
+from services.models import ApiKey, Avatar, Tenant
 from services.storage import LocalStore
 from services.worker.workdir import download_prefix
 
@@ -43,16 +48,24 @@ class ExportOptions(BaseModel):
     pose: Annotated[str | None, Field(pattern=r"^(a-pose|t-pose|\d+)$",
                                       description="a-pose, t-pose or a frame index.")] = None
     animation: bool | None = Field(None, description="Include the recorded motion (GLB).")
+    anonymise_face: bool | None = Field(
+        None, description="Blur the face region of the texture (default: the tenant's "
+        "anonymise_faces setting).")
 
-    def export_kwargs(self) -> dict[str, Any]:
+    def export_kwargs(self, anonymise_default: bool = False) -> dict[str, Any]:
+        """Options for ``export_avatar``; ``anonymise_face`` only when it is on."""
         kw = self.model_dump(exclude_none=True)
+        if kw.pop("anonymise_face", anonymise_default):
+            kw["anonymise_face"] = True
         if "pose" in kw and kw["pose"].isdigit():
             kw["pose"] = int(kw["pose"])
         return kw
 
 
-def load_avatar(db, avatar_id: str) -> Avatar:
-    avatar = db.get(Avatar, avatar_id)
+def load_avatar(db, avatar_id: str, tenant_id: str) -> Avatar:
+    """The avatar of ``tenant_id``; 404 when missing or another tenant's (the same answer)."""
+    avatar = db.scalar(select(Avatar).where(Avatar.id == avatar_id,
+                                            Avatar.tenant_id == tenant_id))
     if avatar is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no avatar {avatar_id!r}")
     return avatar
@@ -78,10 +91,11 @@ def _export(store, avatar: Avatar, fmt: str, kwargs: dict[str, Any], key: str) -
 
 
 def _download(avatar_id: str, suffix: str, options: ExportOptions,
-              db, store, settings) -> Response:
-    avatar = load_avatar(db, avatar_id)
+              db, store, settings, caller: ApiKey) -> Response:
+    avatar = load_avatar(db, avatar_id, caller.tenant_id)
     fmt, media_type = FORMATS[suffix]
-    kwargs = options.export_kwargs()
+    tenant = db.get(Tenant, caller.tenant_id)
+    kwargs = options.export_kwargs(anonymise_default=bool(tenant and tenant.anonymise_faces))
     if suffix == "glb" and not kwargs:
         key = avatar.glb_key
     else:
@@ -89,7 +103,14 @@ def _download(avatar_id: str, suffix: str, options: ExportOptions,
         key = f"{avatar.work_prefix}/exports/{digest[:16]}.{suffix}"
         if not store.exists(key):
             _export(store, avatar, fmt, kwargs, key)
+    _audited(db, caller, avatar, suffix, **kwargs)
     return _send(store, key, media_type, f"avatar-{avatar.id}.{suffix}", settings)
+
+
+def _audited(db, caller: ApiKey, avatar: Avatar, what: str, **options: Any) -> None:
+    audit.record(db, caller.tenant_id, caller, "avatar.download", "avatar", avatar.id,
+                 format=what, **options)
+    db.commit()
 
 
 def _send(store, key: str, media_type: str, filename: str, settings) -> Response:
@@ -101,8 +122,9 @@ def _send(store, key: str, media_type: str, filename: str, settings) -> Response
 
 def _format_route(suffix: str):
     def download(avatar_id: str, options: Annotated[ExportOptions, Query()],
-                 db: DbDep, store: StorageDep, settings: SettingsDep, _: DownloadKey) -> Response:
-        return _download(avatar_id, suffix, options, db, store, settings)
+                 db: DbDep, store: StorageDep, settings: SettingsDep,
+                 caller: DownloadKey) -> Response:
+        return _download(avatar_id, suffix, options, db, store, settings, caller)
 
     router.add_api_route(
         f"/{{avatar_id}}.{suffix}", download, methods=["GET"], response_class=Response,
@@ -118,22 +140,33 @@ for _suffix in FORMATS:
 
 
 @router.get("/{avatar_id}", summary="An avatar's metadata and download links.")
-def get_avatar(avatar_id: str, db: DbDep, _: DownloadKey) -> AvatarPublic:
-    return _public(load_avatar(db, avatar_id))
+def get_avatar(avatar_id: str, db: DbDep, caller: DownloadKey) -> AvatarPublic:
+    return _public(load_avatar(db, avatar_id, caller.tenant_id))
+
+
+@router.delete("/{avatar_id}", status_code=204, summary="Delete an avatar and its files.",
+               description="Removes the avatar's files, exports and its job's work folder "
+               "(the fitted body) from storage, then its row; answers when that is done. The "
+               "session and its recording stay (DELETE the session to remove those).")
+def delete_avatar(avatar_id: str, db: DbDep, store: StorageDep, caller: AdminKey) -> Response:
+    delete_avatar_data(db, store, load_avatar(db, avatar_id, caller.tenant_id), caller)
+    db.commit()
+    return Response(status_code=204)
 
 
 @router.get("/{avatar_id}/measurements", summary="Body measurements of the avatar (metres).")
-def get_measurements(avatar_id: str, db: DbDep, _: DownloadKey) -> dict[str, Any]:
-    return load_avatar(db, avatar_id).measurements
+def get_measurements(avatar_id: str, db: DbDep, caller: DownloadKey) -> dict[str, Any]:
+    return load_avatar(db, avatar_id, caller.tenant_id).measurements
 
 
 @router.get("/{avatar_id}/poses", summary="Per-frame poses: joints in depth-camera "
             "coordinates (metres) and pose parameters.", response_class=Response,
             responses={200: {"content": {"application/json": {}}}})
 def get_poses(avatar_id: str, db: DbDep, store: StorageDep, settings: SettingsDep,
-              _: DownloadKey) -> Response:
-    avatar = load_avatar(db, avatar_id)
+              caller: DownloadKey) -> Response:
+    avatar = load_avatar(db, avatar_id, caller.tenant_id)
     key = f"{avatar.work_prefix}/avatar/poses.json"
     if not store.exists(key):
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"avatar {avatar_id!r} has no poses")
+    _audited(db, caller, avatar, "poses")
     return _send(store, key, "application/json", f"poses-{avatar.id}.json", settings)

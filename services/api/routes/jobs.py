@@ -1,4 +1,5 @@
-"""``/v1/jobs``: status, list with filters and pagination, cancel, retry, live events (SSE)."""
+"""``/v1/jobs``: status, list with filters and pagination, cancel, retry, live events (SSE);
+only the caller's tenant's jobs."""
 
 from __future__ import annotations
 
@@ -25,21 +26,22 @@ EVENT_POLL_S = 0.5
 JobState = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 
 
-def load_job(db, job_id: str) -> Job:
-    job = db.get(Job, job_id)
+def load_job(db, job_id: str, tenant_id: str) -> Job:
+    """The job of ``tenant_id``; 404 when missing or another tenant's (the same answer)."""
+    job = db.scalar(select(Job).where(Job.id == job_id, Job.tenant_id == tenant_id))
     if job is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no job {job_id!r}")
     return job
 
 
 @router.get("", summary="Jobs, newest first, filtered and paginated.")
-def list_jobs(db: DbDep, _: ReadKey,
+def list_jobs(db: DbDep, key: ReadKey,
               state: Annotated[JobState | None, Query(description="Only jobs in this state.")]
               = None,
               session_id: Annotated[str | None, Query(description="Only this session's.")] = None,
               limit: Annotated[int, Query(ge=1, le=200)] = 50,
               offset: Annotated[int, Query(ge=0)] = 0) -> JobList:
-    where = []
+    where = [Job.tenant_id == key.tenant_id]
     if state:
         where.append(Job.state == state)
     if session_id:
@@ -51,21 +53,21 @@ def list_jobs(db: DbDep, _: ReadKey,
                    offset=offset)
 
 
-def _job_public(factory, job_id: str) -> JobPublic:
+def _job_public(factory, job_id: str, tenant_id: str) -> JobPublic:
     with factory() as db:
-        return JobPublic.of(load_job(db, job_id))
+        return JobPublic.of(load_job(db, job_id, tenant_id))
 
 
 @router.get("/{job_id}", summary="A job: state, current stage, per-stage progress and timings.")
-async def get_job(job_id: str, request: Request, _: ReadKey) -> JobPublic:
+async def get_job(job_id: str, request: Request, key: ReadKey) -> JobPublic:
     # async with one thread hop for the read: this is what dashboards poll
-    return await run_in_threadpool(_job_public, request.app.state.db, job_id)
+    return await run_in_threadpool(_job_public, request.app.state.db, job_id, key.tenant_id)
 
 
 @router.post("/{job_id}/cancel", summary="Cancel a queued or running job.",
              responses={409: {"model": ErrorPublic}})
-def cancel_job(job_id: str, db: DbDep, _: UploadKey) -> JobPublic:
-    job = load_job(db, job_id)
+def cancel_job(job_id: str, db: DbDep, key: UploadKey) -> JobPublic:
+    job = load_job(db, job_id, key.tenant_id)
     if not jobs.cancel(job):
         raise HTTPException(status.HTTP_409_CONFLICT, f"the job is already {job.state}")
     db.commit()
@@ -74,8 +76,8 @@ def cancel_job(job_id: str, db: DbDep, _: UploadKey) -> JobPublic:
 
 @router.post("/{job_id}/retry", status_code=202, summary="Run a failed or cancelled job again "
              "from its first unfinished stage.", responses={409: {"model": ErrorPublic}})
-def retry_job(job_id: str, db: DbDep, celery: CeleryDep, _: UploadKey) -> JobPublic:
-    job = load_job(db, job_id)
+def retry_job(job_id: str, db: DbDep, celery: CeleryDep, key: UploadKey) -> JobPublic:
+    job = load_job(db, job_id, key.tenant_id)
     if not jobs.reset_for_retry(job):
         raise HTTPException(status.HTTP_409_CONFLICT,
                             f"only failed or cancelled jobs can be retried (this one is "
@@ -90,12 +92,17 @@ def retry_job(job_id: str, db: DbDep, celery: CeleryDep, _: UploadKey) -> JobPub
             "the stream ends after the job reaches a final state.",
             response_class=StreamingResponse,
             responses={200: {"content": {"text/event-stream": {}}}})
-def job_events(job_id: str, request: Request, db: DbDep, _: ReadKey) -> StreamingResponse:
-    load_job(db, job_id)
+def job_events(job_id: str, request: Request, db: DbDep, key: ReadKey) -> StreamingResponse:
+    load_job(db, job_id, key.tenant_id)
+
     async def stream() -> AsyncIterator[str]:
         last = None
         while not await request.is_disconnected():
-            job = await run_in_threadpool(_job_public, request.app.state.db, job_id)
+            try:
+                job = await run_in_threadpool(_job_public, request.app.state.db, job_id,
+                                              key.tenant_id)
+            except HTTPException:  # deleted meanwhile
+                return
             body = job.model_dump_json()
             if body != last:
                 last = body

@@ -1,4 +1,5 @@
-"""``/v1/sessions``: create a scan session, upload its recording in one request, finalise it."""
+"""``/v1/sessions``: create a scan session, upload its recording in one request, finalise it,
+delete it with everything that came from it. Only the caller's tenant's sessions exist here."""
 
 from __future__ import annotations
 
@@ -6,15 +7,24 @@ import tempfile
 from pathlib import Path
 from typing import cast
 
-from fastapi import APIRouter, HTTPException, Request, status
+from fastapi import APIRouter, HTTPException, Request, Response, status
 from sqlalchemy import CursorResult, select, update
 from starlette.concurrency import run_in_threadpool
 from starlette.requests import ClientDisconnect
 
-from services import jobs
-from services.api.deps import CeleryDep, DbDep, ReadKey, SettingsDep, StorageDep, UploadKey
+from services import audit, jobs
+from services.api.deps import (
+    AdminKey,
+    CeleryDep,
+    DbDep,
+    ReadKey,
+    SettingsDep,
+    StorageDep,
+    UploadKey,
+)
 from services.api.recordings import spool_dir, store_recording, validate_stored
 from services.api.schemas import ErrorPublic, JobPublic, SessionCreate, SessionPublic
+from services.deletion import delete_session as delete_session_data
 from services.models import Job, ScanSession
 from services.worker.celery_app import send_job
 
@@ -23,8 +33,10 @@ router = APIRouter(prefix="/v1/sessions", tags=["sessions"],
                               404: {"model": ErrorPublic}, 429: {"model": ErrorPublic}})
 
 
-def load_session(db, session_id: str) -> ScanSession:
-    session = db.get(ScanSession, session_id)
+def load_session(db, session_id: str, tenant_id: str) -> ScanSession:
+    """The session of ``tenant_id``; 404 when missing or another tenant's (the same answer)."""
+    session = db.scalar(select(ScanSession).where(ScanSession.id == session_id,
+                                                  ScanSession.tenant_id == tenant_id))
     if session is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no scan session {session_id!r}")
     return session
@@ -42,15 +54,32 @@ def queue_job(db, celery, job: Job, stages: list[str]) -> None:
 
 @router.post("", status_code=201, summary="Create a scan session.")
 def create_session(body: SessionCreate, db: DbDep, key: UploadKey) -> SessionPublic:
-    session = ScanSession(subject_sex=body.subject_sex, label=body.label, created_by=key.id)
+    session = ScanSession(subject_sex=body.subject_sex, label=body.label, created_by=key.id,
+                          tenant_id=key.tenant_id)
     db.add(session)
+    db.flush()
+    audit.record(db, key.tenant_id, key, "session.create", "session", session.id)
     db.commit()
     return SessionPublic.model_validate(session)
 
 
 @router.get("/{session_id}", summary="A scan session.")
-def get_session(session_id: str, db: DbDep, _: ReadKey) -> SessionPublic:
-    return SessionPublic.model_validate(load_session(db, session_id))
+def get_session(session_id: str, db: DbDep, key: ReadKey) -> SessionPublic:
+    return SessionPublic.model_validate(load_session(db, session_id, key.tenant_id))
+
+
+@router.delete("/{session_id}", status_code=204,
+               summary="Delete a session and everything that came from it.",
+               description="Removes the recording, partial uploads, every job's stage outputs, "
+               "avatars and exports from storage, then the rows; answers when that is done. "
+               "Presigned URLs issued before stop working when their lifetime ends "
+               "(DELTA_DOWNLOAD_TTL_S) at the latest: their objects are gone.")
+def delete_session(session_id: str, db: DbDep, store: StorageDep, settings: SettingsDep,
+                   key: AdminKey) -> Response:
+    session = load_session(db, session_id, key.tenant_id)
+    delete_session_data(db, store, session, spool_dir(settings), key)
+    db.commit()
+    return Response(status_code=204)
 
 
 @router.put("/{session_id}/recording", summary="Upload a small recording in one request.",
@@ -59,8 +88,8 @@ def get_session(session_id: str, db: DbDep, _: ReadKey) -> SessionPublic:
             responses={409: {"model": ErrorPublic}, 413: {"model": ErrorPublic},
                        422: {"model": ErrorPublic}})
 async def put_recording(session_id: str, request: Request, db: DbDep, store: StorageDep,
-                        settings: SettingsDep, _: UploadKey) -> SessionPublic:
-    session = load_session(db, session_id)
+                        settings: SettingsDep, key: UploadKey) -> SessionPublic:
+    session = load_session(db, session_id, key.tenant_id)
     if session.state == "finalised":
         raise HTTPException(status.HTTP_409_CONFLICT, "the session is finalised; its recording "
                             "can no longer change")
@@ -90,6 +119,8 @@ async def put_recording(session_id: str, request: Request, db: DbDep, store: Sto
         if received == 0:
             raise HTTPException(status.HTTP_400_BAD_REQUEST, "the body is empty")
         await run_in_threadpool(store_recording, store, session, part)
+    audit.record(db, key.tenant_id, key, "recording.upload", "session", session.id,
+                 bytes=session.recording_bytes)
     db.commit()
     return SessionPublic.model_validate(session)
 
@@ -99,8 +130,8 @@ async def put_recording(session_id: str, request: Request, db: DbDep, store: Sto
              responses={409: {"model": ErrorPublic}, 422: {"model": ErrorPublic},
                         503: {"model": ErrorPublic}})
 def finalise(session_id: str, db: DbDep, store: StorageDep, celery: CeleryDep,
-             settings: SettingsDep, _: UploadKey) -> JobPublic:
-    session = load_session(db, session_id)
+             settings: SettingsDep, key: UploadKey) -> JobPublic:
+    session = load_session(db, session_id, key.tenant_id)
     if session.state == "finalised":
         job_id = db.scalar(select(Job.id).where(Job.session_id == session.id))
         raise HTTPException(status.HTTP_409_CONFLICT, f"the session is already finalised "
@@ -115,8 +146,11 @@ def finalise(session_id: str, db: DbDep, store: StorageDep, celery: CeleryDep,
         db.rollback()
         raise HTTPException(status.HTTP_409_CONFLICT, "the session changed while its recording "
                             "was validated; try again")
-    job = Job(session_id=session.id, stages={}, plan=jobs.plan_until(settings.until_stage))
+    job = Job(session_id=session.id, tenant_id=session.tenant_id, stages={},
+              plan=jobs.plan_until(settings.until_stage))
     db.add(job)
+    db.flush()
+    audit.record(db, key.tenant_id, key, "job.create", "job", job.id, session_id=session.id)
     db.commit()
     queue_job(db, celery, job, job.plan)
     return JobPublic.of(job)

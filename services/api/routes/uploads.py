@@ -7,7 +7,7 @@ memory; a chunk whose ``Upload-Checksum`` does not match, or that was cut off wh
 was announced, is discarded. When the last byte arrives the file becomes the session's
 recording in storage, or, when it is not an archive, is refused and removed. Incomplete uploads
 expire after ``upload_expiry_h`` (410 Gone; their partial files go when the next upload is
-created).
+created). Uploads, like sessions, exist only for keys of the tenant that created them.
 """
 
 from __future__ import annotations
@@ -26,11 +26,12 @@ from starlette.concurrency import run_in_threadpool
 from starlette.requests import ClientDisconnect
 
 from delta_core.errors import RecordingError
+from services import audit
 from services.api.deps import DbDep, SettingsDep, StorageDep, UploadKey
 from services.api.recordings import spool_dir, store_recording
 from services.api.routes.sessions import load_session
 from services.api.schemas import ErrorPublic
-from services.models import Upload, utcnow
+from services.models import ApiKey, Upload, utcnow
 
 TUS_VERSION = "1.0.0"
 EXTENSIONS = "creation,termination,checksum,expiration"
@@ -77,8 +78,9 @@ def _expires_header(upload: Upload, settings) -> dict[str, str]:
     return {"Upload-Expires": format_datetime(_expires(upload, settings), usegmt=True)}
 
 
-def _load(db, upload_id: str, settings) -> Upload:
-    upload = db.get(Upload, upload_id)
+def _load(db, upload_id: str, settings, tenant_id: str) -> Upload:
+    upload = db.scalar(select(Upload).where(Upload.id == upload_id,
+                                            Upload.tenant_id == tenant_id))
     if upload is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no upload {upload_id!r}",
                             headers=_tus_headers())
@@ -108,7 +110,7 @@ def options(settings: SettingsDep) -> Response:
 
 @router.post("/", status_code=201, summary="tus creation: start an upload.",
              responses={409: {"model": ErrorPublic}, 413: {"model": ErrorPublic}})
-def create_upload(request: Request, db: DbDep, settings: SettingsDep, _: UploadKey) -> Response:
+def create_upload(request: Request, db: DbDep, settings: SettingsDep, key: UploadKey) -> Response:
     _require_tus(request)
     try:
         length = int(request.headers["upload-length"])
@@ -124,13 +126,13 @@ def create_upload(request: Request, db: DbDep, settings: SettingsDep, _: UploadK
     if "session_id" not in meta:
         raise HTTPException(status.HTTP_400_BAD_REQUEST,
                             "Upload-Metadata must name the scan session (session_id)")
-    session = load_session(db, meta["session_id"])
+    session = load_session(db, meta["session_id"], key.tenant_id)
     if session.state == "finalised":
         raise HTTPException(status.HTTP_409_CONFLICT, "the session is finalised; its recording "
                             "can no longer change")
     _purge_expired(db, settings)
-    upload = Upload(session_id=session.id, length=length, offset=0, meta=meta,
-                    created_at=utcnow())
+    upload = Upload(session_id=session.id, tenant_id=session.tenant_id, length=length, offset=0,
+                    meta=meta, created_at=utcnow())
     db.add(upload)
     db.commit()
     _part(settings, upload.id).touch()
@@ -141,9 +143,9 @@ def create_upload(request: Request, db: DbDep, settings: SettingsDep, _: UploadK
 
 @router.head("/{upload_id}", summary="tus: how many bytes have arrived.")
 def head_upload(upload_id: str, request: Request, db: DbDep, settings: SettingsDep,
-                _: UploadKey) -> Response:
+                key: UploadKey) -> Response:
     _require_tus(request)
-    upload = _load(db, upload_id, settings)
+    upload = _load(db, upload_id, settings, key.tenant_id)
     return Response(status_code=200, headers=_tus_headers(
         **{"Upload-Offset": str(upload.offset), "Upload-Length": str(upload.length)}))
 
@@ -167,12 +169,12 @@ def _checksum(header: str | None):
                          422: {"model": ErrorPublic}, 423: {"model": ErrorPublic},
                          460: {"model": ErrorPublic}})
 async def patch_upload(upload_id: str, request: Request, db: DbDep, settings: SettingsDep,
-                       store: StorageDep, _: UploadKey) -> Response:
+                       store: StorageDep, key: UploadKey) -> Response:
     _require_tus(request)
     if request.headers.get("content-type") != "application/offset+octet-stream":
         raise HTTPException(status.HTTP_415_UNSUPPORTED_MEDIA_TYPE,
                             "Content-Type must be application/offset+octet-stream")
-    upload = await run_in_threadpool(_load, db, upload_id, settings)
+    upload = await run_in_threadpool(_load, db, upload_id, settings, key.tenant_id)
     try:
         offset = int(request.headers["upload-offset"])
     except (KeyError, ValueError):
@@ -216,7 +218,7 @@ async def patch_upload(upload_id: str, request: Request, db: DbDep, settings: Se
         f.flush()
     upload.offset = end
     if end == upload.length:
-        await run_in_threadpool(_complete, db, store, upload, path)
+        await run_in_threadpool(_complete, db, store, upload, path, key)
     else:
         await run_in_threadpool(db.commit)
     expiry = _expires_header(upload, settings) if end < upload.length else {}
@@ -224,11 +226,11 @@ async def patch_upload(upload_id: str, request: Request, db: DbDep, settings: Se
                                                           **expiry))
 
 
-def _complete(db, store, upload: Upload, path: Path) -> None:
+def _complete(db, store, upload: Upload, path: Path, key: ApiKey) -> None:
     """Make the finished upload the session's recording, or refuse it and drop it.
 
     When storage fails the partial file is kept: an empty PATCH at the end tries again."""
-    session = load_session(db, upload.session_id)
+    session = load_session(db, upload.session_id, upload.tenant_id)
     try:
         if session.state == "finalised":
             raise HTTPException(status.HTTP_409_CONFLICT, "the session was finalised meanwhile; "
@@ -243,15 +245,17 @@ def _complete(db, store, upload: Upload, path: Path) -> None:
         raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT,
                             f"{exc}; the upload is dropped") from None
     upload.completed_at = utcnow()
+    audit.record(db, session.tenant_id, key, "recording.upload", "session", session.id,
+                 bytes=session.recording_bytes, upload_id=upload.id)
     db.commit()
     path.unlink(missing_ok=True)
 
 
 @router.delete("/{upload_id}", status_code=204, summary="tus termination: drop an upload.")
 def delete_upload(upload_id: str, request: Request, db: DbDep, settings: SettingsDep,
-                  _: UploadKey) -> Response:
+                  key: UploadKey) -> Response:
     _require_tus(request)
-    upload = _load(db, upload_id, settings)
+    upload = _load(db, upload_id, settings, key.tenant_id)
     _part(settings, upload.id).unlink(missing_ok=True)
     db.delete(upload)
     db.commit()

@@ -6,7 +6,7 @@ from celery.exceptions import Ignore
 
 from services import jobs
 from services.db import transaction
-from services.models import Job, ScanSession
+from services.models import Job, ScanSession, Tenant
 from services.worker import tasks
 
 pytestmark = pytest.mark.unit
@@ -23,9 +23,12 @@ def ctx(tmp_path, monkeypatch, recording_tar):
     with recording_tar.open("rb") as f:
         ctx.store.put_file("sessions/s1/recording.tar", f)
     with transaction(ctx.db) as db:
-        db.add(ScanSession(id="s1", state="finalised", recording_key="sessions/s1/recording.tar"))
+        db.add(Tenant(id="t1", name="t1"))
         db.flush()
-        db.add(Job(id="j1", session_id="s1", state="queued", stages={}))
+        db.add(ScanSession(id="s1", state="finalised", recording_key="sessions/s1/recording.tar",
+                           tenant_id="t1"))
+        db.flush()
+        db.add(Job(id="j1", session_id="s1", state="queued", stages={}, tenant_id="t1"))
     yield ctx
     tasks.context.cache_clear()
 

@@ -6,19 +6,22 @@ from services.db import transaction
 from services.models import Avatar, Job, ScanSession
 
 pytestmark = pytest.mark.unit
+WORK = "tenants/default/jobs/j1/work"  # the default tenant's job j1
 
 
 def _avatar(gw) -> str:
     store = gw.client.app.state.storage
-    store.put_file("jobs/j1/work/avatar.glb", io.BytesIO(b"glTF\x02\x00\x00\x00 made by export"))
+    store.put_file(f"{WORK}/avatar.glb", io.BytesIO(b"glTF\x02\x00\x00\x00 made by export"))
     with transaction(gw.client.app.state.db) as db:
-        session = ScanSession(state="finalised")
+        session = ScanSession(state="finalised", tenant_id="default")
         db.add(session)
         db.flush()
-        db.add(Job(id="j1", session_id=session.id, state="succeeded", stages={}))
+        db.add(Job(id="j1", session_id=session.id, state="succeeded", stages={},
+                   tenant_id="default"))
         db.flush()
-        avatar = Avatar(job_id="j1", session_id=session.id, glb_key="jobs/j1/work/avatar.glb",
-                        work_prefix="jobs/j1/work", measurements={"height_m": 1.71})
+        avatar = Avatar(job_id="j1", session_id=session.id, tenant_id="default",
+                        glb_key=f"{WORK}/avatar.glb",
+                        work_prefix=WORK, measurements={"height_m": 1.71})
         db.add(avatar)
         db.flush()
         return avatar.id
@@ -42,7 +45,7 @@ def test_poses_are_served_when_the_export_wrote_them(gateway):
     gw = gateway
     aid = _avatar(gw)
     assert gw.client.get(f"/v1/avatars/{aid}/poses", headers=gw.h("read")).status_code == 404
-    gw.client.app.state.storage.put_file("jobs/j1/work/avatar/poses.json",
+    gw.client.app.state.storage.put_file(f"{WORK}/avatar/poses.json",
                                          io.BytesIO(b'{"frames": [{"index": 0}]}'))
     r = gw.client.get(f"/v1/avatars/{aid}/poses", headers=gw.h("read"))
     assert r.status_code == 200 and r.json() == {"frames": [{"index": 0}]}
@@ -59,7 +62,7 @@ def test_bad_export_options_and_unknown_avatars(gateway):
     assert r.status_code == 422
     r = gw.client.get(f"/v1/avatars/{aid}.glb", params={"lod": "2"}, headers=gw.h("read"))
     assert r.status_code == 400 and r.json()["detail"]  # export attempted: no fit in work/
-    assert not list(gw.client.app.state.storage.list("jobs/j1/work/exports"))
+    assert not list(gw.client.app.state.storage.list(f"{WORK}/exports"))
     r = gw.client.get("/v1/avatars/nope.ply", headers=gw.h("read"))
     assert r.status_code == 404 and "nope" in r.json()["detail"]
 

@@ -10,11 +10,11 @@ pytestmark = pytest.mark.unit
 def _jobs(gw, states: list[str]) -> list[str]:
     ids = []
     with transaction(gw.client.app.state.db) as db:
-        session = ScanSession(state="finalised")
+        session = ScanSession(state="finalised", tenant_id="default")
         db.add(session)
         db.flush()
         for state in states:
-            job = Job(session_id=session.id, state=state, stages={})
+            job = Job(session_id=session.id, state=state, stages={}, tenant_id="default")
             if state == "running":
                 jobs.start_stage(job, "stage1")
                 jobs.report_progress(job, "stage1", 0.5, "frame 4 of 8")

@@ -4,6 +4,7 @@ import zipfile
 import pytest
 
 pytestmark = pytest.mark.unit
+PREFIX = "tenants/default/sessions"  # the gateway fixture's keys are of the default tenant
 
 
 def _session(gw, **body) -> str:
@@ -24,7 +25,7 @@ def test_upload_finalise_queues_a_job(gateway, recording_tar):
     assert r.status_code == 200 and r.json()["state"] == "uploaded"
     assert r.json()["recording_bytes"] == recording_tar.stat().st_size
     store = gw.client.app.state.storage
-    assert store.open(f"sessions/{sid}/recording.tar").read() == recording_tar.read_bytes()
+    assert store.open(f"{PREFIX}/{sid}/recording.tar").read() == recording_tar.read_bytes()
     r = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h())
     assert r.status_code == 202, r.text
     job = r.json()
@@ -44,8 +45,8 @@ def test_bad_recordings_are_refused_and_keep_the_previous_one(gateway, recording
     r = _put(gw, sid, b"this is not an archive" * 50)
     assert r.status_code == 422 and "not a recording archive" in r.json()["detail"]
     store = gw.client.app.state.storage
-    assert store.open(f"sessions/{sid}/recording.tar").read() == good
-    assert list(store.list(f"sessions/{sid}")) == [f"sessions/{sid}/recording.tar"]
+    assert store.open(f"{PREFIX}/{sid}/recording.tar").read() == good
+    assert list(store.list(f"{PREFIX}/{sid}")) == [f"{PREFIX}/{sid}/recording.tar"]
 
     buf = io.BytesIO()
     with zipfile.ZipFile(buf, "w") as zf:

@@ -64,7 +64,8 @@ def test_chunks_with_checksums_then_complete(gateway, sid, recording_tar):
     assert done.status_code == 204 and done.headers["upload-offset"] == str(len(data))
     s = gw.client.get(f"/v1/sessions/{sid}", headers=gw.h()).json()
     assert s["state"] == "uploaded" and s["recording_bytes"] == len(data)
-    assert gw.client.app.state.storage.open(f"sessions/{sid}/recording.tar").read() == data
+    stored = f"tenants/default/sessions/{sid}/recording.tar"  # the fixture's default tenant
+    assert gw.client.app.state.storage.open(stored).read() == data
     assert not any((gw.settings.data_dir / "uploads").glob("*.part"))
 
 

@@ -1,0 +1,51 @@
+"""Retention: per tenant, raw recordings and (separately) avatars older than the tenant's
+number of days are deleted. The Celery beat task ``delta.retention`` runs :func:`apply_retention`
+with the current time; tests give it any time.
+
+A recording's age counts from its session's creation, an avatar's from its own; a recording
+whose job is still queued or running is kept until the job ends.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from datetime import datetime, timedelta
+
+from sqlalchemy import select
+from sqlalchemy.orm import Session
+
+from services.deletion import Store, delete_avatar, delete_recording
+from services.models import FINAL_JOB_STATES, Avatar, Job, ScanSession, Tenant
+
+
+@dataclass(frozen=True)
+class RetentionReport:
+    """What one run removed: session ids whose recording went, avatar ids, object count."""
+
+    recordings: list[str] = field(default_factory=list)
+    avatars: list[str] = field(default_factory=list)
+    objects: int = 0
+
+
+def apply_retention(db: Session, store: Store, now: datetime) -> RetentionReport:
+    """Delete what is past its tenant's retention at ``now`` (timezone-aware UTC)."""
+    recordings: list[str] = []
+    avatars: list[str] = []
+    objects = 0
+    for tenant in db.scalars(select(Tenant).order_by(Tenant.id)):
+        if tenant.recording_retention_days:
+            cutoff = now - timedelta(days=tenant.recording_retention_days)
+            busy = select(Job.session_id).where(Job.state.not_in(FINAL_JOB_STATES))
+            for session in db.scalars(select(ScanSession).where(
+                    ScanSession.tenant_id == tenant.id, ScanSession.recording_key.is_not(None),
+                    ScanSession.created_at < cutoff, ScanSession.id.not_in(busy))):
+                objects += delete_recording(db, store, session, reason="retention")
+                recordings.append(session.id)
+        if tenant.avatar_retention_days:
+            cutoff = now - timedelta(days=tenant.avatar_retention_days)
+            for avatar in list(db.scalars(select(Avatar).where(
+                    Avatar.tenant_id == tenant.id, Avatar.created_at < cutoff))):
+                objects += delete_avatar(db, store, avatar, reason="retention")
+                avatars.append(avatar.id)
+    db.flush()
+    return RetentionReport(recordings, avatars, objects)
