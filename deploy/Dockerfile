@@ -1,26 +1,46 @@
-# Delta's image: the gateway and the CPU workers run from it (docker-compose.yml).
-# Multi-stage: the build stage makes the virtual environment and the body-model files, the
+# Delta's image: the gateway, the CPU workers and (built with the GPU lock) the GPU workers.
+#
+#   docker build -f deploy/Dockerfile -t delta:cpu .
+#   docker build -f deploy/Dockerfile -t delta:gpu \
+#       --build-arg LOCK=deploy/requirements-gpu.lock --build-arg JAX_PLATFORMS=cuda .
+#
+# Multi-stage: `build` makes the virtual environment from a hashed lock (CPU: JAX for CPU; GPU:
+# JAX with its CUDA 12 pip wheels, which bring CUDA and cuDNN: the host only needs the NVIDIA
+# driver and container runtime) and bakes the body-model files in with `delta setup`; the
 # runtime stage copies them and runs as a non-root user. Nothing is downloaded at start.
+# Not built here (no Docker engine on the development and CI machines); hadolint checks it.
+
 FROM python:3.11.11-slim-bookworm AS build
 RUN apt-get update && apt-get install -y --no-install-recommends libusb-1.0-0 libgl1 libgomp1 \
     && rm -rf /var/lib/apt/lists/*
+ARG LOCK=deploy/requirements-image.lock
 WORKDIR /app
-COPY requirements.lock pyproject.toml README.md ./
+COPY ${LOCK} /app/requirements.lock
 RUN python -m venv /venv && /venv/bin/pip install --no-cache-dir uv==0.13.14 \
-    && /venv/bin/uv pip sync --python /venv/bin/python requirements.lock
+    && /venv/bin/uv pip sync --python /venv/bin/python --no-cache /app/requirements.lock
+COPY pyproject.toml README.md ./
 COPY delta_core delta_core
 COPY services services
-COPY clients clients
-RUN /venv/bin/uv pip install --python /venv/bin/python --no-deps . ./clients/python
+COPY clients/python clients/python
+# the service and the Python SDK (`delta serve --demo` uses it)
+RUN /venv/bin/uv pip install --python /venv/bin/python --no-cache --no-deps . ./clients/python
+# the body-model assets (fetched and verified by sha256) and the built model files
 ENV DELTA_DATA_DIR=/data
-RUN /venv/bin/delta setup
+# (the JAX cache is made anew per machine; the spool and cache folders exist for volumes)
+RUN /venv/bin/delta setup && rm -rf /data/jax-cache && mkdir -p /data/jax-cache /data/uploads
 
 FROM python:3.11.11-slim-bookworm
+ARG JAX_PLATFORMS=cpu
 RUN apt-get update && apt-get install -y --no-install-recommends libusb-1.0-0 libgl1 libgomp1 \
-    && rm -rf /var/lib/apt/lists/* && useradd --create-home --uid 10001 delta
+    && rm -rf /var/lib/apt/lists/* \
+    && useradd --create-home --uid 10001 --user-group delta
 COPY --from=build /venv /venv
-COPY --from=build --chown=delta /data /data
-ENV PATH=/venv/bin:$PATH DELTA_DATA_DIR=/data DELTA_HOST=0.0.0.0
-USER delta
+COPY --from=build --chown=10001:10001 /data /data
+# JAX_PLATFORMS=cuda makes a GPU worker without a visible GPU fail at start instead of
+# silently fitting on its CPU.
+ENV PATH=/venv/bin:$PATH DELTA_DATA_DIR=/data DELTA_HOST=0.0.0.0 JAX_PLATFORMS=${JAX_PLATFORMS} \
+    PYTHONUNBUFFERED=1
+USER 10001
+WORKDIR /home/delta
 EXPOSE 8000
 CMD ["delta", "serve", "--no-worker"]

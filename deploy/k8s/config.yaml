@@ -1,0 +1,29 @@
+# The non-secret DELTA_ settings of every pod (documented in .env.example; the gateway reads
+# services/api/settings.py, the workers services/worker/settings.py, both services/settings.py).
+# Credentials and URLs with passwords are in the Secret delta-secrets (secrets.env).
+# A change here reaches running pods on `kubectl rollout restart deployment -n delta`.
+apiVersion: v1
+kind: ConfigMap
+metadata:
+  name: delta-config
+data:
+  DELTA_ENV: production
+  # the image's data folder: body-model files baked in, JAX cache and upload spool mounted
+  DELTA_DATA_DIR: /data
+  # s3://bucket[/prefix]; the bucket must exist
+  DELTA_STORAGE_URL: s3://delta
+  # empty for AWS S3; the endpoint of SeaweedFS, MinIO, ... otherwise
+  DELTA_S3_ENDPOINT_URL: https://s3.example.org
+  DELTA_S3_REGION: us-east-1
+  # longer than the longest stage (DELTA_STAGE_TIME_LIMIT_S)
+  DELTA_VISIBILITY_TIMEOUT_S: "7200"
+  DELTA_STAGE_TIME_LIMIT_S: "3600"
+  DELTA_CONCURRENCY: "1"
+  DELTA_UNTIL_STAGE: stage1
+  # the Ingress's proxy-body-size (gateway.yaml) must allow this
+  DELTA_MAX_UPLOAD_MB: "2048"
+  DELTA_UPLOAD_EXPIRY_H: "72"
+  DELTA_RATE_LIMIT_PER_S: "50"
+  DELTA_RATE_LIMIT_BURST: "500"
+  DELTA_DOWNLOAD_TTL_S: "300"
+  DELTA_CORS_ORIGINS: "[]"
