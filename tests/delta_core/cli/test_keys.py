@@ -19,7 +19,7 @@ def test_keys_create_list_revoke(tmp_path):
     key = made.stdout.split()[0]
     key_id = key.split("_")[1]
     listed = _delta(env, "keys", "list").stdout
-    assert f"{key_id}\tkiosk-7\tread,upload" in listed and "active" in listed
+    assert f"{key_id}\tdefault\tkiosk-7\tread,upload" in listed and "active" in listed
     assert key not in listed
     assert _delta(env, "keys", "revoke", key_id).returncode == 0
     assert "revoked" in _delta(env, "keys", "list").stdout

@@ -1,0 +1,28 @@
+"""``delta beat``: run Celery beat, which sends the scheduled tasks (the retention task every
+``DELTA_RETENTION_INTERVAL_S``) to the broker; run exactly one per deployment."""
+
+from __future__ import annotations
+
+import argparse
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("beat", help="run the scheduler of periodic tasks (retention); one per "
+                       "deployment")
+    p.set_defaults(func=_run)
+
+
+def _run(args: argparse.Namespace) -> int:
+    from pydantic import ValidationError
+
+    from delta_core.errors import ConfigError
+    from services.worker.celery_app import create_celery
+    from services.worker.settings import WorkerSettings
+
+    try:
+        settings = WorkerSettings()
+    except ValidationError as exc:
+        raise ConfigError(exc.errors()[0]["msg"]) from None
+    celery = create_celery(settings)
+    celery.Beat(loglevel="INFO", schedule=str(settings.data_dir / "beat-schedule")).run()
+    return 0
