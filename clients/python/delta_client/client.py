@@ -86,18 +86,21 @@ class DeltaClient:
 
     def upload(self, session_id: str, archive: Path, *, journal: Path | None = None,
                chunk_bytes: int = 4 << 20, backoff: Backoff = DEFAULT_BACKOFF,
+               max_bytes_per_s: float | None = None,
                on_progress: Callable[[int, int], None] | None = None,
                on_retry: Callable[[DeltaClientError, float], None] | None = None
                ) -> UploadResult:
         """Upload a recording archive resumably (tus, ``/v1/uploads/``) in chunks of
-        ``chunk_bytes``, retrying transient errors with ``backoff``.
+        ``chunk_bytes``, retrying transient errors with ``backoff``, at most
+        ``max_bytes_per_s``.
 
         With a ``journal`` file, a later call (after a crash or reboot) for the same file and
         session sends only the bytes the server lacks. ``on_progress(offset, length)`` in
         bytes; ``on_retry(error, wait_s)`` before each wait."""
         return upload_file(self._call, "/v1/uploads/", archive, session_id,
                            journal=UploadJournal(journal) if journal else None,
-                           chunk_bytes=chunk_bytes, backoff=backoff, on_progress=on_progress,
+                           chunk_bytes=chunk_bytes, backoff=backoff,
+                           max_bytes_per_s=max_bytes_per_s, on_progress=on_progress,
                            on_retry=on_retry)
 
     def upload_offset(self, upload_url: str) -> int:

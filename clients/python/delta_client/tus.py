@@ -100,7 +100,7 @@ def _patch(send: Send, url: str, offset: int, chunk: bytes) -> int:
 
 def upload_file(send: Send, endpoint: str, path: Path, session_id: str, *,
                 journal: UploadJournal | None = None, chunk_bytes: int = 4 << 20,
-                backoff: Backoff = DEFAULT_BACKOFF,
+                backoff: Backoff = DEFAULT_BACKOFF, max_bytes_per_s: float | None = None,
                 on_progress: Callable[[int, int], None] | None = None,
                 on_retry: Callable[[DeltaClientError, float], None] | None = None
                 ) -> UploadResult:
@@ -108,7 +108,8 @@ def upload_file(send: Send, endpoint: str, path: Path, session_id: str, *,
 
     ``send(method, url, **kw)`` makes one request and raises :class:`DeltaClientError` for
     an error answer or none. Transient errors are retried after the waits of ``backoff``
-    (reset whenever bytes get through); a journal for another file or session, or an upload
+    (reset whenever bytes get through); ``max_bytes_per_s`` caps the rate (a kiosk on a shared
+    line). A journal for another file or session, or an upload
     the server no longer knows (404, 410), starts a new upload. ``on_progress(offset,
     length)`` follows the bytes on the server; ``on_retry(error, wait_s)`` hears of each wait.
     """
@@ -119,7 +120,7 @@ def upload_file(send: Send, endpoint: str, path: Path, session_id: str, *,
                                                                           session_id) else None
     retrier = Retrier(backoff)
     resumed_from: int | None = None
-    sent = 0
+    sent, started = 0, time.monotonic()
     while True:
         try:
             if url is None:
@@ -139,6 +140,8 @@ def upload_file(send: Send, endpoint: str, path: Path, session_id: str, *,
                     sent += len(chunk)
                     offset = _patch(send, url, offset, chunk)
                     retrier.reset()
+                    if max_bytes_per_s:
+                        time.sleep(max(0.0, started + sent / max_bytes_per_s - time.monotonic()))
                     if on_progress:
                         on_progress(offset, length)
             return UploadResult(url=url, length=length, resumed_from=resumed_from,

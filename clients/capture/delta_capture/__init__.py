@@ -1,0 +1,4 @@
+"""The kiosk capture uploader of Delta: device backends (OpenNI2, libfreenect2, replay), the
+guided capture, the recording writer, and a local queue sent resumably to the service."""
+
+__version__ = "0.1.0"

@@ -1,0 +1,5 @@
+import sys
+
+from delta_capture.cli import main
+
+sys.exit(main())

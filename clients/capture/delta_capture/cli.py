@@ -1,0 +1,189 @@
+"""``delta-capture``: record a person with a depth sensor (or replay a recording), queue the
+recording locally and send it to a Delta service; optionally wait for the avatar's GLB.
+
+Exit status: 0 done, 1 an error (one line on stderr), 75 the server stayed unreachable and
+the recordings wait in the queue for the next run (``--upload-only`` sends them).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import uuid
+from collections.abc import Callable
+from pathlib import Path
+
+EX_TEMPFAIL = 75
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="delta-capture", description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    p.add_argument("source", nargs="?", help="replay: a recording folder; openni2: a device "
+                   "URI or an .oni file; libfreenect2: a serial number (default: the first "
+                   "device)")
+    p.add_argument("--device", choices=("openni2", "libfreenect2", "replay"), default="openni2")
+    p.add_argument("--server", default=os.environ.get("DELTA_SERVER", "http://127.0.0.1:8000"),
+                   help="the service's base URL ($DELTA_SERVER)")
+    p.add_argument("--api-key", default=os.environ.get("DELTA_API_KEY"),
+                   help="an API key with the upload scope ($DELTA_API_KEY)")
+    p.add_argument("--spool", type=Path, default=Path(os.environ.get(
+        "DELTA_CAPTURE_SPOOL", Path.home() / ".cache" / "delta-capture")),
+        help="the local queue of recordings ($DELTA_CAPTURE_SPOOL)")
+    g = p.add_argument_group("capture")
+    g.add_argument("--duration", type=float, default=30.0, help="seconds of guided capture")
+    g.add_argument("--step-out", type=float, default=5.0,
+                   help="seconds for the subject to leave before the background shot")
+    g.add_argument("--countdown", type=int, default=3, help="seconds counted down")
+    g.add_argument("--sex", choices=("female", "male"), help="the subject's (body model)")
+    g.add_argument("--label", help="the scan session's label, e.g. the kiosk's name")
+    g.add_argument("--png", action="store_true", help="colour images as PNG, not JPEG")
+    g.add_argument("--speak", action="store_true", help="speak the prompts (espeak-ng)")
+    u = p.add_argument_group("upload")
+    u.add_argument("--check", action="store_true", help="only open the device and describe it")
+    u.add_argument("--upload-only", action="store_true", help="send the queued recordings, "
+                   "record nothing")
+    u.add_argument("--no-upload", action="store_true", help="record and queue only")
+    u.add_argument("--chunk-kib", type=int, default=4096, help="upload chunk size")
+    u.add_argument("--limit-rate", type=float, metavar="KIB_PER_S",
+                   help="cap the upload rate")
+    u.add_argument("--give-up-after", type=float, default=600.0, metavar="S",
+                   help="stop retrying an unreachable server after S seconds (0: never)")
+    u.add_argument("--wait", action="store_true",
+                   help="wait for each job and download its avatar's GLB")
+    u.add_argument("--out", type=Path, default=Path("."), help="where --wait puts GLB files")
+    u.add_argument("--wait-timeout", type=float, default=3600.0, metavar="S")
+    return p
+
+
+def _speaker(speak: bool) -> Callable[[str], None]:
+    if not speak:
+        return lambda text: print(text, flush=True)
+    from delta_capture.errors import CaptureError
+
+    tool = next((t for t in ("espeak-ng", "espeak", "spd-say") if shutil.which(t)), None)
+    if tool is None:
+        raise CaptureError("--speak needs a speech synthesiser: apt-get install espeak-ng")
+
+    def say(text: str) -> None:
+        print(text, flush=True)
+        subprocess.Popen([tool, text], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+    return say
+
+
+def _progress_bars():
+    from tqdm import tqdm
+
+    def make(entry):
+        bar = tqdm(total=entry.size, unit="B", unit_scale=True, desc=f"upload {entry.id}",
+                   leave=True, dynamic_ncols=True)
+
+        def update(offset: int, length: int) -> None:
+            bar.total = length
+            bar.update(offset - bar.n)
+            if offset >= length:
+                bar.close()
+
+        return update
+
+    return make
+
+
+def _record(args, spool, say) -> None:
+    from delta_capture.devices import open_device
+    from delta_capture.kiosk import CaptureSettings, capture, describe
+
+    device = open_device(args.device, args.source)
+    try:
+        if args.check:
+            say(f"device: {describe(device)}")
+            return
+        sex = args.sex or getattr(device, "subject_sex", None)
+        settings = CaptureSettings(duration_s=args.duration, step_out_s=args.step_out,
+                                   countdown_s=args.countdown, sex=sex,
+                                   color_suffix=".png" if args.png else ".jpg")
+        folder = spool.root / "incoming" / f"recording-{uuid.uuid4().hex[:8]}"
+        try:
+            capture(device, folder, settings, say=say)
+            entry = spool.add(folder, label=args.label, subject_sex=sex)
+        finally:
+            shutil.rmtree(folder, ignore_errors=True)
+        say(f"recording {entry.id} queued ({entry.size / 1e6:.1f} MB)")
+    finally:
+        device.close()
+
+
+def _job_line(job) -> str:
+    stage = f" ({job.current_stage})" if job.current_stage else ""
+    return f"job {job.id}: {job.state}{stage}, {100 * job.progress:.0f} %"
+
+
+def _send(args, spool, say) -> int:
+    from delta_client import Backoff, DeltaClient, DeltaClientError, JobFailed
+
+    from delta_capture.errors import CaptureError
+    from delta_capture.uploader import send_pending
+
+    if not args.api_key:
+        raise CaptureError("no API key: pass --api-key or set DELTA_API_KEY (recordings stay "
+                           f"queued in {spool.root})")
+    backoff = Backoff(give_up_after_s=args.give_up_after or None)
+    with DeltaClient(args.server, args.api_key, timeout_s=120.0) as client:
+        try:
+            sent = send_pending(client, spool, backoff=backoff, chunk_bytes=args.chunk_kib << 10,
+                                say=say, progress=_progress_bars(),
+                                max_bytes_per_s=args.limit_rate * 1024 if args.limit_rate
+                                else None)
+        except DeltaClientError as exc:
+            if not exc.retryable:
+                raise
+            say(f"{exc.detail}; {len(spool.pending())} recording(s) stay queued in "
+                f"{spool.root} (delta-capture --upload-only sends them)")
+            return EX_TEMPFAIL
+        if not args.wait:
+            return 0
+        args.out.mkdir(parents=True, exist_ok=True)
+        for entry in sent:
+            say(f"waiting for job {entry.job_id}")
+            try:
+                job = client.wait(entry.job_id, timeout_s=args.wait_timeout, events=True,
+                                  on_update=lambda j: say(_job_line(j)))
+            except JobFailed as exc:
+                raise CaptureError(str(exc)) from None
+            glb = client.download_avatar(job.avatar_id, args.out / f"avatar-{job.avatar_id}.glb")
+            say(f"avatar: {glb}")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    from delta_client import DeltaClientError
+
+    from delta_capture.errors import CaptureError
+    from delta_capture.spool import Spool
+
+    args = _parser().parse_args(argv)
+    try:
+        say = _speaker(args.speak)
+        spool = Spool(args.spool)
+        if not args.upload_only:
+            _record(args, spool, say)
+            if args.check:
+                return 0
+        if args.no_upload:
+            return 0
+        return _send(args, spool, say)
+    except (CaptureError, DeltaClientError, OSError, ValueError) as exc:
+        print(f"delta-capture: error: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("delta-capture: interrupted; queued recordings are sent by the next run",
+              file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())
