@@ -1,0 +1,98 @@
+"""The anonymised face, on the real Delta model (skips without model files): the blurred
+texture differs from the original only in the face region of the texture map."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pygltflib as gl
+import pytest
+from PIL import Image
+from scipy.ndimage import binary_dilation
+
+from delta_core.export.anonymise import blur_face, face_mask, face_vertices
+from delta_core.export.avatar import FittedAvatar, export_avatar
+from delta_core.model import rest_joints
+
+pytestmark = pytest.mark.slow
+SIZE = 512
+
+
+@pytest.fixture(scope="module")
+def model(female_model):
+    return female_model
+
+
+@pytest.fixture(scope="module")
+def texture() -> np.ndarray:
+    return np.random.default_rng(3).integers(0, 256, (SIZE, SIZE, 3), dtype=np.uint8)
+
+
+def _head_labels(shape: tuple[int, int]) -> np.ndarray:
+    """Texels the MakeHuman segmentation marks as head, eyes or mouth; skips without assets."""
+    from delta_core.io.assets import mpfb2_dir
+    from delta_core.io.makehuman import HEAD_LABELS, read_segmentation
+    from delta_core.settings import CoreSettings
+
+    folder = mpfb2_dir(CoreSettings().assets_dir).parent / "segmentation"
+    if not folder.is_dir():
+        pytest.skip("no MakeHuman segmentation assets")
+    image, colors = read_segmentation(folder)
+    small = np.asarray(Image.fromarray(image).resize(shape[::-1], Image.NEAREST))
+    return np.any([np.all(small == colors[name], axis=-1) for name in HEAD_LABELS
+                   if name in colors], axis=0)
+
+
+def test_face_is_the_front_of_the_head(model):
+    face = face_vertices(model)
+    head = np.asarray(model.head_mask)
+    assert not np.any(face & ~head)
+    assert 0.2 < face.sum() / head.sum() < 0.7
+    verts = np.asarray(model.fine.template)
+    skull = np.asarray(rest_joints(model.fine, model.fine.template))[
+        model.joint_names.index("Head")]
+    back_of_head = head & (verts[:, 2] < skull[2])
+    assert back_of_head.sum() > 100 and not np.any(face & back_of_head)
+
+
+def test_mask_lies_in_the_head_segment_of_the_uv_map(model):
+    mask = face_mask(model, (SIZE, SIZE))
+    head = binary_dilation(_head_labels((SIZE, SIZE)), iterations=2)
+    assert mask.sum() > 0.02 * SIZE * SIZE
+    assert mask[~head].sum() == 0
+    assert mask.sum() < 0.6 * head.sum()  # hair, ears, neck and the back stay out
+
+
+def test_blur_changes_only_the_face_region(model, texture):
+    blurred = blur_face(model, texture)
+    mask = face_mask(model, texture.shape[:2])
+    changed = np.any(blurred != texture, axis=-1)
+    assert not np.any(changed & ~mask)
+    assert changed[mask].mean() > 0.9
+    # the face is smooth afterwards: neighbouring texels nearly agree, unlike the noise before
+    inner = mask & np.roll(mask, 1, axis=1)
+    step = np.abs(np.diff(blurred.astype(int), axis=1))[inner[:, 1:]].mean()
+    assert step < 0.1 * np.abs(np.diff(texture.astype(int), axis=1))[inner[:, 1:]].mean()
+
+
+def _glb_texture(glb: bytes) -> np.ndarray:
+    gltf = gl.GLTF2.load_from_bytes(glb)
+    material = gltf.materials[0].pbrMetallicRoughness.baseColorTexture
+    image = gltf.images[gltf.textures[material.index].source]
+    view = gltf.bufferViews[image.bufferView]
+    data = gltf.binary_blob()[view.byteOffset:view.byteOffset + view.byteLength]
+    return np.asarray(Image.open(io.BytesIO(data)).convert("RGB"))
+
+
+def test_export_option_blurs_the_glb_texture_in_the_face_only(model, texture):
+    joints = len(model.joint_names)
+    avatar = FittedAvatar(beta=np.zeros(2), beta_head=None, offsets=None,
+                          theta=np.zeros((1, joints, 3)), trans=np.zeros((1, 3)), fps=15.0,
+                          texture=texture)
+    plain = _glb_texture(export_avatar(model, avatar, lod=2))
+    anonymous = _glb_texture(export_avatar(model, avatar, lod=2, anonymise_face=True))
+    assert np.array_equal(plain, texture)
+    changed = np.any(plain != anonymous, axis=-1)
+    mask = face_mask(model, texture.shape[:2])
+    assert changed.any() and not np.any(changed & ~mask)
