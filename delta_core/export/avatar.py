@@ -1,5 +1,5 @@
 """A fitted avatar exported with the download options: format, level of detail, texture size,
-pose and animation; and its measurements.
+pose, animation and an anonymised (blurred) face; and its measurements.
 
 This is what a download endpoint calls once it has loaded the model and the stages' results
 into a :class:`FittedAvatar`. Invalid options raise :class:`ExportOptionError` (HTTP 4xx).
@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from delta_core.errors import DeltaError
+from delta_core.export.anonymise import blur_face
 from delta_core.export.from_model import LODS, animation_from_poses, rigged_mesh_from_model
 from delta_core.export.gltf import write_glb
 from delta_core.export.images import resized_colour, resized_normal_map
@@ -52,16 +53,17 @@ class FittedAvatar:
 
 def export_avatar(model: DeltaModel, avatar: FittedAvatar, fmt: str = "glb", *, lod: int = 1,
                   texture_size: int | None = None, pose: str | int = "a-pose",
-                  animation: bool = False) -> bytes:
+                  animation: bool = False, anonymise_face: bool = False) -> bytes:
     """The avatar as a file's bytes.
 
     fmt: "glb", "obj" (zip of OBJ + MTL + PNGs) or "ply" (vertex colours from the texture).
     lod: 1 = fine mesh, 2 = coarse. texture_size: 512, 1024, 2048 or None (as fitted).
     pose: "a-pose", "t-pose" or a frame index (that frame's body pose, baked in).
     animation: add the recorded motion (GLB in the A-pose only).
+    anonymise_face: blur the face region of the texture (:mod:`delta_core.export.anonymise`).
     """
     _check_options(avatar, fmt, lod, texture_size, pose, animation)
-    texture, normal_map = _maps(model, avatar, texture_size)
+    texture, normal_map = _maps(model, avatar, texture_size, anonymise_face)
     theta = avatar.theta[int(pose)] if isinstance(pose, int | np.integer) else pose
     mesh = rigged_mesh_from_model(model, avatar.beta, avatar.beta_head, avatar.offsets,
                                   pose=theta, lod=lod, texture=texture, normal_map=normal_map)
@@ -80,10 +82,13 @@ def measure_avatar(model: DeltaModel, avatar: FittedAvatar) -> dict[str, float]:
     return measurements(mesh.vertices, mesh.faces, mesh.joints, mesh.joint_names)
 
 
-def _maps(model: DeltaModel, avatar: FittedAvatar, size: int | None
+def _maps(model: DeltaModel, avatar: FittedAvatar, size: int | None, anonymise_face: bool
           ) -> tuple[np.ndarray | None, np.ndarray | None]:
-    """The texture and the normal map (from the displacement map), resized to ``size``."""
+    """The texture (its face blurred when ``anonymise_face``) and the normal map (from the
+    displacement map), resized to ``size``."""
     texture = avatar.texture
+    if anonymise_face and texture is not None:
+        texture = blur_face(model, texture)
     normal_map = None
     if avatar.displacement is not None:
         rest = rigged_mesh_from_model(model, avatar.beta, avatar.beta_head, avatar.offsets)
