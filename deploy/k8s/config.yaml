@@ -1,7 +1,9 @@
-# The non-secret DELTA_ settings of every pod (documented in .env.example; the gateway reads
-# services/api/settings.py, the workers services/worker/settings.py, both services/settings.py).
-# Credentials and URLs with passwords are in the Secret delta-secrets (secrets.env).
-# A change here reaches running pods on `kubectl rollout restart deployment -n delta`.
+# The non-secret DELTA_ settings of the pods, one ConfigMap per settings class (documented in
+# .env.example): delta-config for both services (services/settings.py), delta-gateway-config
+# for the gateway (services/api/settings.py), delta-worker-config for the workers
+# (services/worker/settings.py). Credentials and URLs with passwords are in the Secret
+# delta-secrets (secrets.env). A change reaches running pods on
+# `kubectl rollout restart deployment -n delta`.
 apiVersion: v1
 kind: ConfigMap
 metadata:
@@ -12,13 +14,21 @@ data:
   DELTA_DATA_DIR: /data
   # s3://bucket[/prefix]; the bucket must exist
   DELTA_STORAGE_URL: s3://delta
-  # empty for AWS S3; the endpoint of SeaweedFS, MinIO, ... otherwise
+  # the endpoint of SeaweedFS, MinIO, ...; remove the line for AWS S3
   DELTA_S3_ENDPOINT_URL: https://s3.example.org
   DELTA_S3_REGION: us-east-1
   # longer than the longest stage (DELTA_STAGE_TIME_LIMIT_S)
   DELTA_VISIBILITY_TIMEOUT_S: "7200"
-  DELTA_STAGE_TIME_LIMIT_S: "3600"
-  DELTA_CONCURRENCY: "1"
+---
+apiVersion: v1
+kind: ConfigMap
+metadata:
+  name: delta-gateway-config
+data:
+  DELTA_HOST: 0.0.0.0
+  DELTA_PORT: "8000"
+  # workers run in their own Deployments
+  DELTA_EMBEDDED_WORKER: "false"
   DELTA_UNTIL_STAGE: stage1
   # the Ingress's proxy-body-size (gateway.yaml) must allow this
   DELTA_MAX_UPLOAD_MB: "2048"
@@ -27,3 +37,13 @@ data:
   DELTA_RATE_LIMIT_BURST: "500"
   DELTA_DOWNLOAD_TTL_S: "300"
   DELTA_CORS_ORIGINS: "[]"
+---
+apiVersion: v1
+kind: ConfigMap
+metadata:
+  name: delta-worker-config
+data:
+  # a worker's queue is set per Deployment (DELTA_QUEUES in workers.yaml)
+  DELTA_CONCURRENCY: "1"
+  # the workers' termination grace period (workers.yaml) exceeds this
+  DELTA_STAGE_TIME_LIMIT_S: "3600"

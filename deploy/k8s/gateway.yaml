@@ -32,11 +32,8 @@ spec:
           command: ["delta", "serve", "--no-worker"]
           envFrom:
             - configMapRef: {name: delta-config}
+            - configMapRef: {name: delta-gateway-config}
             - secretRef: {name: delta-secrets}
-          env:
-            - {name: DELTA_HOST, value: 0.0.0.0}
-            - {name: DELTA_PORT, value: "8000"}
-            - {name: DELTA_EMBEDDED_WORKER, value: "false"}
           ports:
             - {name: http, containerPort: 8000}
           startupProbe:

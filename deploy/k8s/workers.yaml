@@ -35,6 +35,7 @@ spec:
           command: ["delta", "worker"]
           envFrom:
             - configMapRef: {name: delta-config}
+            - configMapRef: {name: delta-worker-config}
             - secretRef: {name: delta-secrets}
           env:
             - {name: DELTA_QUEUES, value: '["stage1"]'}
@@ -92,6 +93,7 @@ spec:
           command: ["delta", "worker"]
           envFrom:
             - configMapRef: {name: delta-config}
+            - configMapRef: {name: delta-worker-config}
             - secretRef: {name: delta-secrets}
           env:
             - {name: DELTA_QUEUES, value: '["stage2"]'}
@@ -149,6 +151,7 @@ spec:
           command: ["delta", "worker"]
           envFrom:
             - configMapRef: {name: delta-config}
+            - configMapRef: {name: delta-worker-config}
             - secretRef: {name: delta-secrets}
           env:
             - {name: DELTA_QUEUES, value: '["stage3"]'}
@@ -203,6 +206,7 @@ spec:
           command: ["delta", "worker"]
           envFrom:
             - configMapRef: {name: delta-config}
+            - configMapRef: {name: delta-worker-config}
             - secretRef: {name: delta-secrets}
           env:
             - {name: DELTA_QUEUES, value: '["export"]'}

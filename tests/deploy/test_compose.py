@@ -1,0 +1,87 @@
+"""docker-compose.yml: accepted by ``docker compose config`` and consistent with the services'
+settings, queues and probes."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from services.worker.celery_app import QUEUES
+from tests.deploy.conftest import COMPOSE_SECRETS, compose, load_settings, settings_class
+
+pytestmark = pytest.mark.unit
+
+DELTA_SERVICES = ("gateway", "worker", "worker-gpu")
+
+
+def test_compose_config_accepts_the_file_with_and_without_the_gpu_profile(tmp_path):
+    for profile in ([], ["--profile", "gpu"]):
+        out = compose(*profile, "config", "--quiet", env_file=COMPOSE_SECRETS, tmp=tmp_path)
+        assert out.returncode == 0, out.stderr
+    names = compose("config", "--services", env_file=COMPOSE_SECRETS, tmp=tmp_path)
+    assert set(names.stdout.split()) == {"gateway", "worker", "redis", "seaweedfs",
+                                         "s3-bucket", "postgres"}
+
+
+@pytest.mark.parametrize("missing", sorted(COMPOSE_SECRETS))
+def test_a_missing_secret_is_refused_by_name(tmp_path, missing):
+    env = {k: v for k, v in COMPOSE_SECRETS.items() if k != missing}
+    out = compose("config", "--quiet", env_file=env, tmp=tmp_path)
+    assert out.returncode != 0
+    assert f"required variable {missing} is missing" in out.stderr
+
+
+def test_every_delta_variable_is_a_setting_of_that_service_and_the_settings_load(
+        compose_config, monkeypatch):
+    for name in DELTA_SERVICES:
+        service = compose_config["services"][name]
+        env = service["environment"]
+        cls = settings_class(service["command"])
+        for key in env:
+            if key.startswith("DELTA_"):
+                assert key[6:].lower() in cls.model_fields, f"{name}: {key} is not a setting"
+        settings = load_settings(cls, env, monkeypatch)
+        assert settings.env == "production"
+        assert settings.database_url.startswith("postgresql+psycopg://delta:pg-test@postgres")
+        assert settings.broker_url == "redis://redis:6379/0"
+        assert settings.storage_url == "s3://delta"
+
+
+def test_workers_consume_known_queues_and_together_all_of_them(compose_config):
+    consumed = set()
+    for name in ("worker", "worker-gpu"):
+        queues = json.loads(compose_config["services"][name]["environment"]["DELTA_QUEUES"])
+        assert set(queues) <= set(QUEUES)
+        consumed |= set(queues)
+    assert consumed == set(QUEUES)
+
+
+def test_gpu_worker_is_a_profile_on_the_nvidia_runtime_with_the_cuda_image(compose_config):
+    gpu = compose_config["services"]["worker-gpu"]
+    assert gpu["profiles"] == ["gpu"]
+    assert gpu["runtime"] == "nvidia"
+    assert gpu["deploy"]["resources"]["reservations"]["devices"] == [
+        {"capabilities": ["gpu"], "driver": "nvidia", "count": 1}]
+    assert gpu["build"]["args"] == {"LOCK": "deploy/requirements-gpu.lock",
+                                    "JAX_PLATFORMS": "cuda"}
+    assert gpu["image"] != compose_config["services"]["worker"]["image"]
+
+
+def test_gateway_health_check_asks_both_probes_on_its_port(compose_config, probe_status):
+    gateway = compose_config["services"]["gateway"]
+    check = " ".join(gateway["healthcheck"]["test"])
+    assert f"127.0.0.1:{gateway['environment']['DELTA_PORT']}" in check
+    assert gateway["ports"][0]["target"] == int(gateway["environment"]["DELTA_PORT"])
+    for path in ("/healthz", "/readyz"):
+        assert path in check
+        assert probe_status(path) == 200
+
+
+def test_long_running_services_have_health_checks_and_only_named_volumes(compose_config):
+    for name, service in compose_config["services"].items():
+        if name != "s3-bucket":
+            assert "healthcheck" in service, f"{name} has no health check"
+        for volume in service.get("volumes", []):
+            assert volume["type"] == "volume", f"{name} mounts a {volume['type']}"
+            assert volume["source"] in compose_config["volumes"]
