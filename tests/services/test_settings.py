@@ -27,3 +27,16 @@ def test_env_prefix(monkeypatch, tmp_path):
     monkeypatch.setenv("DELTA_PORT", "9123")
     monkeypatch.setenv("DELTA_DATA_DIR", str(tmp_path))
     assert ApiSettings().port == 9123
+
+
+def test_every_setting_is_documented_in_env_example():
+    import re
+
+    from services.worker.settings import WorkerSettings
+    from tests.conftest import REPO
+
+    text = (REPO / ".env.example").read_text()
+    documented = set(re.findall(r"^#? ?(DELTA_[A-Z0-9_]+)=", text, re.M))
+    fields = {f"DELTA_{name.upper()}" for cls in (ApiSettings, WorkerSettings)
+              for name in cls.model_fields}
+    assert fields - documented == set()
