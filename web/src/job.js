@@ -1,0 +1,319 @@
+// The job page: live progress (server-sent events, polling as the fallback), cancel/retry,
+// then the avatar: viewer, measurements, stage timings and fit statistics, downloads, and a
+// preview of the input recording.
+import { saveBlob } from "./api.js";
+import { FINAL_STATES, STAGE_NAMES, STATE_WORDS, centimetres, duration, h, jobProblem,
+  statName, words } from "./format.js";
+import { stageBars, timing } from "./jobs.js";
+
+const POLL_MS = [1000, 2000, 4000, 8000, 15000];
+
+function progressPanel(job, can, act) {
+  const problem = jobProblem(job);
+  const actions = [];
+  if (can.upload && !FINAL_STATES.has(job.state)) {
+    actions.push(h("button", { type: "button", id: "cancel", onclick: () => act("cancel") }, "Cancel job"));
+  }
+  if (can.upload && (job.state === "failed" || job.state === "cancelled")) {
+    actions.push(h("button", { type: "button", id: "retry", onclick: () => act("retry") }, "Retry job"));
+  }
+  return h("section", { class: "panel", "aria-labelledby": "job-title" },
+    h("div", { class: "row" },
+      h("h1", { id: "job-title" }, `Job ${job.id}`),
+      h("span", { class: `badge badge-${job.state}`, id: "job-state", "data-state": job.state },
+        STATE_WORDS[job.state]),
+      h("div", { class: "actions" }, actions)),
+    h("p", { class: "muted" }, `Session ${job.session_id} · started ${new Date(job.created_at).toLocaleString()} · `,
+      h("span", { id: "job-time" }, timing(job)),
+      job.attempts > 1 ? ` · attempt ${job.attempts}` : ""),
+    stageBars(job),
+    job.current_stage && job.stages[job.current_stage]?.message
+      ? h("p", { class: "muted" }, `${STAGE_NAMES[job.current_stage] ?? job.current_stage}: ${job.stages[job.current_stage].message}`)
+      : null,
+    problem && h("div", { class: "error", role: "alert" },
+      h("p", {}, h("strong", {}, problem.headline), " ", problem.advice),
+      h("details", {}, h("summary", {}, "What the server said"), h("p", {}, problem.message))));
+}
+
+function viewerPanel() {
+  const canvas = h("canvas", { id: "avatar-canvas", tabindex: "0",
+    "aria-label": "3D avatar. Drag or use the arrow keys to move the view, space to play or pause, comma and full stop to step frames." });
+  const play = h("button", { type: "button", id: "play", disabled: true, "aria-pressed": "false" }, "Play");
+  const scrub = h("input", { type: "range", id: "frame", min: "0", max: "0", value: "0", step: "1", disabled: true });
+  const frameLabel = h("output", { id: "frame-label", for: "frame" }, "–");
+  const texture = h("input", { type: "checkbox", id: "toggle-texture", checked: true, disabled: true });
+  const normal = h("input", { type: "checkbox", id: "toggle-normal", checked: true, disabled: true });
+  const reset = h("button", { type: "button", id: "reset-view" }, "Reset view");
+  const note = h("p", { class: "muted", id: "viewer-note", role: "status" }, "Loading the avatar…");
+  const section = h("section", { class: "panel viewer", "aria-labelledby": "viewer-title" },
+    h("h2", { id: "viewer-title" }, "Avatar"),
+    h("div", { class: "canvas-box" }, canvas),
+    h("div", { class: "controls" },
+      play,
+      h("label", { for: "frame", class: "scrub" }, "Frame ", scrub, frameLabel),
+      h("label", {}, texture, " Texture"),
+      h("label", {}, normal, " Normal map"),
+      reset),
+    note);
+  return { section, canvas, play, scrub, frameLabel, texture, normal, reset, note };
+}
+
+async function startViewer(api, avatarId, ui) {
+  const { AvatarViewer } = await import("./viewer.js");
+  const viewer = new AvatarViewer(ui.canvas, (frame, frames) => {
+    ui.scrub.value = String(frame);
+    ui.frameLabel.textContent = `${frame + 1} / ${frames}`;
+    ui.canvas.dataset.frame = String(frame);
+  });
+  let info;
+  try {
+    info = await viewer.load(await api.arrayBuffer(`/v1/avatars/${avatarId}.glb?animation=true`));
+  } catch (err) {
+    ui.note.textContent = `The avatar could not be shown: ${err.message}`;
+    return viewer;
+  }
+  const setPlaying = (on) => {
+    viewer.play(on);
+    ui.play.textContent = on ? "Pause" : "Play";
+    ui.play.setAttribute("aria-pressed", String(on));
+  };
+  if (info.frames > 1) {
+    ui.play.disabled = false;
+    ui.scrub.disabled = false;
+    ui.scrub.max = String(info.frames - 1);
+    ui.play.addEventListener("click", () => setPlaying(!viewer.playing));
+    ui.scrub.addEventListener("input", () => {
+      setPlaying(false);
+      viewer.seek(Number(ui.scrub.value));
+    });
+    ui.canvas.addEventListener("keydown", (e) => {
+      if (e.key === " ") setPlaying(!viewer.playing);
+      else if (e.key === "," || e.key === ".") {
+        setPlaying(false);
+        viewer.seek(viewer.currentFrame() + (e.key === "," ? -1 : 1));
+      } else return;
+      e.preventDefault();
+    });
+  }
+  ui.texture.disabled = !info.texture;
+  ui.normal.disabled = !info.normalMap;
+  ui.texture.addEventListener("change", () => viewer.setTexture(ui.texture.checked));
+  ui.normal.addEventListener("change", () => viewer.setNormalMap(ui.normal.checked));
+  ui.reset.addEventListener("click", () => viewer.resetView());
+  const missing = [!info.texture && "texture", !info.normalMap && "normal map"].filter(Boolean);
+  ui.note.textContent = `${info.frames} frames of recorded motion.` +
+    (missing.length ? ` This avatar has no ${missing.join(" and no ")} yet (made by the later stages).` : "");
+  ui.canvas.dataset.ready = "true";
+  return viewer;
+}
+
+function measurementsPanel(measurements) {
+  const rows = Object.entries(measurements ?? {});
+  return h("section", { class: "panel", "aria-labelledby": "measure-title" },
+    h("h2", { id: "measure-title" }, "Measurements"),
+    rows.length === 0 ? h("p", { class: "muted" }, "No measurements.")
+      : h("table", { id: "measurements" },
+        h("thead", {}, h("tr", {}, h("th", { scope: "col" }, "Measure"), h("th", { scope: "col" }, "Value"))),
+        h("tbody", {}, rows.map(([k, v]) => h("tr", {}, h("th", { scope: "row" }, words(k)),
+          h("td", {}, typeof v === "number" ? centimetres(v) : String(v)))))));
+}
+
+const SCALAR = (v) => typeof v === "number" || typeof v === "string" || typeof v === "boolean";
+const show = (v) => (typeof v === "number" ? (Number.isInteger(v) ? String(v) : v.toFixed(3)) : String(v));
+
+function statsPanel(job) {
+  const blocks = job.plan.filter((s) => job.stages[s]).map((name) => {
+    const stage = job.stages[name];
+    const stats = stage.stats ?? {};
+    const rows = [["Wall time", duration(stage.seconds)]];
+    for (const [k, v] of Object.entries(stats)) {
+      if (k === "measurements" || k === "fits" || k === "timings") continue;
+      if (SCALAR(v)) rows.push([statName(k), show(v)]);
+      else if (Array.isArray(v) && v.every(SCALAR)) rows.push([statName(k), v.length ? v.join(", ") : "none"]);
+    }
+    for (const [k, v] of Object.entries(stats.timings ?? {})) {
+      rows.push([`Time: ${words(k.replace(/_s$/, ""))}`, duration(v)]);
+    }
+    const fits = Array.isArray(stats.fits) ? stats.fits : [];
+    const cols = fits.length ? Object.keys(fits[0]) : [];
+    return h("div", { class: "stage-stats", "data-stage": name },
+      h("h3", {}, STAGE_NAMES[name] ? `${STAGE_NAMES[name]}${name.startsWith("stage") ? ` (${name})` : ""}` : name),
+      h("table", {}, h("tbody", {}, rows.map(([k, v]) => h("tr", {}, h("th", { scope: "row" }, k), h("td", {}, v))))),
+      fits.length ? h("details", {}, h("summary", {}, `Per-frame fit (${fits.length} frames)`),
+        h("div", { class: "scroll" }, h("table", {},
+          h("thead", {}, h("tr", {}, cols.map((c) => h("th", { scope: "col" }, statName(c))))),
+          h("tbody", {}, fits.map((f) => h("tr", {}, cols.map((c) => h("td", {}, show(f[c])))))))))
+        : null);
+  });
+  return h("section", { class: "panel", "aria-labelledby": "stats-title" },
+    h("h2", { id: "stats-title" }, "Stage timings and fit statistics"), blocks);
+}
+
+function downloadsPanel(api, avatarId, frames) {
+  const status = h("p", { class: "muted", role: "status", id: "download-status" });
+  const fmt = h("select", { id: "dl-format" },
+    h("option", { value: "glb" }, "GLB (rigged)"), h("option", { value: "obj.zip" }, "OBJ (zip)"),
+    h("option", { value: "ply" }, "PLY (points and colours)"));
+  const lod = h("select", { id: "dl-lod" }, h("option", { value: "1" }, "Fine"), h("option", { value: "2" }, "Coarse"));
+  const size = h("select", { id: "dl-texture" }, h("option", { value: "" }, "As fitted"),
+    ["512", "1024", "2048"].map((s) => h("option", { value: s }, `${s} px`)));
+  const pose = h("select", { id: "dl-pose" }, h("option", { value: "" }, "A-pose"),
+    h("option", { value: "t-pose" }, "T-pose"),
+    Array.from({ length: frames }, (_, k) => h("option", { value: String(k) }, `Frame ${k + 1}`)));
+  const anim = h("input", { type: "checkbox", id: "dl-animation" });
+  const sync = () => {
+    anim.disabled = fmt.value !== "glb" || pose.value !== "";
+    if (anim.disabled) anim.checked = false;
+  };
+  fmt.addEventListener("change", sync);
+  pose.addEventListener("change", sync);
+  async function fetchFile(path, filename) {
+    status.textContent = `Preparing ${filename}…`;
+    try {
+      saveBlob(await api.blob(path), filename);
+      status.textContent = `Downloaded ${filename}.`;
+    } catch (err) {
+      status.textContent = err.message;
+    }
+  }
+  const form = h("form", { id: "download-form", onsubmit: (e) => {
+    e.preventDefault();
+    const q = new URLSearchParams();
+    if (lod.value !== "1") q.set("lod", lod.value);
+    if (size.value) q.set("texture_size", size.value);
+    if (pose.value) q.set("pose", pose.value);
+    if (anim.checked) q.set("animation", "true");
+    const query = q.toString();
+    fetchFile(`/v1/avatars/${avatarId}.${fmt.value}${query ? `?${query}` : ""}`, `avatar-${avatarId}.${fmt.value}`);
+  } },
+  h("label", {}, "Format ", fmt), h("label", {}, "Detail ", lod), h("label", {}, "Texture ", size),
+  h("label", {}, "Pose ", pose), h("label", {}, anim, " Recorded motion"),
+  h("button", { type: "submit", id: "download" }, "Download"));
+  sync();
+  return h("section", { class: "panel", "aria-labelledby": "dl-title" },
+    h("h2", { id: "dl-title" }, "Downloads"), form,
+    h("p", {},
+      h("button", { type: "button", class: "link", id: "dl-measurements",
+        onclick: () => fetchFile(`/v1/avatars/${avatarId}/measurements`, `measurements-${avatarId}.json`) }, "Measurements (JSON)"),
+      " · ",
+      h("button", { type: "button", class: "link", id: "dl-poses",
+        onclick: () => fetchFile(`/v1/avatars/${avatarId}/poses`, `poses-${avatarId}.json`) }, "Poses (JSON)")),
+    status);
+}
+
+function previewPanel(api, sessionId) {
+  const img = h("img", { id: "preview", alt: "Evenly spaced frames of the recording: colour-mapped depth (near blue, far yellow) beside colour." });
+  const note = h("p", { class: "muted" }, "Loading the recording preview…");
+  api.blob(`/v1/sessions/${sessionId}/preview.jpg?frames=4`).then((blob) => {
+    img.src = URL.createObjectURL(blob);
+    note.textContent = "Depth (near blue, far yellow, black: no measurement) beside colour, for evenly spaced frames.";
+  }, (err) => {
+    note.textContent = err.message;
+  });
+  return h("section", { class: "panel", "aria-labelledby": "preview-title" },
+    h("h2", { id: "preview-title" }, "Recording"), img, note);
+}
+
+export function jobView(api, root, jobId, can, announce) {
+  let stopped = false;
+  let timer = null;
+  let viewer = null;
+  let shownFinal = false;
+  const top = h("div", { id: "job-progress" });
+  const results = h("div", { class: "results" });
+  const banner = h("p", { class: "error", role: "alert", hidden: true });
+  root.replaceChildren(h("p", {}, h("a", { href: "#/jobs" }, "← All jobs")), banner, top, results);
+  let job = null;
+
+  async function act(what) {
+    try {
+      show(await api.post(`/v1/jobs/${jobId}/${what}`));
+      announce(what === "cancel" ? "Job cancelled" : "Job queued again");
+      if (what === "retry") follow();
+    } catch (err) {
+      banner.textContent = err.message;
+      banner.hidden = false;
+    }
+  }
+
+  function show(next) {
+    const changed = !job || job.state !== next.state;
+    job = next;
+    const focused = document.activeElement?.id;
+    top.replaceChildren(progressPanel(job, can, act));
+    if (focused) document.getElementById(focused)?.focus();
+    if (changed) announce(`Job ${STATE_WORDS[job.state].toLowerCase()}`);
+    if (job.state === "succeeded" && job.avatar_id && !shownFinal) {
+      shownFinal = true;
+      showResults();
+    }
+  }
+
+  async function showResults() {
+    const panels = [];
+    const viewerUi = can.read ? viewerPanel() : null;
+    if (viewerUi) panels.push(viewerUi.section);
+    const side = h("div", { class: "side" });
+    panels.push(side);
+    results.replaceChildren(...panels);
+    const frames = job.stages.stage1?.stats?.frames_used ?? 0;
+    if (can.read) {
+      viewer = await startViewer(api, job.avatar_id, viewerUi);
+      try {
+        const avatar = await api.json(`/v1/avatars/${job.avatar_id}`);
+        side.append(measurementsPanel(avatar.measurements));
+      } catch (err) {
+        side.append(h("p", { class: "error" }, err.message));
+      }
+      side.append(downloadsPanel(api, job.avatar_id, frames));
+    }
+    side.append(statsPanel(job), previewPanel(api, job.session_id));
+    if (stopped) viewer?.dispose();
+  }
+
+  async function poll(k = 0) {
+    if (stopped) return;
+    try {
+      show(await api.json(`/v1/jobs/${jobId}`));
+      banner.hidden = true;
+      k = 0;
+    } catch (err) {
+      banner.textContent = err.message;
+      banner.hidden = false;
+      k += 1;
+    }
+    if (!FINAL_STATES.has(job?.state)) timer = setTimeout(() => poll(k), POLL_MS[Math.min(k, POLL_MS.length - 1)]);
+  }
+
+  const abort = new AbortController();
+  async function follow() {
+    try {
+      await api.events(`/v1/jobs/${jobId}/events`, (name, data) => {
+        if (name === "job") show(data);
+      }, abort.signal);
+    } catch (err) {
+      if (err.name === "AbortError") return;
+    }
+    if (!stopped && !FINAL_STATES.has(job?.state)) poll(1);  // the stream broke: poll instead
+  }
+
+  api.json(`/v1/jobs/${jobId}`).then((first) => {
+    show(first);
+    if (!FINAL_STATES.has(first.state)) follow();
+  }, (err) => {
+    banner.textContent = err.message;
+    banner.hidden = false;
+  });
+  const tick = setInterval(() => {
+    const el = document.getElementById("job-time");
+    if (el && job) el.textContent = timing(job);
+  }, 1000);
+
+  return () => {
+    stopped = true;
+    abort.abort();
+    clearTimeout(timer);
+    clearInterval(tick);
+    viewer?.dispose();
+  };
+}

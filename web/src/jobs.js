@@ -1,0 +1,99 @@
+// The jobs list: newest first, per-stage progress, elapsed time and estimate; polled with
+// back-off (fast while something runs or changes, slower while nothing does).
+import { FINAL_STATES, STAGE_NAMES, STATE_WORDS, duration, h, jobElapsed, jobProblem,
+  stageRemaining } from "./format.js";
+
+const FAST_MS = 1000;
+const SLOW_MS = 15000;
+const ERROR_MAX_MS = 30000;
+
+/** One labelled progress bar per stage of the job's plan. */
+export function stageBars(job) {
+  return h("ol", { class: "stages", "aria-label": "Stages" }, job.plan.map((name) => {
+    const stage = job.stages[name];
+    const state = stage?.state ?? "pending";
+    const pct = Math.round((state === "done" ? 1 : stage?.progress ?? 0) * 100);
+    const label = `${STAGE_NAMES[name] ?? name}: ${state === "pending" ? "waiting" : (STATE_WORDS[state] ?? state).toLowerCase()}`;
+    return h("li", { class: `stage stage-${state}`, "data-stage": name },
+      h("span", { class: "stage-name" }, STAGE_NAMES[name] ?? name),
+      h("progress", { max: "100", value: String(pct), "aria-label": `${label}, ${pct} %` }),
+      h("span", { class: "stage-pct" }, state === "failed" ? "failed" : `${pct} %`));
+  }));
+}
+
+/** "12 s, about 30 s left" for a running job; the total for a final one. */
+export function timing(job, now = Date.now()) {
+  const elapsed = duration(jobElapsed(job, now));
+  if (FINAL_STATES.has(job.state)) return `took ${elapsed}`;
+  const left = stageRemaining(job.stages[job.current_stage], now);
+  return left == null ? `${elapsed} so far` : `${elapsed} so far, about ${duration(left)} left in this stage`;
+}
+
+function jobRow(job) {
+  const problem = jobProblem(job);
+  return h("li", { class: `job job-${job.state}`, "data-job": job.id },
+    h("div", { class: "job-head" },
+      h("a", { class: "job-link", href: `#/jobs/${job.id}` }, `Job ${job.id}`),
+      h("span", { class: `badge badge-${job.state}`, "data-state": job.state }, STATE_WORDS[job.state]),
+      h("span", { class: "job-time" }, timing(job)),
+      h("time", { class: "job-created", datetime: job.created_at },
+        new Date(job.created_at).toLocaleString())),
+    stageBars(job),
+    problem && h("p", { class: "problem" }, `${problem.headline} ${problem.advice}`));
+}
+
+export function jobsView(api, root, announce) {
+  let delay = FAST_MS;
+  let timer = null;
+  let last = "";
+  let stopped = false;
+  const state = h("select", { id: "state-filter", onchange: () => refresh(true) },
+    ["", "queued", "running", "succeeded", "failed", "cancelled"].map((s) =>
+      h("option", { value: s }, s ? STATE_WORDS[s] : "All")));
+  const list = h("ul", { class: "jobs", "aria-label": "Jobs" });
+  const status = h("p", { class: "status", role: "status" }, "Loading jobs…");
+  const banner = h("p", { class: "error", role: "alert", hidden: true });
+  root.replaceChildren(
+    h("section", { class: "panel" },
+      h("div", { class: "row" },
+        h("h1", {}, "Jobs"),
+        h("label", { for: "state-filter", class: "filter" }, "Show ", state)),
+      banner, status, list));
+
+  async function refresh(now = false) {
+    clearTimeout(timer);
+    if (stopped) return;
+    if (document.hidden && !now) {
+      timer = setTimeout(refresh, SLOW_MS);
+      return;
+    }
+    try {
+      const query = state.value ? `&state=${state.value}` : "";
+      const page = await api.json(`/v1/jobs?limit=50${query}`);
+      banner.hidden = true;
+      const body = JSON.stringify(page.items);
+      const active = page.items.some((j) => !FINAL_STATES.has(j.state));
+      if (body !== last) {
+        if (last) announce("Jobs updated");
+        last = body;
+        delay = FAST_MS;
+      } else {
+        delay = active ? FAST_MS : Math.min(delay * 1.5, SLOW_MS);
+      }
+      list.replaceChildren(...page.items.map(jobRow));
+      status.textContent = page.total === 0 ? "No jobs yet. Upload a recording with the capture client or the API."
+        : `${page.total} job${page.total === 1 ? "" : "s"}${page.total > page.items.length ? `, newest ${page.items.length} shown` : ""}.`;
+    } catch (err) {
+      banner.textContent = err.message;
+      banner.hidden = false;
+      delay = Math.min(Math.max(delay * 2, 2000), ERROR_MAX_MS);
+    }
+    if (!stopped) timer = setTimeout(refresh, delay);
+  }
+
+  refresh(true);
+  return () => {
+    stopped = true;
+    clearTimeout(timer);
+  };
+}
