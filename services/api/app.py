@@ -19,7 +19,16 @@ from delta_core.errors import DeltaError, RecordingError
 from services.api.deps import KeyCache
 from services.api.metrics import Metrics, MetricsMiddleware
 from services.api.ratelimit import make_buckets
-from services.api.routes import audit, avatars, jobs, sessions, tenants, uploads
+from services.api.routes import (
+    audit,
+    avatars,
+    dashboard,
+    jobs,
+    previews,
+    sessions,
+    tenants,
+    uploads,
+)
 from services.api.settings import ApiSettings
 from services.db import init_db, make_engine, session_factory
 from services.storage import open_storage
@@ -71,7 +80,7 @@ def create_app(settings: ApiSettings | None = None) -> FastAPI:
         app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins,
                            allow_methods=["*"], allow_headers=["*"],
                            expose_headers=TUS_HEADERS)
-    for module in (sessions, uploads, jobs, avatars, tenants, audit):
+    for module in (sessions, uploads, jobs, avatars, previews, dashboard, tenants, audit):
         app.include_router(module.router)
 
     @app.exception_handler(RequestValidationError)
