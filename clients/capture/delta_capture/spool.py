@@ -66,7 +66,7 @@ class Spool:
             subject_sex: str | None = None) -> Entry:
         """Pack the recording folder into a new pending entry (all or nothing)."""
         now = datetime.now(UTC)
-        entry_id = f"{now:%Y%m%dT%H%M%S}-{uuid.uuid4().hex[:8]}"
+        entry_id = f"{now:%Y%m%dT%H%M%S.%f}-{uuid.uuid4().hex[:6]}"
         work = self.root / "incoming" / entry_id
         work.mkdir()
         size = pack_tar(recording, work / ARCHIVE).stat().st_size

@@ -49,18 +49,25 @@ def openni_calibration(depth_size: tuple[int, int], depth_fov: tuple[float, floa
                        translation_m=(NOMINAL_BASELINE_M, 0.0, 0.0))
 
 
-def library_dir(environ: dict[str, str] | None = None) -> str:
-    """A folder holding ``libOpenNI2.so`` with its ``OpenNI2/Drivers`` beside it, as the
-    bindings need it. Debian's runtime package has only ``libOpenNI2.so.0``: then a temporary
-    folder of links to it and its drivers is made."""
+def search_dirs(environ: dict[str, str] | None = None) -> list[Path]:
+    """Where the OpenNI2 library may be: ``$OPENNI2_REDIST64``, ``$OPENNI2_REDIST``, then the
+    system's library folders."""
     environ = dict(os.environ if environ is None else environ)
-    candidates = [environ[k] for k in ("OPENNI2_REDIST64", "OPENNI2_REDIST") if k in environ]
+    found = [environ[k] for k in ("OPENNI2_REDIST64", "OPENNI2_REDIST") if k in environ]
     multiarch = sysconfig.get_config_var("MULTIARCH") or ""
-    candidates += [f"/usr/lib/{multiarch}", "/usr/lib", "/usr/local/lib"]
-    for folder in map(Path, candidates):
+    return [Path(p) for p in (*found, f"/usr/lib/{multiarch}", "/usr/lib", "/usr/local/lib")]
+
+
+def library_dir(search: list[Path] | None = None) -> str:
+    """A folder holding ``libOpenNI2.so`` with its ``OpenNI2/Drivers`` beside it, as the
+    bindings need it, from the folders ``search`` (default :func:`search_dirs`). Debian's
+    runtime package has only ``libOpenNI2.so.0``: then a temporary folder of links to it and
+    its drivers is made."""
+    search = search_dirs() if search is None else search
+    for folder in search:
         if (folder / LIBRARY).is_file():
             return str(folder)
-    for folder in map(Path, candidates):
+    for folder in search:
         if (folder / (LIBRARY + ".0")).is_file() and (folder / "OpenNI2" / "Drivers").is_dir():
             shim = Path(tempfile.mkdtemp(prefix="delta-capture-openni2-"))
             (shim / LIBRARY).symlink_to(folder / (LIBRARY + ".0"))

@@ -1,0 +1,27 @@
+"""Typed results read the API's JSON and can be read like it."""
+
+from datetime import datetime
+
+import pytest
+from delta_client import Job, JobFailed
+
+pytestmark = pytest.mark.unit
+
+BODY = {"id": "j1", "session_id": "s1", "state": "failed", "plan": ["stage1", "export"],
+        "current_stage": "stage1", "progress": 0.25,
+        "stages": {"stage1": {"state": "failed", "progress": 0.5, "message": "frame 3",
+                              "started_at": "2026-01-02T03:04:05+00:00", "seconds": None}},
+        "error": "FitError: no person", "attempts": 2, "avatar_id": None,
+        "created_at": "2026-01-02T03:04:00+00:00", "updated_at": "2026-01-02T03:05:00+00:00",
+        "finished_at": None}
+
+
+def test_job_from_json_typed_and_subscriptable():
+    job = Job.of(BODY)
+    assert job.stages["stage1"].progress == 0.5 and job.finished
+    assert isinstance(job.created_at, datetime) and job.created_at.tzinfo is not None
+    assert job["current_stage"] == "stage1" and job["avatar_id"] is None
+    with pytest.raises(KeyError):
+        job["nope"]
+    err = JobFailed(job)
+    assert "j1 failed: FitError: no person" in str(err) and err.job is job
