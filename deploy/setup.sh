@@ -15,7 +15,7 @@ say() { printf 'setup: %s\n' "$*"; }
 die() { printf 'setup: error: %s\n' "$*" >&2; exit 1; }
 
 # --- Debian packages ---------------------------------------------------------
-DEB_RUN=(libusb-1.0-0 libgl1 libgomp1)                 # open3d needs libusb and libGL at import
+DEB_RUN=(libusb-1.0-0 libgl1 libgomp1 libopenni2-0)    # open3d needs libusb and libGL at import; delta-capture OpenNI2
 DEB_TEST=(redis-server chromium chromium-driver fonts-dejavu-core)   # real servers and browser in tests
 wanted=("${DEB_RUN[@]}"); [ "$MODE" = test ] && wanted+=("${DEB_TEST[@]}")
 missing=()
@@ -41,11 +41,11 @@ if [ ! -x .venv/bin/python ]; then
   "$PY" -m venv .venv || die "could not create a virtual environment (Debian: apt-get install python3-venv)"
 fi
 .venv/bin/python -m pip install -q --disable-pip-version-check uv==0.13.14
-lock_sum=$(sha256sum requirements.lock pyproject.toml clients/python/pyproject.toml | sha256sum | cut -c1-16)
+lock_sum=$(sha256sum requirements.lock pyproject.toml clients/python/pyproject.toml clients/capture/pyproject.toml | sha256sum | cut -c1-16)
 if [ "$(cat .venv/.delta-lock 2>/dev/null)" != "$lock_sum" ]; then
   say "installing locked Python packages (requirements.lock)"
   .venv/bin/uv pip sync -q --python .venv/bin/python requirements.lock
-  .venv/bin/uv pip install -q --python .venv/bin/python --no-deps -e . -e clients/python
+  .venv/bin/uv pip install -q --python .venv/bin/python --no-deps -e . -e clients/python -e clients/capture
   echo "$lock_sum" > .venv/.delta-lock
 fi
 
