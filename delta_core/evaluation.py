@@ -80,8 +80,9 @@ def bounded_rotations(phi: jax.Array, max_angle: float) -> jax.Array:
 def register(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray | None,
              scan_vertices: np.ndarray, scan_faces: np.ndarray,
              settings: RegistrationSettings = RegistrationSettings(),
-             seed: int = 0) -> Registration:
-    """Adjust the avatar (A-pose, y-up) to the scan and measure the registration error."""
+             seed: int = 0, offsets: np.ndarray | None = None) -> Registration:
+    """Adjust the avatar (A-pose, y-up; shape β, β_head and the personalised ``offsets
+    (V,3)`` when given) to the scan and measure the registration error."""
     body = model.fine
     names = model.joint_names
     adjust = np.array([j for j, n in enumerate(names) if n not in settings.fixed_joints and j],
@@ -90,7 +91,7 @@ def register(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray | None,
     kh = 0 if beta_head is None else len(beta_head)
     beta_j = jnp.asarray(beta, jnp.float32)
     head_j = jnp.asarray(beta_head if kh else np.zeros(0), jnp.float32)
-    surf = skinned_surface(body, len(beta), kh)
+    surf = skinned_surface(body, len(beta), kh, offsets)
     faces = np.asarray(body.faces)
     weights = np.asarray(body.skin_weights)
     eye = jnp.eye(3, dtype=jnp.float32)
@@ -111,7 +112,8 @@ def register(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray | None,
 
     solve = jax.jit(lambda p, d: least_squares(
         residuals, p, d, settings=LeastSquaresSettings(max_iter=settings.lm_iterations)).params)
-    rest = rest_vertices(body, beta_j, head_j if kh else None)
+    rest = rest_vertices(body, beta_j, head_j if kh else None,
+                         None if offsets is None else jnp.asarray(offsets, jnp.float32))
 
     @jax.jit
     def posed(p: dict) -> jax.Array:

@@ -39,11 +39,16 @@ def run_stage(stage: str, recording_dir: Path, work_dir: Path, *, sex: str | Non
     """Run one stage on the recording (folder or archive); returns its JSON-able statistics."""
     if stage not in STAGES:
         raise DeltaError(f"unknown stage {stage!r} (stages: {', '.join(STAGES)})")
-    if stage != "stage1":
-        raise FitError(f"{stage} is not implemented yet: only stage1 can run (use --until "
-                       "stage1)")
+    drivers = {"stage1": _stage1, "stage2": _stage2, "stage3": _stage3}
+    if stage not in drivers:
+        raise FitError(f"{stage} is not implemented yet: use --until "
+                       f"{list(drivers)[-1]}")
+    earlier = STAGES[: STAGES.index(stage)]
+    missing = [s for s in earlier if not (work_dir / f"{s}.json").is_file()]
+    if missing:
+        raise FitError(f"{stage} needs the result of {missing[0]} in {work_dir}")
     work_dir.mkdir(parents=True, exist_ok=True)
-    return _stage1(recording_dir, work_dir, sex, progress)
+    return drivers[stage](recording_dir, work_dir, sex, progress)
 
 
 def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
@@ -101,6 +106,130 @@ def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
         "reinitialised_frames": [f.index for f in result.fits if f.reinitialised],
     }
     (work_dir / "stage1.json").write_text(json.dumps(stats, indent=1))
+    return stats
+
+
+def _stage2(recording_dir: Path, work_dir: Path, sex: str | None,
+            progress: Progress | None) -> dict:
+    """Per-frame alignments, personalised shape and texture from stage 1's fit."""
+    from delta_core.geometry.background import background_model
+    from delta_core.geometry.cloud import frame_cloud
+    from delta_core.io.images import write_color
+    from delta_core.io.model_file import load_model
+    from delta_core.io.recording import open_recording
+    from delta_core.stages.correspondence import PinholeGrid
+    from delta_core.stages.stage2 import Stage2Frame, run_stage2
+
+    started = time.perf_counter()
+    stage1 = json.loads((work_dir / "stage1.json").read_text())
+    with np.load(work_dir / "stage1.npz") as z:
+        s1 = {k: z[k] for k in z.files}
+    used = [int(i) for i in s1["frames"]]
+    with open_recording(Path(recording_dir)) as rec:
+        manifest = rec.manifest
+        rig = manifest.rig
+        bg = background_model(rec.background_depth_m(), rig.depth)
+        by_index = {f.index: k for k, f in enumerate(manifest.frames)}
+        frames = []
+        for n, i in enumerate(used):
+            k = by_index[i]
+            frames.append(Stage2Frame(frame_cloud(rec.depth_m(k), None, bg, rig,
+                                                  max_points=8000, seed=k), rec.color(k)))
+            if progress:
+                progress(0.05 * (n + 1) / len(used), f"frame {n + 1}/{len(used)} read")
+        background_color = rec.background_color()
+    load_s = time.perf_counter() - started
+    d, intr = manifest.depth, rig.depth
+    grid = PinholeGrid.from_intrinsics(intr.fx, intr.fy, intr.cx, intr.cy, d.width, d.height)
+
+    def step(f: float, msg: str) -> None:
+        if progress:
+            progress(0.05 + 0.95 * f, msg)
+
+    model = load_model(stage1["sex"])
+    result = run_stage2(model, s1["beta"], s1["beta_head"], s1["theta"], s1["trans"], frames,
+                        background_color, rig, grid, progress=step)
+    np.savez(work_dir / "stage2.npz", beta=s1["beta"], beta_head=s1["beta_head"],
+             offsets=result.offsets, theta=result.theta, trans=result.trans,
+             joints=result.joints, frames=s1["frames"], t_ms=s1["t_ms"],
+             alignments=result.alignments)
+    write_color(work_dir / "texture.png", result.texture.srgb)
+    write_color(work_dir / "texture_stage1.png", result.initial_texture.srgb)
+    stats = {
+        "stage": "stage2", "sex": stage1["sex"], "fps": stage1["fps"],
+        "frames": stage1["frames"], "frames_used": len(used),
+        "texture_size": int(result.texture.srgb.shape[0]),
+        "texture_seen_fraction": float((result.texture.weight > 0).mean()),
+        **result.stats,
+        "timings": {"load_s": load_s, **result.timings,
+                    "total_s": time.perf_counter() - started},
+        "mean_residual_mm": float(np.nanmean([f["residual_mm"] for f in result.stats["fits"]])),
+    }
+    (work_dir / "stage2.json").write_text(json.dumps(stats, indent=1))
+    return stats
+
+
+def _stage3(recording_dir: Path, work_dir: Path, sex: str | None,
+            progress: Progress | None) -> dict:
+    """P∪ from stage 2's alignments, the shape refined on it and the displacement map."""
+    import resource
+
+    import jax.numpy as jnp
+
+    from delta_core.geometry.background import background_model
+    from delta_core.geometry.cloud import frame_cloud
+    from delta_core.io.model_file import load_model
+    from delta_core.io.recording import open_recording
+    from delta_core.model import rest_vertices
+    from delta_core.stages.correspondence import PinholeGrid
+    from delta_core.stages.stage3 import Stage3Settings, fuse_frame, run_stage3
+
+    started = time.perf_counter()
+    stage2 = json.loads((work_dir / "stage2.json").read_text())
+    with np.load(work_dir / "stage2.npz") as z:
+        s2 = {k: z[k] for k in z.files}
+    model = load_model(stage2["sex"])
+    faces = np.asarray(model.fine.faces)
+    settings = Stage3Settings()
+    reference = np.asarray(rest_vertices(model.fine, jnp.asarray(s2["beta"]),
+                                         jnp.asarray(s2["beta_head"]),
+                                         jnp.asarray(s2["offsets"])))
+    fused = []
+    with open_recording(Path(recording_dir)) as rec:
+        manifest = rec.manifest
+        rig = manifest.rig
+        bg = background_model(rec.background_depth_m(), rig.depth)
+        d, intr = manifest.depth, rig.depth
+        grid = PinholeGrid.from_intrinsics(intr.fx, intr.fy, intr.cx, intr.cy, d.width, d.height)
+        by_index = {f.index: k for k, f in enumerate(manifest.frames)}
+        for n, i in enumerate(s2["frames"]):
+            k = by_index[int(i)]
+            cloud = frame_cloud(rec.depth_m(k), None, bg, rig, seed=k)
+            fused.append(fuse_frame(cloud, s2["alignments"][n], faces, reference, grid,
+                                    settings, seed=k))
+            if progress:
+                progress(0.6 * (n + 1) / len(s2["frames"]), f"frame {n + 1} reposed")
+    fused_points = np.concatenate(fused)
+    del fused
+    fuse_s = time.perf_counter() - started
+    if progress:
+        progress(0.6, f"P∪: {len(fused_points)} points; refining the shape")
+    result = run_stage3(model, s2["beta"], s2["beta_head"], s2["offsets"], fused_points,
+                        settings)
+    np.savez(work_dir / "stage3.npz", **{**s2, "beta": result.shape.beta,
+                                         "beta_head": result.shape.beta_head,
+                                         "offsets": result.shape.offsets,
+                                         "displacement": result.displacement})
+    stats = {
+        "stage": "stage3", "sex": stage2["sex"], "fps": stage2["fps"],
+        "frames": stage2["frames"], "frames_used": len(s2["frames"]),
+        **{k: v for k, v in result.stats.items() if k != "timings"},
+        "mean_residual_mm": result.stats["rounds"][-1]["mean_distance_mm"],
+        "peak_memory_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+        "timings": {"fuse_s": fuse_s, **result.stats["timings"],
+                    "total_s": time.perf_counter() - started},
+    }
+    (work_dir / "stage3.json").write_text(json.dumps(stats, indent=1))
     return stats
 
 

@@ -64,6 +64,14 @@ def least_squares(residual_fn: ResidualFn, params0: Params, args: Any = None, *,
             residual_fun=flat_residuals, materialize_jac=False, solver=cg,
             maxiter=settings.max_iter, tol=settings.tol, damping_parameter=settings.damping,
             implicit_diff=False, jit=True)
+        # jaxopt 0.8.5 takes diag(JᵀJ), for the initial damping only, by one JᵀJ product per
+        # unit vector (an n×n identity: impossible for large n); estimate it from a few random
+        # ±1 probes instead (Hutchinson: E[z ⊙ JᵀJz] = diag(JᵀJ)).
+        def jtj_diag(params, *a, **kw):
+            z = jax.random.rademacher(jax.random.PRNGKey(0), (4, params.size), params.dtype)
+            return jnp.mean(jax.vmap(lambda v: v * solver._jtj_op(params, v, *a, **kw))(z), 0)
+
+        solver._jtj_diag_op = jtj_diag
         flat, state = solver.run(flat0, args)
         return Solution(unravel(flat), state.value, state.iter_num, state.error)
 

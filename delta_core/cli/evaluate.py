@@ -38,7 +38,7 @@ def _run(args: argparse.Namespace) -> int:
         frames_doc = json.loads((gt / "frames.json").read_text()) \
             if (gt / "frames.json").is_file() else None
     reg = register(model, avatar.beta, avatar.beta_head, np.asarray(scan.vertices),
-                   np.asarray(scan.faces))
+                   np.asarray(scan.faces), offsets=avatar.offsets)
     report = {"registration": {"scan_to_avatar_mm": reg.scan_to_avatar_mm,
                                "avatar_to_scan_mm": reg.avatar_to_scan_mm,
                                "symmetric_mean_mm": reg.symmetric_mean_mm,

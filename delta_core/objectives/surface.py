@@ -45,17 +45,21 @@ class SkinnedSurface:
     parents: tuple[int, ...] = field(metadata=dict(static=True))
 
 
-def skinned_surface(body: BodyModel, n_shape: int, n_head: int) -> SkinnedSurface:
+def skinned_surface(body: BodyModel, n_shape: int, n_head: int,
+                    offsets: np.ndarray | None = None) -> SkinnedSurface:
     """Precompute a :class:`SkinnedSurface` using the first ``n_shape`` body and ``n_head``
-    head components (numpy, once per model and resolution; keeps the body's float dtype)."""
+    head components (numpy, once per model and resolution; keeps the body's float dtype).
+    ``offsets (V,3)``: a personalised rest-shape field added to the template (the joints
+    follow it through the regressor)."""
     reg = np.asarray(body.joint_regressor)
     sd = np.asarray(body.shape_dirs)[..., :n_shape]
     hd = np.asarray(body.head_dirs)[..., :n_head]
     f32 = body.template.dtype
+    template = np.asarray(body.template) + (0.0 if offsets is None else np.asarray(offsets))
     return SkinnedSurface(
-        template=jnp.asarray(body.template, f32), shape_dirs=jnp.asarray(sd, f32),
+        template=jnp.asarray(template, f32), shape_dirs=jnp.asarray(sd, f32),
         head_dirs=jnp.asarray(hd, f32),
-        joint_template=jnp.asarray(reg @ np.asarray(body.template), f32),
+        joint_template=jnp.asarray(reg @ template, f32),
         joint_dirs=jnp.asarray(np.einsum("jv,vck->jck", reg, sd), f32),
         joint_head_dirs=jnp.asarray(np.einsum("jv,vck->jck", reg, hd), f32),
         parents=tuple(body.parents))

@@ -1,0 +1,557 @@
+"""Stage 2 (paper Sec. 4, objective 6): per-frame alignments, a personalised shape, the texture.
+
+From stage 1's shape and poses, at resolution 1 only, alternate for ``rounds`` rounds:
+
+1. **Alignments** T^t, one free mesh per frame (the model's topology, camera frame), each
+   minimising λ_S E_S (Geman–McClure point-to-plane distances of the frame's points to the
+   alignment's visible surface, correspondences recomputed between solves) + λ_cpl E_cpl
+   (edge vectors of T^t against the posed model M(S, θ^t); edges the camera does not see are
+   held stiffer, so the hidden side follows the model) + λ_U E_U (ratio-of-Gaussians
+   photometric term against the colour frame, textured with the current U; coarse to fine in
+   image space, one scale per round) + a weak pull of each vertex towards the model. The
+   frames are independent problems, solved together under ``vmap`` by matrix-free
+   Levenberg–Marquardt.
+2. **Poses** θ^t: the posed model refitted to its alignment (visible vertices) with the pose
+   prior and joint limits.
+3. **Shape** S = S(β) + O: a free per-vertex offset field O (V,3), solved by linear least
+   squares from all alignments "unposed" through the skinning of their frames (seen vertices
+   weigh more) with a smoothness term over mesh edges (E_sh; the paper penalises differences of
+   adjacent triangles' deformation gradients, here the membrane energy of O over edges).
+4. **Texture** U: blended from all frames on the alignments (:mod:`texture_map`).
+
+Camera frame as in stage 1 (depth camera, x right, y down, z forward, metres): posed model
+vertices are ``MODEL_TO_CAMERA @ pose_vertices(...) + trans``. The colour camera is reached by
+the rig's ``rotation``/``translation_m``.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from delta_core.geometry.camera import StereoRig
+from delta_core.geometry.cloud import FrameCloud
+from delta_core.geometry.uv_atlas import uv_atlas
+from delta_core.model import (
+    DeltaModel,
+    joint_limit_residuals,
+    pose_prior_residuals,
+    pose_vertices,
+    rest_vertices,
+)
+from delta_core.model.body import global_transforms, rest_joints
+from delta_core.model.rotation import axis_angle_to_matrix
+from delta_core.objectives.coupling import coupling_residuals, mesh_edges
+from delta_core.objectives.photometric import (
+    Camera,
+    PhotometricFrame,
+    downsample,
+    photometric_residuals,
+    rasterise,
+    ratio_of_gaussians,
+)
+from delta_core.objectives.robust import geman_mcclure_residual
+from delta_core.objectives.surface import (
+    MODEL_TO_CAMERA,
+    posed_samples,
+    skinned_surface,
+    surface_samples,
+)
+from delta_core.solvers import LeastSquaresSettings, least_squares
+from delta_core.stages.correspondence import PinholeGrid, match, pad, visible_faces
+from delta_core.stages.texture_map import TextureMap, TextureSettings, blend_texture
+from delta_core.synth.render import from_srgb8
+
+Progress = Callable[[float, str], None]
+
+
+@dataclass(frozen=True)
+class Stage2Settings:
+    """Weights (as residual scales, metres unless noted) and sizes of stage 2."""
+
+    rounds: int = 2
+    #: colour-image downsampling of E_U per round (coarse to fine in image space); 0 = no E_U
+    image_scales: tuple[int, ...] = (4, 2)
+    correspondence_rounds: int = 2
+    lm_iterations: int = 4
+    cg_iterations: int = 40
+    n_points: int = 5000           # data points per frame
+    sigma_m: float = 0.01          # Geman–McClure scale of E_S
+    noise_m: float = 0.002         # E_S residuals are divided by this
+    coupling_m: float = 0.002      # E_cpl edge residual scale, edges the depth camera sees
+    hidden_coupling_m: float = 0.0005   # ... edges it does not see
+    anchor_m: float = 0.03         # weak pull of every alignment vertex towards the model
+    photometric_weight: float = 1.0     # λ_U per 10,000 compared pixels
+    max_match_m: float = 0.1
+    pose_noise_m: float = 0.005    # pose refit: vertex residuals divided by this
+    pose_points: int = 3000        # vertices used in the pose refit
+    pose_weight: float = 1.0
+    limit_weight: float = 1000.0
+    pose_iterations: int = 8
+    shape_smoothness: float = 30.0  # λ_sh relative to one seen vertex in one frame
+    shape_hidden_weight: float = 0.02   # weight of a vertex no depth pixel saw, per frame
+    shape_cg_iterations: int = 300
+    frozen_joints: tuple[str, ...] = ()
+    texture: TextureSettings = field(default_factory=TextureSettings)
+    seed: int = 0
+
+
+@dataclass(frozen=True)
+class Stage2Frame:
+    """One frame's input: ``cloud`` (depth-camera points), ``color (Hc,Wc,3)`` uint8 sRGB."""
+
+    cloud: FrameCloud
+    color: np.ndarray
+
+
+@dataclass(frozen=True)
+class Stage2Result:
+    """``offsets (V,3)`` the personalised shape beyond β (rest pose, model frame, metres);
+    per frame ``theta (T,J,3)``, ``trans (T,3)``, ``joints (T,J,3)`` (camera frame),
+    ``alignments (T,V,3)`` (camera frame); ``texture`` the final blended map and
+    ``initial_texture`` the one blended on stage 1's posed model; ``stats`` per-frame and
+    per-round figures; ``timings`` seconds."""
+
+    offsets: np.ndarray
+    theta: np.ndarray
+    trans: np.ndarray
+    joints: np.ndarray
+    alignments: np.ndarray
+    texture: TextureMap
+    initial_texture: TextureMap
+    stats: dict
+    timings: dict[str, float]
+
+
+# --- posing -------------------------------------------------------------------------------
+
+def posed_model(model: DeltaModel, beta, beta_head, offsets, theta, trans) -> jax.Array:
+    """Camera-frame vertices (T,V,3) of the fine model with shape (β, β_head, offsets) in the
+    poses ``theta (T,J,3)``, ``trans (T,3)``."""
+    body = model.fine
+    rest = rest_vertices(body, jnp.asarray(beta), jnp.asarray(beta_head), jnp.asarray(offsets))
+    cam = jnp.asarray(MODEL_TO_CAMERA, rest.dtype)
+
+    def one(th, tr):
+        return pose_vertices(body, rest, th, jnp.zeros(3, rest.dtype))[0] @ cam.T + tr
+
+    return jax.vmap(one)(jnp.asarray(theta), jnp.asarray(trans))
+
+
+def skinning_transforms(model: DeltaModel, rest: jax.Array, theta: jax.Array
+                        ) -> tuple[jax.Array, jax.Array]:
+    """Per-vertex blended rotation (V,3,3) and translation (V,3) of linear blend skinning in
+    the model frame: posed vertex = ``rot @ rest + trans`` (joints regressed from ``rest``)."""
+    body = model.fine
+    joints = rest_joints(body, rest)
+    g_rot, g_pos = global_transforms(body.parents, axis_angle_to_matrix(theta), joints)
+    g_trans = g_pos - jnp.einsum("jab,jb->ja", g_rot, joints)
+    w = body.skin_weights
+    return jnp.einsum("vj,jab->vab", w, g_rot), w @ g_trans
+
+
+# --- alignments ---------------------------------------------------------------------------
+
+@jax.tree_util.register_dataclass
+@dataclass(frozen=True)
+class AlignmentData:
+    """One frame's fixed inputs of the alignment solve: ``model (V,3)`` the posed model;
+    data correspondences ``vertex_ids (N,3)``, ``bary (N,3)``, ``normals (N,3)``,
+    ``targets (N,3)``, ``weights (N,)``; ``edge_scale (E,)`` 1/coupling scale per edge;
+    ``colour`` the photometric frame (or None) and the weight of its residuals."""
+
+    model: jax.Array
+    vertex_ids: jax.Array
+    bary: jax.Array
+    normals: jax.Array
+    targets: jax.Array
+    weights: jax.Array
+    edge_scale: jax.Array
+    colour: PhotometricFrame | None
+    photometric_scale: jax.Array
+
+
+@jax.tree_util.register_dataclass
+@dataclass(frozen=True)
+class SharedData:
+    """Inputs of the alignment solve common to all frames: the depth-to-colour ``rotation
+    (3,3)`` and ``translation (3,)``, the current ``texture (T,T,3)`` linear RGB."""
+
+    rotation: jax.Array
+    translation: jax.Array
+    texture: jax.Array
+
+
+def alignment_residuals(vertices: jax.Array, d: AlignmentData, shared: SharedData,
+                        edges: jax.Array, faces: jax.Array, uv_corners: jax.Array,
+                        s: Stage2Settings) -> jax.Array:
+    """All residuals of one frame's alignment ``vertices (V,3)`` (camera frame)."""
+    pts = jnp.einsum("nk,nkc->nc", d.bary, vertices[d.vertex_ids])
+    r = jnp.sum(d.normals * (d.targets - pts), -1)
+    data = geman_mcclure_residual(r, s.sigma_m) * d.weights / s.noise_m
+    cpl = coupling_residuals(vertices, d.model, edges, d.edge_scale)
+    anchor = (vertices - d.model).reshape(-1) / s.anchor_m
+    parts = [data, cpl, anchor]
+    if d.colour is not None:
+        in_colour = vertices @ shared.rotation.T + shared.translation
+        parts.append(photometric_residuals(in_colour, faces, uv_corners, shared.texture,
+                                           d.colour)
+                     * d.photometric_scale)
+    return jnp.concatenate(parts)
+
+
+def make_alignment_solver(faces: np.ndarray, edges: np.ndarray, uv_corners: np.ndarray,
+                          s: Stage2Settings):
+    """``solve(vertices (T,V,3), data (batched AlignmentData), shared) -> (T,V,3)``, jitted,
+    vmapped over frames."""
+    faces_j, edges_j = jnp.asarray(faces), jnp.asarray(edges)
+    uv_j = jnp.asarray(uv_corners, jnp.float32)
+    lm = LeastSquaresSettings(max_iter=s.lm_iterations, tol=1e-6, matrix_free=True,
+                              cg_iterations=s.cg_iterations)
+
+    def one(v, d, shared):
+        return least_squares(
+            lambda x, a: alignment_residuals(x, a[0], a[1], edges_j, faces_j, uv_j, s),
+            v, (d, shared), settings=lm).params
+
+    return jax.jit(jax.vmap(one, in_axes=(0, 0, None)))
+
+
+def _edge_scales(faces: np.ndarray, edges: np.ndarray, seen_faces: np.ndarray,
+                 s: Stage2Settings) -> np.ndarray:
+    """1/coupling scale per edge: ``coupling_m`` for edges of seen triangles, else stiffer."""
+    seen_v = np.zeros(faces.max() + 1, bool)
+    seen_v[np.unique(faces[seen_faces])] = True
+    seen = seen_v[edges[:, 0]] & seen_v[edges[:, 1]]
+    return np.where(seen, 1.0 / s.coupling_m, 1.0 / s.hidden_coupling_m).astype(np.float32)
+
+
+def _photometric_frame(vertices_colour: np.ndarray, faces: np.ndarray, image: np.ndarray,
+                       background: np.ndarray, rig: StereoRig, scale: int,
+                       max_pixels: int | None) -> PhotometricFrame:
+    obs = downsample(from_srgb8(image), scale).astype(np.float32)
+    bg = downsample(from_srgb8(background), scale).astype(np.float32)
+    c = rig.color
+    camera = Camera(*(jnp.float32(x) for x in (c.fx, c.fy, c.cx, c.cy))).scaled(scale)
+    h, w = obs.shape[:2]
+    raster = rasterise(vertices_colour, faces, camera, h, w, max_pixels)
+    mask = np.zeros((h, w), np.float32)
+    ok = np.asarray(raster.valid) > 0
+    mask[np.asarray(raster.rows)[ok], np.asarray(raster.cols)[ok]] = 1.0
+    return PhotometricFrame(ratio_of_gaussians(jnp.asarray(obs)), jnp.asarray(bg),
+                            jnp.asarray(mask), raster, camera)
+
+
+def to_colour(vertices: np.ndarray, rig: StereoRig) -> np.ndarray:
+    """Depth-camera points (...,3) -> colour-camera points (...,3) float32."""
+    return (np.asarray(vertices, np.float64) @ np.asarray(rig.rotation).T
+            + rig.translation_m).astype(np.float32)
+
+
+# --- poses ----------------------------------------------------------------------------------
+
+def make_pose_solver(model: DeltaModel, free: np.ndarray, s: Stage2Settings):
+    """``solve(theta_free (T,Jf,3), trans (T,3), samples, targets (T,N,3), weights (T,N),
+    surface) -> (theta_free, trans)``: the posed model fitted to alignment vertices."""
+    n_joints = len(model.joint_names)
+    prior = model.pose_prior
+    cam = jnp.asarray(MODEL_TO_CAMERA, jnp.float32)
+    free_j = jnp.asarray(free)
+    lm = LeastSquaresSettings(max_iter=s.pose_iterations, tol=1e-6)
+
+    def full(theta_free):
+        return jnp.zeros((n_joints, 3), theta_free.dtype).at[free_j].set(theta_free)
+
+    def residuals(p, a):
+        surf, smp, beta, beta_head, tgt, w = a
+        theta = full(p["theta"])
+        pts, _ = posed_samples(surf, smp, beta, beta_head, theta, p["trans"], cam)
+        fit = ((tgt - pts) * w[:, None]).reshape(-1) / s.pose_noise_m
+        return jnp.concatenate([fit, pose_prior_residuals(prior, theta) * np.sqrt(s.pose_weight),
+                                joint_limit_residuals(prior, theta) * np.sqrt(s.limit_weight)])
+
+    def one(theta_free, trans, smp, tgt, w, surf, beta, beta_head):
+        p = least_squares(residuals, {"theta": theta_free, "trans": trans},
+                          (surf, smp, beta, beta_head, tgt, w), settings=lm).params
+        return p["theta"], p["trans"]
+
+    return jax.jit(jax.vmap(one, in_axes=(0, 0, 0, 0, 0, None, None, None)))
+
+
+# --- shape ------------------------------------------------------------------------------------
+
+def solve_offsets(rot: jax.Array, residual: jax.Array, confidence: jax.Array, edges: jax.Array,
+                  smoothness: float, iterations: int) -> jax.Array:
+    """Offsets O (V,3) minimising ``Σ_t Σ_v c_v^t |rot_v^t O_v − residual_v^t|²
+    + smoothness · Σ_(i,j)∈edges |O_i − O_j|² + 1e-6 |O|²``.
+
+    rot (T,V,3,3) per-frame skinning rotations (model to camera), residual (T,V,3) what the
+    alignments ask of the offsets in each frame, confidence (T,V), edges (E,2). Conjugate
+    gradients on the normal equations with a block-Jacobi preconditioner."""
+    n = rot.shape[1]
+    block = jnp.einsum("tv,tvab,tvac->vbc", confidence, rot, rot) + 1e-6 * jnp.eye(3)
+    rhs = jnp.einsum("tv,tvab,tva->vb", confidence, rot, residual)
+    i, j = edges[:, 0], edges[:, 1]
+    degree = jnp.zeros(n).at[i].add(1.0).at[j].add(1.0)
+
+    def matvec(o):
+        diff = o[i] - o[j]
+        lap = jnp.zeros_like(o).at[i].add(diff).at[j].add(-diff)
+        return jnp.einsum("vab,vb->va", block, o) + smoothness * lap
+
+    pre = jnp.linalg.inv(block + smoothness * degree[:, None, None] * jnp.eye(3))
+    o, _ = jax.scipy.sparse.linalg.cg(matvec, rhs, maxiter=iterations,
+                                      M=lambda x: jnp.einsum("vab,vb->va", pre, x))
+    return o
+
+
+# --- the stage ----------------------------------------------------------------------------------
+
+def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta: np.ndarray,
+               trans: np.ndarray, frames: Sequence[Stage2Frame], background_color: np.ndarray,
+               rig: StereoRig, grid: PinholeGrid, settings: Stage2Settings = Stage2Settings(),
+               progress: Progress | None = None) -> Stage2Result:
+    """Refine stage 1's fit (``beta (K,)``, ``beta_head (Kh,)``, per frame ``theta (T,J,3)``,
+    ``trans (T,3)`` camera frame) on ``frames`` (their clouds and colour images);
+    ``background_color (Hc,Wc,3)`` uint8 is the colour background shot, ``grid`` the depth
+    camera's visibility rays."""
+    s = settings
+    t_start = time.perf_counter()
+    timings: dict[str, float] = {}
+    rng = np.random.default_rng(s.seed)
+    body = model.fine
+    faces = np.asarray(body.faces)
+    edges = mesh_edges(faces)
+    uv_corners = np.asarray(model.uvs)[np.asarray(model.uv_faces)]
+    atlas = uv_atlas(np.asarray(model.uvs), np.asarray(model.uv_faces), s.texture.size)
+    names = model.joint_names
+    free = np.array([j for j, n in enumerate(names) if n not in s.frozen_joints], np.int32)
+    n_frames = len(frames)
+    offsets = np.zeros(np.asarray(body.template).shape, np.float32)
+    theta_stage1 = np.asarray(theta, np.float32)
+    trans_stage1 = np.asarray(trans, np.float32)
+    theta, trans = theta_stage1.copy(), trans_stage1.copy()
+    beta_j, head_j = jnp.asarray(beta, jnp.float32), jnp.asarray(beta_head, jnp.float32)
+    colour_intr = rig.color
+
+    def say(f: float, msg: str) -> None:
+        if progress:
+            progress(f, msg)
+
+    model_verts = np.asarray(posed_model(model, beta, beta_head, offsets, theta, trans))
+    t0 = time.perf_counter()
+    initial_texture = blend_texture(atlas, faces, ((to_colour(v, rig), f.color)
+                                                   for v, f in zip(model_verts, frames,
+                                                                   strict=True)),
+                                    colour_intr, s.texture)
+    timings["texture_s"] = time.perf_counter() - t0
+    texture = initial_texture
+    alignments = model_verts.copy()
+    align_solve = make_alignment_solver(faces, edges, uv_corners, s)
+    pose_solve = make_pose_solver(model, free, s)
+    rounds_stats = []
+    steps = s.rounds * (s.correspondence_rounds + 2)
+    step = 0
+    for rnd in range(s.rounds):
+        scale = s.image_scales[min(rnd, len(s.image_scales) - 1)] if s.image_scales else 0
+        # the texture at about the image's sampling (a texel ~1 mm, a full pixel ~2 mm)
+        tex_lin = jnp.asarray(downsample(from_srgb8(texture.srgb), max(2 * scale, 1)),
+                              jnp.float32)
+        shared = SharedData(jnp.asarray(rig.rotation, jnp.float32),
+                            jnp.asarray(rig.translation_m, jnp.float32), tex_lin)
+        t0 = time.perf_counter()
+        for _ in range(s.correspondence_rounds):
+            data = []
+            colour = []
+            for t, fr in enumerate(frames):
+                seen = visible_faces(alignments[t], faces, grid)
+                pts = fr.cloud.points
+                if len(pts) > s.n_points:
+                    pts = pts[np.sort(rng.choice(len(pts), s.n_points, replace=False))]
+                c = pad(match(pts, alignments[t], faces, grid, face_ids=seen,
+                              max_distance=s.max_match_m), s.n_points, rng)
+                data.append((model_verts[t], c, _edge_scales(faces, edges, seen, s)))
+            if scale:
+                cams = [to_colour(a, rig) for a in alignments]
+                max_px = _max_pixels(cams, faces, rig, scale)
+                colour = [_photometric_frame(cams[t], faces, fr.color, background_color, rig,
+                                             scale, max_px) for t, fr in enumerate(frames)]
+            batch = _batch(data, colour, s)
+            alignments = np.asarray(align_solve(jnp.asarray(alignments), batch, shared))
+            step += 1
+            say(step / steps, f"round {rnd + 1}: alignments")
+        timings[f"alignments_round{rnd + 1}_s"] = time.perf_counter() - t0
+        # poses
+        t0 = time.perf_counter()
+        theta, trans = _refit_poses(model, pose_solve, free, beta_j, head_j, offsets, theta,
+                                    trans, alignments, faces, grid, s, rng)
+        step += 1
+        say(step / steps, f"round {rnd + 1}: poses")
+        timings[f"poses_round{rnd + 1}_s"] = time.perf_counter() - t0
+        # shape
+        t0 = time.perf_counter()
+        offsets = _refit_shape(model, beta_j, head_j, offsets, theta, trans, alignments,
+                               faces, edges, grid, s)
+        model_verts = np.asarray(posed_model(model, beta, beta_head, offsets, theta, trans))
+        timings[f"shape_round{rnd + 1}_s"] = time.perf_counter() - t0
+        # texture
+        t0 = time.perf_counter()
+        texture = blend_texture(atlas, faces, ((to_colour(a, rig), f.color)
+                                               for a, f in zip(alignments, frames, strict=True)),
+                                colour_intr, s.texture)
+        timings[f"texture_round{rnd + 1}_s"] = time.perf_counter() - t0
+        step += 1
+        say(step / steps, f"round {rnd + 1}: shape and texture")
+        dev = np.linalg.norm(alignments - model_verts, axis=-1)
+        rounds_stats.append({"round": rnd + 1, "image_scale": scale,
+                             "alignment_to_model_mm_mean": float(dev.mean() * 1000),
+                             "alignment_to_model_mm_p95": float(np.percentile(dev, 95) * 1000),
+                             "offset_mm_mean": float(np.linalg.norm(offsets, axis=1).mean()
+                                                     * 1000)})
+    joints = _camera_joints(model, beta, beta_head, offsets, theta, trans)
+    timings["fit_s"] = time.perf_counter() - t_start
+    t0 = time.perf_counter()
+    images = [f.color for f in frames]
+    stage1_verts = np.asarray(posed_model(model, beta, beta_head, np.zeros_like(offsets),
+                                          theta_stage1, trans_stage1))
+    stats = {"rounds": rounds_stats, "photometric_error": {
+        "stage1_model_stage1_texture": photometric_error(
+            stage1_verts, faces, uv_corners, initial_texture.srgb, images, background_color,
+            rig),
+        "alignments_final_texture": photometric_error(
+            alignments, faces, uv_corners, texture.srgb, images, background_color, rig),
+        "model_final_texture": photometric_error(
+            model_verts, faces, uv_corners, texture.srgb, images, background_color, rig)}}
+    fits = []
+    for t, fr in enumerate(frames):
+        c = match(fr.cloud.points, alignments[t], faces, grid, max_distance=s.max_match_m)
+        used = c.weights > 0
+        fits.append({"residual_mm": float(c.distances[used].mean() * 1000) if used.any()
+                     else float("nan"), "inlier_ratio": float((used & (c.distances < 0.01))
+                                                              .mean())})
+    stats["fits"] = fits
+    timings["evaluation_s"] = time.perf_counter() - t0
+    timings["total_s"] = time.perf_counter() - t_start
+    timings["fit_per_frame_s"] = timings["fit_s"] / max(n_frames, 1)
+    return Stage2Result(offsets.astype(np.float32), theta, trans, joints,
+                        alignments.astype(np.float32), texture, initial_texture, stats,
+                        timings)
+
+
+def photometric_error(vertices: Sequence[np.ndarray], faces: np.ndarray,
+                      uv_corners: np.ndarray, texture_srgb: np.ndarray,
+                      images: Sequence[np.ndarray], background: np.ndarray, rig: StereoRig,
+                      scale: int = 2) -> float:
+    """Mean over frames and over the body's pixels of ``|Γ(I) − Γ(Ĩ)|`` (per channel), the
+    rendered textured surface ``vertices`` (depth-camera frame, one (V,3) per frame) against
+    the colour frames, at 1/``scale`` resolution."""
+    from delta_core.objectives.photometric import render
+
+    tex = jnp.asarray(downsample(from_srgb8(texture_srgb), max(2 * scale, 1)), jnp.float32)
+    errors = []
+    for v, img in zip(vertices, images, strict=True):
+        f = _photometric_frame(to_colour(v, rig), faces, img, background, rig, scale, None)
+        shown = render(jnp.asarray(to_colour(v, rig)), jnp.asarray(faces),
+                       jnp.asarray(uv_corners, jnp.float32), tex, f.raster, f.camera,
+                       f.background)
+        diff = jnp.abs(f.observed_rog - ratio_of_gaussians(shown)) * f.mask[..., None]
+        errors.append(float(diff.sum() / (3 * jnp.maximum(f.mask.sum(), 1))))
+    return float(np.mean(errors))
+
+
+def _max_pixels(cams: Sequence[np.ndarray], faces: np.ndarray, rig: StereoRig,
+                scale: int) -> int:
+    """A padding size for the rasters of all frames: the largest coverage, rounded up."""
+    c = rig.color
+    w, h = rig.color_size[0] // scale, rig.color_size[1] // scale
+    cam = Camera(*(jnp.float32(x) for x in (c.fx, c.fy, c.cx, c.cy))).scaled(scale)
+    n = max(int(np.asarray(rasterise(v, faces, cam, h, w).valid).sum()) for v in cams)
+    return int(np.ceil(max(n, 1) * 1.2 / 1024) * 1024)
+
+
+def _batch(data, colour, s: Stage2Settings) -> AlignmentData:
+    """Stack per-frame inputs into one batched :class:`AlignmentData`."""
+    stack = {
+        "model": np.stack([m for m, _, _ in data]),
+        "vertex_ids": np.stack([c.vertex_ids for _, c, _ in data]),
+        "bary": np.stack([c.bary for _, c, _ in data]),
+        "normals": np.stack([c.normals for _, c, _ in data]),
+        "targets": np.stack([c.targets for _, c, _ in data]),
+        "weights": np.stack([c.weights for _, c, _ in data]),
+        "edge_scale": np.stack([e for _, _, e in data]),
+    }
+    t = len(data)
+    frames = jax.tree_util.tree_map(lambda *a: jnp.stack(a), *colour) if colour else None
+    px = 10_000.0 if not colour else float(np.mean([np.asarray(c.mask).sum() for c in colour]))
+    scale = np.sqrt(s.photometric_weight * 10_000.0 / max(px, 1.0))
+    return AlignmentData(**{k: jnp.asarray(v) for k, v in stack.items()}, colour=frames,
+                         photometric_scale=jnp.full((t,), scale, jnp.float32))
+
+
+def _seen_vertices(vertices: np.ndarray, faces: np.ndarray, grid: PinholeGrid) -> np.ndarray:
+    seen = np.zeros(len(vertices), bool)
+    seen[np.unique(faces[visible_faces(vertices, faces, grid)])] = True
+    return seen
+
+
+def _refit_poses(model, pose_solve, free, beta_j, head_j, offsets, theta, trans, alignments,
+                 faces, grid, s, rng):
+    """θ^t, trans^t of the posed model fitted to the seen vertices of each alignment."""
+    body = model.fine
+    surf = skinned_surface(body, beta_j.shape[0], head_j.shape[0], offsets)
+    weights = np.asarray(body.skin_weights)
+    smp, tgt, w = [], [], []
+    for t in range(len(alignments)):
+        seen = np.flatnonzero(_seen_vertices(alignments[t], faces, grid))
+        ids = np.sort(rng.choice(seen, min(s.pose_points, len(seen)), replace=False))
+        ids = np.concatenate([ids, np.zeros(s.pose_points - len(ids), np.int64)])
+        ww = np.zeros(s.pose_points, np.float32)
+        ww[: min(s.pose_points, len(seen))] = 1.0
+        one_hot = np.zeros((s.pose_points, 3), np.float32)
+        one_hot[:, 0] = 1.0
+        smp.append(surface_samples(surf, weights, np.repeat(ids[:, None], 3, 1), one_hot))
+        tgt.append(alignments[t][ids])
+        w.append(ww)
+    samples = jax.tree_util.tree_map(lambda *a: jnp.stack(a), *smp)
+    th, tr = pose_solve(jnp.asarray(theta[:, free]), jnp.asarray(trans), samples,
+                        jnp.asarray(np.stack(tgt)), jnp.asarray(np.stack(w)), surf, beta_j,
+                        head_j)
+    theta = theta.copy()
+    theta[:, free] = np.asarray(th)
+    return theta, np.asarray(tr)
+
+
+def _refit_shape(model, beta_j, head_j, offsets, theta, trans, alignments, faces, edges, grid,
+                 s) -> np.ndarray:
+    """The offsets O that best explain all alignments through each frame's skinning."""
+    body = model.fine
+    rest = rest_vertices(body, beta_j, head_j, jnp.asarray(offsets))
+    base = rest_vertices(body, beta_j, head_j)
+    cam = jnp.asarray(MODEL_TO_CAMERA, jnp.float32)
+    rots, resid, conf = [], [], []
+    for t in range(len(alignments)):
+        rot, tr = skinning_transforms(model, rest, jnp.asarray(theta[t]))
+        rot_c = jnp.einsum("ab,vbc->vac", cam, rot)
+        target = jnp.asarray(alignments[t]) - jnp.asarray(trans[t]) - tr @ cam.T
+        rots.append(rot_c)
+        resid.append(target - jnp.einsum("vab,vb->va", rot_c, base))
+        c = np.where(_seen_vertices(alignments[t], faces, grid), 1.0, s.shape_hidden_weight)
+        conf.append(c.astype(np.float32))
+    o = solve_offsets(jnp.stack(rots), jnp.stack(resid), jnp.asarray(np.stack(conf)),
+                      jnp.asarray(edges), s.shape_smoothness * len(alignments),
+                      s.shape_cg_iterations)
+    return np.asarray(o, np.float32)
+
+
+def _camera_joints(model, beta, beta_head, offsets, theta, trans) -> np.ndarray:
+    body = model.fine
+    rest = rest_vertices(body, jnp.asarray(beta), jnp.asarray(beta_head), jnp.asarray(offsets))
+    cam = jnp.asarray(MODEL_TO_CAMERA, jnp.float32)
+    joints = jax.vmap(lambda th: pose_vertices(body, rest, th, jnp.zeros(3))[1])(
+        jnp.asarray(theta))
+    return np.asarray(joints @ cam.T) + trans[:, None, :]

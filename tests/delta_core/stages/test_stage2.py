@@ -1,0 +1,112 @@
+"""Stage 2 on a recording made by the project's own generator, started from a perturbed
+version of the true pose (stage 1's job is tested elsewhere)."""
+
+from __future__ import annotations
+
+import json
+
+import jax.numpy as jnp
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from delta_core.objectives.surface import MODEL_TO_CAMERA
+from delta_core.stages.correspondence import PinholeGrid
+from delta_core.stages.stage2 import Stage2Settings, posed_model, solve_offsets
+from delta_core.stages.texture_map import TextureSettings
+
+GRID = PinholeGrid.from_intrinsics(365.5, 365.5, 255.5, 211.5, 512, 424)
+
+
+@pytest.mark.unit
+def test_offsets_are_recovered_by_unposing_rotated_frames():
+    rng = np.random.default_rng(0)
+    n = 50
+    edges = jnp.asarray(np.c_[np.arange(n - 1), np.arange(1, n)])
+    truth = np.cumsum(rng.normal(0, 0.001, (n, 3)), axis=0)  # a smooth field along a chain
+    rots = Rotation.random(4, random_state=1).as_matrix()
+    rot = jnp.asarray(np.repeat(rots[:, None], n, 1), jnp.float32)
+    resid = jnp.einsum("tvab,vb->tva", rot, jnp.asarray(truth, jnp.float32))
+    conf = jnp.ones((4, n))
+    got = np.asarray(solve_offsets(rot, resid, conf, edges, 1e-4, 200))
+    assert np.abs(got - truth).max() < 1e-4
+    # a vertex no frame saw takes the smooth interpolation of its neighbours
+    conf = conf.at[:, 20].set(0.0)
+    got = np.asarray(solve_offsets(rot, resid, conf, edges, 1e-3, 400))
+    np.testing.assert_allclose(got[20], 0.5 * (truth[19] + truth[21]), atol=2e-4)
+
+
+def _stage1_like(model, truth: dict, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """The true pose of frame k in stage 1's convention (camera = MODEL_TO_CAMERA · posed +
+    trans), from the generator's (camera = R · pose_vertices(θ, t) + t_c)."""
+    from delta_core.model import rest_joints, rest_vertices
+
+    f = truth["frames"][k]
+    r_cm = np.asarray(truth["camera_from_model"]["rotation"])
+    t_cm = np.asarray(truth["camera_from_model"]["translation_m"])
+    theta = np.asarray(f["theta"], np.float64).copy()
+    q = MODEL_TO_CAMERA.T @ r_cm
+    theta[0] = (Rotation.from_matrix(q) * Rotation.from_rotvec(theta[0])).as_rotvec()
+    rest = rest_vertices(model.fine, jnp.asarray(truth["beta"], jnp.float32),
+                         jnp.asarray(truth["beta_head"], jnp.float32))
+    j0 = np.asarray(rest_joints(model.fine, rest))[0]
+    trans = r_cm @ np.asarray(f["trans"]) + t_cm - MODEL_TO_CAMERA @ (j0 - q @ j0)
+    return theta.astype(np.float32), trans.astype(np.float32)
+
+
+@pytest.fixture(scope="module")
+def detailed_static(female_model, tmp_path_factory):
+    """Four frames of a body with personal detail beyond the PCA space, turning."""
+    from delta_core.synth.generate import SynthSpec, generate
+
+    spec = SynthSpec(motion="static8", frames=4, sex="female", seed=5, color_size=(480, 270),
+                     texture_size=512)
+    return generate(tmp_path_factory.mktemp("stage2") / "rec", spec, female_model)
+
+
+@pytest.mark.slow
+def test_alignments_fit_the_data_better_and_the_texture_gets_consistent(female_model,
+                                                                         detailed_static):
+    from delta_core.geometry.background import background_model
+    from delta_core.geometry.cloud import frame_cloud
+    from delta_core.io.recording import open_recording
+    from delta_core.stages.correspondence import match
+    from delta_core.stages.stage2 import Stage2Frame, run_stage2
+
+    truth = json.loads((detailed_static / "ground_truth" / "subject.json").read_text())
+    with open_recording(detailed_static) as rec:
+        rig = rec.manifest.rig
+        bg = background_model(rec.background_depth_m(), rig.depth)
+        frames = [Stage2Frame(frame_cloud(rec.depth_m(i), None, bg, rig, max_points=4000,
+                                          seed=i), rec.color(i)) for i in range(4)]
+        background_color = rec.background_color()
+    poses = [_stage1_like(female_model, truth, k) for k in range(4)]
+    theta = np.stack([p[0] for p in poses])
+    trans = np.stack([p[1] for p in poses])
+    # check the conversion: the true posed model lies on the data
+    beta = np.asarray(truth["beta"], np.float32)
+    beta_head = np.asarray(truth["beta_head"], np.float32)
+    faces = np.asarray(female_model.fine.faces)
+    true_verts = np.asarray(posed_model(female_model, beta, beta_head, np.zeros((len(
+        female_model.fine.template), 3), np.float32), theta, trans))
+    d = match(frames[0].cloud.points, true_verts[0], faces, GRID).distances
+    assert np.median(d) < 0.004
+    # start 1.5 cm off and with the mean shape's first components only
+    trans_off = trans + np.array([0.015, -0.01, 0.0], np.float32)
+    beta_off = beta.copy()
+    beta_off[5:] = 0.0
+    settings = Stage2Settings(rounds=2, image_scales=(2, 1), n_points=3000,
+                              correspondence_rounds=2, pose_points=1500,
+                              texture=TextureSettings(size=512))
+    result = run_stage2(female_model, beta_off, beta_head, theta, trans_off, frames,
+                        background_color, rig, GRID, settings)
+    start = [np.median(match(f.cloud.points, v, faces, GRID).distances)
+             for f, v in zip(frames, np.asarray(posed_model(
+                 female_model, beta_off, beta_head, np.zeros_like(result.offsets), theta,
+                 trans_off)), strict=True)]
+    end = [fit["residual_mm"] / 1000 for fit in result.stats["fits"]]
+    assert max(end) < 0.5 * min(start), (start, end)
+    assert np.abs(result.trans - trans).max() < 0.008
+    pe = result.stats["photometric_error"]
+    assert pe["alignments_final_texture"] < pe["stage1_model_stage1_texture"]
+    assert np.isfinite(result.offsets).all() and np.abs(result.offsets).max() < 0.05
