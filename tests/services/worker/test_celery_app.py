@@ -21,3 +21,11 @@ def test_redis_broker_gets_the_visibility_timeout(tmp_path):
     assert celery.conf.broker_transport_options == {"visibility_timeout": 42}
     local = create_celery(ServiceSettings(data_dir=tmp_path))
     assert "visibility_timeout" not in (local.conf.broker_transport_options or {})
+
+
+def test_beat_sends_the_retention_task_to_the_export_queue(tmp_path):
+    celery = create_celery(ServiceSettings(data_dir=tmp_path, retention_interval_s=600))
+    entry = celery.conf.beat_schedule["retention"]
+    assert entry["task"] == "delta.retention" and entry["schedule"] == 600.0
+    assert entry["options"]["queue"] == "export"
+    assert celery.conf.task_routes["delta.retention"] == {"queue": "export"}

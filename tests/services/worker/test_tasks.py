@@ -65,3 +65,16 @@ def test_missing_pipeline_fails_the_job_with_a_clear_message(ctx):
     job = _job(ctx)
     assert job.state == "failed" and job.stages["stage1"]["state"] == "failed"
     assert "pipeline is not available" in job.error
+
+
+def test_retention_task_deletes_what_is_due_now(ctx):
+    from datetime import timedelta
+
+    from services.models import utcnow
+
+    with transaction(ctx.db) as db:
+        db.get(Tenant, "t1").recording_retention_days = 1
+        db.get(ScanSession, "s1").created_at = utcnow() - timedelta(days=2)
+        db.get(Job, "j1").state = "succeeded"
+    assert tasks.retention() == {"recordings": ["s1"], "avatars": [], "objects": 1}
+    assert not ctx.store.exists("sessions/s1/recording.tar")
