@@ -34,3 +34,13 @@ def test_failed_write_leaves_no_object(tmp_path):
     with pytest.raises(OSError):
         store.put_file("x/y.bin", Broken())
     assert list(store.list("")) == []
+
+
+def test_prefixes_are_folders_and_single_objects_can_go(tmp_path):
+    store = LocalStore(tmp_path)
+    for key in ("tenants/a/x.bin", "tenants/ab/y.bin", "tenants/a/sub/z.bin"):
+        store.put_file(key, io.BytesIO(b"1"))
+    assert list(store.list("tenants/a")) == ["tenants/a/sub/z.bin", "tenants/a/x.bin"]
+    assert store.delete_prefix("tenants/a") == 2
+    assert list(store.list("")) == ["tenants/ab/y.bin"] and not (tmp_path / "tenants/a").exists()
+    assert store.delete("tenants/ab/y.bin") and not store.delete("tenants/ab/y.bin")
