@@ -1,5 +1,6 @@
-# Delta on one host: gateway (API and dashboard), CPU worker, Redis broker, SeaweedFS object
-# storage (S3 API), PostgreSQL job database; a GPU worker with `--profile gpu`.
+# Delta on one host: gateway (API and dashboard), CPU worker, beat (periodic retention), Redis
+# broker, SeaweedFS object storage (S3 API), PostgreSQL job database; a GPU worker with
+# `--profile gpu`.
 #
 #   cp .env.example .env    # then set DELTA_SECRET_KEY, DELTA_S3_ACCESS_KEY,
 #                           # DELTA_S3_SECRET_KEY and POSTGRES_PASSWORD there
@@ -92,6 +93,12 @@ services:
     volumes: [jax-cache-gpu:/data/jax-cache]
     stop_grace_period: 30s
     healthcheck: *worker-healthcheck
+
+  # exactly one: Celery beat sends the periodic retention task (DELTA_RETENTION_INTERVAL_S);
+  # no health check: it has no endpoint, and a beat that dies ends its container
+  beat:
+    <<: *delta
+    command: ["delta", "beat"]
 
   redis:
     image: redis:7.4.2-alpine

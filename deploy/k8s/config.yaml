@@ -17,8 +17,12 @@ data:
   # the endpoint of SeaweedFS, MinIO, ...; remove the line for AWS S3
   DELTA_S3_ENDPOINT_URL: https://s3.example.org
   DELTA_S3_REGION: us-east-1
+  # server-side encryption of stored objects: none, AES256 (SSE-S3) or aws:kms
+  DELTA_S3_SSE: none
   # longer than the longest stage (DELTA_STAGE_TIME_LIMIT_S)
   DELTA_VISIBILITY_TIMEOUT_S: "7200"
+  # how often beat sends the retention task (retention periods are per tenant)
+  DELTA_RETENTION_INTERVAL_S: "3600"
 ---
 apiVersion: v1
 kind: ConfigMap

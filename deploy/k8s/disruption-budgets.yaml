@@ -44,3 +44,12 @@ spec:
   maxUnavailable: 1
   selector:
     matchLabels: {app.kubernetes.io/name: delta-worker-export}
+---
+apiVersion: policy/v1
+kind: PodDisruptionBudget
+metadata:
+  name: delta-beat
+spec:
+  maxUnavailable: 1
+  selector:
+    matchLabels: {app.kubernetes.io/name: delta-beat}

@@ -233,3 +233,53 @@ spec:
         - name: work
           # a stage's recording and work files
           emptyDir: {sizeLimit: 20Gi}
+---
+# Celery beat: sends the periodic retention task (DELTA_RETENTION_INTERVAL_S) to the export
+# queue. Exactly one may run: one replica, replaced by Recreate (never two at once).
+apiVersion: apps/v1
+kind: Deployment
+metadata:
+  name: delta-beat
+  labels: {app.kubernetes.io/name: delta-beat, app.kubernetes.io/component: beat}
+spec:
+  replicas: 1
+  strategy: {type: Recreate}
+  selector:
+    matchLabels: {app.kubernetes.io/name: delta-beat}
+  template:
+    metadata:
+      labels: {app.kubernetes.io/name: delta-beat, app.kubernetes.io/component: beat}
+    spec:
+      securityContext:
+        runAsNonRoot: true
+        runAsUser: 10001
+        runAsGroup: 10001
+        fsGroup: 10001
+        seccompProfile: {type: RuntimeDefault}
+      containers:
+        - name: beat
+          image: delta:cpu
+          imagePullPolicy: IfNotPresent
+          command: ["delta", "beat"]
+          envFrom:
+            - configMapRef: {name: delta-config}
+            - configMapRef: {name: delta-worker-config}
+            - secretRef: {name: delta-secrets}
+          env:
+            # its schedule file, on a writable volume (beat needs no body-model files)
+            - {name: DELTA_DATA_DIR, value: /var/lib/delta-beat}
+          resources:
+            requests: {cpu: 50m, memory: 256Mi}
+            limits: {memory: 512Mi}
+          securityContext:
+            allowPrivilegeEscalation: false
+            readOnlyRootFilesystem: true
+            capabilities: {drop: [ALL]}
+          volumeMounts:
+            - {name: state, mountPath: /var/lib/delta-beat}
+            - {name: tmp, mountPath: /tmp}
+      volumes:
+        - name: state
+          emptyDir: {}
+        - name: tmp
+          emptyDir: {}

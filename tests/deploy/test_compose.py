@@ -12,7 +12,7 @@ from tests.deploy.conftest import COMPOSE_SECRETS, compose, load_settings, setti
 
 pytestmark = pytest.mark.unit
 
-DELTA_SERVICES = ("gateway", "worker", "worker-gpu")
+DELTA_SERVICES = ("gateway", "worker", "worker-gpu", "beat")
 
 
 def test_compose_config_accepts_the_file_with_and_without_the_gpu_profile(tmp_path):
@@ -20,7 +20,7 @@ def test_compose_config_accepts_the_file_with_and_without_the_gpu_profile(tmp_pa
         out = compose(*profile, "config", "--quiet", env_file=COMPOSE_SECRETS, tmp=tmp_path)
         assert out.returncode == 0, out.stderr
     names = compose("config", "--services", env_file=COMPOSE_SECRETS, tmp=tmp_path)
-    assert set(names.stdout.split()) == {"gateway", "worker", "redis", "seaweedfs",
+    assert set(names.stdout.split()) == {"gateway", "worker", "beat", "redis", "seaweedfs",
                                          "s3-bucket", "postgres"}
 
 
@@ -80,7 +80,7 @@ def test_gateway_health_check_asks_both_probes_on_its_port(compose_config, probe
 
 def test_long_running_services_have_health_checks_and_only_named_volumes(compose_config):
     for name, service in compose_config["services"].items():
-        if name != "s3-bucket":
+        if name not in ("s3-bucket", "beat"):  # a one-shot job; beat has no endpoint
             assert "healthcheck" in service, f"{name} has no health check"
         for volume in service.get("volumes", []):
             assert volume["type"] == "volume", f"{name} mounts a {volume['type']}"

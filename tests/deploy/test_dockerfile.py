@@ -62,3 +62,18 @@ def test_image_locks_pin_what_the_tests_run_and_the_gpu_lock_has_jax_cuda():
     assert "jax-cuda12-plugin" not in _pins(REPO / "deploy" / "requirements-image.lock")
     for arg in re.findall(r"^ARG LOCK=(\S+)", DOCKERFILE.read_text(), re.M):
         assert (REPO / arg).is_file()
+
+
+def test_the_installed_package_carries_every_data_file_the_code_reads():
+    """The image installs the wheel, not the source tree: package-data must cover the
+    dashboard build and the core's data files."""
+    import tomllib
+
+    patterns = tomllib.loads((REPO / "pyproject.toml").read_text())["tool"]["setuptools"][
+        "package-data"]
+    for package, folder in (("services", "api/dashboard"), ("delta_core", "data")):
+        root = REPO / package
+        wanted = {p for p in (root / folder).rglob("*") if p.is_file() and p.suffix != ".py"
+                  and "__pycache__" not in p.parts}
+        covered = {p for pattern in patterns[package] for p in root.glob(pattern)}
+        assert wanted and wanted <= covered, sorted(map(str, wanted - covered))

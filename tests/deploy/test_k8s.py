@@ -112,7 +112,10 @@ def test_one_config_map_per_settings_class_and_each_pod_s_settings_load(k8s, mon
             if key.startswith("DELTA_"):
                 assert key[6:].lower() in cls.model_fields, f"{name}: {key} is not a setting"
         settings = load_settings(cls, env, monkeypatch)
-        assert settings.env == "production" and str(settings.data_dir) == "/data"
+        assert settings.env == "production"
+        # the image's data folder, except for beat, which keeps only its schedule
+        assert str(settings.data_dir) == ("/var/lib/delta-beat" if name == "delta-beat"
+                                          else "/data")
 
 
 def test_one_worker_deployment_scaled_object_and_budget_per_queue(k8s):
@@ -133,6 +136,9 @@ def test_one_worker_deployment_scaled_object_and_budget_per_queue(k8s):
         selector = budgets[name]["spec"]["selector"]["matchLabels"]
         assert selector.items() <= labels.items()
     assert sorted(by_queue) == sorted(QUEUES)
+    assert set(budgets) == set(deployments)
+    assert deployments["delta-beat"]["spec"]["replicas"] == 1
+    assert deployments["delta-beat"]["spec"]["strategy"] == {"type": "Recreate"}
     assert budgets["delta-gateway"]["spec"]["minAvailable"] == 1
     assert deployments["delta-gateway"]["spec"]["replicas"] > 1
 
@@ -178,8 +184,8 @@ def test_limits_agree_with_the_settings(k8s):
     config = {k: v for d in _of(k8s, "ConfigMap").values() for k, v in d["data"].items()}
     stage_limit = int(config["DELTA_STAGE_TIME_LIMIT_S"])
     assert int(config["DELTA_VISIBILITY_TIMEOUT_S"]) > stage_limit
-    for name, deployment in _of(k8s, "Deployment").items():
-        if name != "delta-gateway":  # a worker finishes its stage before it stops
+    for deployment in _of(k8s, "Deployment").values():
+        if _container(deployment)["command"][1] == "worker":  # it finishes its stage first
             assert deployment["spec"]["template"]["spec"][
                 "terminationGracePeriodSeconds"] > stage_limit
     body = _of(k8s, "Ingress")["delta-gateway"]["metadata"]["annotations"][

@@ -39,9 +39,10 @@ def test_worker_probe_answers_while_the_worker_runs(compose_config, redis_url, t
     assert check[0] == "CMD"
     command = check[1:]
     for _, doc in k8s_documents():
-        if doc["kind"] == "Deployment" and doc["metadata"]["name"] != "delta-gateway":
+        if doc["kind"] == "Deployment":
             (container,) = doc["spec"]["template"]["spec"]["containers"]
-            assert container["livenessProbe"]["exec"]["command"] == command
+            if container["command"] == ["delta", "worker"]:
+                assert container["livenessProbe"]["exec"]["command"] == command
     env = {k: v for k, v in os.environ.items() if not k.startswith("DELTA_")}
     env.update(DELTA_ENV="test", DELTA_SECRET_KEY="probe-test-secret",
                DELTA_DATA_DIR=str(tmp_path / "data"), DELTA_BROKER_URL=redis_url,
