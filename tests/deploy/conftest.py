@@ -21,24 +21,39 @@ COMPOSE_SECRETS = {"DELTA_SECRET_KEY": "compose-test-secret", "DELTA_S3_ACCESS_K
                    "DELTA_S3_SECRET_KEY": "sk", "POSTGRES_PASSWORD": "pg-test"}
 
 
-def compose(*args: str, env_file: dict[str, str] | None = None,
-            tmp: Path) -> subprocess.CompletedProcess:
-    """``docker-compose [--env-file] -f docker-compose.yml ARGS`` with a bare environment."""
+def compose(*args: str, env_file: dict[str, str] | None = None, tmp: Path,
+            project: Path | None = None) -> subprocess.CompletedProcess:
+    """``docker-compose -f docker-compose.yml ARGS`` with a bare environment: variables from
+    ``env_file`` (written to ``tmp``) or from ``project``/.env, the project directory."""
     cmd = [str(BIN / "docker-compose"), "-f", str(REPO / "docker-compose.yml")]
     if env_file is not None:
         path = tmp / "compose.env"
         path.write_text("".join(f"{k}={v}\n" for k, v in env_file.items()))
         cmd += ["--env-file", str(path)]
+    if project is not None:
+        cmd += ["--project-directory", str(project)]
     env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "HOME": str(tmp)}
     return subprocess.run([*cmd, *args], capture_output=True, text=True, env=env, timeout=60)
 
 
+def dotenv_from_example(folder: Path) -> Path:
+    """``folder/.env`` made as the compose instructions say: .env.example with the variables
+    compose requires filled in."""
+    lines = []
+    for line in (REPO / ".env.example").read_text().splitlines():
+        key = line.lstrip("# ").split("=", 1)[0]
+        lines.append(f"{key}={COMPOSE_SECRETS[key]}" if key in COMPOSE_SECRETS else line)
+    (folder / ".env").write_text("\n".join(lines) + "\n")
+    return folder / ".env"
+
+
 @pytest.fixture(scope="session")
 def compose_config(tmp_path_factory) -> dict:
-    """The compose model after interpolation, with every profile (the GPU worker included)."""
+    """The compose model after interpolation, with every profile (the GPU worker included),
+    for a .env made from .env.example."""
     tmp = tmp_path_factory.mktemp("compose")
-    out = compose("--profile", "gpu", "config", "--format", "json", env_file=COMPOSE_SECRETS,
-                  tmp=tmp)
+    dotenv_from_example(tmp)
+    out = compose("--profile", "gpu", "config", "--format", "json", tmp=tmp, project=tmp)
     assert out.returncode == 0, out.stderr
     return json.loads(out.stdout)
 

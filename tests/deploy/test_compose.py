@@ -6,9 +6,17 @@ from __future__ import annotations
 import json
 
 import pytest
+import yaml
 
 from services.worker.celery_app import QUEUES
-from tests.deploy.conftest import COMPOSE_SECRETS, compose, load_settings, settings_class
+from tests.deploy.conftest import (
+    COMPOSE_SECRETS,
+    REPO,
+    compose,
+    env_file_values,
+    load_settings,
+    settings_class,
+)
 
 pytestmark = pytest.mark.unit
 
@@ -32,20 +40,37 @@ def test_a_missing_secret_is_refused_by_name(tmp_path, missing):
     assert f"required variable {missing} is missing" in out.stderr
 
 
-def test_every_delta_variable_is_a_setting_of_that_service_and_the_settings_load(
+def test_every_delta_variable_compose_sets_is_a_setting_of_that_service(compose_config):
+    own = yaml.safe_load((REPO / "docker-compose.yml").read_text())["services"]
+    for name in DELTA_SERVICES:
+        cls = settings_class(compose_config["services"][name]["command"])
+        for key in own[name]["environment"]:
+            if key.startswith("DELTA_"):
+                assert key[6:].lower() in cls.model_fields, f"{name}: {key} is not a setting"
+
+
+def test_every_delta_variable_of_the_env_file_is_a_setting():
+    from delta_core.settings import CoreSettings
+    from services.api.settings import ApiSettings
+    from services.worker.settings import WorkerSettings
+
+    known = {*CoreSettings.model_fields, *ApiSettings.model_fields, *WorkerSettings.model_fields}
+    for key in env_file_values(REPO / ".env.example"):
+        if key.startswith("DELTA_"):
+            assert key[6:].lower() in known, f".env.example: {key} is not a setting"
+
+
+def test_each_service_s_settings_load_and_compose_s_values_win_over_the_env_file(
         compose_config, monkeypatch):
     for name in DELTA_SERVICES:
         service = compose_config["services"][name]
         env = service["environment"]
-        cls = settings_class(service["command"])
-        for key in env:
-            if key.startswith("DELTA_"):
-                assert key[6:].lower() in cls.model_fields, f"{name}: {key} is not a setting"
-        settings = load_settings(cls, env, monkeypatch)
-        assert settings.env == "production"
+        settings = load_settings(settings_class(service["command"]), env, monkeypatch)
+        assert settings.env == "production" and str(settings.data_dir) == "/data"
         assert settings.database_url.startswith("postgresql+psycopg://delta:pg-test@postgres")
         assert settings.broker_url == "redis://redis:6379/0"
         assert settings.storage_url == "s3://delta"
+        assert env["DELTA_MAX_UPLOAD_MB"] == "2048"  # the rest of .env comes through
 
 
 def test_workers_consume_known_queues_and_together_all_of_them(compose_config):
