@@ -9,6 +9,7 @@ fields of view and the depth-to-colour offset is PrimeSense's nominal 2.5 cm bas
 
 from __future__ import annotations
 
+import hashlib
 import os
 import sysconfig
 import tempfile
@@ -69,9 +70,15 @@ def library_dir(search: list[Path] | None = None) -> str:
             return str(folder)
     for folder in search:
         if (folder / (LIBRARY + ".0")).is_file() and (folder / "OpenNI2" / "Drivers").is_dir():
-            shim = Path(tempfile.mkdtemp(prefix="delta-capture-openni2-"))
-            (shim / LIBRARY).symlink_to(folder / (LIBRARY + ".0"))
-            (shim / "OpenNI2").symlink_to(folder / "OpenNI2")
+            tag = hashlib.sha256(str(folder.resolve()).encode()).hexdigest()[:12]
+            shim = Path(tempfile.gettempdir()) / f"delta-capture-openni2-{os.getuid()}-{tag}"
+            shim.mkdir(mode=0o700, exist_ok=True)
+            for name, target in ((LIBRARY, folder / (LIBRARY + ".0")),
+                                 ("OpenNI2", folder / "OpenNI2")):
+                link = shim / name
+                if not (link.is_symlink() and link.readlink() == target):
+                    link.unlink(missing_ok=True)
+                    link.symlink_to(target)
             return str(shim)
     raise DeviceError(f"the OpenNI2 library is not installed: {INSTALL_HINT}")
 
