@@ -6,6 +6,7 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import secrets
 import shutil
 import signal
 import subprocess
@@ -141,8 +142,10 @@ def seaweedfs(tmp_path: Path) -> Iterator[S3Server]:
             f"-s3.port.lance={free_port()}"]
     for name, port in ports.items():
         args += [f"-{name}.port={port}", f"-{name}.port.grpc={free_port()}"]
+    # a key for server-side encryption (SSE-S3), so that DELTA_S3_SSE=AES256 can be tested
+    sse = {"WEED_S3_SSE_KEY": secrets.token_hex(32)}
     proc = subprocess.Popen(args, stdout=(folder / "weed.log").open("w"),
-                            stderr=subprocess.STDOUT)
+                            stderr=subprocess.STDOUT, env={**os.environ, **sse})
     endpoint = f"http://127.0.0.1:{ports['s3']}"
     client = boto3.client("s3", endpoint_url=endpoint, aws_access_key_id=server.access_key,
                           aws_secret_access_key=server.secret_key, region_name="us-east-1")

@@ -176,7 +176,8 @@ def test_redis_and_s3_end_to_end_with_a_killed_worker(service_env, tmp_path, rec
                               aws_access_key_id=seaweedfs.access_key,
                               aws_secret_access_key=seaweedfs.secret_key)
             listed = s3.list_objects_v2(Bucket=seaweedfs.bucket,
-                                        Prefix=f"delta/jobs/{job_id}/work/")["Contents"]
+                                        Prefix=f"delta/tenants/default/jobs/{job_id}/work/"
+                                        )["Contents"]
             names = sorted(o["Key"].split("/work/", 1)[1] for o in listed)
             assert names == ["avatar/avatar.glb", "avatar/avatar.json", "avatar/poses.json",
                              "stage1.json", "stage1.npz"], names
@@ -224,7 +225,8 @@ def test_upload_cut_at_half_resumes_after_a_gateway_restart(service_env, tmp_pat
         assert int(httpx.head(url, headers=tus_head).headers["upload-offset"]) == len(data)
         session = httpx.get(f"{svc.base}/v1/sessions/{sid}", headers=h).json()
         assert session["state"] == "uploaded" and session["recording_bytes"] == len(data)
-        stored = Path(service_env["DELTA_DATA_DIR"]) / "objects" / "sessions" / sid
+        stored = (Path(service_env["DELTA_DATA_DIR"]) / "objects" / "tenants" / "default"
+                  / "sessions" / sid)
         assert (stored / "recording.tar").read_bytes() == data
     finally:
         svc.stop()
