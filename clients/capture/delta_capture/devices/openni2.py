@@ -62,8 +62,8 @@ def search_dirs(environ: dict[str, str] | None = None) -> list[Path]:
 def library_dir(search: list[Path] | None = None) -> str:
     """A folder holding ``libOpenNI2.so`` with its ``OpenNI2/Drivers`` beside it, as the
     bindings need it, from the folders ``search`` (default :func:`search_dirs`). Debian's
-    runtime package has only ``libOpenNI2.so.0``: then a temporary folder of links to it and
-    its drivers is made."""
+    runtime package has only ``libOpenNI2.so.0``: then a folder of links to it and its
+    drivers is made (and reused) in the temporary folder."""
     search = search_dirs() if search is None else search
     for folder in search:
         if (folder / LIBRARY).is_file():
