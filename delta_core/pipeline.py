@@ -233,6 +233,70 @@ def _stage3(recording_dir: Path, work_dir: Path, sex: str | None,
     return stats
 
 
+def _stage3(recording_dir: Path, work_dir: Path, sex: str | None,
+            progress: Progress | None) -> dict:
+    """P∪ from stage 2's alignments, the shape refined on it and the displacement map."""
+    import resource
+
+    import jax.numpy as jnp
+
+    from delta_core.geometry.background import background_model
+    from delta_core.geometry.cloud import frame_cloud
+    from delta_core.io.model_file import load_model
+    from delta_core.io.recording import open_recording
+    from delta_core.model import rest_vertices
+    from delta_core.stages.correspondence import PinholeGrid
+    from delta_core.stages.stage3 import Stage3Settings, fuse_frame, run_stage3
+
+    started = time.perf_counter()
+    stage2 = json.loads((work_dir / "stage2.json").read_text())
+    with np.load(work_dir / "stage2.npz") as z:
+        s2 = {k: z[k] for k in z.files}
+    model = load_model(stage2["sex"])
+    faces = np.asarray(model.fine.faces)
+    settings = Stage3Settings()
+    reference = np.asarray(rest_vertices(model.fine, jnp.asarray(s2["beta"]),
+                                         jnp.asarray(s2["beta_head"]),
+                                         jnp.asarray(s2["offsets"])))
+    fused = []
+    with open_recording(Path(recording_dir)) as rec:
+        manifest = rec.manifest
+        rig = manifest.rig
+        bg = background_model(rec.background_depth_m(), rig.depth)
+        d, intr = manifest.depth, rig.depth
+        grid = PinholeGrid.from_intrinsics(intr.fx, intr.fy, intr.cx, intr.cy, d.width, d.height)
+        by_index = {f.index: k for k, f in enumerate(manifest.frames)}
+        for n, i in enumerate(s2["frames"]):
+            k = by_index[int(i)]
+            cloud = frame_cloud(rec.depth_m(k), None, bg, rig, seed=k)
+            fused.append(fuse_frame(cloud, s2["alignments"][n], faces, reference, grid,
+                                    settings, n_frames=len(s2["frames"]), seed=k))
+            if progress:
+                progress(0.6 * (n + 1) / len(s2["frames"]), f"frame {n + 1} reposed")
+    fused_points = np.concatenate(fused)
+    del fused
+    fuse_s = time.perf_counter() - started
+    if progress:
+        progress(0.6, f"P∪: {len(fused_points)} points; refining the shape")
+    result = run_stage3(model, s2["beta"], s2["beta_head"], s2["offsets"], fused_points,
+                        settings)
+    np.savez(work_dir / "stage3.npz", **{**s2, "beta": result.shape.beta,
+                                         "beta_head": result.shape.beta_head,
+                                         "offsets": result.shape.offsets,
+                                         "displacement": result.displacement})
+    stats = {
+        "stage": "stage3", "sex": stage2["sex"], "fps": stage2["fps"],
+        "frames": stage2["frames"], "frames_used": len(s2["frames"]),
+        **{k: v for k, v in result.stats.items() if k != "timings"},
+        "mean_residual_mm": result.stats["rounds"][-1]["mean_distance_mm"],
+        "peak_memory_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+        "timings": {"fuse_s": fuse_s, **result.stats["timings"],
+                    "total_s": time.perf_counter() - started},
+    }
+    (work_dir / "stage3.json").write_text(json.dumps(stats, indent=1))
+    return stats
+
+
 def completed_stages(work_dir: Path) -> list[str]:
     return [s for s in STAGES if (work_dir / f"{s}.json").is_file()]
 
