@@ -3,7 +3,10 @@ number of days are deleted. The Celery beat task ``delta.retention`` runs :func:
 with the current time; tests give it any time.
 
 A recording's age counts from its session's creation, an avatar's from its own; a recording
-whose job is still queued or running is kept until the job ends.
+whose job is still queued or running is kept until the job ends. Each run also removes orphans:
+objects under ``tenants/<t>/sessions/<id>/`` or ``tenants/<t>/jobs/<id>/`` whose row is gone
+(what a worker uploaded while its session was being deleted). Rows are always written before
+their objects, so an object without a row is never one still being made.
 """
 
 from __future__ import annotations
@@ -16,15 +19,18 @@ from sqlalchemy.orm import Session
 
 from services.deletion import Store, delete_avatar, delete_recording
 from services.models import FINAL_JOB_STATES, Avatar, Job, ScanSession, Tenant
+from services.tenants import job_prefix, session_prefix
 
 
 @dataclass(frozen=True)
 class RetentionReport:
-    """What one run removed: session ids whose recording went, avatar ids, object count."""
+    """What one run removed: session ids whose recording went, avatar ids, the objects of
+    both, and orphaned objects."""
 
     recordings: list[str] = field(default_factory=list)
     avatars: list[str] = field(default_factory=list)
     objects: int = 0
+    orphans: int = 0
 
 
 def apply_retention(db: Session, store: Store, now: datetime) -> RetentionReport:
@@ -48,4 +54,20 @@ def apply_retention(db: Session, store: Store, now: datetime) -> RetentionReport
                 objects += delete_avatar(db, store, avatar, reason="retention")
                 avatars.append(avatar.id)
     db.flush()
-    return RetentionReport(recordings, avatars, objects)
+    return RetentionReport(recordings, avatars, objects, sweep_orphans(db, store))
+
+
+def sweep_orphans(db: Session, store: Store) -> int:
+    """Delete the folders of sessions and jobs that have no row; returns the objects removed."""
+    folders: set[tuple[str, str, str]] = set()
+    for key in store.list("tenants"):
+        parts = key.split("/")
+        if len(parts) > 4 and parts[2] in ("sessions", "jobs"):
+            folders.add((parts[1], parts[2], parts[3]))
+    removed = 0
+    for tenant, kind, object_id in sorted(folders):
+        if kind == "sessions" and db.get(ScanSession, object_id) is None:
+            removed += store.delete_prefix(session_prefix(tenant, object_id))
+        elif kind == "jobs" and db.get(Job, object_id) is None:
+            removed += store.delete_prefix(job_prefix(tenant, object_id))
+    return removed

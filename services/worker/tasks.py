@@ -236,8 +236,8 @@ def retention() -> dict:
     ctx = context()
     with transaction(ctx.db) as db:
         report = apply_retention(db, ctx.store, utcnow())
-    log.info("retention: %d recording(s) %s and %d avatar(s) %s deleted, %d objects",
-             len(report.recordings), report.recordings, len(report.avatars), report.avatars,
-             report.objects)
+    log.info("retention: %d recording(s) %s and %d avatar(s) %s deleted, %d objects; %d "
+             "orphaned objects", len(report.recordings), report.recordings,
+             len(report.avatars), report.avatars, report.objects, report.orphans)
     return {"recordings": report.recordings, "avatars": report.avatars,
-            "objects": report.objects}
+            "objects": report.objects, "orphans": report.orphans}

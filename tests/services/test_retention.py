@@ -9,7 +9,7 @@ from datetime import UTC, datetime, timedelta
 import pytest
 
 from services.db import init_db, make_engine, session_factory, transaction
-from services.models import Avatar, Job, ScanSession
+from services.models import Avatar, Job, ScanSession, Tenant
 from services.retention import apply_retention
 from services.storage import LocalStore
 from services.tenants import create_tenant, job_work_prefix, session_prefix
@@ -113,3 +113,20 @@ def test_audit_says_the_service_removed_it(world):
     assert total == 3 and all(e.key_id is None and e.detail["reason"] == "retention"
                               for e in events)
     assert {e.action for e in events} == {"recording.delete", "avatar.delete"}
+
+
+def test_orphaned_objects_are_swept(world):
+    factory, store, made = world
+    kept = set(store.list(""))
+    stray = ["tenants/short/jobs/0000000000000000/work/stage1.npz",
+             "tenants/forever/sessions/1111111111111111/recording.tar"]
+    for key in stray:
+        store.put_file(key, io.BytesIO(b"left behind"))
+    with transaction(factory) as db:
+        short = db.get(Tenant, "short")  # nothing is due: only the orphans go
+        short.recording_retention_days = short.avatar_retention_days = None
+        db.get(Tenant, "avatars").avatar_retention_days = None
+    with transaction(factory) as db:
+        report = apply_retention(db, store, NOW)
+    assert report.orphans == 2 and report.objects == 0
+    assert set(store.list("")) == kept

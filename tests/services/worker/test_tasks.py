@@ -76,5 +76,6 @@ def test_retention_task_deletes_what_is_due_now(ctx):
         db.get(Tenant, "t1").recording_retention_days = 1
         db.get(ScanSession, "s1").created_at = utcnow() - timedelta(days=2)
         db.get(Job, "j1").state = "succeeded"
-    assert tasks.retention() == {"recordings": ["s1"], "avatars": [], "objects": 1}
+    assert tasks.retention() == {"recordings": ["s1"], "avatars": [], "objects": 1,
+                                 "orphans": 0}
     assert not ctx.store.exists("sessions/s1/recording.tar")
