@@ -1,0 +1,87 @@
+"""Stage 3 through its work-folder driver, on a synthetic recording whose stage-2 result is
+made from the ground truth with a wrong shape."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import jax.numpy as jnp
+import numpy as np
+import pygltflib
+import pytest
+import trimesh
+
+from delta_core.evaluation import _distances
+from delta_core.model import rest_vertices
+from delta_core.pipeline import export_avatar, run_stage
+from delta_core.stages.displacement import uv_texels
+from delta_core.synth.truth import truth_stage_arrays
+
+
+@pytest.fixture(scope="module")
+def static_recording(female_model, tmp_path_factory) -> Path:
+    """Six A-pose frames, 45° apart, with sensor noise and personal surface detail."""
+    from delta_core.synth.generate import SynthSpec, generate
+
+    spec = SynthSpec(motion="static8", frames=6, sex="female", seed=11, color_size=(96, 54),
+                     texture_size=256)
+    return generate(tmp_path_factory.mktemp("stage3") / "rec", spec, female_model)
+
+
+def truth_work_folder(model, recording: Path, work: Path, beta_error: float) -> dict:
+    """stage1/stage2 files from the true poses and a shape ``beta_error`` off (per component)."""
+    gt = recording / "ground_truth"
+    subject = json.loads((gt / "subject.json").read_text())
+    frames = json.loads((gt / "frames.json").read_text())
+    wrong = np.asarray(subject["beta"]) + beta_error * np.random.default_rng(0).normal(size=20)
+    arrays = truth_stage_arrays(model, {**subject, "beta": wrong.tolist()}, frames)
+    work.mkdir(parents=True)
+    stats = {"sex": model.sex, "fps": 1.0, "frames": len(arrays["frames"])}
+    for stage in ("stage1", "stage2"):
+        (work / f"{stage}.json").write_text(json.dumps({"stage": stage, **stats}))
+    np.savez(work / "stage1.npz", **{k: v for k, v in arrays.items()
+                                     if k not in ("offsets", "alignments")})
+    np.savez(work / "stage2.npz", **arrays)
+    return arrays
+
+
+@pytest.mark.slow
+def test_stage3_refines_the_shape_and_the_avatar_gets_a_normal_map(female_model,
+                                                                  static_recording, tmp_path):
+    work = tmp_path / "work"
+    before = truth_work_folder(female_model, static_recording, work, beta_error=0.4)
+    stats = run_stage("stage3", static_recording, work)
+
+    with np.load(work / "stage3.npz") as z:
+        after = {k: z[k] for k in z.files}
+    assert set(before) | {"displacement"} == set(after)
+    for key in ("theta", "trans", "joints", "frames", "t_ms", "alignments"):
+        assert np.array_equal(after[key], before[key])
+    fine = female_model.fine
+    assert after["offsets"].shape == (fine.template.shape[0], 3)
+
+    # the refined surface is nearer the true one (same frame: the reposed cloud is in it)
+    scan = np.asarray(trimesh.load(static_recording / "ground_truth" / "scan.ply",
+                                   process=False).vertices)
+
+    def error_mm(a: dict) -> float:
+        rest = rest_vertices(fine, jnp.asarray(a["beta"]), jnp.asarray(a["beta_head"]),
+                             jnp.asarray(a["offsets"]))
+        return float(_distances(scan, np.asarray(rest), np.asarray(fine.faces)).mean() * 1e3)
+
+    assert error_mm(after) < 0.75 * error_mm(before), (error_mm(before), error_mm(after))
+
+    d = after["displacement"]
+    inside = uv_texels(np.asarray(female_model.uvs), np.asarray(female_model.uv_faces),
+                       512).inside
+    assert d.shape == (512, 512) and d.dtype == np.float32
+    assert np.isfinite(d[inside]).all() and np.isnan(d).any()
+    assert 0.0 < np.abs(d[inside]).mean() < 0.005 and np.abs(d[inside]).max() <= 0.01
+
+    assert stats["fused_points"] > 20_000 and stats["peak_memory_mb"] > 0
+    assert stats["rounds"][-1]["median_distance_mm"] < stats["rounds"][0]["median_distance_mm"]
+    assert json.loads((work / "stage3.json").read_text())["stage"] == "stage3"
+
+    gltf = pygltflib.GLTF2.load_from_bytes(export_avatar(work, "glb"))
+    assert gltf.materials[0].normalTexture is not None
