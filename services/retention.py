@@ -3,10 +3,10 @@ number of days are deleted. The Celery beat task ``delta.retention`` runs :func:
 with the current time; tests give it any time.
 
 A recording's age counts from its session's creation, an avatar's from its own; a recording
-whose job is still queued or running is kept until the job ends. Each run also removes orphans:
-objects under ``tenants/<t>/sessions/<id>/`` or ``tenants/<t>/jobs/<id>/`` whose row is gone
-(what a worker uploaded while its session was being deleted). Rows are always written before
-their objects, so an object without a row is never one still being made.
+whose job is still queued or running is kept until the job ends. The task also removes orphans
+(:func:`sweep_orphans`): objects under ``tenants/<t>/sessions/<id>/`` or
+``tenants/<t>/jobs/<id>/`` whose row is gone (what a worker uploaded while its session was
+being deleted).
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from datetime import datetime, timedelta
 
 from sqlalchemy import select
-from sqlalchemy.orm import Session
+from sqlalchemy.orm import Session, sessionmaker
 
 from services.deletion import Store, delete_avatar, delete_recording
 from services.models import FINAL_JOB_STATES, Avatar, Job, ScanSession, Tenant
@@ -25,12 +25,11 @@ from services.tenants import job_prefix, session_prefix
 @dataclass(frozen=True)
 class RetentionReport:
     """What one run removed: session ids whose recording went, avatar ids, the objects of
-    both, and orphaned objects."""
+    both."""
 
     recordings: list[str] = field(default_factory=list)
     avatars: list[str] = field(default_factory=list)
     objects: int = 0
-    orphans: int = 0
 
 
 def apply_retention(db: Session, store: Store, now: datetime) -> RetentionReport:
@@ -54,20 +53,24 @@ def apply_retention(db: Session, store: Store, now: datetime) -> RetentionReport
                 objects += delete_avatar(db, store, avatar, reason="retention")
                 avatars.append(avatar.id)
     db.flush()
-    return RetentionReport(recordings, avatars, objects, sweep_orphans(db, store))
+    return RetentionReport(recordings, avatars, objects)
 
 
-def sweep_orphans(db: Session, store: Store) -> int:
-    """Delete the folders of sessions and jobs that have no row; returns the objects removed."""
+def sweep_orphans(factory: sessionmaker[Session], store: Store) -> int:
+    """Delete the folders of sessions and jobs that have no row; returns the objects removed.
+
+    Rows are committed before their objects are written, and the rows are read in a database
+    session begun after the listing, so a folder still being made is never taken for one."""
     folders: set[tuple[str, str, str]] = set()
     for key in store.list("tenants"):
         parts = key.split("/")
         if len(parts) > 4 and parts[2] in ("sessions", "jobs"):
             folders.add((parts[1], parts[2], parts[3]))
     removed = 0
-    for tenant, kind, object_id in sorted(folders):
-        if kind == "sessions" and db.get(ScanSession, object_id) is None:
-            removed += store.delete_prefix(session_prefix(tenant, object_id))
-        elif kind == "jobs" and db.get(Job, object_id) is None:
-            removed += store.delete_prefix(job_prefix(tenant, object_id))
+    with factory() as db:
+        orphans = [(tenant, kind, object_id) for tenant, kind, object_id in sorted(folders)
+                   if db.get(ScanSession if kind == "sessions" else Job, object_id) is None]
+    for tenant, kind, object_id in orphans:
+        prefix = session_prefix if kind == "sessions" else job_prefix
+        removed += store.delete_prefix(prefix(tenant, object_id))
     return removed

@@ -160,11 +160,13 @@ def _retention(args: argparse.Namespace) -> int:
     from delta_core.cli.keys import job_db
     from services.db import transaction
     from services.models import utcnow
-    from services.retention import apply_retention
+    from services.retention import apply_retention, sweep_orphans
 
     _, store = _storage()
-    with transaction(job_db()) as db:
+    factory = job_db()
+    with transaction(factory) as db:
         report = apply_retention(db, store, utcnow())
+    orphans = sweep_orphans(factory, store)
     print(f"retention: {len(report.recordings)} recording(s), {len(report.avatars)} avatar(s), "
-          f"{report.objects} stored object(s) deleted")
+          f"{report.objects} stored object(s) deleted; {orphans} orphaned object(s)")
     return 0

@@ -231,13 +231,14 @@ export = _stage_task("export")
 def retention() -> dict:
     """Delete what is past each tenant's retention now (run by Celery beat, see
     ``services.worker.celery_app``); logs and returns what it removed."""
-    from services.retention import apply_retention
+    from services.retention import apply_retention, sweep_orphans
 
     ctx = context()
     with transaction(ctx.db) as db:
         report = apply_retention(db, ctx.store, utcnow())
+    orphans = sweep_orphans(ctx.db, ctx.store)
     log.info("retention: %d recording(s) %s and %d avatar(s) %s deleted, %d objects; %d "
              "orphaned objects", len(report.recordings), report.recordings,
-             len(report.avatars), report.avatars, report.objects, report.orphans)
+             len(report.avatars), report.avatars, report.objects, orphans)
     return {"recordings": report.recordings, "avatars": report.avatars,
-            "objects": report.objects, "orphans": report.orphans}
+            "objects": report.objects, "orphans": orphans}

@@ -9,8 +9,8 @@ from datetime import UTC, datetime, timedelta
 import pytest
 
 from services.db import init_db, make_engine, session_factory, transaction
-from services.models import Avatar, Job, ScanSession, Tenant
-from services.retention import apply_retention
+from services.models import Avatar, Job, ScanSession
+from services.retention import apply_retention, sweep_orphans
 from services.storage import LocalStore
 from services.tenants import create_tenant, job_work_prefix, session_prefix
 
@@ -122,11 +122,5 @@ def test_orphaned_objects_are_swept(world):
              "tenants/forever/sessions/1111111111111111/recording.tar"]
     for key in stray:
         store.put_file(key, io.BytesIO(b"left behind"))
-    with transaction(factory) as db:
-        short = db.get(Tenant, "short")  # nothing is due: only the orphans go
-        short.recording_retention_days = short.avatar_retention_days = None
-        db.get(Tenant, "avatars").avatar_retention_days = None
-    with transaction(factory) as db:
-        report = apply_retention(db, store, NOW)
-    assert report.orphans == 2 and report.objects == 0
+    assert sweep_orphans(factory, store) == 2
     assert set(store.list("")) == kept
