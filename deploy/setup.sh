@@ -49,15 +49,18 @@ if [ "$(cat .venv/.delta-lock 2>/dev/null)" != "$lock_sum" ]; then
   echo "$lock_sum" > .venv/.delta-lock
 fi
 
-# --- test tools: the Khronos glTF-Validator (npm), run by the export tests ----
+# --- test tools (npm): the Khronos glTF-Validator, run by the export tests, and the
+# dashboard's build tools (web/), with which a test checks the committed build is current ----
 if [ "$MODE" = test ]; then
-  gv=tools/gltf-validator; gv_sum=$(sha256sum "$gv/package-lock.json" | cut -c1-16)
-  if ! command -v npm >/dev/null; then
-    say "npm not found: the glTF-Validator tests will skip (install nodejs and npm to run them)"
-  elif [ "$(cat "$gv/node_modules/.delta-lock" 2>/dev/null)" != "$gv_sum" ]; then
-    say "installing the glTF-Validator (npm ci in $gv)"
-    (cd "$gv" && npm ci --no-audit --no-fund --silent) && echo "$gv_sum" > "$gv/node_modules/.delta-lock"
-  fi
+  for npm_dir in tools/gltf-validator web; do
+    gv_sum=$(sha256sum "$npm_dir/package-lock.json" | cut -c1-16)
+    if ! command -v npm >/dev/null; then
+      say "npm not found: the tests that need $npm_dir will skip (install nodejs and npm to run them)"
+    elif [ "$(cat "$npm_dir/node_modules/.delta-lock" 2>/dev/null)" != "$gv_sum" ]; then
+      say "installing $npm_dir (npm ci)"
+      (cd "$npm_dir" && npm ci --no-audit --no-fund --silent) && echo "$gv_sum" > "$npm_dir/node_modules/.delta-lock"
+    fi
+  done
 fi
 
 # --- data: body-model assets and model files --------------------------------
