@@ -53,12 +53,12 @@ fi
 # dashboard's build tools (web/), with which a test checks the committed build is current ----
 if [ "$MODE" = test ]; then
   for npm_dir in tools/gltf-validator web; do
-    gv_sum=$(sha256sum "$npm_dir/package-lock.json" | cut -c1-16)
+    npm_sum=$(sha256sum "$npm_dir/package-lock.json" | cut -c1-16)
     if ! command -v npm >/dev/null; then
       say "npm not found: the tests that need $npm_dir will skip (install nodejs and npm to run them)"
-    elif [ "$(cat "$npm_dir/node_modules/.delta-lock" 2>/dev/null)" != "$gv_sum" ]; then
+    elif [ "$(cat "$npm_dir/node_modules/.delta-lock" 2>/dev/null)" != "$npm_sum" ]; then
       say "installing $npm_dir (npm ci)"
-      (cd "$npm_dir" && npm ci --no-audit --no-fund --silent) && echo "$gv_sum" > "$npm_dir/node_modules/.delta-lock"
+      (cd "$npm_dir" && npm ci --no-audit --no-fund --silent) && echo "$npm_sum" > "$npm_dir/node_modules/.delta-lock"
     fi
   done
 fi
