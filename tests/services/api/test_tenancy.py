@@ -122,6 +122,14 @@ def test_other_tenants_ids_answer_like_missing_ones(tenants, recording_tar):
         assert theirs.status_code == missing.status_code == 404, (method, path, theirs.text)
         if method != "HEAD":
             assert _masked(a, theirs.text) == _masked(guessed, missing.text), (method, path)
+    tus = {"Tus-Resumable": "1.0.0", "Upload-Length": "10"}
+    answers = []
+    for sid in (a["open_session"], guessed["open_session"]):  # a tus upload into their session
+        meta = "session_id " + base64.b64encode(sid.encode()).decode()
+        answers.append(tenants.client.post("/v1/uploads/", headers=tenants.h(
+            "b", **tus, **{"Upload-Metadata": meta})))
+    assert [r.status_code for r in answers] == [404, 404]
+    assert _masked(a, answers[0].text) == _masked(guessed, answers[1].text)
     assert sorted(store.list("")) == objects_before  # nothing was changed or made
     # the owner still sees everything
     assert tenants.client.get(f"/v1/avatars/{a['avatar']}.glb",
