@@ -50,9 +50,10 @@ spec:
             periodSeconds: 10
             timeoutSeconds: 5
             failureThreshold: 3
+          # uploads are checked and avatars exported on demand here: CPU, memory and /tmp
           resources:
-            requests: {cpu: 500m, memory: 1Gi}
-            limits: {memory: 2Gi}
+            requests: {cpu: "1", memory: 2Gi, ephemeral-storage: 4Gi}
+            limits: {memory: 4Gi}
           securityContext:
             allowPrivilegeEscalation: false
             readOnlyRootFilesystem: true
@@ -64,7 +65,8 @@ spec:
         - name: uploads
           persistentVolumeClaim: {claimName: delta-uploads}
         - name: tmp
-          emptyDir: {}
+          # an unpacked recording being checked, an export being made
+          emptyDir: {sizeLimit: 20Gi}
 ---
 apiVersion: v1
 kind: PersistentVolumeClaim
