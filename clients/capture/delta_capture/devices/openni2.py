@@ -10,6 +10,7 @@ fields of view and the depth-to-colour offset is PrimeSense's nominal 2.5 cm bas
 from __future__ import annotations
 
 import hashlib
+import math
 import os
 import sysconfig
 import tempfile
@@ -30,6 +31,9 @@ from delta_capture.frames import (
 LIBRARY = "libOpenNI2.so"
 #: PrimeSense's nominal IR-to-RGB camera offset along x, metres (unregistered streams only).
 NOMINAL_BASELINE_M = -0.025
+#: PrimeSense's nominal fields of view (h, v) in radians, for streams that do not report them.
+NOMINAL_DEPTH_FOV = (math.radians(58.5), math.radians(45.6))
+NOMINAL_COLOR_FOV = (math.radians(62.0), math.radians(48.6))
 #: Streams silent this long mean an unplugged sensor (or the end of an ``.oni`` file).
 FRAME_TIMEOUT_S = 2.0
 PIXEL_FORMAT_DEPTH_1_MM, PIXEL_FORMAT_RGB888 = 100, 200
@@ -140,11 +144,10 @@ class OpenNI2Device:
         self._color.start()
         depth_mode, color_mode = self._depth.get_video_mode(), self._color.get_video_mode()
         unit_m = {100: 0.001, 101: 0.0001}.get(int(depth_mode.pixelFormat), 0.001)
+        depth_fov, color_fov = self._fov(self._depth), self._fov(self._color)
         calibration = openni_calibration(
-            (depth_mode.resolutionX, depth_mode.resolutionY),
-            (self._depth.get_horizontal_fov(), self._depth.get_vertical_fov()),
-            (color_mode.resolutionX, color_mode.resolutionY),
-            (self._color.get_horizontal_fov(), self._color.get_vertical_fov()),
+            (depth_mode.resolutionX, depth_mode.resolutionY), depth_fov or NOMINAL_DEPTH_FOV,
+            (color_mode.resolutionX, color_mode.resolutionY), color_fov or NOMINAL_COLOR_FOV,
             unit_m, registered)
         info = self._dev.get_device_info()
         self.info = DeviceInfo(
@@ -152,7 +155,8 @@ class OpenNI2Device:
             serial=info.uri.decode(errors="replace"), fps=float(depth_mode.fps or 30),
             calibration=calibration,
             extra={"vendor": info.vendor.decode(errors="replace"),
-                   "name": info.name.decode(errors="replace"), "registered": registered})
+                   "name": info.name.decode(errors="replace"), "registered": registered,
+                   "fov": "reported" if depth_fov and color_fov else "nominal"})
         self._is_file = is_file
         self._stream: Iterator[Frame] | None = None
 
@@ -164,6 +168,12 @@ class OpenNI2Device:
         except Exception:  # the bindings raise OpenNIError or plain status errors
             return False
         return True if result is None else result
+
+    @classmethod
+    def _fov(cls, stream) -> tuple[float, float] | None:
+        """The stream's (h, v) field of view in radians; None when it does not say."""
+        fov = cls._try(stream.get_horizontal_fov), cls._try(stream.get_vertical_fov)
+        return fov if all(isinstance(f, float) and f > 0 for f in fov) else None
 
     def _version(self) -> tuple[int, int, int]:
         v = self._openni2.get_version()
@@ -209,6 +219,9 @@ class OpenNI2Device:
         yield from self._frames()
 
     def close(self) -> None:
+        """Stop and destroy the streams, then close the device (OpenNI2 crashes destroying a
+        stream of a closed device)."""
         for stream in (self._depth, self._color):
             self._try(stream.stop)
+            self._try(stream.close)
         self._try(self._dev.close)
