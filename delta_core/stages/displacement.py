@@ -14,48 +14,14 @@ inside the data. Layout: row 0 = v 1, column 0 = u 0, NaN outside (padded) chart
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 import open3d as o3d
 import scipy.sparse as sp
 from scipy.ndimage import distance_transform_edt
 from scipy.sparse.linalg import spsolve
 
+from delta_core.geometry.uv_atlas import UvAtlas, pad_seams
 from delta_core.model import vertex_normals
-
-
-@dataclass(frozen=True)
-class UVTexels:
-    """Where the texel centres of a ``(H, W)`` map fall in a UV layout: ``triangle (H, W)``
-    int64 face index (-1 outside every chart) and ``bary (H, W, 3)`` barycentric weights."""
-
-    triangle: np.ndarray
-    bary: np.ndarray
-
-    @property
-    def inside(self) -> np.ndarray:
-        """(H, W) bool: texels whose centre lies in a chart."""
-        return self.triangle >= 0
-
-
-def uv_texels(uvs: np.ndarray, uv_faces: np.ndarray, size: int) -> UVTexels:
-    """Rasterise the layout ``uvs (Vt, 2)`` (v up) / ``uv_faces (F, 3)`` at ``size²`` texel
-    centres (rays cast onto the flat layout)."""
-    flat = np.concatenate([np.asarray(uvs, np.float32), np.zeros((len(uvs), 1), np.float32)], 1)
-    scene = o3d.t.geometry.RaycastingScene()
-    scene.add_triangles(o3d.core.Tensor(flat), o3d.core.Tensor(np.asarray(uv_faces, np.uint32)))
-    centres = (np.arange(size) + 0.5) / size
-    u, v = np.meshgrid(centres, 1.0 - centres)
-    rays = np.zeros((size * size, 6), np.float32)
-    rays[:, 0], rays[:, 1], rays[:, 2], rays[:, 5] = u.ravel(), v.ravel(), 1.0, -1.0
-    hit = scene.cast_rays(o3d.core.Tensor(rays))
-    prim = hit["primitive_ids"].numpy().astype(np.int64)
-    inside = prim != o3d.t.geometry.RaycastingScene.INVALID_ID
-    w = hit["primitive_uvs"].numpy().astype(np.float64)
-    bary = np.stack([1.0 - w[:, 0] - w[:, 1], w[:, 0], w[:, 1]], axis=1)
-    bary[~inside] = 0.0
-    return UVTexels(np.where(inside, prim, -1).reshape(size, size), bary.reshape(size, size, 3))
 
 
 def normal_offsets(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray
@@ -130,28 +96,28 @@ def fill_charts(values: np.ndarray, inside: np.ndarray, fade: float = 1e-3) -> n
 def pad_charts(values: np.ndarray, inside: np.ndarray, pad: int) -> np.ndarray:
     """``values (H, W)`` with the texels within ``pad`` texels of a chart set to the nearest
     chart texel's value; farther texels NaN."""
-    dist, (rows, cols) = distance_transform_edt(~inside, return_indices=True)
-    out = values[rows, cols]
-    out[dist > pad] = np.nan
+    out = pad_seams(values, inside)
+    out[distance_transform_edt(~inside) > pad] = np.nan
     return out
 
 
 def displacement_map(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray,
-                     uvs: np.ndarray, uv_faces: np.ndarray, texels: UVTexels, *,
+                     uvs: np.ndarray, uv_faces: np.ndarray, atlas: UvAtlas, *,
                      max_distance: float = 0.01, pad: int = 2
                      ) -> tuple[np.ndarray, dict[str, float]]:
     """D (H, W) float32 metres of ``points (N, 3)`` (P∪) over the mesh ``vertices (V, 3)``,
     ``faces (F, 3)`` with the layout ``uvs (Vt, 2)``, ``uv_faces (F, 3)`` rasterised as
-    ``texels`` (see the module docstring), and its statistics (points used, texels measured,
-    median points per measured texel, share of the chart texels measured)."""
-    h, w = texels.triangle.shape
+    ``atlas`` (:func:`delta_core.geometry.uv_atlas.uv_atlas`; see the module docstring), and
+    its statistics (points used, texels measured, median points per measured texel, share of
+    the chart texels measured)."""
+    h = w = atlas.size
     tri, bary, offset, dist = normal_offsets(points, vertices, faces)
     near = dist < max_distance
     uv = np.einsum("nk,nkc->nc", bary[near], np.asarray(uvs, np.float64)[uv_faces[tri[near]]])
     col = np.clip((uv[:, 0] * w).astype(np.int64), 0, w - 1)
     row = np.clip(((1.0 - uv[:, 1]) * h).astype(np.int64), 0, h - 1)
     median, counts = texel_medians(row * w + col, offset[near], h * w)
-    inside = texels.inside
+    inside = atlas.covered
     measured = median.reshape(h, w)
     measured[~inside] = np.nan
     filled = pad_charts(fill_charts(measured, inside), inside, pad)

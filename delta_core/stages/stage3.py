@@ -35,11 +35,12 @@ from scipy.sparse.linalg import splu
 from scipy.spatial import cKDTree
 
 from delta_core.geometry.cloud import FrameCloud
+from delta_core.geometry.uv_atlas import uv_atlas
 from delta_core.model import BodyModel, DeltaModel, rest_vertices
 from delta_core.objectives.coupling import coupling_residuals, mesh_edges
 from delta_core.solvers import LeastSquaresSettings, least_squares
 from delta_core.stages.correspondence import PinholeGrid, match
-from delta_core.stages.displacement import displacement_map, uv_texels
+from delta_core.stages.displacement import displacement_map
 from delta_core.stages.repose import repose
 
 
@@ -231,14 +232,14 @@ def run_stage3(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray,
     rest = np.asarray(rest_vertices(body, jnp.asarray(shape.beta), jnp.asarray(shape.beta_head),
                                     jnp.asarray(shape.offsets)), np.float64)
     uvs, uv_faces = np.asarray(model.uvs), np.asarray(model.uv_faces)
-    texels = uv_texels(uvs, uv_faces, settings.displacement_size)
+    atlas = uv_atlas(uvs, uv_faces, settings.displacement_size)
     disp, disp_stats = displacement_map(fused.astype(np.float64), rest, np.asarray(body.faces),
-                                        uvs, uv_faces, texels,
+                                        uvs, uv_faces, atlas,
                                         max_distance=settings.displacement_max_m)
     stats = {"fused_points": int(len(fused)),
              "sample_points": int(min(settings.sample_size, len(fused))),
              "rounds": list(shape.rounds), "displacement": disp_stats,
-             "displacement_mm": _summary(disp[texels.inside] * 1e3),
+             "displacement_mm": _summary(disp[atlas.covered] * 1e3),
              "timings": {"refine_s": refine_s,
                          "displacement_s": time.perf_counter() - started - refine_s}}
     return Stage3Result(shape, disp, stats)

@@ -1,12 +1,12 @@
 import numpy as np
 import pytest
 
+from delta_core.geometry.uv_atlas import uv_atlas
 from delta_core.stages.displacement import (
     displacement_map,
     fill_charts,
     pad_charts,
     texel_medians,
-    uv_texels,
 )
 
 pytestmark = pytest.mark.unit
@@ -37,8 +37,8 @@ def test_median_along_the_normal_recovers_a_known_bump():
     noise = rng.normal(0, 0.001, len(xy))
     noise[rng.random(len(xy)) < 0.05] = 0.2  # outliers far off the surface: ignored
     points = np.concatenate([xy, (bump(xy) + noise)[:, None]], axis=1)
-    texels = uv_texels(uvs, faces, size)
-    d, stats = displacement_map(points, vertices, faces, uvs, faces, texels)
+    atlas = uv_atlas(uvs, faces, size)
+    d, stats = displacement_map(points, vertices, faces, uvs, faces, atlas)
     assert d.shape == (size, size) and d.dtype == np.float32
     centres = (np.arange(size) + 0.5) / size
     u, v = np.meshgrid(centres, 1.0 - centres)  # row 0 = v 1
@@ -59,23 +59,19 @@ def test_texel_medians_match_numpy():
     assert np.isnan(median[7:]).all() and (counts[7:] == 0).all()
 
 
-def test_layout_rasterisation_and_filling_stay_inside_the_charts():
+def test_filling_and_padding_stay_inside_the_charts():
     uvs = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
-    texels = uv_texels(uvs, np.array([[0, 1, 2]]), 16)
-    centres = (np.arange(16) + 0.5) / 16
-    u, v = np.meshgrid(centres, 1.0 - centres)
-    off_edge = np.abs(u + v - 1.0) > 1e-6  # centres on the hypotenuse may go either way
-    assert np.array_equal(texels.inside[off_edge], (u + v < 1.0)[off_edge])
+    texels = uv_atlas(uvs, np.array([[0, 1, 2]]), 16)
     values = np.full((16, 16), np.nan)
     values[15, 0], values[15, 10] = 1.0, 3.0  # two measured texels of the bottom row
-    filled = fill_charts(values, texels.inside)
-    assert np.isnan(filled[~texels.inside]).all()
-    assert np.isfinite(filled[texels.inside]).all()
+    filled = fill_charts(values, texels.covered)
+    assert np.isnan(filled[~texels.covered]).all()
+    assert np.isfinite(filled[texels.covered]).all()
     row = filled[15, :11]
     assert np.all(np.diff(row) > 0) and 1.0 < row[5] < 3.0  # smooth between them
-    assert np.all(np.abs(filled[texels.inside]) <= 3.0)
-    padded = pad_charts(filled, texels.inside, 1)
-    ring = ~texels.inside & np.isfinite(padded)
-    assert ring.any() and np.isnan(padded[~texels.inside & ~ring]).all()
-    no_data = fill_charts(np.full((16, 16), np.nan), texels.inside)
-    assert np.allclose(no_data[texels.inside], 0.0)
+    assert np.all(np.abs(filled[texels.covered]) <= 3.0)
+    padded = pad_charts(filled, texels.covered, 1)
+    ring = ~texels.covered & np.isfinite(padded)
+    assert ring.any() and np.isnan(padded[~texels.covered & ~ring]).all()
+    no_data = fill_charts(np.full((16, 16), np.nan), texels.covered)
+    assert np.allclose(no_data[texels.covered], 0.0)

@@ -12,10 +12,10 @@ import pygltflib
 import pytest
 import trimesh
 
-from delta_core.evaluation import _distances
+from delta_core.geometry.uv_atlas import uv_atlas
 from delta_core.model import rest_vertices
 from delta_core.pipeline import export_avatar, run_stage
-from delta_core.stages.displacement import uv_texels
+from delta_core.stages.displacement import normal_offsets
 from delta_core.synth.truth import truth_stage_arrays
 
 
@@ -68,13 +68,13 @@ def test_stage3_refines_the_shape_and_the_avatar_gets_a_normal_map(female_model,
     def error_mm(a: dict) -> float:
         rest = rest_vertices(fine, jnp.asarray(a["beta"]), jnp.asarray(a["beta_head"]),
                              jnp.asarray(a["offsets"]))
-        return float(_distances(scan, np.asarray(rest), np.asarray(fine.faces)).mean() * 1e3)
+        return float(normal_offsets(scan, np.asarray(rest), np.asarray(fine.faces))[3].mean() * 1e3)
 
     assert error_mm(after) < 0.75 * error_mm(before), (error_mm(before), error_mm(after))
 
     d = after["displacement"]
-    inside = uv_texels(np.asarray(female_model.uvs), np.asarray(female_model.uv_faces),
-                       512).inside
+    inside = uv_atlas(np.asarray(female_model.uvs), np.asarray(female_model.uv_faces),
+                       512).covered
     assert d.shape == (512, 512) and d.dtype == np.float32
     assert np.isfinite(d[inside]).all() and np.isnan(d).any()
     assert 0.0 < np.abs(d[inside]).mean() < 0.005 and np.abs(d[inside]).max() <= 0.01
