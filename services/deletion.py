@@ -22,7 +22,9 @@ Store = LocalStore | S3Store
 
 
 def _delete_job_objects(store: Store, job: Job) -> int:
-    return store.delete_prefix(job_prefix(job.tenant_id, job.id))
+    """The job's folder, and its work folder as laid out before tenants (``jobs/<id>``)."""
+    return (store.delete_prefix(job_prefix(job.tenant_id, job.id))
+            + store.delete_prefix(f"jobs/{job.id}"))
 
 
 def delete_avatar(db: Session, store: Store, avatar: Avatar, key: ApiKey | None = None,

@@ -3,14 +3,25 @@ store and the database directly: nothing of what was deleted remains, nothing el
 
 from __future__ import annotations
 
+import io
+
 import pytest
 from sqlalchemy import inspect, select, text
 
-from services.models import AuditEvent, Base
-from tests.services.api.test_tenancy import tenants  # noqa: F401 (the fixture)
+from services.db import transaction
+from services.models import AuditEvent, Base, Job, ScanSession
+from tests.services.api.conftest import make_gateway
+from tests.services.api.test_tenancy import Tenants
 
 pytestmark = pytest.mark.unit
 DATA_TABLES = [t.name for t in Base.metadata.sorted_tables if t.name != "audit_events"]
+
+
+@pytest.fixture()
+def tenants(tmp_path):
+    gw = make_gateway(tmp_path)
+    with gw.client:
+        yield Tenants(gw)
 
 
 def _rows(app) -> dict[str, set[tuple]]:
@@ -26,7 +37,7 @@ def _mentions(rows: dict[str, set[tuple]], ids: set[str]) -> list[tuple]:
             if any(str(value) in ids for value in row)]
 
 
-def test_session_delete_removes_everything_of_it_and_nothing_else(tenants, recording_tar):  # noqa: F811
+def test_session_delete_removes_everything_of_it_and_nothing_else(tenants, recording_tar):
     data = recording_tar.read_bytes()
     app, store = tenants.client.app, tenants.client.app.state.storage
     gone = tenants.session_with_avatar("a", data)
@@ -61,7 +72,7 @@ def test_session_delete_removes_everything_of_it_and_nothing_else(tenants, recor
     assert {"session.delete", "avatar.delete", "recording.delete"} <= actions
 
 
-def test_tenant_purge_deletes_only_that_tenant(tenants, recording_tar):  # noqa: F811
+def test_tenant_purge_deletes_only_that_tenant(tenants, recording_tar):
     data = recording_tar.read_bytes()
     app, store = tenants.client.app, tenants.client.app.state.storage
     tenants.session_with_avatar("a", data)
@@ -81,3 +92,22 @@ def test_tenant_purge_deletes_only_that_tenant(tenants, recording_tar):  # noqa:
     assert tenants.client.get("/v1/jobs", headers=tenants.h("a", "read")).status_code == 401
     assert tenants.client.get(f"/v1/avatars/{kept['avatar']}.glb",
                               headers=tenants.h("b", "read")).status_code == 200
+
+
+def test_objects_laid_out_before_tenants_are_deleted_with_their_session(tenants, recording_tar):
+    app, store = tenants.client.app, tenants.client.app.state.storage
+    with transaction(app.state.db) as db:
+        session = ScanSession(tenant_id="a", state="finalised",
+                              recording_key="sessions/old/recording.tar")
+        db.add(session)
+        db.flush()
+        job = Job(tenant_id="a", session_id=session.id, state="failed", stages={})
+        db.add(job)
+        db.flush()
+        sid, job_id = session.id, job.id
+    for key in ("sessions/old/recording.tar", f"jobs/{job_id}/work/stage1.npz"):
+        store.put_file(key, io.BytesIO(b"old"))
+    store.put_file("jobs/other/work/stage1.npz", io.BytesIO(b"not this one"))
+    assert tenants.client.delete(f"/v1/sessions/{sid}", headers=tenants.h("a")).status_code \
+        == 204
+    assert list(store.list("")) == ["jobs/other/work/stage1.npz"]
