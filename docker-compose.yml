@@ -67,8 +67,9 @@ services:
       <<: *delta-env
       DELTA_QUEUES: '["stage1","stage2","stage3","export"]'
     volumes: [jax-cache-cpu:/data/jax-cache]
-    # a stage cut short is delivered again (late acknowledgement): no need to wait for it
-    stop_grace_period: 30s
+    # warm shutdown: the running stage may finish; one cut short is delivered again after
+    # DELTA_VISIBILITY_TIMEOUT_S (late acknowledgement)
+    stop_grace_period: 10m
     healthcheck: *worker-healthcheck
 
   worker-gpu:
@@ -91,7 +92,7 @@ services:
         reservations:
           devices: [{driver: nvidia, count: 1, capabilities: [gpu]}]
     volumes: [jax-cache-gpu:/data/jax-cache]
-    stop_grace_period: 30s
+    stop_grace_period: 10m
     healthcheck: *worker-healthcheck
 
   # exactly one: Celery beat sends the periodic retention task (DELTA_RETENTION_INTERVAL_S);

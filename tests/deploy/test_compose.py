@@ -4,12 +4,15 @@ settings, queues and probes."""
 from __future__ import annotations
 
 import json
+import os
+import subprocess
 
 import pytest
 import yaml
 
 from services.worker.celery_app import QUEUES
 from tests.deploy.conftest import (
+    BIN,
     COMPOSE_SECRETS,
     REPO,
     compose,
@@ -110,3 +113,17 @@ def test_long_running_services_have_health_checks_and_only_named_volumes(compose
         for volume in service.get("volumes", []):
             assert volume["type"] == "volume", f"{name} mounts a {volume['type']}"
             assert volume["source"] in compose_config["volumes"]
+
+
+def test_compose_config_refuses_a_misspelt_key(tmp_path):
+    text = (REPO / "docker-compose.yml").read_text()
+    assert "    healthcheck:\n" in text
+    bad = tmp_path / "docker-compose.yml"
+    bad.write_text(text.replace("    healthcheck:\n", "    healthckeck:\n", 1))
+    dotenv = tmp_path / "compose.env"
+    dotenv.write_text("".join(f"{k}={v}\n" for k, v in COMPOSE_SECRETS.items()))
+    out = subprocess.run([str(BIN / "docker-compose"), "-f", str(bad), "--env-file",
+                          str(dotenv), "config", "--quiet"], capture_output=True, text=True,
+                         env={"PATH": os.environ.get("PATH", ""), "HOME": str(tmp_path)},
+                         timeout=60)
+    assert out.returncode != 0 and "healthckeck" in out.stderr
