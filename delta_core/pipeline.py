@@ -284,6 +284,28 @@ def export_avatar(work_dir: Path, fmt: str = "glb", **options) -> bytes:
     return export(model, avatar, fmt, **options)
 
 
+def alignment_sequence(work_dir: Path) -> bytes:
+    """Stage 2's per-frame alignments (the body with its per-frame soft-tissue motion) as a
+    zip of binary PLY meshes ``frame_<index>.ply``, depth-camera frame, metres."""
+    import io
+    import zipfile
+
+    import trimesh
+
+    from delta_core.io.model_file import load_model
+
+    if not (work_dir / "stage2.npz").is_file():
+        raise FitError(f"{work_dir} holds no stage-2 alignments (run stage 2 first)")
+    stats = json.loads((work_dir / "stage2.json").read_text())
+    faces = np.asarray(load_model(stats["sex"]).fine.faces)
+    buf = io.BytesIO()
+    with np.load(work_dir / "stage2.npz") as z, zipfile.ZipFile(buf, "w") as zf:
+        for index, verts in zip(z["frames"], z["alignments"], strict=True):
+            mesh = trimesh.Trimesh(verts, faces, process=False)
+            zf.writestr(f"frame_{int(index):06d}.ply", mesh.export(file_type="ply"))
+    return buf.getvalue()
+
+
 def poses_document(work_dir: Path) -> dict:
     """``poses.json``: per frame, named and all model joints in depth-camera coordinates (m),
     plus the pose parameters."""

@@ -13,6 +13,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.add_argument("--until", choices=("stage1", "stage2", "stage3"), default="stage1",
                    help="last stage to run (default stage1)")
+    p.add_argument("--alignments", action="store_true",
+                   help="also write stage 2's per-frame meshes as alignments.zip (PLY files)")
     p.add_argument("--sex", choices=("female", "male"),
                    help="body model (default: the recording's subject.sex, else fit both)")
     p.set_defaults(func=_run)
@@ -23,11 +25,13 @@ def _run(args: argparse.Namespace) -> int:
 
     from delta_core.errors import DeltaError
     from delta_core.io.jax_cache import enable_compilation_cache
-    from delta_core.pipeline import STAGES, run_stage, write_outputs
+    from delta_core.pipeline import STAGES, alignment_sequence, run_stage, write_outputs
     from delta_core.settings import CoreSettings
 
     if not args.recording.exists():
         raise DeltaError(f"{args.recording}: no such recording")
+    if args.alignments and STAGES.index(args.until) < STAGES.index("stage2"):
+        raise DeltaError("--alignments needs --until stage2 or later")
     enable_compilation_cache(CoreSettings().jax_cache_dir)
     work = args.out / "work"
     for stage in STAGES[: STAGES.index(args.until) + 1]:
@@ -41,6 +45,10 @@ def _run(args: argparse.Namespace) -> int:
             bar.n = 100
         print(f"{stage}: {stats['frames_used']}/{stats['frames']} frames, mean residual "
               f"{stats['mean_residual_mm']:.1f} mm, {stats['timings']['total_s']:.1f} s")
-    for kind, path in write_outputs(work, args.out).items():
+    paths = write_outputs(work, args.out)
+    if args.alignments:
+        paths["alignments"] = args.out / "alignments.zip"
+        paths["alignments"].write_bytes(alignment_sequence(work))
+    for kind, path in paths.items():
         print(f"{kind}: {path}")
     return 0

@@ -74,16 +74,17 @@ Progress = Callable[[float, str], None]
 class Stage2Settings:
     """Weights (as residual scales, metres unless noted) and sizes of stage 2."""
 
-    rounds: int = 2
-    #: colour-image downsampling of E_U per round (coarse to fine in image space); 0 = no E_U
-    image_scales: tuple[int, ...] = (4, 2)
+    rounds: int = 3
+    #: colour-image downsampling of E_U per round (coarse to fine in image space; 0: no E_U,
+    #: the first round, where the alignments are still far from the data, is geometric only)
+    image_scales: tuple[int, ...] = (0, 4, 2)
     correspondence_rounds: int = 2
-    lm_iterations: int = 4
-    cg_iterations: int = 40
+    lm_iterations: int = 8
+    cg_iterations: int = 120
     n_points: int = 5000           # data points per frame
     sigma_m: float = 0.01          # Geman–McClure scale of E_S
     noise_m: float = 0.002         # E_S residuals are divided by this
-    coupling_m: float = 0.002      # E_cpl edge residual scale, edges the depth camera sees
+    coupling_m: float = 0.003      # E_cpl edge residual scale, edges the depth camera sees
     hidden_coupling_m: float = 0.0005   # ... edges it does not see
     anchor_m: float = 0.03         # weak pull of every alignment vertex towards the model
     photometric_weight: float = 1.0     # λ_U per 10,000 compared pixels
@@ -429,11 +430,14 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
             model_verts, faces, uv_corners, texture.srgb, images, background_color, rig)}}
     fits = []
     for t, fr in enumerate(frames):
-        c = match(fr.cloud.points, alignments[t], faces, grid, max_distance=s.max_match_m)
-        used = c.weights > 0
-        fits.append({"residual_mm": float(c.distances[used].mean() * 1000) if used.any()
-                     else float("nan"), "inlier_ratio": float((used & (c.distances < 0.01))
-                                                              .mean())})
+        fit = {}
+        for name, verts in (("", alignments[t]), ("stage1_", stage1_verts[t])):
+            c = match(fr.cloud.points, verts, faces, grid, max_distance=s.max_match_m)
+            d = c.distances[c.weights > 0] * 1000
+            fit |= {f"{name}residual_mm": float(d.mean()) if len(d) else float("nan"),
+                    f"{name}residual_median_mm": float(np.median(d)) if len(d) else float("nan"),
+                    f"{name}inlier_ratio": float((d < 10).sum() / max(len(c.weights), 1))}
+        fits.append(fit)
     stats["fits"] = fits
     timings["evaluation_s"] = time.perf_counter() - t0
     timings["total_s"] = time.perf_counter() - t_start

@@ -10,10 +10,10 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from delta_core.objectives.surface import MODEL_TO_CAMERA
 from delta_core.stages.correspondence import PinholeGrid
 from delta_core.stages.stage2 import Stage2Settings, posed_model, solve_offsets
 from delta_core.stages.texture_map import TextureSettings
+from delta_core.synth.truth import stage_poses
 
 GRID = PinholeGrid.from_intrinsics(365.5, 365.5, 255.5, 211.5, 512, 424)
 
@@ -34,24 +34,6 @@ def test_offsets_are_recovered_by_unposing_rotated_frames():
     conf = conf.at[:, 20].set(0.0)
     got = np.asarray(solve_offsets(rot, resid, conf, edges, 1e-3, 400))
     np.testing.assert_allclose(got[20], 0.5 * (truth[19] + truth[21]), atol=2e-4)
-
-
-def _stage1_like(model, truth: dict, k: int) -> tuple[np.ndarray, np.ndarray]:
-    """The true pose of frame k in stage 1's convention (camera = MODEL_TO_CAMERA · posed +
-    trans), from the generator's (camera = R · pose_vertices(θ, t) + t_c)."""
-    from delta_core.model import rest_joints, rest_vertices
-
-    f = truth["frames"][k]
-    r_cm = np.asarray(truth["camera_from_model"]["rotation"])
-    t_cm = np.asarray(truth["camera_from_model"]["translation_m"])
-    theta = np.asarray(f["theta"], np.float64).copy()
-    q = MODEL_TO_CAMERA.T @ r_cm
-    theta[0] = (Rotation.from_matrix(q) * Rotation.from_rotvec(theta[0])).as_rotvec()
-    rest = rest_vertices(model.fine, jnp.asarray(truth["beta"], jnp.float32),
-                         jnp.asarray(truth["beta_head"], jnp.float32))
-    j0 = np.asarray(rest_joints(model.fine, rest))[0]
-    trans = r_cm @ np.asarray(f["trans"]) + t_cm - MODEL_TO_CAMERA @ (j0 - q @ j0)
-    return theta.astype(np.float32), trans.astype(np.float32)
 
 
 @pytest.fixture(scope="module")
@@ -80,9 +62,7 @@ def test_alignments_fit_the_data_better_and_the_texture_gets_consistent(female_m
         frames = [Stage2Frame(frame_cloud(rec.depth_m(i), None, bg, rig, max_points=4000,
                                           seed=i), rec.color(i)) for i in range(4)]
         background_color = rec.background_color()
-    poses = [_stage1_like(female_model, truth, k) for k in range(4)]
-    theta = np.stack([p[0] for p in poses])
-    trans = np.stack([p[1] for p in poses])
+    theta, trans = stage_poses(female_model, truth)
     # check the conversion: the true posed model lies on the data
     beta = np.asarray(truth["beta"], np.float32)
     beta_head = np.asarray(truth["beta_head"], np.float32)
