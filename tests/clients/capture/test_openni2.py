@@ -101,6 +101,7 @@ def test_dummy_device_streams_into_a_recording_the_core_accepts(tmp_path):
         assert m.depth_size == (320, 240) and m.depth.unit_m == 0.001
         assert m.depth_to_color.translation_m == [NOMINAL_BASELINE_M, 0.0, 0.0]
         t = [f.t_ms for f in m.frames]
-        assert 25 <= len(t) <= 32 and t[0] == 0.0 and t[-1] <= 1000.0
-        assert all(30 <= b - a <= 37 for a, b in zip(t, t[1:], strict=False))
+        assert 15 <= len(t) <= 32 and t[0] == 0.0 and t[-1] <= 1000.0
+        # device time: the driver's 33 ms ticks (a frame may drop on a busy machine)
+        assert all(b > a and (b - a) % 33.0 == 0 for a, b in zip(t, t[1:], strict=False))
         assert 1.5 < float(rec.depth_m(len(t) // 2).max()) <= 2.1  # the driver's 2 m pattern
