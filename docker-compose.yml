@@ -63,9 +63,8 @@ services:
   worker:
     <<: *delta
     command: ["delta", "worker"]
-    environment:
-      <<: *delta-env
-      DELTA_QUEUES: '["stage1","stage2","stage3","export"]'
+    # its queues: DELTA_QUEUES of .env (all by default; ["export"] leaves the fitting stages
+    # to the GPU worker)
     volumes: [jax-cache-cpu:/data/jax-cache]
     # warm shutdown: the running stage may finish; one cut short is delivered again after
     # DELTA_VISIBILITY_TIMEOUT_S (late acknowledgement)
