@@ -7,6 +7,7 @@ no answer at all becomes :class:`ServerUnreachable`.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import time
 from collections.abc import Callable, Iterator
@@ -34,6 +35,13 @@ def _error(r: httpx.Response) -> DeltaClientError:
                             body if isinstance(body, dict) else {})
 
 
+def _checked(r: httpx.Response) -> httpx.Response:
+    if r.status_code >= 400:
+        r.read()
+        raise _error(r)
+    return r
+
+
 class DeltaClient:
     """``DeltaClient("http://host:8000", api_key)``; usable as a context manager.
 
@@ -45,6 +53,7 @@ class DeltaClient:
         self.base_url = base_url.rstrip("/")
         self._http = httpx.Client(base_url=self.base_url, timeout=timeout_s,
                                   headers={"X-API-Key": api_key}, transport=transport)
+        self._storage = httpx.Client(timeout=timeout_s, transport=transport)  # presigned URLs
 
     def __enter__(self) -> DeltaClient:
         return self
@@ -54,6 +63,7 @@ class DeltaClient:
 
     def close(self) -> None:
         self._http.close()
+        self._storage.close()
 
     def _call(self, method: str, path: str, **kw: Any) -> httpx.Response:
         try:
@@ -202,16 +212,16 @@ class DeltaClient:
 
     def poses(self, avatar_id: str) -> dict[str, Any]:
         """Per-frame poses: joints in depth-camera coordinates (metres), pose parameters."""
-        return self._call("GET", f"/v1/avatars/{avatar_id}/poses",
-                          follow_redirects=True).json()
+        with self._get_stored(f"/v1/avatars/{avatar_id}/poses", {}) as r:
+            return json.loads(r.read())
 
     def download_avatar(self, avatar_id: str, dest: Path, fmt: str = "glb", *,
                         lod: int | None = None, texture_size: int | None = None,
                         pose: str | int | None = None, animation: bool | None = None) -> Path:
         """Save the avatar as ``fmt`` (glb, obj.zip, ply) to ``dest``, with export options:
         ``lod`` 1 fine / 2 coarse, ``texture_size`` in pixels, ``pose`` a-pose, t-pose or a
-        frame index, ``animation`` the recorded motion (GLB). Follows presigned redirects;
-        ``dest`` appears only once complete."""
+        frame index, ``animation`` the recorded motion (GLB). Follows presigned redirects
+        (without the API key); ``dest`` appears only once complete."""
         if fmt not in FORMATS:
             raise ValueError(f"fmt must be one of {', '.join(FORMATS)}, not {fmt!r}")
         options = {"lod": lod, "texture_size": texture_size, "pose": pose,
@@ -220,16 +230,27 @@ class DeltaClient:
         dest = Path(dest)
         part = dest.with_name(dest.name + ".part")
         try:
-            with self._http.stream("GET", f"/v1/avatars/{avatar_id}.{fmt}", params=params,
-                                   follow_redirects=True) as r:
-                if r.status_code >= 400:
-                    r.read()
-                    raise _error(r)
-                with part.open("wb") as f:
-                    for chunk in r.iter_bytes(1 << 20):
-                        f.write(chunk)
-        except httpx.TransportError as exc:
+            with self._get_stored(f"/v1/avatars/{avatar_id}.{fmt}", params) as r, \
+                    part.open("wb") as f:
+                for chunk in r.iter_bytes(1 << 20):
+                    f.write(chunk)
+        except BaseException:
             part.unlink(missing_ok=True)
-            raise ServerUnreachable(self.base_url, exc) from None
+            raise
         part.replace(dest)
         return dest
+
+    @contextlib.contextmanager
+    def _get_stored(self, path: str, params: dict[str, Any]) -> Iterator[httpx.Response]:
+        """``GET path`` as a stream; a redirect to a presigned storage URL is followed
+        without the API key (it is for the gateway only). Error answers raise."""
+        try:
+            with self._http.stream("GET", path, params=params) as r:
+                if r.is_redirect and "location" in r.headers:
+                    location = str(r.url.join(r.headers["location"]))
+                    with self._storage.stream("GET", location) as stored:
+                        yield _checked(stored)
+                else:
+                    yield _checked(r)
+        except httpx.TransportError as exc:
+            raise ServerUnreachable(self.base_url, exc) from None

@@ -25,3 +25,4 @@ def test_job_from_json_typed_and_subscriptable():
         job["nope"]
     err = JobFailed(job)
     assert "j1 failed: FitError: no person" in str(err) and err.job is job
+
