@@ -4,7 +4,6 @@ reached the server. A server that cannot be reached is tried again with back-off
 
 from __future__ import annotations
 
-import re
 import time
 from collections.abc import Callable
 from typing import TypeVar
@@ -36,9 +35,6 @@ def _retrying(call: Callable[[], T], backoff: Backoff, say: Say, what: str) -> T
 
 def _finalised_job(client: DeltaClient, entry: Entry, exc: DeltaClientError) -> Job:
     """The job of a session finalised by an earlier run that died before saving its id."""
-    match = re.search(r"already finalised \(job (\S+)\)", exc.detail)
-    if match:
-        return client.job(match.group(1))
     items = client.jobs(session_id=entry.session_id, limit=1).items
     if not items:
         raise exc
