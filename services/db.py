@@ -12,7 +12,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from sqlalchemy import Engine, create_engine, event, inspect, text
+from sqlalchemy import Engine, create_engine, event, insert, inspect, text
 from sqlalchemy.engine import make_url
 from sqlalchemy.orm import Session, sessionmaker
 
@@ -64,7 +64,7 @@ def _add_missing_columns(engine: Engine) -> None:
             if any(c.name == "tenant_id" for c in missing):
                 if conn.execute(text("SELECT 1 FROM tenants WHERE id = :t"),
                                 {"t": DEFAULT_TENANT}).first() is None:
-                    conn.execute(Tenant.__table__.insert().values(
+                    conn.execute(insert(Tenant).values(
                         id=DEFAULT_TENANT, name=DEFAULT_TENANT, anonymise_faces=False,
                         created_at=utcnow()))
                 conn.execute(text(f"UPDATE {table.name} SET tenant_id = :t "
