@@ -91,12 +91,17 @@ def _load(db, upload_id: str, settings, tenant_id: str) -> Upload:
 
 
 def _purge_expired(db, settings) -> None:
-    """Drop incomplete uploads older than ``upload_expiry_h`` and their partial files."""
+    """Drop incomplete uploads older than ``upload_expiry_h`` and their partial files, and
+    partial files of that age without an upload (their tenant was purged elsewhere)."""
     cutoff = utcnow() - timedelta(hours=settings.upload_expiry_h)
     for upload in db.scalars(select(Upload).where(Upload.completed_at.is_(None),
                                                   Upload.created_at < cutoff)):
         _part(settings, upload.id).unlink(missing_ok=True)
         db.delete(upload)
+    for part in spool_dir(settings).glob("*.part"):
+        old = part.stat().st_mtime < cutoff.timestamp()
+        if old and db.get(Upload, part.stem) is None:
+            part.unlink(missing_ok=True)
 
 
 @router.options("/", status_code=204, summary="tus: the server's capabilities.")

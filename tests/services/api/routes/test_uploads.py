@@ -131,3 +131,19 @@ def test_incomplete_uploads_expire_and_are_purged(gateway, sid):
     assert part.exists()
     _create(gw, sid, 100)  # creating the next upload purges expired ones
     assert not part.exists() and gw.client.head(url, headers=gw.h(**TUS)).status_code == 404
+
+
+def test_partial_files_without_an_upload_go_once_expired(gateway, sid):
+    import os
+    import time
+
+    gw = gateway
+    spool = gw.settings.data_dir / "uploads"
+    spool.mkdir(parents=True, exist_ok=True)
+    stale, recent = spool / f"{'a' * 32}.part", spool / f"{'b' * 32}.part"
+    for part in (stale, recent):
+        part.write_bytes(b"left by a purged tenant")
+    old = time.time() - (gw.settings.upload_expiry_h + 1) * 3600
+    os.utime(stale, (old, old))
+    kept = _create(gw, sid, 100).headers["location"].rsplit("/", 1)[1]
+    assert not stale.exists() and recent.exists() and (spool / f"{kept}.part").exists()
