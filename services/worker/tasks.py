@@ -121,6 +121,10 @@ def _begin(task, ctx: WorkerContext, job_id: str, stage: str
         if jobs.stage_alive(job, stage, STALE_S):
             raise task.retry(countdown=STALE_S, max_retries=None)
         session = db.get(ScanSession, job.session_id)
+        if stage != "export" and not session.recording_key:
+            jobs.fail(job, stage, f"{stage}: the session's recording was deleted (retention "
+                      "or request); upload it again in a new session")
+            raise Ignore()
         jobs.start_stage(job, stage)
         return job_work_prefix(job.tenant_id, job.id), session.recording_key, session.subject_sex
 

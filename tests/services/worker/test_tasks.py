@@ -79,3 +79,12 @@ def test_retention_task_deletes_what_is_due_now(ctx):
     assert tasks.retention() == {"recordings": ["s1"], "avatars": [], "objects": 1,
                                  "orphans": 0}
     assert not ctx.store.exists("sessions/s1/recording.tar")
+
+
+def test_a_job_whose_recording_was_deleted_fails_clearly(ctx):
+    with transaction(ctx.db) as db:
+        db.get(ScanSession, "s1").recording_key = None
+    with pytest.raises(Ignore):
+        tasks.run_stage_task(TASK, "j1", "stage1")
+    job = _job(ctx)
+    assert job.state == "failed" and "recording was deleted" in job.error
