@@ -109,8 +109,9 @@ def _heartbeat(ctx: WorkerContext, job_id: str, stage: str) -> Iterator[None]:
 def _begin(task, ctx: WorkerContext, job_id: str, stage: str
            ) -> tuple[str, str, str | None] | None:
     """Mark ``stage`` running and return the work prefix, recording key and sex; None when the
-    stage is already done; ``Ignore`` (the chain stops) when the job is final or gone; a later retry
-    while another live worker runs the stage (a message delivered twice)."""
+    stage is already done; ``Ignore`` (the chain stops) when the job is final or gone, or,
+    failing the job, when its recording was deleted; a later retry while another live worker
+    runs the stage (a message delivered twice)."""
     with transaction(ctx.db) as db:
         job = db.get(Job, job_id)
         if job is None or job.state in FINAL_JOB_STATES:
@@ -121,12 +122,13 @@ def _begin(task, ctx: WorkerContext, job_id: str, stage: str
         if jobs.stage_alive(job, stage, STALE_S):
             raise task.retry(countdown=STALE_S, max_retries=None)
         session = db.get(ScanSession, job.session_id)
-        if stage != "export" and not session.recording_key:
-            jobs.fail(job, stage, f"{stage}: the session's recording was deleted (retention "
-                      "or request); upload it again in a new session")
-            raise Ignore()
-        jobs.start_stage(job, stage)
-        return job_work_prefix(job.tenant_id, job.id), session.recording_key, session.subject_sex
+        if stage == "export" or session.recording_key:
+            jobs.start_stage(job, stage)
+            return (job_work_prefix(job.tenant_id, job.id), session.recording_key,
+                    session.subject_sex)
+        jobs.fail(job, stage, f"{stage}: the session's recording was deleted (retention or "
+                  "request); upload it again in a new session")
+    raise Ignore()
 
 
 def _run_stage(ctx: WorkerContext, job_id: str, stage: str, prefix: str, recording_key: str,
