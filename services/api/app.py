@@ -24,6 +24,7 @@ from services.api.routes import (
     avatars,
     dashboard,
     jobs,
+    keys,
     previews,
     sessions,
     tenants,
@@ -80,7 +81,7 @@ def create_app(settings: ApiSettings | None = None) -> FastAPI:
         app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins,
                            allow_methods=["*"], allow_headers=["*"],
                            expose_headers=TUS_HEADERS)
-    for module in (sessions, uploads, jobs, avatars, previews, dashboard, tenants, audit):
+    for module in (sessions, uploads, jobs, avatars, previews, dashboard, tenants, audit, keys):
         app.include_router(module.router)
 
     @app.exception_handler(RequestValidationError)
