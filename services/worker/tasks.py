@@ -134,7 +134,10 @@ def _begin(task, ctx: WorkerContext, job_id: str, stage: str
 def _run_stage(ctx: WorkerContext, job_id: str, stage: str, prefix: str, recording_key: str,
                sex: str | None) -> dict:
     from delta_core import pipeline  # the fitting core: heavy, imported in the worker only
+    from delta_core.io.jax_cache import enable_compilation_cache
+    from delta_core.settings import CoreSettings
 
+    enable_compilation_cache(CoreSettings().jax_cache_dir)  # compiled solvers outlive the process
     with tempfile.TemporaryDirectory(prefix=f"delta-{job_id}-{stage}-") as tmp:
         work = Path(tmp) / "work"
         before = download_prefix(ctx.store, prefix, work)
