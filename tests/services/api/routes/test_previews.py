@@ -51,3 +51,19 @@ def test_preview_needs_a_recording_and_a_key(gateway):
     r = gw.client.get(f"/v1/sessions/{sid}/preview.jpg", params={"frames": 9},
                       headers=gw.h("read"))
     assert r.status_code == 422
+
+
+def test_another_tenants_preview_is_not_found(gateway, tmp_path):
+    from services.db import transaction
+    from services.keys import create_key
+    from services.tenants import create_tenant
+
+    gw = gateway
+    sid = _session_with_recording(gw, tmp_path)
+    with transaction(gw.client.app.state.db) as db:
+        create_tenant(db, "other")
+        other = create_key(db, "other-read", ["read"], "other")[1]
+    r = gw.client.get(f"/v1/sessions/{sid}/preview.jpg", headers={"X-API-Key": other})
+    assert r.status_code == 404 and r.json()["detail"] == f"no scan session {sid!r}"
+    assert gw.client.get(f"/v1/sessions/{sid}/preview.jpg", headers=gw.h("read")).status_code \
+        == 200
