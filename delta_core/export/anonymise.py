@@ -1,5 +1,8 @@
 """Anonymised faces: the face region of a texture map blurred, so that an avatar can be shared
-without the face (the paper blurred the faces of subjects who did not consent).
+without the face (the paper blurred the faces of subjects who did not consent); and, since a
+face's shape is as telling as its picture, the face's fine detail (per-vertex offsets and the
+displacement map) taken out, leaving the model's face space to the caller (see
+``delta_core.export.avatar``).
 
 The face is the front of the model's head segment (MakeHuman's UV segmentation has one ``head``
 label for the whole head): head vertices of the mean shape whose normal faces forward (+Z of
@@ -81,4 +84,20 @@ def blur_face(model: DeltaModel, texture: np.ndarray) -> np.ndarray:
         blurred = gaussian_filter(texture[..., ch] * mask.astype(np.float64), sigma)
         values = blurred[mask] / np.maximum(weight[mask], 1e-12)
         out[..., ch][mask] = np.clip(np.round(values), 0, 255).astype(texture.dtype)
+    return out
+
+
+def flatten_face_offsets(model: DeltaModel, offsets: np.ndarray) -> np.ndarray:
+    """``offsets (Vf, 3)`` metres with the face vertices' offsets set to zero."""
+    out = np.array(offsets, copy=True)
+    out[face_vertices(model)] = 0.0
+    return out
+
+
+def flatten_face_displacement(model: DeltaModel, displacement: np.ndarray) -> np.ndarray:
+    """``displacement (H, W)`` metres over the UVs with the face region's texels set to zero
+    (texels outside every chart, NaN, stay NaN)."""
+    out = np.array(displacement, copy=True)
+    face = face_mask(model, out.shape) & np.isfinite(out)
+    out[face] = 0.0
     return out

@@ -7,12 +7,16 @@ into a :class:`FittedAvatar`. Invalid options raise :class:`ExportOptionError` (
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from delta_core.errors import DeltaError
-from delta_core.export.anonymise import blur_face
+from delta_core.export.anonymise import (
+    blur_face,
+    flatten_face_displacement,
+    flatten_face_offsets,
+)
 from delta_core.export.from_model import LODS, animation_from_poses, rigged_mesh_from_model
 from delta_core.export.gltf import write_glb
 from delta_core.export.images import resized_colour, resized_normal_map
@@ -60,10 +64,13 @@ def export_avatar(model: DeltaModel, avatar: FittedAvatar, fmt: str = "glb", *, 
     lod: 1 = fine mesh, 2 = coarse. texture_size: 512, 1024, 2048 or None (as fitted).
     pose: "a-pose", "t-pose" or a frame index (that frame's body pose, baked in).
     animation: add the recorded motion (GLB in the A-pose only).
-    anonymise_face: blur the face region of the texture (:mod:`delta_core.export.anonymise`).
+    anonymise_face: blur the face region of the texture and give the body the model's mean
+        face, without fine face detail (:mod:`delta_core.export.anonymise`).
     """
     _check_options(avatar, fmt, lod, texture_size, pose, animation)
-    texture, normal_map = _maps(model, avatar, texture_size, anonymise_face)
+    if anonymise_face:
+        avatar = _anonymised(model, avatar)
+    texture, normal_map = _maps(model, avatar, texture_size)
     theta = avatar.theta[int(pose)] if isinstance(pose, int | np.integer) else pose
     mesh = rigged_mesh_from_model(model, avatar.beta, avatar.beta_head, avatar.offsets,
                                   pose=theta, lod=lod, texture=texture, normal_map=normal_map)
@@ -82,13 +89,21 @@ def measure_avatar(model: DeltaModel, avatar: FittedAvatar) -> dict[str, float]:
     return measurements(mesh.vertices, mesh.faces, mesh.joints, mesh.joint_names)
 
 
-def _maps(model: DeltaModel, avatar: FittedAvatar, size: int | None, anonymise_face: bool
+def _anonymised(model: DeltaModel, avatar: FittedAvatar) -> FittedAvatar:
+    """The avatar with the mean face (no head components, no face offsets or displacement)
+    and the face region of its texture blurred."""
+    return replace(
+        avatar, beta_head=None,
+        offsets=None if avatar.offsets is None else flatten_face_offsets(model, avatar.offsets),
+        texture=None if avatar.texture is None else blur_face(model, avatar.texture),
+        displacement=None if avatar.displacement is None
+        else flatten_face_displacement(model, avatar.displacement))
+
+
+def _maps(model: DeltaModel, avatar: FittedAvatar, size: int | None
           ) -> tuple[np.ndarray | None, np.ndarray | None]:
-    """The texture (its face blurred when ``anonymise_face``) and the normal map (from the
-    displacement map), resized to ``size``."""
+    """The texture and the normal map (from the displacement map), resized to ``size``."""
     texture = avatar.texture
-    if anonymise_face and texture is not None:
-        texture = blur_face(model, texture)
     normal_map = None
     if avatar.displacement is not None:
         rest = rigged_mesh_from_model(model, avatar.beta, avatar.beta_head, avatar.offsets)

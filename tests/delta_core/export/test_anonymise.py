@@ -96,3 +96,56 @@ def test_export_option_blurs_the_glb_texture_in_the_face_only(model, texture):
     changed = np.any(plain != anonymous, axis=-1)
     mask = face_mask(model, texture.shape[:2])
     assert changed.any() and not np.any(changed & ~mask)
+
+
+def _ply_vertices(data: bytes) -> np.ndarray:
+    import trimesh
+
+    return np.asarray(trimesh.load(io.BytesIO(data), file_type="ply", process=False).vertices)
+
+
+def _obj_normal_map(data: bytes) -> np.ndarray:
+    import zipfile
+
+    with zipfile.ZipFile(io.BytesIO(data)) as archive:
+        return np.asarray(Image.open(io.BytesIO(archive.read("avatar_normal.png"))))
+
+
+def test_two_faces_on_one_body_become_the_same_anonymised_face(model):
+    """Same body, different faces (head components, face offsets, face displacement): the
+    anonymised avatars have one face shape and one normal map; the body is untouched."""
+    from scipy.ndimage import gaussian_filter
+
+    rng = np.random.default_rng(5)
+    joints, n = len(model.joint_names), model.fine.template.shape[0]
+    face = face_vertices(model)
+    body_offsets = np.where(face[:, None], 0.0, rng.normal(0, 0.002, (n, 3)))
+    displacement = 0.002 * gaussian_filter(rng.normal(size=(128, 128)), 3.0)
+    uv_face = face_mask(model, displacement.shape)
+
+    def person(seed: int) -> FittedAvatar:
+        r = np.random.default_rng(seed)
+        own = displacement.copy()
+        own[uv_face] = r.normal(0, 0.001, uv_face.sum())
+        return FittedAvatar(
+            beta=np.array([0.4, -0.2]), beta_head=r.normal(0, 1, 5),
+            offsets=body_offsets + np.where(face[:, None], r.normal(0, 0.003, (n, 3)), 0.0),
+            theta=np.zeros((1, joints, 3)), trans=np.zeros((1, 3)), fps=15.0,
+            displacement=own)
+
+    one, two = person(1), person(2)
+    plain = [_ply_vertices(export_avatar(model, p, "ply")) for p in (one, two)]
+    anon = [_ply_vertices(export_avatar(model, p, "ply", anonymise_face=True)) for p in (one, two)]
+    head = np.asarray(model.head_mask)
+    assert np.abs(plain[0] - plain[1])[face].max() > 1e-3  # two different faces
+    np.testing.assert_allclose(anon[0], anon[1], atol=1e-6)  # one face after
+    np.testing.assert_allclose(anon[0][~head], plain[0][~head], atol=1e-6)  # body untouched
+    maps = [_obj_normal_map(export_avatar(model, p, "obj", anonymise_face=True))
+            for p in (one, two)]
+    assert np.array_equal(maps[0], maps[1])
+    plain_map = _obj_normal_map(export_avatar(model, one, "obj"))
+    outside = ~binary_dilation(uv_face, iterations=2)
+    # outside the face only the global uv scale of the normal map moves (the mean face):
+    # at most one level of rounding
+    step = np.abs(plain_map.astype(int) - maps[0].astype(int))
+    assert step[outside].max() <= 1 and step[uv_face].max() > 1
