@@ -49,8 +49,8 @@ class ExportOptions(BaseModel):
                                       description="a-pose, t-pose or a frame index.")] = None
     animation: bool | None = Field(None, description="Include the recorded motion (GLB).")
     anonymise_face: bool | None = Field(
-        None, description="Blur the face region of the texture (default: the tenant's "
-        "anonymise_faces setting).")
+        None, description="Blur the face region of the texture and use the mean face shape "
+        "(default: the tenant's anonymise_faces setting).")
 
     def export_kwargs(self, anonymise_default: bool = False) -> dict[str, Any]:
         """Options for ``export_avatar``; ``anonymise_face`` only when it is on."""
