@@ -216,10 +216,13 @@ def _stage3(recording_dir: Path, work_dir: Path, sex: str | None,
         progress(0.6, f"P∪: {len(fused_points)} points; refining the shape")
     result = run_stage3(model, s2["beta"], s2["beta_head"], s2["offsets"], fused_points,
                         settings)
+    preview = np.random.default_rng(0).choice(len(fused_points),
+                                              min(len(fused_points), 20_000), replace=False)
     np.savez(work_dir / "stage3.npz", **{**s2, "beta": result.shape.beta,
                                          "beta_head": result.shape.beta_head,
                                          "offsets": result.shape.offsets,
-                                         "displacement": result.displacement})
+                                         "displacement": result.displacement,
+                                         "fused_preview": fused_points[preview]})
     stats = {
         "stage": "stage3", "sex": stage2["sex"], "fps": stage2["fps"],
         "frames": stage2["frames"], "frames_used": len(s2["frames"]),
