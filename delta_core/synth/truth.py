@@ -33,3 +33,37 @@ def stage_poses(model: DeltaModel, subject: dict) -> tuple[np.ndarray, np.ndarra
         thetas.append(theta)
         transes.append(trans)
     return np.asarray(thetas, np.float32), np.asarray(transes, np.float32)
+
+
+def truth_stage_arrays(model: DeltaModel, subject: dict, frames: dict, *,
+                       offsets: np.ndarray | None = None) -> dict[str, np.ndarray]:
+    """A stage-2 result from a synthetic recording's parsed ``subject.json`` and
+    ``frames.json``, for testing later stages: its shape coefficients with ``offsets (V, 3)``
+    (default zeros), the true poses, the true joints and, as alignments, that body posed per
+    frame (``beta``, ``beta_head``, ``offsets``, ``theta``, ``trans``, ``joints``, ``frames``,
+    ``t_ms``, ``alignments``; camera frame, metres). A ``subject`` with a changed ``beta``
+    gives a wrong shape in the true poses."""
+    import jax
+
+    from delta_core.model import pose_vertices
+
+    fine = model.fine
+    beta = np.asarray(subject["beta"], np.float32)
+    beta_head = np.asarray(subject["beta_head"], np.float32)
+    if offsets is None:
+        offsets = np.zeros(fine.template.shape, np.float32)
+    rest = rest_vertices(fine, jnp.asarray(beta), jnp.asarray(beta_head), jnp.asarray(offsets))
+    theta, trans = stage_poses(model, subject)
+    posed = jax.jit(lambda th: pose_vertices(fine, rest, th, jnp.zeros(3))[0])
+    alignments = np.stack([np.asarray(posed(jnp.asarray(th))) @ MODEL_TO_CAMERA.T + t
+                           for th, t in zip(theta, trans, strict=True)]).astype(np.float32)
+    by_index = {f["index"]: f for f in frames["frames"]}
+    order = [frames["joints"].index(n) for n in model.joint_names]
+    indices = [f["index"] for f in subject["frames"]]
+    return {"beta": beta, "beta_head": beta_head, "offsets": np.asarray(offsets, np.float32),
+            "theta": theta, "trans": trans,
+            "joints": np.stack([np.asarray(by_index[i]["joints_m"])[order]
+                                for i in indices]).astype(np.float32),
+            "frames": np.asarray(indices), "t_ms": np.asarray([by_index[i]["t_ms"]
+                                                               for i in indices]),
+            "alignments": alignments}
