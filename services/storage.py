@@ -172,8 +172,12 @@ class S3Store:
     def delete_prefix(self, prefix: str) -> int:
         keys = list(self.list(check_key(prefix)))
         for i in range(0, len(keys), 1000):
-            self.client.delete_objects(Bucket=self.bucket, Delete={
+            answer = self.client.delete_objects(Bucket=self.bucket, Delete={
                 "Objects": [{"Key": self._k(k)} for k in keys[i:i + 1000]]})
+            if answer.get("Errors"):  # S3 reports failed keys in a 200 answer
+                first = answer["Errors"][0]
+                raise StorageError(f"{len(answer['Errors'])} object(s) under {prefix!r} were not "
+                                   f"deleted: {first.get('Key')}: {first.get('Message')}")
         return len(keys)
 
     def presign(self, key: str, seconds: int) -> str:
