@@ -197,8 +197,26 @@ def test_sign_in_and_watch_the_job_reach_done(laptop, service):
     assert not laptop.errors, laptop.errors
 
 
+def _add_texture(service: Service) -> None:
+    """Put a texture map in the job's work folder, where stage 2 will leave one (``texture.png``,
+    see ``delta_core.pipeline``): exports made from now on carry it. Red and blue stripes."""
+    from PIL import Image
+
+    from services.models import DEFAULT_TENANT
+    from services.tenants import job_work_prefix
+
+    stripes = np.zeros((256, 256, 3), np.uint8)
+    stripes[:, :, 0] = np.where((np.arange(256) // 16) % 2, 230, 20)[None, :]
+    stripes[:, :, 2] = 255 - stripes[:, :, 0]
+    work = Path(service.env["DELTA_DATA_DIR"]) / "objects" / job_work_prefix(DEFAULT_TENANT,
+                                                                            service.job_id)
+    assert (work / "stage1.npz").is_file()
+    Image.fromarray(stripes).save(work / "texture.png")
+
+
 def test_the_viewer_draws_the_avatar_and_plays_its_motion(laptop, service):
     page = laptop.page
+    _add_texture(service)
     page.locator(f'.job[data-job="{service.job_id}"] .job-link').focus()
     page.keyboard.press("Enter")
     canvas = page.locator("#avatar-canvas[data-ready=true]")
@@ -235,9 +253,20 @@ def test_the_viewer_draws_the_avatar_and_plays_its_motion(laptop, service):
     assert page.locator("#play").get_attribute("aria-pressed") == "true"
     page.keyboard.press(" ")
     assert page.locator("#play").get_attribute("aria-pressed") == "false"
-    # this stage-1 avatar has neither texture nor normal map: the toggles say so
-    assert page.locator("#toggle-texture").is_disabled()
-    assert "no texture" in page.locator("#viewer-note").inner_text()
+    # the texture toggle: without it the body is white; it has no normal map (stage 3)
+    textured = canvas_pixels(page)
+    drawn = textured[np.abs(textured - BACKGROUND).sum(-1) > 40]
+    red_minus_blue = drawn[:, 0] - drawn[:, 2]
+    assert (red_minus_blue > 60).mean() > 0.1 and (red_minus_blue < -60).mean() > 0.1
+    page.locator("#toggle-texture").uncheck()
+    page.wait_for_timeout(200)
+    plain = canvas_pixels(page)
+    body = np.abs(plain - BACKGROUND).sum(-1) > 40
+    assert np.abs(plain[body] - textured[body]).sum(-1).mean() > 30
+    assert np.ptp(plain[body].mean(0)) < 30  # grey: no colour left
+    page.locator("#toggle-texture").check()
+    assert page.locator("#toggle-normal").is_disabled()
+    assert "no normal map" in page.locator("#viewer-note").inner_text()
     stats = page.locator('.stage-stats[data-stage="stage1"]').inner_text()
     assert "Frames used" in stats and "Mean residual (mm)" in stats
     shoot(page, "dashboard-job.png")
