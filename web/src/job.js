@@ -60,16 +60,17 @@ function viewerPanel() {
 
 async function startViewer(api, avatarId, ui) {
   const { AvatarViewer } = await import("./viewer.js");
-  const viewer = new AvatarViewer(ui.canvas, (frame, frames) => {
-    ui.scrub.value = String(frame);
-    ui.frameLabel.textContent = `${frame + 1} / ${frames}`;
-    ui.canvas.dataset.frame = String(frame);
-  });
+  let viewer = null;
   let info;
   try {
+    viewer = new AvatarViewer(ui.canvas, (frame, frames) => {
+      ui.scrub.value = String(frame);
+      ui.frameLabel.textContent = `${frame + 1} / ${frames}`;
+      ui.canvas.dataset.frame = String(frame);
+    });
     info = await viewer.load(await api.arrayBuffer(`/v1/avatars/${avatarId}.glb?animation=true`));
-  } catch (err) {
-    ui.note.textContent = `The avatar could not be shown: ${err.message}`;
+  } catch (err) {  // no WebGL, or the GLB could not be made or read
+    ui.note.textContent = `The avatar cannot be shown here: ${err.message}. The downloads still work.`;
     return viewer;
   }
   const setPlaying = (on) => {
