@@ -120,7 +120,7 @@ function measurementsPanel(measurements) {
 }
 
 const SCALAR = (v) => typeof v === "number" || typeof v === "string" || typeof v === "boolean";
-const show = (v) => (typeof v === "number" ? (Number.isInteger(v) ? String(v) : v.toFixed(3)) : String(v));
+const cell = (v) => (typeof v === "number" ? (Number.isInteger(v) ? String(v) : v.toFixed(3)) : String(v));
 
 function statsPanel(job) {
   const blocks = job.plan.filter((s) => job.stages[s]).map((name) => {
@@ -129,7 +129,8 @@ function statsPanel(job) {
     const rows = [["Wall time", duration(stage.seconds)]];
     for (const [k, v] of Object.entries(stats)) {
       if (k === "measurements" || k === "fits" || k === "timings") continue;
-      if (SCALAR(v)) rows.push([statName(k), show(v)]);
+      if (k.endsWith("_bytes") && typeof v === "number") rows.push([`${words(k.slice(0, -6))} size`, `${(v / 1e6).toFixed(2)} MB`]);
+      else if (SCALAR(v)) rows.push([statName(k), cell(v)]);
       else if (Array.isArray(v) && v.every(SCALAR)) rows.push([statName(k), v.length ? v.join(", ") : "none"]);
     }
     for (const [k, v] of Object.entries(stats.timings ?? {})) {
@@ -143,7 +144,7 @@ function statsPanel(job) {
       fits.length ? h("details", {}, h("summary", {}, `Per-frame fit (${fits.length} frames)`),
         h("div", { class: "scroll" }, h("table", {},
           h("thead", {}, h("tr", {}, cols.map((c) => h("th", { scope: "col" }, statName(c))))),
-          h("tbody", {}, fits.map((f) => h("tr", {}, cols.map((c) => h("td", {}, show(f[c])))))))))
+          h("tbody", {}, fits.map((f) => h("tr", {}, cols.map((c) => h("td", {}, cell(f[c])))))))))
         : null);
   });
   return h("section", { class: "panel", "aria-labelledby": "stats-title" },
