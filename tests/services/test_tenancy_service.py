@@ -199,9 +199,12 @@ def test_two_tenants_over_the_real_service(service_env, tmp_path, recording_tar,
 
         # --- offboarding -------------------------------------------------------------------
         assert b("DELETE", "/v1/tenants/shop-b").status_code == 403  # operators only
+        neighbour = "delta/tenants/shop-bb/sessions/0123456789abcdef/recording.tar"
+        s3.put_object(Bucket=bucket, Key=neighbour, Body=b"a prefix is a folder")
         r = operator("DELETE", "/v1/tenants/shop-b")
         assert r.status_code == 200 and r.json()["objects_removed"] == 3, r.text
         assert not [k for k in _objects(s3, bucket) if k.startswith("delta/tenants/shop-b/")]
+        assert neighbour in _objects(s3, bucket)
         assert _rows(db, set(ids_b.values())) == []
         listed = {t["id"]: t for t in operator("GET", "/v1/tenants").json()}
         assert listed["shop-b"]["disabled_at"] and not listed["shop-a"]["disabled_at"]
