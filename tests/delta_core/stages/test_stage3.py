@@ -55,7 +55,8 @@ def test_stage3_refines_the_shape_and_the_avatar_gets_a_normal_map(female_model,
 
     with np.load(work / "stage3.npz") as z:
         after = {k: z[k] for k in z.files}
-    assert set(before) | {"displacement"} == set(after)
+    assert set(before) | {"displacement", "fused_preview"} == set(after)
+    assert after["fused_preview"].shape == (20_000, 3)
     for key in ("theta", "trans", "joints", "frames", "t_ms", "alignments"):
         assert np.array_equal(after[key], before[key])
     fine = female_model.fine
