@@ -77,13 +77,22 @@ def blur_face(model: DeltaModel, texture: np.ndarray) -> np.ndarray:
     other texel unchanged."""
     h, w = texture.shape[:2]
     mask = face_mask(model, (h, w))
-    sigma = BLUR_M * face_texels_per_metre(model, w)
-    weight = gaussian_filter(mask.astype(np.float64), sigma)
     out = texture.copy()
+    if not mask.any():
+        return out
+    sigma = BLUR_M * face_texels_per_metre(model, w)
+    # only the face's box (and the filter's reach, 4 sigma, beyond it) takes part
+    rows, cols = np.nonzero(mask)
+    pad = int(np.ceil(4 * sigma)) + 1
+    box = (slice(max(rows.min() - pad, 0), rows.max() + pad + 1),
+           slice(max(cols.min() - pad, 0), cols.max() + pad + 1))
+    inside = mask[box]
+    weight = gaussian_filter(inside.astype(np.float64), sigma)[inside]
     for ch in range(texture.shape[2]):
-        blurred = gaussian_filter(texture[..., ch] * mask.astype(np.float64), sigma)
-        values = blurred[mask] / np.maximum(weight[mask], 1e-12)
-        out[..., ch][mask] = np.clip(np.round(values), 0, 255).astype(texture.dtype)
+        blurred = gaussian_filter(texture[box][..., ch] * inside.astype(np.float64),
+                                  sigma)[inside]
+        values = np.clip(np.round(blurred / np.maximum(weight, 1e-12)), 0, 255)
+        out[box][..., ch][inside] = values.astype(texture.dtype)
     return out
 
 

@@ -149,3 +149,12 @@ def test_two_faces_on_one_body_become_the_same_anonymised_face(model):
     # at most one level of rounding
     step = np.abs(plain_map.astype(int) - maps[0].astype(int))
     assert step[outside].max() <= 1 and step[uv_face].max() > 1
+
+
+def test_a_face_of_one_colour_stays_that_colour(model):
+    """The blur is normalised over face texels: a uniform face keeps its colour exactly, up to
+    the chart's edges (nothing from outside the face bleeds in)."""
+    texture = np.zeros((SIZE, SIZE, 3), dtype=np.uint8)
+    mask = face_mask(model, (SIZE, SIZE))
+    texture[mask] = (201, 150, 99)
+    assert np.array_equal(blur_face(model, texture), texture)
