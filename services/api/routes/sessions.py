@@ -72,8 +72,8 @@ def get_session(session_id: str, db: DbDep, key: ReadKey) -> SessionPublic:
                summary="Delete a session and everything that came from it.",
                description="Removes the recording, partial uploads, every job's stage outputs, "
                "avatars and exports from storage, then the rows; answers when that is done. "
-               "Presigned URLs issued before stop working when their lifetime ends "
-               "(DELTA_DOWNLOAD_TTL_S) at the latest: their objects are gone.")
+               "Presigned URLs issued before answer 404 from then on (their objects are gone) "
+               "and expire after DELTA_DOWNLOAD_TTL_S anyway.")
 def delete_session(session_id: str, db: DbDep, store: StorageDep, settings: SettingsDep,
                    key: AdminKey) -> Response:
     session = load_session(db, session_id, key.tenant_id)
