@@ -53,9 +53,10 @@ def _env(folder: Path) -> dict[str, str]:
     return env
 
 
-def _queue(svc: Service, key: str, archive: Path) -> str:
-    h = {"X-API-Key": key}
-    sid = httpx.post(svc.base + "/v1/sessions", json={"label": "browser"}, headers=h).json()["id"]
+def _queue(svc: Service, archive: Path) -> str:
+    """Upload ``archive`` through the API and queue its job; returns the job id."""
+    h = {"X-API-Key": svc.key("upload")}
+    sid = httpx.post(svc.base + "/v1/sessions", json={"label": "tiny"}, headers=h).json()["id"]
     r = httpx.put(f"{svc.base}/v1/sessions/{sid}/recording", content=archive.read_bytes(),
                   headers=h, timeout=120)
     assert r.status_code == 200, r.text
@@ -66,9 +67,9 @@ def _queue(svc: Service, key: str, archive: Path) -> str:
 
 @pytest.fixture(scope="module")
 def service(tmp_path_factory) -> Iterator[Service]:
-    """The gateway with an embedded worker (SQLite, local folder) and two queued jobs: a short
-    synthetic recording (3 frames, 45° apart; ``job_id``), then a tiny one that the test
-    cancels before the worker gets to it (``spare_id``)."""
+    """The gateway with an embedded worker (SQLite, local folder) and two recordings: a short
+    synthetic one (3 frames, 45° apart; ``archive``), uploaded through the dashboard, and a
+    tiny one (``tiny``) queued behind it and cancelled before the worker gets to it."""
     from delta_core.io.recording import pack_recording
     from tests.services.conftest import write_recording
 
@@ -76,17 +77,14 @@ def service(tmp_path_factory) -> Iterator[Service]:
         pytest.skip("chromium is not installed (deploy/setup.sh test installs it)")
     folder = tmp_path_factory.mktemp("dashboard")
     env = _env(folder)
-    archive = folder / "rec.tar.zst"
-    subprocess.run([sys.executable, "-m", "delta_core", "synth", "--motion", "static8",
-                    "--frames", "3", "--color-size", "480x270", str(archive)], env=env,
-                   check=True, timeout=300, capture_output=True)
     svc = Service(env, folder / "svc")
+    svc.archive = folder / "rec.tar.zst"
+    subprocess.run([sys.executable, "-m", "delta_core", "synth", "--motion", "static8",
+                    "--frames", "3", "--color-size", "480x270", str(svc.archive)], env=env,
+                   check=True, timeout=300, capture_output=True)
+    svc.tiny = pack_recording(write_recording(folder / "tiny"), folder / "tiny.tar")
     try:
         svc.serve()
-        upload = svc.key("upload")
-        svc.job_id = _queue(svc, upload, archive)
-        tiny = pack_recording(write_recording(folder / "tiny"), folder / "tiny.tar")
-        svc.spare_id = _queue(svc, upload, tiny)
         yield svc
     finally:
         svc.stop()
@@ -155,16 +153,28 @@ def test_a_wrong_key_is_refused_in_plain_words(browser, service):
         p.context.close()
 
 
-def test_sign_in_and_watch_the_job_reach_done(laptop, service):
+def test_sign_in_upload_and_watch_the_job_reach_done(laptop, service):
     page = laptop.page
     page.goto(service.base + "/")
     assert page.url.endswith("/dashboard/")
     page.keyboard.type(service.key("read", "upload"))  # the key field has the focus
     page.keyboard.press("Enter")
+    page.locator("#key-name").wait_for()
+    assert "read, upload" in page.locator("#key-name").inner_text()
+    # an upload key may upload: the job's page follows the new job
+    page.locator("summary", has_text="New reconstruction").click()
+    page.set_input_files("#recording-file", str(service.archive))
+    page.fill("#recording-label", "browser test")
+    page.click("#upload")
+    page.wait_for_url("**/dashboard/#/jobs/*", timeout=120_000)
+    service.job_id = page.url.rsplit("/", 1)[1]
+    page.locator("#job-state").wait_for()
+    assert page.locator("#job-state").get_attribute("data-state") in ("queued", "running")
+    # and cancel: a second job, queued behind the first
+    service.spare_id = _queue(service, service.tiny)
+    page.locator("text=← All jobs").click()
     job = page.locator(f'.job[data-job="{service.job_id}"]')
     job.wait_for()
-    assert "read, upload" in page.locator("#key-name").inner_text()
-    # an upload key may cancel: the second job, still queued behind the first
     page.locator(f'.job[data-job="{service.spare_id}"] .job-link').click()
     page.locator("#cancel").click()
     page.locator('#job-state[data-state="cancelled"]').wait_for()
@@ -301,6 +311,7 @@ def test_a_read_key_on_a_tablet(browser, service):
         p.page.fill("#api-key", service.key("read"))
         p.page.keyboard.press("Enter")
         p.page.locator(".job").first.wait_for()
+        assert p.page.locator("#upload-form").count() == 0
         p.page.goto(f"{service.base}/dashboard/#/jobs/{service.spare_id}")
         p.page.locator('#job-state[data-state="cancelled"]').wait_for()
         assert p.page.locator("#retry, #cancel").count() == 0  # upload actions only for upload

@@ -34,10 +34,13 @@ export class Api {
     this.key = key;
   }
 
-  async request(path, { method = "GET", signal } = {}) {
+  async request(path, { method = "GET", signal, json } = {}) {
+    const headers = { "X-API-Key": this.key };
+    if (json !== undefined) headers["Content-Type"] = "application/json";
     let response;
     try {
-      response = await fetch(path, { method, signal, headers: { "X-API-Key": this.key } });
+      response = await fetch(path, { method, signal, headers,
+        body: json === undefined ? undefined : JSON.stringify(json) });
     } catch (err) {
       if (err.name === "AbortError") throw err;
       throw new ApiError(0, plainHttpError(0, String(err)));
@@ -52,8 +55,31 @@ export class Api {
     return (await this.request(path, options)).json();
   }
 
-  async post(path) {
-    return this.json(path, { method: "POST" });
+  async post(path, json) {
+    return this.json(path, { method: "POST", json });
+  }
+
+  /** PUT a File as the request body; onProgress(fraction sent). Resolves with the JSON answer. */
+  put(path, file, onProgress) {
+    return new Promise((resolve, reject) => {
+      const xhr = new XMLHttpRequest();  // fetch reports no upload progress
+      xhr.open("PUT", path);
+      xhr.setRequestHeader("X-API-Key", this.key);
+      xhr.setRequestHeader("Content-Type", "application/octet-stream");
+      xhr.upload.onprogress = (e) => e.lengthComputable && onProgress(e.loaded / e.total);
+      xhr.onload = () => {
+        let body = {};
+        try {
+          body = JSON.parse(xhr.responseText);
+        } catch {
+          // not JSON: the status says it
+        }
+        if (xhr.status >= 200 && xhr.status < 300) resolve(body);
+        else reject(new ApiError(xhr.status, plainHttpError(xhr.status, body.detail ?? xhr.statusText)));
+      };
+      xhr.onerror = () => reject(new ApiError(0, plainHttpError(0, "network error")));
+      xhr.send(file);
+    });
   }
 
   async blob(path, options) {

@@ -42,7 +42,49 @@ function jobRow(job) {
     problem && h("p", { class: "problem" }, `${problem.headline} ${problem.advice}`));
 }
 
-export function jobsView(api, root, announce) {
+/** Upload a recording archive and queue its reconstruction (upload scope); then its page. */
+function uploadPanel(api, announce) {
+  const file = h("input", { type: "file", id: "recording-file", required: true, accept: ".tar,.zst,.zip" });
+  const label = h("input", { type: "text", id: "recording-label", maxlength: "200", placeholder: "e.g. kiosk 3, visitor 12" });
+  const sex = h("select", { id: "recording-sex" }, h("option", { value: "" }, "From the recording"),
+    h("option", { value: "female" }, "Female"), h("option", { value: "male" }, "Male"));
+  const bar = h("progress", { max: "100", value: "0", hidden: true, "aria-label": "Upload progress" });
+  const status = h("p", { class: "muted", role: "status", id: "upload-status" });
+  const button = h("button", { type: "submit", id: "upload" }, "Upload and reconstruct");
+  const form = h("form", { id: "upload-form", class: "upload", onsubmit: async (e) => {
+    e.preventDefault();
+    const archive = file.files[0];
+    if (!archive) return;
+    button.disabled = true;
+    bar.hidden = false;
+    try {
+      const body = { label: label.value.trim() || null };
+      if (sex.value) body.subject_sex = sex.value;
+      const session = await api.post("/v1/sessions", body);
+      status.textContent = `Uploading ${archive.name}…`;
+      await api.put(`/v1/sessions/${session.id}/recording`, archive, (f) => {
+        bar.value = Math.round(f * 100);
+      });
+      status.textContent = "Checking the recording…";
+      const job = await api.post(`/v1/sessions/${session.id}/finalise`);
+      announce("Recording uploaded, job queued");
+      location.hash = `#/jobs/${job.id}`;
+    } catch (err) {
+      status.textContent = err.message;
+      button.disabled = false;
+      bar.hidden = true;
+    }
+  } },
+  h("label", { for: "recording-file" }, "Recording (.tar, .tar.zst or .zip)"), file,
+  h("label", { for: "recording-label" }, "Label"), label,
+  h("label", { for: "recording-sex" }, "Body model"), sex,
+  button, bar);
+  return h("details", { class: "panel" }, h("summary", {}, h("h2", { class: "inline" }, "New reconstruction")),
+    h("p", { class: "muted" }, "For small recordings; capture kiosks upload large ones resumably (tus)."),
+    form, status);
+}
+
+export function jobsView(api, root, announce, can) {
   let delay = FAST_MS;
   let timer = null;
   let last = "";
@@ -54,6 +96,7 @@ export function jobsView(api, root, announce) {
   const status = h("p", { class: "status", role: "status" }, "Loading jobs…");
   const banner = h("p", { class: "error", role: "alert", hidden: true });
   root.replaceChildren(
+    can.upload ? uploadPanel(api, announce) : "",
     h("section", { class: "panel" },
       h("div", { class: "row" },
         h("h1", {}, "Jobs"),

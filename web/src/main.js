@@ -68,7 +68,7 @@ async function signIn(key) {
 function route(api, can) {
   leave();
   const match = /^#\/jobs\/([0-9a-f]+)$/.exec(location.hash);
-  leave = match ? jobView(api, main, match[1], can, announce) : jobsView(api, main, announce);
+  leave = match ? jobView(api, main, match[1], can, announce) : jobsView(api, main, announce, can);
   if (!match && location.hash !== "#/jobs") history.replaceState(null, "", "#/jobs");
   main.focus({ preventScroll: true });
 }
