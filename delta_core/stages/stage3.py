@@ -34,6 +34,7 @@ import scipy.sparse as sp
 from scipy.sparse.linalg import splu
 from scipy.spatial import cKDTree
 
+from delta_core.errors import FitError
 from delta_core.geometry.cloud import FrameCloud
 from delta_core.geometry.uv_atlas import uv_atlas
 from delta_core.model import BodyModel, DeltaModel, rest_vertices
@@ -66,6 +67,8 @@ class Stage3Settings:
     seed: int = 0
 
 
+#: Fewer fused points than this: the alignments do not fit the recording.
+MIN_FUSED_POINTS = 1000
 #: Points per frame are padded to a multiple of this before the (jitted) reposing.
 REPOSE_BLOCK = 4096
 _repose = jax.jit(repose)
@@ -225,6 +228,10 @@ def run_stage3(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray,
                settings: Stage3Settings = Stage3Settings()) -> Stage3Result:
     """Objective (10) and D on P∪ ``fused (N, 3)`` (built with :func:`fuse_frame` on the body
     ``rest_vertices(model.fine, beta, beta_head, offsets)``)."""
+    if len(fused) < MIN_FUSED_POINTS:
+        raise FitError(f"stage 3 found {len(fused)} points within {settings.repose_max_m:g} m "
+                       f"of their frame's alignment (at least {MIN_FUSED_POINTS} needed): the "
+                       "stage-2 alignments do not match the recording")
     started = time.perf_counter()
     shape = refine_shape(model.fine, beta, beta_head, offsets, fused, settings)
     refine_s = time.perf_counter() - started

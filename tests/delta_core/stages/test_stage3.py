@@ -12,10 +12,12 @@ import pygltflib
 import pytest
 import trimesh
 
+from delta_core.errors import FitError
 from delta_core.geometry.uv_atlas import uv_atlas
 from delta_core.model import rest_vertices
 from delta_core.pipeline import export_avatar, run_stage
 from delta_core.stages.displacement import normal_offsets
+from delta_core.stages.stage3 import run_stage3
 from delta_core.synth.truth import truth_stage_arrays
 
 
@@ -44,6 +46,12 @@ def truth_work_folder(model, recording: Path, work: Path, beta_error: float) -> 
                                      if k not in ("offsets", "alignments")})
     np.savez(work / "stage2.npz", **arrays)
     return arrays
+
+
+@pytest.mark.unit
+def test_alignments_that_match_nothing_are_a_clear_error(female_model):
+    with pytest.raises(FitError, match="do not match the recording"):
+        run_stage3(female_model, np.zeros(20), np.zeros(20), None, np.zeros((10, 3)))
 
 
 @pytest.mark.slow
