@@ -118,8 +118,21 @@ def _record(args, spool, say) -> None:
 
 
 def _job_line(job) -> str:
-    stage = f" ({job.current_stage})" if job.current_stage else ""
-    return f"job {job.id}: {job.state}{stage}, {100 * job.progress:.0f} %"
+    stage = job.stages.get(job.current_stage) if job.current_stage else None
+    doing = f", {job.current_stage} {100 * stage.progress:.0f} %" if stage else ""
+    return f"job {job.id}: {job.state}{doing}"
+
+
+def _changes(say: Callable[[str], None]) -> Callable[[str], None]:
+    """``say`` for lines that differ from the one before."""
+    last: list[str] = []
+
+    def say_changed(line: str) -> None:
+        if not last or last[0] != line:
+            say(line)
+            last[:] = [line]
+
+    return say_changed
 
 
 def _send(args, spool, say) -> int:
@@ -149,9 +162,10 @@ def _send(args, spool, say) -> int:
         args.out.mkdir(parents=True, exist_ok=True)
         for entry in sent:
             say(f"waiting for job {entry.job_id}")
+            progress = _changes(say)
             try:
                 job = client.wait(entry.job_id, timeout_s=args.wait_timeout, events=True,
-                                  on_update=lambda j: say(_job_line(j)))
+                                  on_update=lambda j: progress(_job_line(j)))  # noqa: B023
             except JobFailed as exc:
                 raise CaptureError(str(exc)) from None
             glb = client.download_avatar(job.avatar_id, args.out / f"avatar-{job.avatar_id}.glb")
