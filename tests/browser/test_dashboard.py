@@ -33,22 +33,19 @@ LAPTOP, TABLET = {"width": 1280, "height": 900}, {"width": 820, "height": 1180}
 
 
 def _env(folder: Path) -> dict[str, str]:
-    """Service processes with state in ``folder``; the model files are linked from this
-    machine's data folder (what ``delta setup`` made). The worker does not enable JAX's
-    persistent compilation cache itself, so JAX's own variables point it at the one the tests
-    and the CLI fill: stage 1 then needs no minutes of compiling."""
+    """Service processes with state in ``folder``; the model files and JAX's compilation cache
+    are linked from this machine's data folder (what ``delta setup`` and earlier runs made), so
+    stage 1 needs no minutes of compiling."""
     from delta_core.settings import CoreSettings
 
     real, data = CoreSettings(), folder / "data"
     data.mkdir(parents=True)
-    for name in ("assets", "models"):
+    for name in ("assets", "models", "jax-cache"):
         if (real.data_dir / name).exists():
             (data / name).symlink_to(real.data_dir / name)
     env = dict(os.environ)
     env.update(DELTA_ENV="test", DELTA_SECRET_KEY="test-secret-not-default",
-               DELTA_DATA_DIR=str(data), PYTHONUNBUFFERED="1", DELTA_UNTIL_STAGE="stage1",
-               JAX_COMPILATION_CACHE_DIR=str(real.jax_cache_dir),
-               JAX_PERSISTENT_CACHE_MIN_COMPILE_TIME_SECS="1.0")
+               DELTA_DATA_DIR=str(data), PYTHONUNBUFFERED="1", DELTA_UNTIL_STAGE="stage1")
     env.pop("DELTA_DEBUG", None)
     return env
 

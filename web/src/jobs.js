@@ -123,7 +123,9 @@ export function jobsView(api, root, announce, can) {
       } else {
         delay = active ? FAST_MS : Math.min(delay * 1.5, SLOW_MS);
       }
+      const focused = document.activeElement?.closest?.(".job")?.dataset.job;
       list.replaceChildren(...page.items.map(jobRow));
+      if (focused) list.querySelector(`.job[data-job="${focused}"] .job-link`)?.focus();  // keep the keyboard's place
       status.textContent = page.total === 0 ? "No jobs yet. Upload a recording with the capture client or the API."
         : `${page.total} job${page.total === 1 ? "" : "s"}${page.total > page.items.length ? `, newest ${page.items.length} shown` : ""}.`;
     } catch (err) {
