@@ -10,7 +10,7 @@ import pytest
 
 from services.api.routes.dashboard import DASHBOARD_DIR
 
-pytestmark = pytest.mark.integration
+pytestmark = pytest.mark.unit
 
 WEB = Path(__file__).resolve().parents[2] / "web"
 
