@@ -120,7 +120,7 @@ def test_uploader_killed_half_way_resumes_without_resending(service, counting_pr
     spool = tmp_path / "spool"
     size = queued(tmp_path, spool)["size"]
     slow = capture("--upload-only", "--server", service.base, "--api-key", key,
-                   "--chunk-kib", "32", "--limit-rate", str(size // 1024 // 4), spool=spool)
+                   "--chunk-kib", "32", "--limit-rate", str(size // 1024 // 6), spool=spool)
     with DeltaClient(service.base, key) as api:
         url = journal_url(spool)
         wait_offset(api, url, size // 2, slow)
@@ -150,7 +150,7 @@ def test_server_down_for_a_while_delays_the_upload_and_loses_nothing(service, tm
     log = (tmp_path / "uploader.log").open("w")
     proc = subprocess.Popen([sys.executable, "-m", "delta_capture", "--spool", str(spool),
                              "--upload-only", "--server", service.base, "--api-key", key,
-                             "--chunk-kib", "32", "--limit-rate", str(size // 1024 // 3),
+                             "--chunk-kib", "32", "--limit-rate", str(size // 1024 // 6),
                              "--give-up-after", "120"], stdout=log, stderr=subprocess.STDOUT)
     with DeltaClient(service.base, key) as api:
         wait_offset(api, journal_url(spool), size // 3, proc)
