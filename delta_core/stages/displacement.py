@@ -5,7 +5,10 @@ Each texel ``y`` of the ``(H, W)`` map covers a part of the UV layout and so of 
 surface. A point ``p`` of P∪ belongs to the texel that holds the UV position of its closest
 model point ``x`` when ``|p − x| < max_distance`` (the paper's 1 cm); its offset is
 ``(p − x) · n(x)`` with ``n`` the interpolated vertex normal, and the texel's value is the
-median of its points' offsets. Texels of the charts that got no point are filled smoothly from
+median of its points' offsets. With far fewer points than the paper's 10⁷ a texel holds only a
+few noisy points, so the texel medians are pooled robustly: each texel takes the median of the
+medians in a ``window × window`` neighbourhood (chart texels only; ``window = 1``: the paper's
+per-texel median). Texels of the charts that got no point are filled smoothly from
 their neighbours (harmonic interpolation within the charts, fading to 0 far from any data),
 and the charts are padded by ``pad`` texels so that bilinear lookups along their borders stay
 inside the data. Layout: row 0 = v 1, column 0 = u 0, NaN outside (padded) charts — what
@@ -14,9 +17,12 @@ inside the data. Layout: row 0 = v 1, column 0 = u 0, NaN outside (padded) chart
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import open3d as o3d
 import scipy.sparse as sp
+from numpy.lib.stride_tricks import sliding_window_view
 from scipy.ndimage import distance_transform_edt
 from scipy.sparse.linalg import spsolve
 
@@ -56,6 +62,18 @@ def texel_medians(index: np.ndarray, values: np.ndarray, n_texels: int
     counts = np.zeros(n_texels, np.int64)
     counts[texel] = count
     return median, counts
+
+
+def window_median(values: np.ndarray, window: int) -> np.ndarray:
+    """Median over the finite texels of each ``window × window`` neighbourhood (odd) of
+    ``values (H, W)`` (NaN = no value); NaN where a neighbourhood has none."""
+    if window == 1:
+        return values.copy()
+    r = window // 2
+    padded = np.pad(values, r, constant_values=np.nan)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN neighbourhoods
+        return np.nanmedian(sliding_window_view(padded, (window, window)), axis=(-2, -1))
 
 
 def fill_charts(values: np.ndarray, inside: np.ndarray, fade: float = 1e-3) -> np.ndarray:
@@ -103,7 +121,7 @@ def pad_charts(values: np.ndarray, inside: np.ndarray, pad: int) -> np.ndarray:
 
 def displacement_map(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray,
                      uvs: np.ndarray, uv_faces: np.ndarray, atlas: UvAtlas, *,
-                     max_distance: float = 0.01, pad: int = 2
+                     max_distance: float = 0.01, window: int = 5, pad: int = 2
                      ) -> tuple[np.ndarray, dict[str, float]]:
     """D (H, W) float32 metres of ``points (N, 3)`` (P∪) over the mesh ``vertices (V, 3)``,
     ``faces (F, 3)`` with the layout ``uvs (Vt, 2)``, ``uv_faces (F, 3)`` rasterised as
@@ -120,7 +138,9 @@ def displacement_map(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray
     inside = atlas.covered
     measured = median.reshape(h, w)
     measured[~inside] = np.nan
-    filled = pad_charts(fill_charts(measured, inside), inside, pad)
+    pooled = window_median(measured, window)
+    pooled[~inside] = np.nan
+    filled = pad_charts(fill_charts(pooled, inside), inside, pad)
     hit = inside.ravel() & (counts > 0)
     stats = {"points": int(len(points)), "points_used": int(near.sum()),
              "texels_measured": int(hit.sum()),

@@ -64,6 +64,7 @@ class Stage3Settings:
     shape_weight: float = 1.0      # β, β_head prior (unit normal)
     displacement_size: int = 512   # D is size × size texels
     displacement_max_m: float = 0.01  # P∪ points farther from the body do not enter D
+    displacement_window: int = 5   # texel medians pooled over this many texels squared
     seed: int = 0
 
 
@@ -242,7 +243,8 @@ def run_stage3(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray,
     atlas = uv_atlas(uvs, uv_faces, settings.displacement_size)
     disp, disp_stats = displacement_map(fused.astype(np.float64), rest, np.asarray(body.faces),
                                         uvs, uv_faces, atlas,
-                                        max_distance=settings.displacement_max_m)
+                                        max_distance=settings.displacement_max_m,
+                                        window=settings.displacement_window)
     stats = {"fused_points": int(len(fused)),
              "sample_points": int(min(settings.sample_size, len(fused))),
              "rounds": list(shape.rounds), "displacement": disp_stats,

@@ -7,6 +7,7 @@ from delta_core.stages.displacement import (
     fill_charts,
     pad_charts,
     texel_medians,
+    window_median,
 )
 
 pytestmark = pytest.mark.unit
@@ -75,3 +76,13 @@ def test_filling_and_padding_stay_inside_the_charts():
     assert ring.any() and np.isnan(padded[~texels.covered & ~ring]).all()
     no_data = fill_charts(np.full((16, 16), np.nan), texels.covered)
     assert np.allclose(no_data[texels.covered], 0.0)
+
+
+def test_pooling_removes_a_lone_outlier_texel_and_keeps_holes_apart():
+    values = np.full((12, 12), 0.001)
+    values[5, 5] = 0.05  # one texel of a wild median
+    values[:, 9:] = np.nan  # no data there
+    pooled = window_median(values, 5)
+    assert np.allclose(pooled[:, :8], 0.001)
+    assert np.isfinite(pooled[:, 9:11]).all() and np.isnan(pooled[:, 11]).all()
+    assert np.array_equal(window_median(values, 1), values, equal_nan=True)
