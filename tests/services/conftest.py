@@ -224,19 +224,21 @@ class Service:
 
 @pytest.fixture()
 def service_env(tmp_path: Path) -> dict[str, str]:
-    """Environment of service processes whose state is in ``tmp_path``; the body-model assets
-    and model files are linked from this machine's data folder (what ``delta setup`` made)."""
+    """Environment of service processes whose state is in ``tmp_path``; the body-model assets,
+    model files and JAX's compilation cache are linked from this machine's data folder (what
+    ``delta setup`` made), so workers reuse compiled solvers."""
     from delta_core.settings import CoreSettings
 
     real, data = CoreSettings(), tmp_path / "data"
     data.mkdir()
-    for name in ("assets", "models"):
+    real.jax_cache_dir.mkdir(parents=True, exist_ok=True)
+    for name in ("assets", "models", real.jax_cache_dir.name):
         if (real.data_dir / name).exists():
             (data / name).symlink_to(real.data_dir / name)
     env = dict(os.environ)
     env.update(DELTA_ENV="test", DELTA_SECRET_KEY="test-secret-not-default",
                DELTA_DATA_DIR=str(data), PYTHONUNBUFFERED="1",
-               # the pipeline implements stage 1 so far (stages 2 and 3 raise FitError)
+               # the service tests reconstruct to stage 1 (stages 2 and 3 are tested in the core)
                DELTA_UNTIL_STAGE="stage1")
     env.pop("DELTA_DEBUG", None)
     return env
