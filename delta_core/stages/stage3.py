@@ -51,6 +51,7 @@ class Stage3Settings:
     divided by its ``*_m`` scale (metres)."""
 
     repose_max_m: float = 0.015    # frame points farther from their alignment are not fused
+    min_facing: float = 0.3        # nor points seen at a grazing angle (|cos| of normal, ray)
     fused_max_points: int = 3_000_000  # P∪'s size bound: each frame gives at most its share
     sample_size: int = 200_000     # P∪ points used in objective (10)
     rounds: int = 3                # correspondence rounds of (10)
@@ -78,12 +79,16 @@ _repose = jax.jit(repose)
 def fuse_frame(cloud: FrameCloud, alignment: np.ndarray, faces: np.ndarray,
                reference: np.ndarray, grid: PinholeGrid, settings: Stage3Settings,
                n_frames: int = 1, seed: int = 0) -> np.ndarray:
-    """One frame's share of P∪: the points of ``cloud`` (depth-camera frame) within
-    ``repose_max_m`` of the visible part of ``alignment (V, 3)`` (same frame), not explained
-    by the background, reposed onto ``reference (V, 3)`` (faces ``(F, 3)``) -> (M, 3) float32
-    in the reference's frame. Of a sequence of ``n_frames``, a frame gives at most
-    ``fused_max_points / n_frames`` points (a random subset, by ``seed``)."""
-    points = cloud.points
+    """One frame's share of P∪: the points of ``cloud`` (depth-camera frame) that face the
+    camera (``min_facing``: grazing views are the noisiest, with mixed pixels at the
+    silhouette) within ``repose_max_m`` of the visible part of ``alignment (V, 3)`` (same
+    frame), not explained by the background, reposed onto ``reference (V, 3)`` (faces
+    ``(F, 3)``) -> (M, 3) float32 in the reference's frame. Of a sequence of ``n_frames``, a
+    frame gives at most ``fused_max_points / n_frames`` points (a random subset, by
+    ``seed``)."""
+    facing = np.abs(np.sum(cloud.normals * cloud.points, axis=1)) > settings.min_facing * (
+        np.linalg.norm(cloud.points, axis=1))
+    points = cloud.points[facing]
     cap = -(-settings.fused_max_points // n_frames)
     if len(points) > cap:
         rng = np.random.default_rng(seed)
