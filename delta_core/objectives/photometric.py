@@ -53,10 +53,10 @@ class Camera:
                       (self.cy + 0.5) / factor - 0.5)
 
 
-def rasterise(vertices: np.ndarray, faces: np.ndarray, camera: Camera, height: int, width: int,
-              max_pixels: int | None = None) -> PixelRaster:
+def rasterise(vertices: np.ndarray, faces: np.ndarray, camera: Camera, height: int,
+              width: int) -> PixelRaster:
     """Cast one ray per pixel at ``vertices (V,3)``/``faces (F,3)`` (numpy, outside the jit);
-    the result is padded (or randomly thinned) to ``max_pixels`` when given."""
+    every covered pixel, row-major."""
     import open3d as o3d
 
     scene = o3d.t.geometry.RaycastingScene()
@@ -68,17 +68,9 @@ def rasterise(vertices: np.ndarray, faces: np.ndarray, camera: Camera, height: i
     rays = np.concatenate([np.zeros((d.size // 3, 3)), d.reshape(-1, 3)], 1).astype(np.float32)
     ids = scene.cast_rays(o3d.core.Tensor(rays))["primitive_ids"].numpy().astype(np.int64)
     hit = np.flatnonzero(ids != o3d.t.geometry.RaycastingScene.INVALID_ID)
-    if max_pixels is not None and len(hit) > max_pixels:
-        hit = np.sort(np.random.default_rng(0).choice(hit, max_pixels, replace=False))
-    n = len(hit) if max_pixels is None else max_pixels
-    out = np.zeros((4, n), np.int64)
-    out[0, : len(hit)] = hit // width
-    out[1, : len(hit)] = hit % width
-    out[2, : len(hit)] = ids[hit]
-    valid = np.zeros(n, np.float32)
-    valid[: len(hit)] = 1.0
-    return PixelRaster(jnp.asarray(out[0], jnp.int32), jnp.asarray(out[1], jnp.int32),
-                       jnp.asarray(out[2], jnp.int32), jnp.asarray(valid), height, width)
+    return PixelRaster(jnp.asarray(hit // width, jnp.int32), jnp.asarray(hit % width, jnp.int32),
+                       jnp.asarray(ids[hit], jnp.int32), jnp.ones(len(hit), jnp.float32),
+                       height, width)
 
 
 def pixel_barycentrics(vertices: jax.Array, faces: jax.Array, raster: PixelRaster,

@@ -50,6 +50,7 @@ from delta_core.objectives.coupling import coupling_residuals, mesh_edges
 from delta_core.objectives.photometric import (
     Camera,
     PhotometricFrame,
+    PixelRaster,
     downsample,
     photometric_residuals,
     rasterise,
@@ -81,6 +82,9 @@ class Stage2Settings:
     correspondence_rounds: int = 2
     lm_iterations: int = 8
     cg_iterations: int = 120
+    #: rounds with E_U refine an alignment already close to the data: fewer, costlier steps
+    photometric_lm_iterations: int = 3
+    photometric_cg_iterations: int = 40
     n_points: int = 5000           # data points per frame
     sigma_m: float = 0.01          # Geman–McClure scale of E_S
     noise_m: float = 0.002         # E_S residuals are divided by this
@@ -126,7 +130,7 @@ class Stage2Result:
     texture: TextureMap
     initial_texture: TextureMap
     stats: dict
-    timings: dict[str, float]
+    timings: dict[str, float | list[float]]
 
 
 # --- posing -------------------------------------------------------------------------------
@@ -207,13 +211,15 @@ def alignment_residuals(vertices: jax.Array, d: AlignmentData, shared: SharedDat
 
 
 def make_alignment_solver(faces: np.ndarray, edges: np.ndarray, uv_corners: np.ndarray,
-                          s: Stage2Settings):
+                          s: Stage2Settings, photometric: bool = False):
     """``solve(vertices (T,V,3), data (batched AlignmentData), shared) -> (T,V,3)``, jitted,
     vmapped over frames."""
     faces_j, edges_j = jnp.asarray(faces), jnp.asarray(edges)
     uv_j = jnp.asarray(uv_corners, jnp.float32)
-    lm = LeastSquaresSettings(max_iter=s.lm_iterations, tol=1e-6, matrix_free=True,
-                              cg_iterations=s.cg_iterations)
+    lm = LeastSquaresSettings(
+        max_iter=s.photometric_lm_iterations if photometric else s.lm_iterations, tol=1e-6,
+        matrix_free=True,
+        cg_iterations=s.photometric_cg_iterations if photometric else s.cg_iterations)
 
     def one(v, d, shared):
         return least_squares(
@@ -232,20 +238,55 @@ def _edge_scales(faces: np.ndarray, edges: np.ndarray, seen_faces: np.ndarray,
     return np.where(seen, 1.0 / s.coupling_m, 1.0 / s.hidden_coupling_m).astype(np.float32)
 
 
-def _photometric_frame(vertices_colour: np.ndarray, faces: np.ndarray, image: np.ndarray,
-                       background: np.ndarray, rig: StereoRig, scale: int,
-                       max_pixels: int | None) -> PhotometricFrame:
-    obs = downsample(from_srgb8(image), scale).astype(np.float32)
-    bg = downsample(from_srgb8(background), scale).astype(np.float32)
+def photometric_frames(vertices_colour: Sequence[np.ndarray], faces: np.ndarray,
+                       images: Sequence[np.ndarray], background: np.ndarray, rig: StereoRig,
+                       scale: int, window: tuple[int, int, int] | None = None,
+                       margin_px: int = 16) -> tuple[list[PhotometricFrame],
+                                                     tuple[int, int, int]]:
+    """E_U's inputs for each frame at 1/``scale`` resolution, cropped to one window size
+    around the body (its covered pixels plus ``margin_px``) so frames batch and the filters
+    run on the body's pixels only. ``vertices_colour`` (V,3) per frame, colour-camera frame;
+    ``images`` and ``background`` (Hc,Wc,3) uint8 sRGB. ``window`` (height, width, pixels)
+    fixes the crop and raster sizes (so repeated solves reuse one compiled program); the one
+    used is returned, rounded up from the data when not given."""
     c = rig.color
-    camera = Camera(*(jnp.float32(x) for x in (c.fx, c.fy, c.cx, c.cy))).scaled(scale)
-    h, w = obs.shape[:2]
-    raster = rasterise(vertices_colour, faces, camera, h, w, max_pixels)
-    mask = np.zeros((h, w), np.float32)
-    ok = np.asarray(raster.valid) > 0
-    mask[np.asarray(raster.rows)[ok], np.asarray(raster.cols)[ok]] = 1.0
-    return PhotometricFrame(ratio_of_gaussians(jnp.asarray(obs)), jnp.asarray(bg),
-                            jnp.asarray(mask), raster, camera)
+    cam = Camera(*(jnp.float32(x) for x in (c.fx, c.fy, c.cx, c.cy))).scaled(scale)
+    bg = downsample(from_srgb8(background), scale).astype(np.float32)
+    h, w = bg.shape[:2]
+    rasters = [rasterise(v, faces, cam, h, w) for v in vertices_colour]
+    boxes = []
+    for r in rasters:
+        rows, cols = np.asarray(r.rows), np.asarray(r.cols)
+        boxes.append((rows.min(), rows.max(), cols.min(), cols.max()) if len(rows)
+                     else (0, 0, 0, 0))
+    if window is None:
+        def up(x: float, q: int) -> int:
+            return int(np.ceil(x / q) * q)
+
+        window = (min(h, up(max(b[1] - b[0] for b in boxes) + 1 + 2 * margin_px, 32)),
+                  min(w, up(max(b[3] - b[2] for b in boxes) + 1 + 2 * margin_px, 32)),
+                  up(1.2 * max(max(len(np.asarray(r.rows)) for r in rasters), 1), 4096))
+    hc, wc, n_px = window
+    frames = []
+    for r, box, img in zip(rasters, boxes, images, strict=True):
+        r0 = int(np.clip((box[0] + box[1] + 1 - hc) // 2, 0, h - hc))
+        c0 = int(np.clip((box[2] + box[3] + 1 - wc) // 2, 0, w - wc))
+        rows, cols, face = np.asarray(r.rows) - r0, np.asarray(r.cols) - c0, np.asarray(r.face)
+        keep = np.flatnonzero((rows >= 0) & (rows < hc) & (cols >= 0) & (cols < wc))[:n_px]
+        n = len(keep)
+        idx = np.zeros((3, n_px), np.int32)
+        idx[0, :n], idx[1, :n], idx[2, :n] = rows[keep], cols[keep], face[keep]
+        valid = np.zeros(n_px, np.float32)
+        valid[:n] = 1.0
+        raster = PixelRaster(*(jnp.asarray(x) for x in idx), jnp.asarray(valid), hc, wc)
+        mask = np.zeros((hc, wc), np.float32)
+        mask[idx[0, :n], idx[1, :n]] = 1.0
+        obs = downsample(from_srgb8(img), scale).astype(np.float32)[r0:r0 + hc, c0:c0 + wc]
+        crop_cam = Camera(cam.fx, cam.fy, cam.cx - c0, cam.cy - r0)
+        frames.append(PhotometricFrame(ratio_of_gaussians(jnp.asarray(obs)),
+                                       jnp.asarray(bg[r0:r0 + hc, c0:c0 + wc]),
+                                       jnp.asarray(mask), raster, crop_cam))
+    return frames, window
 
 
 def to_colour(vertices: np.ndarray, rig: StereoRig) -> np.ndarray:
@@ -323,7 +364,7 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
     camera's visibility rays."""
     s = settings
     t_start = time.perf_counter()
-    timings: dict[str, float] = {}
+    timings: dict[str, float | list[float]] = {}
     rng = np.random.default_rng(s.seed)
     body = model.fine
     faces = np.asarray(body.faces)
@@ -354,8 +395,10 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
     texture = initial_texture
     alignments = model_verts.copy()
     align_solve = make_alignment_solver(faces, edges, uv_corners, s)
+    align_solve_photometric = make_alignment_solver(faces, edges, uv_corners, s, True)
     pose_solve = make_pose_solver(model, free, s)
     rounds_stats = []
+    solve_times: list[float] = []  # each batched alignment solve (the first compiles)
     steps = s.rounds * (s.correspondence_rounds + 2)
     step = 0
     for rnd in range(s.rounds):
@@ -366,6 +409,7 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
         shared = SharedData(jnp.asarray(rig.rotation, jnp.float32),
                             jnp.asarray(rig.translation_m, jnp.float32), tex_lin)
         t0 = time.perf_counter()
+        window = None  # E_U's crop, fixed within a round
         for _ in range(s.correspondence_rounds):
             data = []
             colour = []
@@ -378,12 +422,14 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
                               max_distance=s.max_match_m), s.n_points, rng)
                 data.append((model_verts[t], c, _edge_scales(faces, edges, seen, s)))
             if scale:
-                cams = [to_colour(a, rig) for a in alignments]
-                max_px = _max_pixels(cams, faces, rig, scale)
-                colour = [_photometric_frame(cams[t], faces, fr.color, background_color, rig,
-                                             scale, max_px) for t, fr in enumerate(frames)]
+                colour, window = photometric_frames(
+                    [to_colour(a, rig) for a in alignments], faces, [fr.color for fr in frames],
+                    background_color, rig, scale, window)
             batch = _batch(data, colour, s)
-            alignments = np.asarray(align_solve(jnp.asarray(alignments), batch, shared))
+            t1 = time.perf_counter()
+            solve = align_solve_photometric if scale else align_solve
+            alignments = np.asarray(solve(jnp.asarray(alignments), batch, shared))
+            solve_times.append(time.perf_counter() - t1)
             step += 1
             say(step / steps, f"round {rnd + 1}: alignments")
         timings[f"alignments_round{rnd + 1}_s"] = time.perf_counter() - t0
@@ -442,6 +488,7 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
     timings["evaluation_s"] = time.perf_counter() - t0
     timings["total_s"] = time.perf_counter() - t_start
     timings["fit_per_frame_s"] = timings["fit_s"] / max(n_frames, 1)
+    timings["alignment_solves_s"] = solve_times
     return Stage2Result(offsets.astype(np.float32), theta, trans, joints,
                         alignments.astype(np.float32), texture, initial_texture, stats,
                         timings)
@@ -458,24 +505,15 @@ def photometric_error(vertices: Sequence[np.ndarray], faces: np.ndarray,
 
     tex = jnp.asarray(downsample(from_srgb8(texture_srgb), max(2 * scale, 1)), jnp.float32)
     errors = []
-    for v, img in zip(vertices, images, strict=True):
-        f = _photometric_frame(to_colour(v, rig), faces, img, background, rig, scale, None)
-        shown = render(jnp.asarray(to_colour(v, rig)), jnp.asarray(faces),
+    cams = [to_colour(v, rig) for v in vertices]
+    for v, f in zip(cams, photometric_frames(cams, faces, images, background, rig, scale)[0],
+                    strict=True):
+        shown = render(jnp.asarray(v), jnp.asarray(faces),
                        jnp.asarray(uv_corners, jnp.float32), tex, f.raster, f.camera,
                        f.background)
         diff = jnp.abs(f.observed_rog - ratio_of_gaussians(shown)) * f.mask[..., None]
         errors.append(float(diff.sum() / (3 * jnp.maximum(f.mask.sum(), 1))))
     return float(np.mean(errors))
-
-
-def _max_pixels(cams: Sequence[np.ndarray], faces: np.ndarray, rig: StereoRig,
-                scale: int) -> int:
-    """A padding size for the rasters of all frames: the largest coverage, rounded up."""
-    c = rig.color
-    w, h = rig.color_size[0] // scale, rig.color_size[1] // scale
-    cam = Camera(*(jnp.float32(x) for x in (c.fx, c.fy, c.cx, c.cy))).scaled(scale)
-    n = max(int(np.asarray(rasterise(v, faces, cam, h, w).valid).sum()) for v in cams)
-    return int(np.ceil(max(n, 1) * 1.2 / 1024) * 1024)
 
 
 def _batch(data, colour, s: Stage2Settings) -> AlignmentData:

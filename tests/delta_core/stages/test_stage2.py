@@ -75,7 +75,7 @@ def test_alignments_fit_the_data_better_and_the_texture_gets_consistent(female_m
     trans_off = trans + np.array([0.015, -0.01, 0.0], np.float32)
     beta_off = beta.copy()
     beta_off[5:] = 0.0
-    settings = Stage2Settings(rounds=2, image_scales=(2, 1), n_points=3000,
+    settings = Stage2Settings(rounds=2, image_scales=(0, 2), n_points=3000,
                               correspondence_rounds=2, pose_points=1500,
                               texture=TextureSettings(size=512))
     result = run_stage2(female_model, beta_off, beta_head, theta, trans_off, frames,
