@@ -50,8 +50,8 @@ def main() -> None:
             m = rec.manifest
             bg = background_model(rec.background_depth_m(), m.rig.depth)
             frames = [Stage2Frame(frame_cloud(rec.depth_m(i), None, bg, m.rig,
-                                              max_points=8000, seed=i), rec.color(i))
-                      for i in range(len(rec))]
+                                              max_points=8000, seed=i), rec.color(i),
+                                  rec.depth_m(i)) for i in range(len(rec))]
             background_color = rec.background_color()
     intr = m.rig.depth
     grid = PinholeGrid.from_intrinsics(intr.fx, intr.fy, intr.cx, intr.cy, m.depth.width,

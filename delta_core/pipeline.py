@@ -133,8 +133,9 @@ def _stage2(recording_dir: Path, work_dir: Path, sex: str | None,
         frames = []
         for n, i in enumerate(used):
             k = by_index[i]
-            frames.append(Stage2Frame(frame_cloud(rec.depth_m(k), None, bg, rig,
-                                                  max_points=8000, seed=k), rec.color(k)))
+            depth = rec.depth_m(k)
+            frames.append(Stage2Frame(frame_cloud(depth, None, bg, rig, max_points=8000, seed=k),
+                                      rec.color(k), depth))
             if progress:
                 progress(0.05 * (n + 1) / len(used), f"frame {n + 1}/{len(used)} read")
         background_color = rec.background_color()

@@ -65,7 +65,7 @@ from delta_core.objectives.surface import (
 )
 from delta_core.solvers import LeastSquaresSettings, least_squares
 from delta_core.stages.correspondence import PinholeGrid, match, pad, visible_faces
-from delta_core.stages.texture_map import TextureMap, TextureSettings, blend_texture
+from delta_core.stages.texture_map import DepthCheck, TextureMap, TextureSettings, blend_texture
 from delta_core.synth.render import from_srgb8
 
 Progress = Callable[[float, str], None]
@@ -108,10 +108,12 @@ class Stage2Settings:
 
 @dataclass(frozen=True)
 class Stage2Frame:
-    """One frame's input: ``cloud`` (depth-camera points), ``color (Hc,Wc,3)`` uint8 sRGB."""
+    """One frame's input: ``cloud`` (depth-camera points), ``color (Hc,Wc,3)`` uint8 sRGB,
+    ``depth_m (H,W)`` the depth image (0 = no return)."""
 
     cloud: FrameCloud
     color: np.ndarray
+    depth_m: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -289,6 +291,11 @@ def photometric_frames(vertices_colour: Sequence[np.ndarray], faces: np.ndarray,
     return frames, window
 
 
+def _depth_check(frame: Stage2Frame, rig: StereoRig) -> DepthCheck:
+    rot = np.asarray(rig.rotation, np.float64)
+    return DepthCheck(frame.depth_m, rig.depth, rot.T, -rot.T @ np.asarray(rig.translation_m))
+
+
 def to_colour(vertices: np.ndarray, rig: StereoRig) -> np.ndarray:
     """Depth-camera points (...,3) -> colour-camera points (...,3) float32."""
     return (np.asarray(vertices, np.float64) @ np.asarray(rig.rotation).T
@@ -387,7 +394,8 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
 
     model_verts = np.asarray(posed_model(model, beta, beta_head, offsets, theta, trans))
     t0 = time.perf_counter()
-    initial_texture = blend_texture(atlas, faces, ((to_colour(v, rig), f.color)
+    initial_texture = blend_texture(atlas, faces, ((to_colour(v, rig), f.color,
+                                                    _depth_check(f, rig))
                                                    for v, f in zip(model_verts, frames,
                                                                    strict=True)),
                                     colour_intr, s.texture)
@@ -448,7 +456,7 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
         timings[f"shape_round{rnd + 1}_s"] = time.perf_counter() - t0
         # texture
         t0 = time.perf_counter()
-        texture = blend_texture(atlas, faces, ((to_colour(a, rig), f.color)
+        texture = blend_texture(atlas, faces, ((to_colour(a, rig), f.color, _depth_check(f, rig))
                                                for a, f in zip(alignments, frames, strict=True)),
                                 colour_intr, s.texture)
         timings[f"texture_round{rnd + 1}_s"] = time.perf_counter() - t0

@@ -7,7 +7,10 @@ projection, weighted by ``cos(angle between normal and viewing ray) ** power`` (
 ``min_cos`` are dropped: at grazing angles a pixel smears over the surface). Colours are
 blended in linear light and stored as 8-bit sRGB, the glTF base-colour convention. Texels no
 frame saw, and those outside the UV charts, are filled from the nearest blended texel, so no
-seam or hole shows background colour. Positions in the colour camera's frame, metres.
+seam or hole shows background colour. Where the depth frame is given, a view also has to agree
+with it: the texel point, seen from the depth camera, must lie within ``depth_tolerance_m`` of
+the measured depth (so a misregistered silhouette does not paint the background onto the
+body). Positions in the colour camera's frame, metres.
 """
 
 from __future__ import annotations
@@ -31,6 +34,31 @@ class TextureSettings:
     power: float = 2.0
     min_cos: float = 0.3
     occlusion_m: float = 0.004
+    depth_tolerance_m: float = 0.02
+
+
+@dataclass(frozen=True)
+class DepthCheck:
+    """A frame's measured depth ``depth_m (H,W)`` (0 = no return) with the depth camera's
+    ``intr`` and the colour-to-depth transform ``X_d = rotation @ X_c + translation``."""
+
+    depth_m: np.ndarray
+    intr: Intrinsics
+    rotation: np.ndarray
+    translation: np.ndarray
+
+    def agrees(self, points_colour: np.ndarray, tolerance_m: float) -> np.ndarray:
+        """(N,) bool: the points (colour-camera frame) lie near the measured surface."""
+        pts = points_colour @ self.rotation.T + self.translation
+        uv = np.rint(project(pts, self.intr))
+        h, w = self.depth_m.shape
+        ok = np.isfinite(uv).all(1)
+        u = np.where(ok, uv[:, 0], -1).astype(np.int64)
+        v = np.where(ok, uv[:, 1], -1).astype(np.int64)
+        ok &= (u >= 0) & (u < w) & (v >= 0) & (v < h)
+        z = np.zeros(len(pts))
+        z[ok] = self.depth_m[v[ok], u[ok]]
+        return ok & (z > 0) & (np.abs(z - pts[:, 2]) < tolerance_m)
 
 
 @dataclass(frozen=True)
@@ -77,10 +105,12 @@ def bilinear(image: np.ndarray, xy: np.ndarray) -> np.ndarray:
 
 def view_contributions(points: np.ndarray, normals: np.ndarray, vertices: np.ndarray,
                        faces: np.ndarray, image_linear: np.ndarray, intr: Intrinsics,
-                       settings: TextureSettings) -> tuple[np.ndarray, np.ndarray]:
+                       settings: TextureSettings, depth: DepthCheck | None = None
+                       ) -> tuple[np.ndarray, np.ndarray]:
     """Colours (N,3) linear and weights (N,) of surface ``points (N,3)`` with unit
     ``normals (N,3)`` seen by a camera at the origin with ``intr``; ``vertices``/``faces`` the
-    whole surface (occluder), ``image_linear (H,W,3)`` the frame in linear light."""
+    whole surface (occluder), ``image_linear (H,W,3)`` the frame in linear light, ``depth``
+    the frame's depth to agree with."""
     import open3d as o3d
 
     dist = np.linalg.norm(points, axis=1)
@@ -91,6 +121,9 @@ def view_contributions(points: np.ndarray, normals: np.ndarray, vertices: np.nda
     inside = ((points[:, 2] > 0) & (xy[:, 0] >= 0) & (xy[:, 0] <= w - 1) & (xy[:, 1] >= 0)
               & (xy[:, 1] <= h - 1))
     weights = np.where(inside, weights, 0.0)
+    if depth is not None:
+        cand = np.flatnonzero(weights > 0)
+        weights[cand[~depth.agrees(points[cand], settings.depth_tolerance_m)]] = 0.0
     cand = np.flatnonzero(weights > 0)
     colours = np.zeros((len(points), 3))
     if len(cand) == 0:
@@ -109,22 +142,22 @@ def view_contributions(points: np.ndarray, normals: np.ndarray, vertices: np.nda
 
 
 def blend_texture(atlas: UvAtlas, faces: np.ndarray,
-                  frames: Iterable[tuple[np.ndarray, np.ndarray]], intr: Intrinsics,
-                  settings: TextureSettings = TextureSettings()) -> TextureMap:
-    """Blend ``frames``: pairs of the surface's ``vertices (V,3)`` in the colour camera's
-    frame and that frame's colour image ``(H,W,3)`` uint8 sRGB."""
+                  frames: Iterable[tuple[np.ndarray, np.ndarray, DepthCheck | None]],
+                  intr: Intrinsics, settings: TextureSettings = TextureSettings()) -> TextureMap:
+    """Blend ``frames``: the surface's ``vertices (V,3)`` in the colour camera's frame, that
+    frame's colour image ``(H,W,3)`` uint8 sRGB and its depth check (or None)."""
     ok = atlas.covered
     face_ids, bary = atlas.face[ok], atlas.bary[ok]
     total = np.zeros((len(face_ids), 3))
     weight = np.zeros(len(face_ids))
-    for vertices, image in frames:
+    for vertices, image, depth in frames:
         corners = np.asarray(vertices, np.float64)[faces[face_ids]]  # (N,3,3)
         points = np.einsum("nk,nkc->nc", bary, corners)
         vn = vertex_normals(vertices, faces)[faces[face_ids]]
         normals = np.einsum("nk,nkc->nc", bary, vn)
         normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
         colours, w = view_contributions(points, normals, vertices, faces, from_srgb8(image),
-                                        intr, settings)
+                                        intr, settings, depth)
         total += colours * w[:, None]
         weight += w
     size = atlas.size

@@ -60,7 +60,8 @@ def test_alignments_fit_the_data_better_and_the_texture_gets_consistent(female_m
         rig = rec.manifest.rig
         bg = background_model(rec.background_depth_m(), rig.depth)
         frames = [Stage2Frame(frame_cloud(rec.depth_m(i), None, bg, rig, max_points=4000,
-                                          seed=i), rec.color(i)) for i in range(4)]
+                                          seed=i), rec.color(i), rec.depth_m(i))
+                  for i in range(4)]
         background_color = rec.background_color()
     theta, trans = stage_poses(female_model, truth)
     # check the conversion: the true posed model lies on the data

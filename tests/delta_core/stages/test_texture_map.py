@@ -54,8 +54,8 @@ def test_plane_seen_from_known_angles_blends_by_those_weights():
     atlas = uv_atlas(uv, faces, 16)
     red, blue, green = (np.full((H, W, 3), c, np.uint8) for c in
                         ([200, 40, 40], [40, 40, 200], [40, 200, 40]))
-    frames = [(seen_from(verts, 0.0), red), (seen_from(verts, 60.0), blue),
-              (seen_from(verts, 80.0), green)]   # cos 80° < min_cos: ignored
+    frames = [(seen_from(verts, 0.0), red, None), (seen_from(verts, 60.0), blue, None),
+              (seen_from(verts, 80.0), green, None)]   # cos 80° < min_cos: ignored
     tex = blend_texture(atlas, faces, frames, INTR, TextureSettings(size=16))
     # texels near the plane's centre are seen in all three views
     centre = tex.srgb[6:10, 6:10].reshape(-1, 3)
@@ -77,7 +77,7 @@ def test_a_textured_plane_is_recovered_from_its_own_renderings():
         img = render(jnp.asarray(v, jnp.float32), jnp.asarray(faces),
                      jnp.asarray(uv[faces], jnp.float32), jnp.asarray(truth, jnp.float32),
                      raster, CAM, jnp.zeros((H, W, 3)))
-        frames.append((v, to_srgb8(np.asarray(img))))
+        frames.append((v, to_srgb8(np.asarray(img)), None))
     tex = blend_texture(atlas, faces, frames, INTR, TextureSettings(size=64))
     got = from_srgb8(tex.srgb)
     # away from block edges (where resampling blurs) the blend returns the painted colours
@@ -88,3 +88,19 @@ def test_a_textured_plane_is_recovered_from_its_own_renderings():
     inner &= tex.weight > 0
     assert inner.sum() > 0.9 * 64 * 16  # nearly every block centre is seen
     assert np.abs(got[inner] - truth[inner]).mean() < 0.02
+
+
+def test_views_that_disagree_with_the_measured_depth_are_dropped():
+    from delta_core.stages.texture_map import DepthCheck
+
+    verts, faces, uv = plane()
+    v = seen_from(verts, 0.0)
+    depth = np.full((H, W), 1.0)
+    depth[:, : W // 2] = 2.5  # the left half of the image saw the wall behind
+    check = DepthCheck(depth, INTR, np.eye(3), np.zeros(3))
+    pts = np.array([[0.05, 0.0, 1.0], [-0.05, 0.0, 1.0], [0.05, 0.0, 1.05]])
+    assert check.agrees(pts, 0.02).tolist() == [True, False, False]
+    atlas = uv_atlas(uv, faces, 16)
+    red = np.full((H, W, 3), (200, 40, 40), np.uint8)
+    tex = blend_texture(atlas, faces, [(v, red, check)], INTR, TextureSettings(size=16))
+    assert (tex.weight[:, :6] == 0).all() and (tex.weight[:, 10:] > 0).all()
