@@ -1,7 +1,8 @@
 """``delta serve``: run the gateway with uvicorn, and (embedded default) one stage worker.
 
-With ``DELTA_EMBEDDED_WORKER`` on (the default) a ``delta worker`` process starts beside the
-gateway and stops with it, so one command runs the whole service on one machine.
+With ``DELTA_EMBEDDED_WORKER`` on (the default) a ``delta worker`` process and the scheduler
+of periodic tasks (``delta beat``: retention) start beside the gateway and stop with it, so one
+command runs the whole service on one machine.
 """
 
 from __future__ import annotations
@@ -41,12 +42,12 @@ def _run(args: argparse.Namespace) -> int:
         raise ConfigError(exc.errors()[0]["msg"]) from None
     host = args.host or settings.host
     port = args.port or settings.port
-    worker = None
+    helpers = []
     if settings.embedded_worker and not args.no_worker:
-        worker = subprocess.Popen([sys.executable, "-m", "delta_core", "worker"],
-                                  preexec_fn=_die_with_parent)
+        helpers = [subprocess.Popen([sys.executable, "-m", "delta_core", cmd],
+                                    preexec_fn=_die_with_parent) for cmd in ("worker", "beat")]
     print(f"delta: serving on http://{host}:{port} (storage {settings.storage_url}, "
-          f"{'one embedded worker' if worker else 'no worker here'})", flush=True)
+          f"{'one embedded worker and beat' if helpers else 'no worker here'})", flush=True)
     if args.demo:
         threading.Thread(target=_demo, args=(f"http://{host}:{port}", settings),
                          daemon=True).start()
@@ -56,12 +57,13 @@ def _run(args: argparse.Namespace) -> int:
     try:
         uvicorn.run(create_app(settings), host=host, port=port, log_level="info")
     finally:
-        if worker is not None:
-            worker.terminate()
+        for proc in helpers:
+            proc.terminate()
+        for proc in helpers:
             try:
-                worker.wait(30)
+                proc.wait(30)
             except subprocess.TimeoutExpired:
-                worker.kill()
+                proc.kill()
     return 0
 
 
