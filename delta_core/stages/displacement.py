@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import warnings
 
+import jax.numpy as jnp
 import numpy as np
 import open3d as o3d
 import scipy.sparse as sp
@@ -30,22 +31,29 @@ from delta_core.geometry.uv_atlas import UvAtlas, pad_seams
 from delta_core.model import vertex_normals
 
 
-def normal_offsets(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray
+def closest_points(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray
                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Closest surface points of ``points (N, 3)`` on the mesh ``vertices (V, 3)``, ``faces
-    (F, 3)``: their triangles (N,), barycentric weights (N, 3), signed offsets (N,) of the
-    points along the interpolated vertex normal there, and distances (N,) to them."""
+    """Closest points of ``points (N, 3)`` on the mesh ``vertices (V, 3)``, ``faces (F, 3)``
+    (all triangles): triangle ids (N,), barycentric weights (N, 3), the points (N, 3)."""
     scene = o3d.t.geometry.RaycastingScene()
     scene.add_triangles(o3d.core.Tensor(np.ascontiguousarray(vertices, np.float32)),
                         o3d.core.Tensor(np.ascontiguousarray(faces, np.uint32)))
     out = scene.compute_closest_points(o3d.core.Tensor(np.ascontiguousarray(points, np.float32)))
-    tri = out["primitive_ids"].numpy().astype(np.int64)
-    w = out["primitive_uvs"].numpy()
+    w = out["primitive_uvs"].numpy().astype(np.float64)
     bary = np.stack([1.0 - w[:, 0] - w[:, 1], w[:, 0], w[:, 1]], axis=1)
-    n = np.asarray(vertex_normals(np.asarray(vertices, np.float32), np.asarray(faces)))
+    return out["primitive_ids"].numpy().astype(np.int64), bary, out["points"].numpy()
+
+
+def normal_offsets(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Closest surface points of ``points (N, 3)`` on the mesh ``vertices (V, 3)``, ``faces
+    (F, 3)``: their triangles (N,), barycentric weights (N, 3), signed offsets (N,) of the
+    points along the interpolated vertex normal there, and distances (N,) to them."""
+    tri, bary, closest = closest_points(points, vertices, faces)
+    n = np.asarray(vertex_normals(jnp.asarray(vertices, jnp.float32), jnp.asarray(faces)))
     normal = np.einsum("nk,nkc->nc", bary, n[faces[tri]])
     normal /= np.maximum(np.linalg.norm(normal, axis=1, keepdims=True), 1e-12)
-    diff = points - out["points"].numpy()
+    diff = points - closest
     return tri, bary, np.sum(diff * normal, axis=1), np.linalg.norm(diff, axis=1)
 
 

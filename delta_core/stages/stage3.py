@@ -29,7 +29,6 @@ from dataclasses import dataclass, field
 import jax
 import jax.numpy as jnp
 import numpy as np
-import open3d as o3d
 import scipy.sparse as sp
 from scipy.sparse.linalg import splu
 from scipy.spatial import cKDTree
@@ -41,7 +40,7 @@ from delta_core.model import BodyModel, DeltaModel, rest_vertices
 from delta_core.objectives.coupling import coupling_residuals, mesh_edges
 from delta_core.solvers import LeastSquaresSettings, least_squares
 from delta_core.stages.correspondence import PinholeGrid, match
-from delta_core.stages.displacement import displacement_map
+from delta_core.stages.displacement import closest_points, displacement_map
 from delta_core.stages.repose import repose
 
 
@@ -134,20 +133,6 @@ def edge_incidence(edges: np.ndarray, n_vertices: int) -> sp.csr_matrix:
     return sp.csr_matrix((vals, (rows, edges.reshape(-1))), shape=(len(edges), n_vertices))
 
 
-def _closest(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray
-             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Closest points of ``points (N, 3)`` on a mesh: triangle ids (N,), barycentric weights
-    (N, 3) and distances (N,)."""
-    scene = o3d.t.geometry.RaycastingScene()
-    scene.add_triangles(o3d.core.Tensor(np.ascontiguousarray(vertices, np.float32)),
-                        o3d.core.Tensor(np.ascontiguousarray(faces, np.uint32)))
-    out = scene.compute_closest_points(o3d.core.Tensor(np.ascontiguousarray(points, np.float32)))
-    w = out["primitive_uvs"].numpy().astype(np.float64)
-    bary = np.stack([1.0 - w[:, 0] - w[:, 1], w[:, 0], w[:, 1]], axis=1)
-    dist = np.linalg.norm(out["points"].numpy() - points, axis=1)
-    return out["primitive_ids"].numpy().astype(np.int64), bary, dist
-
-
 def _shape_residuals(params: dict, args: tuple) -> jax.Array:
     """(β, β_head) given T∪ and the offsets: E_cpl, the per-vertex tie and the prior."""
     body, alignment, offsets, edges, scales = args
@@ -191,7 +176,8 @@ def refine_shape(body: BodyModel, beta: np.ndarray, beta_head: np.ndarray,
     rounds = []
     for _ in range(s.rounds):
         started = time.perf_counter()
-        tri, bary, dist = _closest(sample, t, faces)
+        tri, bary, closest = closest_points(sample, t, faces)
+        dist = np.linalg.norm(closest - sample, axis=1)
         # Geman–McClure IRLS weight ρ'(r)/2r, points beyond match_max_m ignored
         w = (s.robust_m**2 / (dist**2 + s.robust_m**2)) ** 2 * (dist < s.match_max_m)
         a = w * (n_v / len(sample)) / s.data_m**2
