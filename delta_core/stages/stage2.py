@@ -44,8 +44,6 @@ from delta_core.model import (
     pose_vertices,
     rest_vertices,
 )
-from delta_core.model.body import global_transforms, rest_joints
-from delta_core.model.rotation import axis_angle_to_matrix
 from delta_core.objectives.coupling import coupling_residuals, mesh_edges
 from delta_core.objectives.photometric import (
     Camera,
@@ -98,7 +96,7 @@ class Stage2Settings:
     pose_weight: float = 1.0
     limit_weight: float = 1000.0
     pose_iterations: int = 8
-    shape_smoothness: float = 30.0  # λ_sh relative to one seen vertex in one frame
+    shape_smoothness: float = 1.0   # λ_sh relative to one seen vertex in one frame
     shape_hidden_weight: float = 0.02   # weight of a vertex no depth pixel saw, per frame
     shape_cg_iterations: int = 300
     frozen_joints: tuple[str, ...] = ()
@@ -148,18 +146,6 @@ def posed_model(model: DeltaModel, beta, beta_head, offsets, theta, trans) -> ja
         return pose_vertices(body, rest, th, jnp.zeros(3, rest.dtype))[0] @ cam.T + tr
 
     return jax.vmap(one)(jnp.asarray(theta), jnp.asarray(trans))
-
-
-def skinning_transforms(model: DeltaModel, rest: jax.Array, theta: jax.Array
-                        ) -> tuple[jax.Array, jax.Array]:
-    """Per-vertex blended rotation (V,3,3) and translation (V,3) of linear blend skinning in
-    the model frame: posed vertex = ``rot @ rest + trans`` (joints regressed from ``rest``)."""
-    body = model.fine
-    joints = rest_joints(body, rest)
-    g_rot, g_pos = global_transforms(body.parents, axis_angle_to_matrix(theta), joints)
-    g_trans = g_pos - jnp.einsum("jab,jb->ja", g_rot, joints)
-    w = body.skin_weights
-    return jnp.einsum("vj,jab->vab", w, g_rot), w @ g_trans
 
 
 # --- alignments ---------------------------------------------------------------------------
@@ -334,28 +320,37 @@ def make_pose_solver(model: DeltaModel, free: np.ndarray, s: Stage2Settings):
 
 # --- shape ------------------------------------------------------------------------------------
 
-def solve_offsets(rot: jax.Array, residual: jax.Array, confidence: jax.Array, edges: jax.Array,
-                  smoothness: float, iterations: int) -> jax.Array:
-    """Offsets O (V,3) minimising ``Σ_t Σ_v c_v^t |rot_v^t O_v − residual_v^t|²
+def solve_offsets(model: DeltaModel, beta: jax.Array, beta_head: jax.Array, theta: jax.Array,
+                  trans: jax.Array, targets: jax.Array, confidence: jax.Array,
+                  edges: jax.Array, smoothness: float, iterations: int) -> jax.Array:
+    """Offsets O (V,3) minimising ``Σ_t Σ_v c_v^t |M(S(β) + O, θ^t)_v − T_v^t|²
     + smoothness · Σ_(i,j)∈edges |O_i − O_j|² + 1e-6 |O|²``.
 
-    rot (T,V,3,3) per-frame skinning rotations (model to camera), residual (T,V,3) what the
-    alignments ask of the offsets in each frame, confidence (T,V), edges (E,2). Conjugate
-    gradients on the normal equations with a block-Jacobi preconditioner."""
-    n = rot.shape[1]
-    block = jnp.einsum("tv,tvab,tvac->vbc", confidence, rot, rot) + 1e-6 * jnp.eye(3)
-    rhs = jnp.einsum("tv,tvab,tva->vb", confidence, rot, residual)
+    For fixed poses the posed model is affine in O (the joints follow O through the
+    regressor), so this is a linear least-squares problem: conjugate gradients on its normal
+    equations with Jacobian products of the posing, Jacobi-preconditioned. theta (T,J,3),
+    trans (T,3) camera frame, targets (T,V,3) the alignments, confidence (T,V), edges (E,2).
+    """
+    def posed(o):
+        return posed_model(model, beta, beta_head, o, theta, trans)
+
+    zero = jnp.zeros_like(model.fine.template)
+    base, linear = jax.linearize(posed, zero)
+    linear_t = jax.linear_transpose(linear, zero)
+    c = confidence[..., None]
     i, j = edges[:, 0], edges[:, 1]
+    n = zero.shape[0]
     degree = jnp.zeros(n).at[i].add(1.0).at[j].add(1.0)
 
     def matvec(o):
         diff = o[i] - o[j]
         lap = jnp.zeros_like(o).at[i].add(diff).at[j].add(-diff)
-        return jnp.einsum("vab,vb->va", block, o) + smoothness * lap
+        return linear_t(c * linear(o))[0] + smoothness * lap + 1e-6 * o
 
-    pre = jnp.linalg.inv(block + smoothness * degree[:, None, None] * jnp.eye(3))
+    rhs = linear_t(c * (targets - base))[0]
+    pre = 1.0 / (confidence.sum(0) + smoothness * degree + 1e-6)
     o, _ = jax.scipy.sparse.linalg.cg(matvec, rhs, maxiter=iterations,
-                                      M=lambda x: jnp.einsum("vab,vb->va", pre, x))
+                                      M=lambda x: pre[:, None] * x)
     return o
 
 
@@ -450,8 +445,8 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
         timings[f"poses_round{rnd + 1}_s"] = time.perf_counter() - t0
         # shape
         t0 = time.perf_counter()
-        offsets = _refit_shape(model, beta_j, head_j, offsets, theta, trans, alignments,
-                               faces, edges, grid, s)
+        offsets = _refit_shape(model, beta_j, head_j, theta, trans, alignments, faces, edges,
+                               grid, s)
         model_verts = np.asarray(posed_model(model, beta, beta_head, offsets, theta, trans))
         timings[f"shape_round{rnd + 1}_s"] = time.perf_counter() - t0
         # texture
@@ -576,25 +571,14 @@ def _refit_poses(model, pose_solve, free, beta_j, head_j, offsets, theta, trans,
     return theta, np.asarray(tr)
 
 
-def _refit_shape(model, beta_j, head_j, offsets, theta, trans, alignments, faces, edges, grid,
+def _refit_shape(model, beta_j, head_j, theta, trans, alignments, faces, edges, grid,
                  s) -> np.ndarray:
-    """The offsets O that best explain all alignments through each frame's skinning."""
-    body = model.fine
-    rest = rest_vertices(body, beta_j, head_j, jnp.asarray(offsets))
-    base = rest_vertices(body, beta_j, head_j)
-    cam = jnp.asarray(MODEL_TO_CAMERA, jnp.float32)
-    rots, resid, conf = [], [], []
-    for t in range(len(alignments)):
-        rot, tr = skinning_transforms(model, rest, jnp.asarray(theta[t]))
-        rot_c = jnp.einsum("ab,vbc->vac", cam, rot)
-        target = jnp.asarray(alignments[t]) - jnp.asarray(trans[t]) - tr @ cam.T
-        rots.append(rot_c)
-        resid.append(target - jnp.einsum("vab,vb->va", rot_c, base))
-        c = np.where(_seen_vertices(alignments[t], faces, grid), 1.0, s.shape_hidden_weight)
-        conf.append(c.astype(np.float32))
-    o = solve_offsets(jnp.stack(rots), jnp.stack(resid), jnp.asarray(np.stack(conf)),
-                      jnp.asarray(edges), s.shape_smoothness * len(alignments),
-                      s.shape_cg_iterations)
+    """The offsets O that best explain all alignments through each frame's pose."""
+    conf = np.stack([np.where(_seen_vertices(a, faces, grid), 1.0, s.shape_hidden_weight)
+                     for a in alignments]).astype(np.float32)
+    o = solve_offsets(model, beta_j, head_j, jnp.asarray(theta), jnp.asarray(trans),
+                      jnp.asarray(alignments), jnp.asarray(conf), jnp.asarray(edges),
+                      s.shape_smoothness * len(alignments), s.shape_cg_iterations)
     return np.asarray(o, np.float32)
 
 

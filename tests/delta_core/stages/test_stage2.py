@@ -8,7 +8,6 @@ import json
 import jax.numpy as jnp
 import numpy as np
 import pytest
-from scipy.spatial.transform import Rotation
 
 from delta_core.stages.correspondence import PinholeGrid
 from delta_core.stages.stage2 import Stage2Settings, posed_model, solve_offsets
@@ -19,21 +18,31 @@ GRID = PinholeGrid.from_intrinsics(365.5, 365.5, 255.5, 211.5, 512, 424)
 
 
 @pytest.mark.unit
-def test_offsets_are_recovered_by_unposing_rotated_frames():
+def test_offsets_are_recovered_from_alignments_in_known_poses(female_model):
+    from delta_core.model import rest_vertices
+    from delta_core.objectives.coupling import mesh_edges
+    from delta_core.stages.texture_map import vertex_normals
+
+    body = female_model.fine
     rng = np.random.default_rng(0)
-    n = 50
-    edges = jnp.asarray(np.c_[np.arange(n - 1), np.arange(1, n)])
-    truth = np.cumsum(rng.normal(0, 0.001, (n, 3)), axis=0)  # a smooth field along a chain
-    rots = Rotation.random(4, random_state=1).as_matrix()
-    rot = jnp.asarray(np.repeat(rots[:, None], n, 1), jnp.float32)
-    resid = jnp.einsum("tvab,vb->tva", rot, jnp.asarray(truth, jnp.float32))
-    conf = jnp.ones((4, n))
-    got = np.asarray(solve_offsets(rot, resid, conf, edges, 1e-4, 200))
-    assert np.abs(got - truth).max() < 1e-4
-    # a vertex no frame saw takes the smooth interpolation of its neighbours
-    conf = conf.at[:, 20].set(0.0)
-    got = np.asarray(solve_offsets(rot, resid, conf, edges, 1e-3, 400))
-    np.testing.assert_allclose(got[20], 0.5 * (truth[19] + truth[21]), atol=2e-4)
+    beta, head = jnp.asarray(rng.normal(0, 1, 20), jnp.float32), jnp.zeros(20)
+    rest = np.asarray(rest_vertices(body, beta, head))
+    normals = vertex_normals(rest, np.asarray(body.faces))
+    truth = (0.004 * np.sin(12 * rest[:, 1])[:, None] * normals).astype(np.float32)
+    n_j = len(female_model.joint_names)
+    theta = jnp.asarray(rng.normal(0, 0.15, (3, n_j, 3)), jnp.float32)
+    trans = jnp.asarray([[0.0, 0.9, 2.2], [0.1, 0.8, 2.0], [-0.1, 0.9, 2.4]], jnp.float32)
+    aligned = posed_model(female_model, beta, head, truth, theta, trans)
+    edges = jnp.asarray(mesh_edges(np.asarray(body.faces)))
+    conf = jnp.ones(aligned.shape[:2])
+    got = np.asarray(solve_offsets(female_model, beta, head, theta, trans, aligned, conf, edges,
+                                   1e-3, 300))
+    assert np.linalg.norm(got - truth, axis=1).mean() < 1e-4
+    # smoothing pulls an unseen vertex towards its neighbours' offsets
+    conf = conf.at[:, 100].set(0.0)
+    got = np.asarray(solve_offsets(female_model, beta, head, theta, trans, aligned, conf, edges,
+                                   1e-2, 300))
+    assert np.linalg.norm(got[100] - truth[100]) < 1e-3
 
 
 @pytest.fixture(scope="module")
@@ -87,7 +96,15 @@ def test_alignments_fit_the_data_better_and_the_texture_gets_consistent(female_m
                  trans_off)), strict=True)]
     end = [fit["residual_mm"] / 1000 for fit in result.stats["fits"]]
     assert max(end) < 0.5 * min(start), (start, end)
-    assert np.abs(result.trans - trans).max() < 0.008
+    # the posed, personalised model comes closer to the true surface (same topology: vertex
+    # to vertex)
+    fitted = np.asarray(posed_model(female_model, beta_off, beta_head, result.offsets,
+                                    result.theta, result.trans))
+    started = np.asarray(posed_model(female_model, beta_off, beta_head,
+                                     np.zeros_like(result.offsets), theta, trans_off))
+    error_end = np.linalg.norm(fitted - true_verts, axis=-1).mean()
+    error_start = np.linalg.norm(started - true_verts, axis=-1).mean()
+    assert error_end < 0.8 * error_start, (error_start, error_end)
     pe = result.stats["photometric_error"]
     assert pe["alignments_final_texture"] < pe["stage1_model_stage1_texture"]
     assert np.isfinite(result.offsets).all() and np.abs(result.offsets).max() < 0.05
