@@ -101,25 +101,20 @@ def read_depth(path: Path, size: tuple[int, int], label: str | None = None) -> n
 
 def read_color(path: Path, size: tuple[int, int], label: str | None = None) -> np.ndarray:
     """8-bit sRGB image of ``size`` (width, height) -> (H, W, 3) uint8 (grey is replicated)."""
-    label = label or str(path)
-    inp = _open(path, label)
-    try:
-        header = _header(inp)
-        check_color_header(header, size, label)
-        pixels = _decode(inp, header.channels, "uint8", label)
-    finally:
-        inp.close()
-    if header.channels == 1:
-        return np.repeat(pixels, 3, axis=2)
-    return np.ascontiguousarray(pixels[:, :, :3])
+    return _read_rgb(path, label or str(path), size)
 
 
 def read_texture(path: Path) -> np.ndarray:
     """An 8-bit RGB image of any size (a texture map) -> (H, W, 3) uint8."""
-    label = str(path)
+    return _read_rgb(path, str(path), None)
+
+
+def _read_rgb(path: Path, label: str, size: tuple[int, int] | None) -> np.ndarray:
     inp = _open(path, label)
     try:
         header = _header(inp)
+        if size is not None:
+            check_color_header(header, size, label)
         pixels = _decode(inp, header.channels, "uint8", label)
     finally:
         inp.close()
