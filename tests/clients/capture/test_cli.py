@@ -82,12 +82,7 @@ def test_replay_records_uploads_and_downloads_the_glb(service, female_model, tmp
     subprocess.run([sys.executable, "-m", "delta_core", "synth", str(rec), "--motion",
                     "static8", "--frames", "3", "--color-size", "480x270"], check=True,
                    timeout=300, capture_output=True)
-    from delta_core.settings import CoreSettings
-
-    cache = CoreSettings().jax_cache_dir  # the worker reuses the solvers compiled before
-    cache.mkdir(parents=True, exist_ok=True)
-    (Path(service.env["DELTA_DATA_DIR"]) / "jax-cache").symlink_to(cache)
-    service.serve()
+    service.serve()  # its data folder links this machine's JAX cache (see service_env)
     key = service.key("upload", "read")
     spool, out_dir = tmp_path / "spool", tmp_path / "out"
     rc, out = finish(capture("--device", "replay", str(rec), *NO_WAITS, "--server",
