@@ -1,4 +1,4 @@
-import importlib.util
+import sys
 from types import SimpleNamespace
 
 import pytest
@@ -57,9 +57,13 @@ def test_redelivered_finished_stage_is_harmless(ctx):
     assert list(ctx.store.list("jobs")) == []
 
 
-@pytest.mark.skipif(importlib.util.find_spec("delta_core.pipeline") is not None,
-                    reason="the reconstruction pipeline exists")
-def test_missing_pipeline_fails_the_job_with_a_clear_message(ctx):
+def test_missing_pipeline_fails_the_job_with_a_clear_message(ctx, monkeypatch):
+    # a worker image without the fitting core: importing it fails
+    import delta_core
+    import delta_core.pipeline  # noqa: F401  (as in a full test run: imported before)
+
+    monkeypatch.setitem(sys.modules, "delta_core.pipeline", None)
+    monkeypatch.delattr(delta_core, "pipeline")
     with pytest.raises(Ignore):
         tasks.run_stage_task(TASK, "j1", "stage1")
     job = _job(ctx)
