@@ -1,4 +1,5 @@
-"""Per-point colour: project depth-camera points into the colour camera and sample its image."""
+"""Per-point colour: project depth-camera points into the colour camera and sample its image;
+conversions between 8-bit sRGB and linear light."""
 
 from __future__ import annotations
 
@@ -42,3 +43,23 @@ def sample_colors(points: np.ndarray, image: np.ndarray,
     seen[idx[~visible]] = False
     colors[idx[visible]] = image[v[visible], u[visible]]
     return colors, seen
+
+
+def to_srgb8(linear: np.ndarray) -> np.ndarray:
+    """Linear intensities in [0, 1] -> 8-bit sRGB (same shape), via a 16-bit lookup table."""
+    return _SRGB_LUT[np.round(np.clip(linear, 0.0, 1.0) * 65535.0).astype(np.uint16)]
+
+
+def _srgb_lut() -> np.ndarray:
+    c = np.linspace(0.0, 1.0, 65536)
+    srgb = np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1 / 2.4) - 0.055)
+    return np.round(srgb * 255.0).astype(np.uint8)
+
+
+_SRGB_LUT = _srgb_lut()
+
+
+def from_srgb8(srgb: np.ndarray) -> np.ndarray:
+    """8-bit sRGB -> linear intensities in [0, 1] float64 (same shape)."""
+    c = np.asarray(srgb, dtype=np.float64) / 255.0
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)

@@ -36,6 +36,7 @@ import numpy as np
 
 from delta_core.geometry.camera import StereoRig
 from delta_core.geometry.cloud import FrameCloud
+from delta_core.geometry.color import from_srgb8
 from delta_core.geometry.uv_atlas import uv_atlas
 from delta_core.model import (
     DeltaModel,
@@ -64,7 +65,6 @@ from delta_core.objectives.surface import (
 from delta_core.solvers import LeastSquaresSettings, least_squares
 from delta_core.stages.correspondence import PinholeGrid, match, pad, visible_faces
 from delta_core.stages.texture_map import DepthCheck, TextureMap, TextureSettings, blend_texture
-from delta_core.synth.render import from_srgb8
 
 Progress = Callable[[float, str], None]
 
@@ -438,15 +438,15 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
         timings[f"alignments_round{rnd + 1}_s"] = time.perf_counter() - t0
         # poses
         t0 = time.perf_counter()
+        seen = np.stack([_seen_vertices(a, faces, grid) for a in alignments])  # (T,V)
         theta, trans = _refit_poses(model, pose_solve, free, beta_j, head_j, offsets, theta,
-                                    trans, alignments, faces, grid, s, rng)
+                                    trans, alignments, seen, s, rng)
         step += 1
         say(step / steps, f"round {rnd + 1}: poses")
         timings[f"poses_round{rnd + 1}_s"] = time.perf_counter() - t0
         # shape
         t0 = time.perf_counter()
-        offsets = _refit_shape(model, beta_j, head_j, theta, trans, alignments, faces, edges,
-                               grid, s)
+        offsets = _refit_shape(model, beta_j, head_j, theta, trans, alignments, seen, edges, s)
         model_verts = np.asarray(posed_model(model, beta, beta_head, offsets, theta, trans))
         timings[f"shape_round{rnd + 1}_s"] = time.perf_counter() - t0
         # texture
@@ -545,14 +545,14 @@ def _seen_vertices(vertices: np.ndarray, faces: np.ndarray, grid: PinholeGrid) -
 
 
 def _refit_poses(model, pose_solve, free, beta_j, head_j, offsets, theta, trans, alignments,
-                 faces, grid, s, rng):
-    """θ^t, trans^t of the posed model fitted to the seen vertices of each alignment."""
+                 seen_vertices, s, rng):
+    """θ^t, trans^t of the posed model fitted to the seen vertices (T,V) of each alignment."""
     body = model.fine
     surf = skinned_surface(body, beta_j.shape[0], head_j.shape[0], offsets)
     weights = np.asarray(body.skin_weights)
     smp, tgt, w = [], [], []
     for t in range(len(alignments)):
-        seen = np.flatnonzero(_seen_vertices(alignments[t], faces, grid))
+        seen = np.flatnonzero(seen_vertices[t])
         ids = np.sort(rng.choice(seen, min(s.pose_points, len(seen)), replace=False))
         ids = np.concatenate([ids, np.zeros(s.pose_points - len(ids), np.int64)])
         ww = np.zeros(s.pose_points, np.float32)
@@ -571,11 +571,11 @@ def _refit_poses(model, pose_solve, free, beta_j, head_j, offsets, theta, trans,
     return theta, np.asarray(tr)
 
 
-def _refit_shape(model, beta_j, head_j, theta, trans, alignments, faces, edges, grid,
+def _refit_shape(model, beta_j, head_j, theta, trans, alignments, seen_vertices, edges,
                  s) -> np.ndarray:
-    """The offsets O that best explain all alignments through each frame's pose."""
-    conf = np.stack([np.where(_seen_vertices(a, faces, grid), 1.0, s.shape_hidden_weight)
-                     for a in alignments]).astype(np.float32)
+    """The offsets O that best explain all alignments through each frame's pose; vertices
+    seen (T,V) in a frame weigh more."""
+    conf = np.where(seen_vertices, 1.0, s.shape_hidden_weight).astype(np.float32)
     o = solve_offsets(model, beta_j, head_j, jnp.asarray(theta), jnp.asarray(trans),
                       jnp.asarray(alignments), jnp.asarray(conf), jnp.asarray(edges),
                       s.shape_smoothness * len(alignments), s.shape_cg_iterations)

@@ -18,11 +18,13 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+import jax.numpy as jnp
 import numpy as np
 
 from delta_core.geometry.camera import Intrinsics, project
+from delta_core.geometry.color import from_srgb8, to_srgb8
 from delta_core.geometry.uv_atlas import UvAtlas, pad_seams
-from delta_core.synth.render import from_srgb8, to_srgb8
+from delta_core.model import vertex_normals
 
 
 @dataclass(frozen=True)
@@ -75,17 +77,6 @@ def blend_weights(cos_view: np.ndarray, settings: TextureSettings) -> np.ndarray
     the camera."""
     c = np.asarray(cos_view, np.float64)
     return np.where(c >= settings.min_cos, np.clip(c, 0.0, 1.0) ** settings.power, 0.0)
-
-
-def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """Unit area-weighted vertex normals (V,3) (counter-clockwise faces point out)."""
-    v = np.asarray(vertices, np.float64)
-    f = np.asarray(faces)
-    fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
-    n = np.zeros_like(v)
-    for k in range(3):
-        np.add.at(n, f[:, k], fn)
-    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
 
 
 def bilinear(image: np.ndarray, xy: np.ndarray) -> np.ndarray:
@@ -153,7 +144,8 @@ def blend_texture(atlas: UvAtlas, faces: np.ndarray,
     for vertices, image, depth in frames:
         corners = np.asarray(vertices, np.float64)[faces[face_ids]]  # (N,3,3)
         points = np.einsum("nk,nkc->nc", bary, corners)
-        vn = vertex_normals(vertices, faces)[faces[face_ids]]
+        vn = np.asarray(vertex_normals(jnp.asarray(vertices, jnp.float32),
+                                       jnp.asarray(faces)))[faces[face_ids]]
         normals = np.einsum("nk,nkc->nc", bary, vn)
         normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
         colours, w = view_contributions(points, normals, vertices, faces, from_srgb8(image),

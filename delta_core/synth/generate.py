@@ -21,6 +21,7 @@ import numpy as np
 from delta_core import __version__
 from delta_core.errors import DeltaError
 from delta_core.geometry.camera import Intrinsics
+from delta_core.geometry.color import to_srgb8
 from delta_core.synth import render, scene, sensor, subject, texture
 from delta_core.synth.motion import MOTIONS
 from delta_core.synth.posing import pose_frame
@@ -244,7 +245,7 @@ def render_frame(studio: Studio, spec: SynthSpec, rng: np.random.Generator, body
         normal[on] = np.where(facing[:, None], -n, n)
     linear = render.lambert(_albedo(hits, studio.color, studio, body), normal, hits.points,
                             studio.light)
-    color = render.to_srgb8(linear)
+    color = to_srgb8(linear)
     if not spec.clean:
         noisy = color + 1.5 * rng.standard_normal(color.shape, dtype=np.float32)
         color = np.clip(np.round(noisy), 0, 255).astype(np.uint8)
@@ -265,7 +266,7 @@ def _vertex_colors(body: Body) -> np.ndarray:
     """sRGB (V,3) uint8 of the texture at each vertex's (first) uv point."""
     uv_of_vertex = np.zeros(len(body.rest), dtype=np.int64)
     uv_of_vertex[body.faces.ravel()] = body.uv_faces.ravel()
-    return render.to_srgb8(render.sample_texture(body.albedo, body.uvs[uv_of_vertex]))
+    return to_srgb8(render.sample_texture(body.albedo, body.uvs[uv_of_vertex]))
 
 
 def _rounded(a: np.ndarray, decimals: int = 6) -> list:
@@ -285,7 +286,7 @@ def write_ground_truth(writer, model, body: Body, frames: list[dict], cam: scene
     joints, weights = _top4(body.skin_weights)
     with writer.ground_truth_path("scan_skin.npz").open("wb") as f:
         np.savez(f, joints=joints, weights=weights, joint_names=np.array(model.joint_names))
-    images.write_color(writer.ground_truth_path("texture.png"), render.to_srgb8(body.albedo))
+    images.write_color(writer.ground_truth_path("texture.png"), to_srgb8(body.albedo))
     poses = [{"index": f["index"], "theta": f.pop("theta"), "trans": f.pop("trans")}
              for f in frames]
     doc = {"joints": list(model.joint_names), "parents": list(model.fine.parents),

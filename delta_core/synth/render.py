@@ -128,23 +128,3 @@ def lambert(albedo: np.ndarray, normal: np.ndarray, points: np.ndarray, light: n
     to_light /= np.maximum(np.linalg.norm(to_light, axis=1, keepdims=True), 1e-9)
     diffuse = np.clip(np.einsum("ij,ij->i", normal, to_light), 0.0, None)
     return albedo * (ambient + (1.0 - ambient) * diffuse)[:, None]
-
-
-def to_srgb8(linear: np.ndarray) -> np.ndarray:
-    """Linear intensities in [0, 1] -> 8-bit sRGB (same shape), via a 16-bit lookup table."""
-    return _SRGB_LUT[np.round(np.clip(linear, 0.0, 1.0) * 65535.0).astype(np.uint16)]
-
-
-def _srgb_lut() -> np.ndarray:
-    c = np.linspace(0.0, 1.0, 65536)
-    srgb = np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1 / 2.4) - 0.055)
-    return np.round(srgb * 255.0).astype(np.uint8)
-
-
-_SRGB_LUT = _srgb_lut()
-
-
-def from_srgb8(srgb: np.ndarray) -> np.ndarray:
-    """8-bit sRGB -> linear intensities in [0, 1] float64 (same shape)."""
-    c = np.asarray(srgb, dtype=np.float64) / 255.0
-    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from delta_core.geometry.camera import Intrinsics, StereoRig, project, to_color_camera
-from delta_core.geometry.color import sample_colors
+from delta_core.geometry.color import from_srgb8, sample_colors, to_srgb8
 
 pytestmark = pytest.mark.unit
 
@@ -36,3 +36,8 @@ def test_points_outside_the_image_or_hidden_are_flagged():
     assert seen.tolist() == [False, False, True, False]
     assert (colors[~seen] == 0).all()
     assert colors.dtype == np.uint8
+
+
+def test_srgb_round_trip():
+    levels = np.arange(256, dtype=np.uint8)
+    assert np.array_equal(to_srgb8(from_srgb8(levels)), levels)

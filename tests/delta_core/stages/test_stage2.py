@@ -19,15 +19,14 @@ GRID = PinholeGrid.from_intrinsics(365.5, 365.5, 255.5, 211.5, 512, 424)
 
 @pytest.mark.unit
 def test_offsets_are_recovered_from_alignments_in_known_poses(female_model):
-    from delta_core.model import rest_vertices
+    from delta_core.model import rest_vertices, vertex_normals
     from delta_core.objectives.coupling import mesh_edges
-    from delta_core.stages.texture_map import vertex_normals
 
     body = female_model.fine
     rng = np.random.default_rng(0)
     beta, head = jnp.asarray(rng.normal(0, 1, 20), jnp.float32), jnp.zeros(20)
     rest = np.asarray(rest_vertices(body, beta, head))
-    normals = vertex_normals(rest, np.asarray(body.faces))
+    normals = np.asarray(vertex_normals(jnp.asarray(rest), body.faces))
     truth = (0.004 * np.sin(12 * rest[:, 1])[:, None] * normals).astype(np.float32)
     n_j = len(female_model.joint_names)
     theta = jnp.asarray(rng.normal(0, 0.15, (3, n_j, 3)), jnp.float32)

@@ -5,10 +5,10 @@ import numpy as np
 import pytest
 
 from delta_core.geometry.camera import Intrinsics
+from delta_core.geometry.color import from_srgb8, to_srgb8
 from delta_core.geometry.uv_atlas import uv_atlas
 from delta_core.objectives.photometric import Camera, rasterise, render
 from delta_core.stages.texture_map import TextureSettings, blend_texture, blend_weights
-from delta_core.synth.render import from_srgb8, to_srgb8
 
 pytestmark = pytest.mark.unit
 INTR = Intrinsics(200.0, 200.0, 63.5, 47.5)

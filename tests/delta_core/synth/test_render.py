@@ -5,11 +5,9 @@ from delta_core.geometry.camera import Intrinsics
 from delta_core.synth.render import (
     TriMesh,
     cast,
-    from_srgb8,
     interpolate,
     pixel_grid_rays,
     sample_texture,
-    to_srgb8,
 )
 
 pytestmark = pytest.mark.unit
@@ -67,8 +65,3 @@ def test_texture_lookup_is_bilinear_with_v_up():
     assert sample_texture(image, centre_top_left)[0, 0] == pytest.approx(0.0)
     between = np.array([[0.25, 0.875]])
     assert sample_texture(image, between)[0, 0] == pytest.approx(0.5)
-
-
-def test_srgb_round_trip():
-    levels = np.arange(256, dtype=np.uint8)
-    assert np.array_equal(to_srgb8(from_srgb8(levels)), levels)
