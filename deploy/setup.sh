@@ -41,6 +41,8 @@ if [ ! -x .venv/bin/python ]; then
   "$PY" -m venv .venv || die "could not create a virtual environment (Debian: apt-get install python3-venv)"
 fi
 .venv/bin/python -m pip install -q --disable-pip-version-check uv==0.13.14
+# trust the platform's certificate store, as pip does (TLS-inspecting proxies, private CAs)
+export UV_SYSTEM_CERTS="${UV_SYSTEM_CERTS:-1}"
 lock_sum=$(sha256sum requirements.lock pyproject.toml clients/python/pyproject.toml clients/capture/pyproject.toml | sha256sum | cut -c1-16)
 if [ "$(cat .venv/.delta-lock 2>/dev/null)" != "$lock_sum" ]; then
   say "installing locked Python packages (requirements.lock)"
