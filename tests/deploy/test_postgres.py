@@ -24,7 +24,11 @@ PG_BIN = max(Path("/usr/lib/postgresql").glob("*/bin"), default=Path("/absent"),
 
 def _as_postgres(*cmd: str) -> list[str]:
     """Run as the ``postgres`` system user when root (PostgreSQL refuses to run as root)."""
-    return ["runuser", "-u", "postgres", "--", *cmd] if os.geteuid() == 0 else list(cmd)
+    if os.geteuid() != 0:
+        return list(cmd)
+    # util-linux's runuser is in /usr/sbin, which a minimal PATH may lack
+    runuser = shutil.which("runuser") or shutil.which("runuser", path="/usr/sbin:/sbin")
+    return [runuser or "runuser", "-u", "postgres", "--", *cmd]
 
 
 @pytest.fixture()
