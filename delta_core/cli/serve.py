@@ -44,6 +44,9 @@ def _run(args: argparse.Namespace) -> int:
     port = args.port or settings.port
     helpers = []
     if settings.embedded_worker and not args.no_worker:
+        from services.worker.celery_app import create_celery, declare_queues
+
+        declare_queues(create_celery(settings))
         helpers = [subprocess.Popen([sys.executable, "-m", "delta_core", cmd],
                                     preexec_fn=_die_with_parent) for cmd in ("worker", "beat")]
     print(f"delta: serving on http://{host}:{port} (storage {settings.storage_url}, "

@@ -57,6 +57,18 @@ def create_celery(settings: ServiceSettings | None = None) -> Celery:
     return celery
 
 
+def declare_queues(celery: Celery) -> None:
+    """Create every queue on the broker now. Brokers that keep queues in a database (the
+    embedded SQLite one) create a queue on first use with a plain insert, so processes that
+    first use a queue at the same moment collide; ``delta serve`` declares them once, before
+    its worker and beat start."""
+    with celery.connection_for_write() as conn:
+        conn.ensure_connection(max_retries=3)
+        channel = conn.default_channel
+        for queue in celery.conf.task_queues:
+            queue.bind(channel).declare()
+
+
 def stage_signature(celery: Celery, stage: str, job_id: str):
     """The immutable signature of ``stage``'s task for ``job_id``, routed to its queue."""
     return celery.signature(f"delta.{stage}", args=(job_id,), immutable=True, queue=stage)

@@ -17,26 +17,24 @@ import httpx
 import pytest
 from tusclient import client as tus
 
-from services.demo import SYNTH_ARGS
 from tests.services.conftest import Service
 
 pytestmark = [pytest.mark.integration, pytest.mark.slow]
 
 HAS_PIPELINE = importlib.util.find_spec("delta_core.pipeline") is not None
-JOB_TIMEOUT_S = 900 if HAS_PIPELINE else 120
+JOB_TIMEOUT_S = 600 if HAS_PIPELINE else 120
+
+
+#: A short ``delta synth`` recording: the service is under test here, not the fit's accuracy
+#: (the shared fixtures are for benchmarks), so two stage-1 intervals are enough.
+SYNTH_ARGS = ("--motion", "static8", "--frames", "4", "--color-size", "480x270")
 
 
 def _recording(tmp_path: Path, recording_tar: Path) -> Path:
     """Without the pipeline, the tiny built recording (only its handling is under test); with
-    it, a shared fixture when ``../shared`` is there, else a short ``delta synth`` one."""
-    from delta_core.io.recording import pack_recording
-    from tests.conftest import SHARED
-
+    it, a short ``delta synth`` one."""
     if not HAS_PIPELINE:
         return recording_tar
-    fixture = SHARED / "fixtures" / "static8-m101"
-    if fixture.is_dir():
-        return pack_recording(fixture, tmp_path / "recording.tar.zst")
     archive = tmp_path / "synth.tar.zst"
     subprocess.run([sys.executable, "-m", "delta_core", "synth", *SYNTH_ARGS, str(archive)],
                    check=True, timeout=600)
@@ -76,10 +74,16 @@ def kiosk(svc: Service, recording: Path) -> str:
 def dashboard(svc: Service, job_id: str) -> dict:
     """Follow the job like a dashboard (server-sent events); returns the final job."""
     read = svc.key("read")
+    deadline = time.monotonic() + JOB_TIMEOUT_S
+    states = []
     with httpx.stream("GET", f"{svc.base}/v1/jobs/{job_id}/events", headers={"X-API-Key": read},
-                      timeout=JOB_TIMEOUT_S) as events:
+                      timeout=60) as events:
         assert events.headers["content-type"].startswith("text/event-stream")
-        states = [line for line in events.iter_lines() if line.startswith("data:")]
+        for line in events.iter_lines():
+            states += [line] if line.startswith("data:") else []
+            assert time.monotonic() < deadline, (
+                f"job {job_id} not finished within {JOB_TIMEOUT_S} s: {states[-1:]}\n"
+                f"{svc.logs()}")
     assert states, "no server-sent events"
     job = wait_job(svc.base, read, job_id)
     assert f'"state":"{job["state"]}"' in states[-1]

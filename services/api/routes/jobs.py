@@ -22,6 +22,8 @@ router = APIRouter(prefix="/v1/jobs", tags=["jobs"],
                    responses={401: {"model": ErrorPublic}, 403: {"model": ErrorPublic},
                               404: {"model": ErrorPublic}, 429: {"model": ErrorPublic}})
 EVENT_POLL_S = 0.5
+#: With no change for this long, the event stream sends a comment line (s).
+EVENT_KEEPALIVE_S = 15.0
 
 JobState = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 
@@ -96,7 +98,7 @@ def job_events(job_id: str, request: Request, db: DbDep, key: ReadKey) -> Stream
     load_job(db, job_id, key.tenant_id)
 
     async def stream() -> AsyncIterator[str]:
-        last = None
+        last, quiet_s = None, 0.0
         while not await request.is_disconnected():
             try:
                 job = await run_in_threadpool(_job_public, request.app.state.db, job_id,
@@ -105,11 +107,15 @@ def job_events(job_id: str, request: Request, db: DbDep, key: ReadKey) -> Stream
                 return
             body = job.model_dump_json()
             if body != last:
-                last = body
+                last, quiet_s = body, 0.0
                 yield f"event: job\nid: {job.updated_at.timestamp()}\ndata: {body}\n\n"
+            elif quiet_s >= EVENT_KEEPALIVE_S:  # a comment line keeps proxies and clients open
+                quiet_s = 0.0
+                yield ": keepalive\n\n"
             if job.state in FINAL_JOB_STATES:
                 return
             await asyncio.sleep(EVENT_POLL_S)
+            quiet_s += EVENT_POLL_S
 
     return StreamingResponse(stream(), media_type="text/event-stream",
                              headers={"Cache-Control": "no-store", "X-Accel-Buffering": "no"})

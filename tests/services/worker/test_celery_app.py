@@ -1,7 +1,7 @@
 import pytest
 
 from services.settings import ServiceSettings
-from services.worker.celery_app import QUEUES, create_celery, stage_signature
+from services.worker.celery_app import QUEUES, create_celery, declare_queues, stage_signature
 
 pytestmark = pytest.mark.unit
 
@@ -29,3 +29,16 @@ def test_beat_sends_the_retention_task_to_the_export_queue(tmp_path):
     assert entry["task"] == "delta.retention" and entry["schedule"] == 600.0
     assert entry["options"]["queue"] == "export"
     assert celery.conf.task_routes["delta.retention"] == {"queue": "export"}
+
+
+def test_declared_queues_exist_on_the_embedded_broker_before_any_use(tmp_path):
+    """Two processes creating the same SQLite queue row at once collide: serve declares first."""
+    import sqlite3
+
+    settings = ServiceSettings(data_dir=tmp_path)
+    declare_queues(create_celery(settings))
+    declare_queues(create_celery(settings))  # again: an existing queue is not inserted twice
+    path = settings.broker_url.removeprefix("sqla+sqlite:///")
+    with sqlite3.connect(path) as db:
+        names = sorted(n for (n,) in db.execute("select name from kombu_queue"))
+    assert names == sorted(QUEUES)

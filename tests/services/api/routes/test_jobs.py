@@ -60,3 +60,19 @@ def test_events_stream_ends_at_a_final_state(gateway):
         assert r.headers["content-type"].startswith("text/event-stream")
         lines = list(r.iter_lines())
     assert lines[0] == "event: job" and '"state":"failed"' in lines[2]
+
+
+def test_events_stream_keeps_a_quiet_connection_alive(gateway, monkeypatch):
+    from services.api.routes import jobs as routes
+
+    monkeypatch.setattr(routes, "EVENT_KEEPALIVE_S", 1.0)
+    gw = gateway
+    (job_id,) = _jobs(gw, ["running"])
+    with gw.client.stream("GET", f"/v1/jobs/{job_id}/events", headers=gw.h("read")) as r:
+        lines = r.iter_lines()
+        while next(lines) != ": keepalive":  # the job event first, then the quiet comment
+            pass
+        with transaction(gw.client.app.state.db) as db:
+            jobs.cancel(db.get(Job, job_id))
+        rest = list(lines)
+    assert any('"state":"cancelled"' in line for line in rest), rest
