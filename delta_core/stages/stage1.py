@@ -9,8 +9,12 @@ first with the coarse model (resolution 2, 10 shape components), then from there
 one (resolution 1, 20 body + 20 head components). E_S is a Geman–McClure penalty of
 point-to-plane distances to the closest *visible* model point, with background points P_bg
 competing (:mod:`delta_core.stages.correspondence`); correspondences are recomputed between
-Levenberg–Marquardt solves. Each interval starts from the previous one; the first tries the
-body facing towards and away from the sensor. The output is the mean of the fine shape
+Levenberg–Marquardt solves. In the first interval each frame's facing (yaw) is screened on its
+own by short coarse fits from eight directions; each later interval starts from the previous
+one. An interval whose new frame loses its points or whose residual jumps (a limb caught in a
+wrong place while hidden) is fitted again from the limbs at the prior's mean pose and, if that
+does not help, from freshly screened facings; the candidate that explains the points best is
+kept. The output is the mean of the fine shape
 coefficients over intervals and, per frame, the mean of its (up to three) pose estimates.
 
 Poses: ``theta (J,3)`` axis-angles of the model's joints (``theta[0]`` the body's orientation
@@ -22,7 +26,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import jax
 import jax.numpy as jnp
@@ -102,7 +106,13 @@ class Stage1Settings:
     min_points: int = 300          # frames with fewer foreground points are skipped
     inlier_m: float = 0.03         # a point within this of the model surface is an inlier
     min_inlier_ratio: float = 0.5  # below: the fit of a frame has failed -> re-initialise
+    #: a new frame whose robust residual exceeds this times the recent median has failed
+    jump_ratio: float = 1.5
+    recent_frames: int = 10        # how many recent frames that median is over
     frozen_joints: tuple[str, ...] = FROZEN_JOINTS
+    #: yaws (rad) tried for each frame of the first interval, and a re-initialised one
+    facings: tuple[float, ...] = tuple(k * np.pi / 4 for k in range(8))
+    facing_rounds: int = 3         # correspondence rounds of each facing trial
     seed: int = 0
 
 
@@ -387,6 +397,7 @@ def run_stage1(model: DeltaModel, clouds: Sequence[FrameCloud], frame_indices: S
     betas: list[np.ndarray] = []
     fits: dict[int, FrameFit] = {}
     prev: dict | None = None
+    recent: list[float] = []  # robust residuals (m) of the frames fitted so far, in order
     interval_times = []
     for n, s in enumerate(starts):
         frames = usable[s:s + size]
@@ -398,7 +409,8 @@ def run_stage1(model: DeltaModel, clouds: Sequence[FrameCloud], frame_indices: S
                                                   settings, rng)
         else:
             params, raw, reinit = _next_interval(model, coarse, fine, _shift(prev, size), cl,
-                                                 tr, grid, free, settings, rng)
+                                                 tr, grid, free, settings, rng,
+                                                 recent[-settings.recent_frames:])
         interval_times.append(time.perf_counter() - t_start)
         theta_full = np.zeros((len(frames), len(model.joint_names), 3), np.float32)
         theta_full[:, free] = np.asarray(params["theta"])
@@ -408,6 +420,8 @@ def run_stage1(model: DeltaModel, clouds: Sequence[FrameCloud], frame_indices: S
                                  frame_indices[i], reinit)
         betas.append(np.concatenate([np.asarray(params["beta"]),
                                      np.asarray(params["beta_head"])]))
+        new = raw if prev is None else raw[-1:]  # the frames this interval added
+        recent += [_robust_residual(c, settings.max_match_m) for c in new]
         prev = params
         if progress:
             progress((n + 1) / len(starts), f"interval {n + 1}/{len(starts)}")
@@ -440,40 +454,87 @@ def _coarse_then_fine(coarse, fine, params, cl, tr, grid, settings, rng, rounds)
 
 
 def _first_interval(model, coarse, fine, cl, tr, grid, free, settings, rng):
-    """Try facing towards and away from the sensor; keep the better fit."""
-    best = None
-    for yaw in (0.0, np.pi):
-        init = _initial_params(model, cl, free, coarse.level, yaw)
-        p, c, raw = _coarse_then_fine(coarse, fine, init, cl, tr, grid, settings, rng,
-                                      (coarse.level.rounds, fine.level.rounds))
-        if best is None or c < best[1]:
-            best = (p, c, raw)
-    return best[0], best[2], False
+    """Each frame's facing found on its own, then the interval fitted from those facings."""
+    init = _initial_params(model, cl, free, coarse.level, 0.0)
+    init = _with_facings(init, _screen_facings(model, coarse, cl, tr, grid, free, settings, rng))
+    p, _, raw = _coarse_then_fine(coarse, fine, init, cl, tr, grid, settings, rng,
+                                  (coarse.level.rounds, fine.level.rounds))
+    return p, raw, False
 
 
-def _failed(raw: Sequence[Correspondences], n_points: int, settings: Stage1Settings) -> bool:
+def _with_facings(params: dict, yaws: Sequence[float]) -> dict:
+    """``params`` with each frame's root turned to its yaw (rad, about the body's vertical)."""
+    theta = np.asarray(params["theta"]).copy()
+    theta[:, 0] = [[0.0, y, 0.0] for y in yaws]
+    return {**params, "theta": jnp.asarray(theta)}
+
+
+def _screen_facings(model, coarse, cl, tr, grid, free, settings, rng) -> list[float]:
+    """Per frame, the yaw of ``settings.facings`` whose short coarse fit explains the frame's
+    points best. The (frame, yaw) trials are packed three at a time into one interval whose
+    "frames" are independent (velocity weights zero), so the compiled solver is reused."""
+    trials = [(k, yaw) for k in range(len(cl)) for yaw in settings.facings]
+    score = {}
+    for start in range(0, len(trials), len(cl)):
+        batch = trials[start:start + len(cl)]
+        batch += [batch[-1]] * (len(cl) - len(batch))
+        clouds, trees = [cl[k] for k, _ in batch], [tr[k] for k, _ in batch]
+        init = _initial_params(model, clouds, free, coarse.level, 0.0)
+        params = _with_facings(init, [y for _, y in batch])
+        for _ in range(settings.facing_rounds):
+            data, _ = _correspond(coarse, params, clouds, trees, grid, settings, rng)
+            data = replace(data, scales=data.scales.at[4:].set(0.0))
+            params, _ = coarse.solve(params, data)
+        _, raw = _correspond(coarse, params, clouds, trees, grid, settings, rng)
+        for (k, yaw), c in zip(batch, raw, strict=True):
+            score[k, yaw] = _robust_residual(c, settings.inlier_m)
+    return [min(settings.facings, key=lambda y, k=k: score[k, y]) for k in range(len(cl))]
+
+
+def _robust_residual(c: Correspondences, cap_m: float) -> float:
+    """Mean distance (m) of a frame's points to the model, each capped at ``cap_m``
+    (unmatched points count as the cap)."""
+    return float(np.where(c.weights > 0, np.minimum(c.distances, cap_m), cap_m).mean())
+
+
+def _failed(raw: Sequence[Correspondences], n_points: int, settings: Stage1Settings,
+            recent: Sequence[float]) -> bool:
+    """The interval's fit has failed: its new (last) frame has too few inliers, or one of its
+    frames' robust residual jumped above ``jump_ratio`` times the median of the ``recent``
+    frames' residuals."""
     last = raw[-1]
     ok = (last.weights > 0) & (last.distances < settings.inlier_m)
-    return ok.sum() < settings.min_inlier_ratio * min(len(last.weights), n_points)
+    if ok.sum() < settings.min_inlier_ratio * min(len(last.weights), n_points):
+        return True
+    worst = max(_robust_residual(c, settings.max_match_m) for c in raw)
+    return len(recent) >= 3 and worst > settings.jump_ratio * float(np.median(recent))
 
 
-def _next_interval(model, coarse, fine, start, cl, tr, grid, free, settings, rng):
-    """Warm start from the previous interval; re-initialise the orientation on failure."""
-    params, cost, raw = _coarse_then_fine(coarse, fine, _to_coarse(start, coarse.level), cl, tr,
-                                          grid, settings, rng, settings.warm_rounds)
-    if not _failed(raw, fine.level.n_points, settings):
+def _interval_residual(raw: Sequence[Correspondences], settings: Stage1Settings) -> float:
+    return float(np.mean([_robust_residual(c, settings.max_match_m) for c in raw]))
+
+
+def _next_interval(model, coarse, fine, start, cl, tr, grid, free, settings, rng, recent):
+    """Warm start from the previous interval. When the new frame's fit has failed, also try
+    the same root with the limbs back at the prior's mean pose, and (if that fails too) each
+    frame's facing screened afresh; keep the candidate whose points are explained best."""
+    params, _, raw = _coarse_then_fine(coarse, fine, _to_coarse(start, coarse.level), cl, tr,
+                                       grid, settings, rng, settings.warm_rounds)
+    if not _failed(raw, fine.level.n_points, settings, recent):
         return params, raw, False
-    best = (params, cost, raw)
-    root = Rotation.from_rotvec(np.asarray(start["theta"][-1, 0]))
-    for turn in (np.pi / 4, -np.pi / 4, np.pi / 2, -np.pi / 2, np.pi):
-        init = _initial_params(model, cl, free, coarse.level, 0.0)
-        yawed = (Rotation.from_rotvec([0.0, turn, 0.0]) * root).as_rotvec()
-        theta = np.asarray(init["theta"]).copy()
-        theta[:, 0] = yawed
-        init = {**init, "beta": start["beta"][: coarse.level.n_shape],
-                "theta": jnp.asarray(theta)}
-        p, c, r = _coarse_then_fine(coarse, fine, init, cl, tr, grid, settings, rng,
-                                    (coarse.level.rounds, fine.level.rounds))
-        if c < best[1]:
-            best = (p, c, r)
-    return best[0], best[2], True
+    best = (params, raw)
+    mean_pose = _initial_params(model, cl, free, coarse.level, 0.0)
+    reset = {**mean_pose, "beta": start["beta"][: coarse.level.n_shape],
+             "theta": mean_pose["theta"].at[:, 0].set(start["theta"][:, 0]),
+             "trans": start["trans"]}
+    rounds = (coarse.level.rounds, fine.level.rounds)
+    p, _, r = _coarse_then_fine(coarse, fine, reset, cl, tr, grid, settings, rng, rounds)
+    if _interval_residual(r, settings) < _interval_residual(best[1], settings):
+        best = (p, r)
+    if _failed(best[1], fine.level.n_points, settings, recent):
+        yaws = _screen_facings(model, coarse, cl, tr, grid, free, settings, rng)
+        init = _with_facings({**mean_pose, "beta": start["beta"][: coarse.level.n_shape]}, yaws)
+        p, _, r = _coarse_then_fine(coarse, fine, init, cl, tr, grid, settings, rng, rounds)
+        if _interval_residual(r, settings) < _interval_residual(best[1], settings):
+            best = (p, r)
+    return best[0], best[1], True

@@ -9,8 +9,8 @@ import pytest
 
 from delta_core.errors import FitError
 from delta_core.geometry.cloud import FrameCloud
-from delta_core.stages.correspondence import PinholeGrid
-from delta_core.stages.stage1 import FROZEN_JOINTS, run_stage1
+from delta_core.stages.correspondence import Correspondences, PinholeGrid
+from delta_core.stages.stage1 import FROZEN_JOINTS, Stage1Settings, _failed, run_stage1
 
 GRID = PinholeGrid.from_intrinsics(365.5, 365.5, 255.5, 211.5, 512, 424)
 
@@ -31,11 +31,12 @@ def test_no_usable_frame_is_a_clear_error(male_model):
 
 @pytest.fixture(scope="module")
 def clean_turn(male_model, tmp_path_factory):
-    """A clean (noise-free, no extra detail) recording of turning in place, 15° per frame
-    (the first 6 of 24 frames are used)."""
+    """A clean (noise-free, no extra detail) recording of an A-pose turned 45° more in each
+    frame (the first 6 of 8 frames are used): no frame starts near the previous one's pose, so
+    each first-interval frame's facing must be found on its own."""
     from delta_core.synth.generate import SynthSpec, generate
 
-    spec = SynthSpec(motion="turn-walk", frames=24, sex="male", seed=3, color_size=(160, 90),
+    spec = SynthSpec(motion="static8", frames=8, sex="male", seed=3, color_size=(160, 90),
                      texture_size=256, clean=True)
     return generate(tmp_path_factory.mktemp("stage1") / "clean", spec, male_model)
 
@@ -78,7 +79,30 @@ def test_recovers_shape_and_pose_of_a_clean_model_recording(male_model, clean_tu
     assert np.isfinite(result.theta).all()
 
 
-# Measured on this recording: per-frame body-joint means 12-25 mm, worst joint 140 mm (the far
-# arm's elbow), mean rest-shape vertex error 19 mm. The bounds guard against regressions; the
-# shape error is far from "close" and is an open part of issue 5.
-JOINT_MEAN_M, JOINT_MAX_M, SHAPE_MEAN_M = 0.04, 0.2, 0.05
+# Measured on this recording: per-frame body-joint means 5-9 mm, worst joint 20 mm, mean
+# rest-shape vertex error 18 mm (before each frame's facing was screened on its own: worst
+# joint 329 mm, a far leg crossed over the near one). The bounds guard against regressions.
+JOINT_MEAN_M, JOINT_MAX_M, SHAPE_MEAN_M = 0.02, 0.06, 0.03
+
+
+def _matches(distances_m: np.ndarray) -> Correspondences:
+    n = len(distances_m)
+    return Correspondences(np.zeros((n, 3), np.int32), np.full((n, 3), 1 / 3, np.float32),
+                           np.zeros((n, 3), np.float32), np.ones(n, np.float32),
+                           distances_m.astype(np.float32), np.zeros((n, 3), np.float32))
+
+
+@pytest.mark.unit
+def test_a_residual_jump_or_lost_points_mark_an_interval_as_failed():
+    s = Stage1Settings()
+    rng = np.random.default_rng(0)
+    good = [_matches(rng.uniform(0, 0.007, 1000)) for _ in range(3)]  # mean 3.5 mm
+    recent = [0.0035] * 5
+    assert not _failed(good, 1000, s, recent)
+    assert not _failed(good, 1000, s, recent[:2])  # too little history to judge a jump
+    # a limb lost inside the body: 5 % of the points 10 cm off doubles the mean distance
+    limb = _matches(np.concatenate([rng.uniform(0, 0.007, 950), np.full(50, 0.1)]))
+    assert _failed([good[0], limb, good[2]], 1000, s, recent)  # in any frame of the interval
+    lost = _matches(rng.uniform(0, 0.007, 1000))
+    lost.weights[:600] = 0  # most points unexplained by the model
+    assert _failed(good[:2] + [lost], 1000, s, [])
