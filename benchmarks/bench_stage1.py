@@ -4,8 +4,8 @@
 
 Without RECORDING it generates a clean 24-frame turn-walk recording with `delta synth`'s
 generator (15° of turning per frame) and fits its first N frames. Prints the first interval's
-time (compilation or cache load, both orientations) and the median over later intervals, on
-whatever JAX backend is active (CPU here; a GPU when one is present).
+time (compilation or cache load, each frame's facing screened) and the median over later
+intervals, on whatever JAX backend is active (CPU here; a GPU when one is present).
 """
 
 from __future__ import annotations
@@ -58,7 +58,7 @@ def main() -> None:
     t = res.timings
     print(f"backend: {jax.default_backend()} ({jax.devices()[0].device_kind}), "
           f"recording {path.name}, {n} frames, {n - 2} intervals")
-    print(f"first interval (incl. compile or cache load, two orientations): "
+    print(f"first interval (incl. compile or cache load, facing screening): "
           f"{t['first_interval_s']:.2f} s")
     if "interval_median_s" in t:
         print(f"later intervals: median {t['interval_median_s']:.2f} s per 3-frame interval "
