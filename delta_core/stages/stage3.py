@@ -59,7 +59,7 @@ class Stage3Settings:
     data_m: float = 0.002          # E_S residual scale, for one point per vertex on average
     coupling_m: float = 0.001      # E_cpl edge-vector residual scale
     anchor_m: float = 0.01         # per-vertex T∪ − M(S) residual scale
-    smooth_m: float = 0.0002       # Laplacian of the offsets
+    smooth_m: float = 0.0005       # Laplacian of the offsets
     offset_m: float = 0.05         # size of the offsets
     shape_weight: float = 1.0      # β, β_head prior (unit normal)
     displacement_size: int = 512   # D is size × size texels
