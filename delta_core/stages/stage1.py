@@ -471,8 +471,9 @@ def _with_facings(params: dict, yaws: Sequence[float]) -> dict:
 
 def _screen_facings(model, coarse, cl, tr, grid, free, settings, rng) -> list[float]:
     """Per frame, the yaw of ``settings.facings`` whose short coarse fit explains the frame's
-    points best. The (frame, yaw) trials are packed three at a time into one interval whose
-    "frames" are independent (velocity weights zero), so the compiled solver is reused."""
+    points best. The (frame, yaw) trials are packed as many at a time as the interval has
+    frames into one interval whose "frames" are independent (velocity weights zero), so the
+    compiled solver is reused."""
     trials = [(k, yaw) for k in range(len(cl)) for yaw in settings.facings]
     score = {}
     for start in range(0, len(trials), len(cl)):
@@ -511,6 +512,7 @@ def _failed(raw: Sequence[Correspondences], n_points: int, settings: Stage1Setti
 
 
 def _interval_residual(raw: Sequence[Correspondences], settings: Stage1Settings) -> float:
+    """Mean over an interval's frames of their capped mean point distance (m)."""
     return float(np.mean([_robust_residual(c, settings.max_match_m) for c in raw]))
 
 
