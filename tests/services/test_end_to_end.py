@@ -1,11 +1,9 @@
 """The whole service with real processes: a kiosk uploads with tuspy, a worker runs the job,
-the job's outcome is read back through the API (and the GLB downloaded once the reconstruction
-pipeline exists)."""
+the job's outcome is read back through the API and the GLB downloaded."""
 
 from __future__ import annotations
 
 import base64
-import importlib.util
 import socket
 import subprocess
 import sys
@@ -21,8 +19,7 @@ from tests.services.conftest import Service
 
 pytestmark = [pytest.mark.integration, pytest.mark.slow]
 
-HAS_PIPELINE = importlib.util.find_spec("delta_core.pipeline") is not None
-JOB_TIMEOUT_S = 600 if HAS_PIPELINE else 120
+JOB_TIMEOUT_S = 600
 
 
 #: A short ``delta synth`` recording: the service is under test here, not the fit's accuracy
@@ -30,11 +27,8 @@ JOB_TIMEOUT_S = 600 if HAS_PIPELINE else 120
 SYNTH_ARGS = ("--motion", "static8", "--frames", "4", "--color-size", "480x270")
 
 
-def _recording(tmp_path: Path, recording_tar: Path) -> Path:
-    """Without the pipeline, the tiny built recording (only its handling is under test); with
-    it, a short ``delta synth`` one."""
-    if not HAS_PIPELINE:
-        return recording_tar
+def _recording(tmp_path: Path) -> Path:
+    """A short ``delta synth`` recording, packed as a kiosk uploads it."""
     archive = tmp_path / "synth.tar.zst"
     subprocess.run([sys.executable, "-m", "delta_core", "synth", *SYNTH_ARGS, str(archive)],
                    check=True, timeout=600)
@@ -105,11 +99,6 @@ def wait_running(svc: Service, job_id: str, min_progress: float = 0.0) -> dict:
 
 
 def check_outcome(svc: Service, job: dict) -> None:
-    if not HAS_PIPELINE:
-        assert job["state"] == "failed", job
-        assert job["current_stage"] == "stage1"
-        assert "pipeline is not available" in job["error"], job["error"]
-        return
     assert job["state"] == "succeeded", (job, svc.logs())
     assert all(job["stages"][s]["state"] == "done" for s in job["plan"])
     assert job["plan"][-1] == "export" and job["progress"] == 1.0
@@ -129,31 +118,31 @@ def check_outcome(svc: Service, job: dict) -> None:
     assert len(poses["frames"]) == job["stages"]["stage1"]["stats"]["frames_used"]
 
 
-def test_embedded_default_end_to_end(service_env, tmp_path, recording_tar):
+def test_embedded_default_end_to_end(service_env, tmp_path):
     svc = Service(service_env, tmp_path / "svc")
     try:
         svc.serve()  # gateway + embedded worker, SQLite broker and database, local folder
         assert httpx.get(svc.base + "/readyz").json()["problems"] == []
-        job = dashboard(svc, kiosk(svc, _recording(tmp_path, recording_tar)))
+        job = dashboard(svc, kiosk(svc, _recording(tmp_path)))
         check_outcome(svc, job)
-        if HAS_PIPELINE:  # other formats and options are exported on demand, then kept
-            read = {"X-API-Key": svc.key("read")}
-            url = f"{svc.base}/v1/avatars/{job['avatar_id']}"
-            ply = httpx.get(url + ".ply", headers=read, timeout=300)
-            assert ply.status_code == 200 and ply.content.startswith(b"ply")
-            posed = httpx.get(url + ".glb", params={"pose": "0", "lod": 2}, headers=read,
-                              timeout=300)
-            assert posed.status_code == 200 and posed.content[:4] == b"glTF", posed.text
-            bad = httpx.get(url + ".glb", params={"pose": "999"}, headers=read, timeout=300)
-            assert 400 <= bad.status_code < 500 and bad.json()["detail"], bad.text
+        # other formats and options are exported on demand, then kept
+        read = {"X-API-Key": svc.key("read")}
+        url = f"{svc.base}/v1/avatars/{job['avatar_id']}"
+        ply = httpx.get(url + ".ply", headers=read, timeout=300)
+        assert ply.status_code == 200 and ply.content.startswith(b"ply")
+        posed = httpx.get(url + ".glb", params={"pose": "0", "lod": 2}, headers=read,
+                          timeout=300)
+        assert posed.status_code == 200 and posed.content[:4] == b"glTF", posed.text
+        bad = httpx.get(url + ".glb", params={"pose": "999"}, headers=read, timeout=300)
+        assert 400 <= bad.status_code < 500 and bad.json()["detail"], bad.text
     finally:
         svc.stop()
 
 
-def test_redis_and_s3_end_to_end_with_a_killed_worker(service_env, tmp_path, recording_tar,
-                                                      redis_server, seaweedfs):
-    """Redis broker, SeaweedFS storage, gateway and worker processes; with the pipeline, the
-    worker is SIGKILLed in the middle of stage 1 and a new one finishes the job."""
+def test_redis_and_s3_end_to_end_with_a_killed_worker(service_env, tmp_path, redis_server,
+                                                      seaweedfs):
+    """Redis broker, SeaweedFS storage, gateway and worker processes; the worker is SIGKILLed
+    in the middle of stage 1 and a new one finishes the job."""
     import boto3
 
     service_env.update(
@@ -167,24 +156,22 @@ def test_redis_and_s3_end_to_end_with_a_killed_worker(service_env, tmp_path, rec
         worker = svc.worker()
         ready = httpx.get(svc.base + "/readyz").json()
         assert ready["problems"] == [], ready
-        job_id = kiosk(svc, _recording(tmp_path, recording_tar))
-        if HAS_PIPELINE:
-            running = wait_running(svc, job_id, min_progress=0.15)  # fitting, past the reading
-            assert running["state"] == "running", running
-            svc.kill(worker)
-            svc.worker()
+        job_id = kiosk(svc, _recording(tmp_path))
+        running = wait_running(svc, job_id, min_progress=0.15)  # fitting, past the reading
+        assert running["state"] == "running", running
+        svc.kill(worker)
+        svc.worker()
         job = dashboard(svc, job_id)
         check_outcome(svc, job)
-        if HAS_PIPELINE:
-            s3 = boto3.client("s3", endpoint_url=seaweedfs.endpoint, region_name="us-east-1",
-                              aws_access_key_id=seaweedfs.access_key,
-                              aws_secret_access_key=seaweedfs.secret_key)
-            listed = s3.list_objects_v2(Bucket=seaweedfs.bucket,
-                                        Prefix=f"delta/tenants/default/jobs/{job_id}/work/"
-                                        )["Contents"]
-            names = sorted(o["Key"].split("/work/", 1)[1] for o in listed)
-            assert names == ["avatar/avatar.glb", "avatar/avatar.json", "avatar/poses.json",
-                             "stage1.json", "stage1.npz"], names
+        s3 = boto3.client("s3", endpoint_url=seaweedfs.endpoint, region_name="us-east-1",
+                          aws_access_key_id=seaweedfs.access_key,
+                          aws_secret_access_key=seaweedfs.secret_key)
+        listed = s3.list_objects_v2(Bucket=seaweedfs.bucket,
+                                    Prefix=f"delta/tenants/default/jobs/{job_id}/work/"
+                                    )["Contents"]
+        names = sorted(o["Key"].split("/work/", 1)[1] for o in listed)
+        assert names == ["avatar/avatar.glb", "avatar/avatar.json", "avatar/poses.json",
+                         "stage1.json", "stage1.npz"], names
     finally:
         svc.stop()
 
