@@ -142,6 +142,32 @@ def register(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray | None,
                         float(change), verts, fwd)
 
 
+def displaced_registration(model: DeltaModel, registration: Registration,
+                           displacement: np.ndarray, scan_vertices: np.ndarray,
+                           scan_faces: np.ndarray, levels: int = 1) -> dict[str, dict | float]:
+    """The registration's adjusted avatar subdivided ``levels`` times with ``displacement
+    (H, W)`` (metres along the normal) applied (:mod:`delta_core.export.displaced`): its
+    distances (mm) scan→avatar and avatar→scan and their symmetric mean, and — for a fair
+    reverse distance, sampled at the same subdivided vertices — avatar→scan of the
+    subdivided avatar without D."""
+    from delta_core.export.displaced import displaced_surface
+
+    faces, uvs, uv_faces = np.asarray(model.fine.faces), np.asarray(model.uvs), np.asarray(
+        model.uv_faces)
+    out: dict[str, dict | float] = {}
+    for name, d in (("displaced", displacement), ("undisplaced", np.zeros_like(displacement))):
+        verts, sub_faces, *_ = displaced_surface(registration.vertices, faces, uvs, uv_faces, d,
+                                                 levels)
+        rev = _summary(_distances(verts, scan_vertices, scan_faces))
+        if name == "undisplaced":
+            out["undisplaced_avatar_to_scan_mm"] = rev
+            continue
+        fwd = _summary(_distances(scan_vertices, verts, sub_faces))
+        out.update(scan_to_avatar_mm=fwd, avatar_to_scan_mm=rev,
+                   symmetric_mean_mm=0.5 * (fwd["mean"] + rev["mean"]))
+    return out
+
+
 def tracking_error(estimated: dict[int, np.ndarray], truth: dict[int, np.ndarray]
                    ) -> dict[str, float]:
     """Per-joint distances (mm) over the frames both have: ``estimated`` / ``truth`` map a

@@ -22,7 +22,12 @@ def _run(args: argparse.Namespace) -> int:
     from PIL import Image
 
     from delta_core.errors import DeltaError
-    from delta_core.evaluation import heat_map_image, register, tracking_error
+    from delta_core.evaluation import (
+        displaced_registration,
+        heat_map_image,
+        register,
+        tracking_error,
+    )
     from delta_core.io.jax_cache import enable_compilation_cache
     from delta_core.io.recording import open_recording
     from delta_core.pipeline import latest_result, load_fitted
@@ -44,6 +49,9 @@ def _run(args: argparse.Namespace) -> int:
                                "symmetric_mean_mm": reg.symmetric_mean_mm,
                                "height_difference_mm": reg.height_difference_mm,
                                "max_joint_change_deg": reg.max_joint_change_deg}}
+    if avatar.displacement is not None:
+        report["registration_with_displacement"] = displaced_registration(
+            model, reg, avatar.displacement, np.asarray(scan.vertices), np.asarray(scan.faces))
     if frames_doc is not None:
         _, _, z = latest_result(args.dir / "work")
         names = list(model.joint_names)
@@ -64,6 +72,14 @@ def _run(args: argparse.Namespace) -> int:
           f"{r['symmetric_mean_mm']:.2f} mm; height difference "
           f"{r['height_difference_mm']:+.1f} mm; max joint change "
           f"{r['max_joint_change_deg']:.1f}°")
+    if "registration_with_displacement" in report:
+        d = report["registration_with_displacement"]
+        fwd, rev = d["scan_to_avatar_mm"], d["avatar_to_scan_mm"]
+        print(f"with D (subdivided once): scan→avatar mean {fwd['mean']:.2f} mm, median "
+              f"{fwd['median']:.2f}, p95 {fwd['p95']:.2f}; avatar→scan {rev['mean']:.2f} "
+              f"(without D at the same vertices "
+              f"{d['undisplaced_avatar_to_scan_mm']['mean']:.2f}); symmetric "
+              f"{d['symmetric_mean_mm']:.2f}")
     if "tracking" in report and report["tracking"]["frames"]:
         t = report["tracking"]
         print(f"tracking: mean {t['mean_mm']:.1f} mm over {t['frames']} frames, worst frame "

@@ -1,5 +1,6 @@
 """A fitted avatar exported with the download options: format, level of detail, texture size,
-pose, animation and an anonymised (blurred) face; and its measurements.
+pose, animation, an anonymised (blurred) face and the displacement map baked into a
+subdivided mesh instead of the normal map; and its measurements.
 
 This is what a download endpoint calls once it has loaded the model and the stages' results
 into a :class:`FittedAvatar`. Invalid options raise :class:`ExportOptionError` (HTTP 4xx).
@@ -17,6 +18,7 @@ from delta_core.export.anonymise import (
     flatten_face_displacement,
     flatten_face_offsets,
 )
+from delta_core.export.displaced import displaced_rigged_mesh
 from delta_core.export.from_model import LODS, animation_from_poses, rigged_mesh_from_model
 from delta_core.export.gltf import write_glb
 from delta_core.export.images import resized_colour, resized_normal_map
@@ -29,6 +31,7 @@ from delta_core.model import DeltaModel
 FORMATS = ("glb", "obj", "ply")
 TEXTURE_SIZES = (512, 1024, 2048)
 NAMED_POSES = ("a-pose", "t-pose")
+SUBDIVISIONS = (0, 1, 2)
 
 
 class ExportOptionError(DeltaError):
@@ -57,7 +60,8 @@ class FittedAvatar:
 
 def export_avatar(model: DeltaModel, avatar: FittedAvatar, fmt: str = "glb", *, lod: int = 1,
                   texture_size: int | None = None, pose: str | int = "a-pose",
-                  animation: bool = False, anonymise_face: bool = False) -> bytes:
+                  animation: bool = False, anonymise_face: bool = False,
+                  subdivisions: int = 0) -> bytes:
     """The avatar as a file's bytes.
 
     fmt: "glb", "obj" (zip of OBJ + MTL + PNGs) or "ply" (vertex colours from the texture).
@@ -66,14 +70,19 @@ def export_avatar(model: DeltaModel, avatar: FittedAvatar, fmt: str = "glb", *, 
     animation: add the recorded motion (GLB in the A-pose only).
     anonymise_face: blur the face region of the texture and give the body the model's mean
         face, without fine face detail (:mod:`delta_core.export.anonymise`).
+    subdivisions: 1 or 2: the fine mesh subdivided that often (4× or 16× the triangles) with
+        the displacement map baked into its vertices instead of the normal map
+        (:mod:`delta_core.export.displaced`); needs stage 3's map.
     """
-    _check_options(avatar, fmt, lod, texture_size, pose, animation)
+    _check_options(avatar, fmt, lod, texture_size, pose, animation, subdivisions)
     if anonymise_face:
         avatar = _anonymised(model, avatar)
     texture, normal_map = _maps(model, avatar, texture_size)
     theta = avatar.theta[int(pose)] if isinstance(pose, int | np.integer) else pose
     mesh = rigged_mesh_from_model(model, avatar.beta, avatar.beta_head, avatar.offsets,
                                   pose=theta, lod=lod, texture=texture, normal_map=normal_map)
+    if subdivisions:
+        mesh = displaced_rigged_mesh(mesh, avatar.displacement, subdivisions)
     if fmt == "obj":
         return write_obj_zip(mesh)
     if fmt == "ply":
@@ -116,7 +125,7 @@ def _maps(model: DeltaModel, avatar: FittedAvatar, size: int | None
 
 
 def _check_options(avatar: FittedAvatar, fmt: str, lod: int, texture_size: int | None,
-                   pose: str | int, animation: bool) -> None:
+                   pose: str | int, animation: bool, subdivisions: int = 0) -> None:
     frames = len(avatar.theta)
     if fmt not in FORMATS:
         raise ExportOptionError(f"unknown format {fmt!r}: use one of {', '.join(FORMATS)}")
@@ -135,3 +144,10 @@ def _check_options(avatar: FittedAvatar, fmt: str, lod: int, texture_size: int |
         raise ExportOptionError(f"animation is only in GLB files, not {fmt}")
     if animation and pose != "a-pose":
         raise ExportOptionError("animation needs the a-pose (the motion is relative to it)")
+    if subdivisions not in SUBDIVISIONS:
+        raise ExportOptionError(f"{subdivisions} subdivisions are not offered: use 0, 1 or 2")
+    if subdivisions and avatar.displacement is None:
+        raise ExportOptionError("subdivisions bake the displacement map into the mesh, and "
+                                "this avatar has none (stage 3 has not run)")
+    if subdivisions and lod != 1:
+        raise ExportOptionError("subdivisions refine the fine mesh: use lod 1")

@@ -68,3 +68,19 @@ def pad_seams(image: np.ndarray, filled: np.ndarray) -> np.ndarray:
         return image.copy()
     _, (rows, cols) = distance_transform_edt(~filled, return_indices=True)
     return image[rows, cols]
+
+
+def sample_uv(image: np.ndarray, uv: np.ndarray) -> np.ndarray:
+    """Bilinear lookup of ``image (T,T',...)`` at ``uv (N,2)`` in [0,1] (v up, texel centres
+    as in the module docstring, clamped at the border) -> (N,...) float64."""
+    height, width = image.shape[:2]
+    x = np.clip(uv[:, 0] * width - 0.5, 0, width - 1)
+    y = np.clip((1.0 - uv[:, 1]) * height - 0.5, 0, height - 1)
+    x0, y0 = np.floor(x).astype(np.int64), np.floor(y).astype(np.int64)
+    x1, y1 = np.minimum(x0 + 1, width - 1), np.minimum(y0 + 1, height - 1)
+    extra = (None,) * (np.ndim(image) - 2)
+    fx, fy = (x - x0)[(slice(None), *extra)], (y - y0)[(slice(None), *extra)]
+    img = np.asarray(image, dtype=np.float64)
+    top = img[y0, x0] * (1 - fx) + img[y0, x1] * fx
+    bottom = img[y1, x0] * (1 - fx) + img[y1, x1] * fx
+    return top * (1 - fy) + bottom * fy

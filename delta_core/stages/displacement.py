@@ -4,28 +4,37 @@ surface below the mesh's resolution, as offsets along the model's normal over it
 Each texel ``y`` of the ``(H, W)`` map covers a part of the UV layout and so of the model's
 surface. A point ``p`` of P∪ belongs to the texel that holds the UV position of its closest
 model point ``x`` when ``|p − x| < max_distance`` (the paper's 1 cm); its offset is
-``(p − x) · n(x)`` with ``n`` the interpolated vertex normal, and the texel's value is the
-median of its points' offsets. With far fewer points than the paper's 10⁷ a texel holds only a
-few noisy points, so the texel medians are pooled robustly: each texel takes the median of the
-medians in a ``window × window`` neighbourhood (chart texels only; ``window = 1``: the paper's
-per-texel median). Texels of the charts that got no point are filled smoothly from
-their neighbours (harmonic interpolation within the charts, fading to 0 far from any data),
-and the charts are padded by ``pad`` texels so that bilinear lookups along their borders stay
-inside the data. Layout: row 0 = v 1, column 0 = u 0, NaN outside (padded) charts — what
-:func:`delta_core.export.normal_map.normal_map_from_displacement` takes. Metres.
+``(p − x) · n(x)`` with ``n`` the interpolated vertex normal.
+
+The paper stores each texel's median offset, from 10⁷ points. With 10⁵–10⁶ points a texel of
+a 512² map holds one or two, and their median is the sensor's noise: applied to the mesh it
+made every registration figure worse. So the estimate here is noise-aware:
+
+* **Adaptive pooling.** Each texel's offset is a robust (winsorised at ``clip`` noise scales,
+  re-centred ``rounds`` times) mean of the points of a Gaussian neighbourhood in UV space, at
+  the finest of :data:`POOLING_SCALES` whose effective point count reaches ``min_points``: a
+  single texel where P∪ is dense, wider where it is sparse.
+* **Thresholding.** The pooled offset ``μ`` has the standard error ``e = σ / √n`` (``σ`` the
+  offsets' robust spread about their local estimates, ``n`` the effective count). Among ~10⁵
+  chart texels pure noise exceeds a few ``e`` somewhere, so ``μ`` is kept only beyond the
+  universal threshold ``λ = e √(2 ln N)`` (Donoho & Johnstone; ``N`` the chart texels), by the
+  non-negative garrote ``μ − λ²/μ`` (Gao 1998: continuous, nearly unbiased for a detail well
+  above the noise), and is 0 below it. Texels far from any data (``n`` → 0) are 0.
+  Measured on our recordings, every weaker rule (the plain median, a Wiener shrinkage) made
+  the registration error worse: what P∪ holds below the mesh's resolution is mostly noise.
+
+Outside the charts the map is NaN, except that the charts are padded by ``pad`` texels so that
+bilinear lookups along their borders stay inside the data. Layout: row 0 = v 1, column 0 =
+u 0 — what :func:`delta_core.export.normal_map.normal_map_from_displacement` and
+:mod:`delta_core.export.displaced` take. Metres.
 """
 
 from __future__ import annotations
 
-import warnings
-
 import jax.numpy as jnp
 import numpy as np
 import open3d as o3d
-import scipy.sparse as sp
-from numpy.lib.stride_tricks import sliding_window_view
-from scipy.ndimage import distance_transform_edt
-from scipy.sparse.linalg import spsolve
+from scipy.ndimage import distance_transform_edt, gaussian_filter
 
 from delta_core.geometry.uv_atlas import UvAtlas, pad_seams
 from delta_core.model import vertex_normals
@@ -57,68 +66,6 @@ def normal_offsets(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray
     return tri, bary, np.sum(diff * normal, axis=1), np.linalg.norm(diff, axis=1)
 
 
-def texel_medians(index: np.ndarray, values: np.ndarray, n_texels: int
-                  ) -> tuple[np.ndarray, np.ndarray]:
-    """Median (n_texels,) of ``values (N,)`` grouped by texel ``index (N,)`` (NaN where a
-    texel has none) and the count of values per texel (n_texels,)."""
-    order = np.lexsort((values, index))
-    idx, vals = index[order], values[order]
-    texel, start, count = np.unique(idx, return_index=True, return_counts=True)
-    lo, hi = start + (count - 1) // 2, start + count // 2
-    median = np.full(n_texels, np.nan)
-    median[texel] = 0.5 * (vals[lo] + vals[hi])
-    counts = np.zeros(n_texels, np.int64)
-    counts[texel] = count
-    return median, counts
-
-
-def window_median(values: np.ndarray, window: int) -> np.ndarray:
-    """Median over the finite texels of each ``window × window`` neighbourhood (odd) of
-    ``values (H, W)`` (NaN = no value); NaN where a neighbourhood has none."""
-    if window == 1:
-        return values.copy()
-    r = window // 2
-    padded = np.pad(values, r, constant_values=np.nan)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN neighbourhoods
-        return np.nanmedian(sliding_window_view(padded, (window, window)), axis=(-2, -1))
-
-
-def fill_charts(values: np.ndarray, inside: np.ndarray, fade: float = 1e-3) -> np.ndarray:
-    """``values (H, W)`` with its NaN texels inside the charts (``inside (H, W)``) replaced by
-    the harmonic interpolation of the known ones over the charts' 4-neighbour grid; ``fade``
-    pulls filled texels towards 0 (a decay length of ``fade**-0.5`` texels), so a chart with no
-    known texel is 0. Texels outside stay as they are."""
-    known = inside & np.isfinite(values)
-    unknown = inside & ~known
-    n = int(unknown.sum())
-    out = np.where(known, values, np.nan)
-    if n == 0:
-        return out
-    ids = np.full(values.shape, -1, np.int64)
-    ids[unknown] = np.arange(n)
-    h, w = values.shape
-    diag = np.full(n, fade)
-    rhs = np.zeros(n)
-    rows, cols = [], []
-    for dr, dc in ((-1, 0), (1, 0), (0, -1), (0, 1)):
-        r, c = np.nonzero(unknown)
-        rn, cn = r + dr, c + dc
-        ok = (rn >= 0) & (rn < h) & (cn >= 0) & (cn < w)
-        r, c, rn, cn = r[ok], c[ok], rn[ok], cn[ok]
-        neighbour = inside[rn, cn]
-        i = ids[r[neighbour], c[neighbour]]
-        np.add.at(diag, i, 1.0)
-        is_known = known[rn[neighbour], cn[neighbour]]
-        np.add.at(rhs, i[is_known], values[rn[neighbour], cn[neighbour]][is_known])
-        rows.append(i[~is_known])
-        cols.append(ids[rn[neighbour], cn[neighbour]][~is_known])
-    r, c = np.concatenate(rows), np.concatenate(cols)
-    a = sp.csr_matrix((np.full(len(r), -1.0), (r, c)), shape=(n, n)) + sp.diags(diag)
-    out[unknown] = spsolve(a.tocsc(), rhs)
-    return out
-
-
 def pad_charts(values: np.ndarray, inside: np.ndarray, pad: int) -> np.ndarray:
     """``values (H, W)`` with the texels within ``pad`` texels of a chart set to the nearest
     chart texel's value; farther texels NaN."""
@@ -127,31 +74,82 @@ def pad_charts(values: np.ndarray, inside: np.ndarray, pad: int) -> np.ndarray:
     return out
 
 
+#: Gaussian pooling radii (standard deviations, texels) tried from the finest; 0 = one texel.
+POOLING_SCALES = (0.0, 1.0, 2.0, 4.0, 8.0)
+
+
+def _pooled(values: np.ndarray, scale: float) -> np.ndarray:
+    return values.copy() if scale == 0 else gaussian_filter(values, scale, mode="constant")
+
+
+def _effective_count(scale: float) -> float:
+    """1 / Σ g² of the normalised Gaussian kernel of ``scale`` texels: how many texels' worth
+    of independent points one pooled value averages at a density of one point per texel."""
+    return 1.0 if scale == 0 else 4.0 * np.pi * scale**2
+
+
+def pooled_offsets(texel: np.ndarray, offsets: np.ndarray, inside: np.ndarray, *,
+                   min_points: float = 16.0, clip: float = 2.5, rounds: int = 3
+                   ) -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
+    """Robust pooled offsets of points with flat texel indices ``texel (N,)`` and ``offsets
+    (N,)`` over the chart texels ``inside (H, W)`` (see the module docstring): the pooled
+    offset (H, W) (0 outside the charts), its effective point count (H, W), the offsets'
+    robust spread σ (metres) and the pooling scale chosen per texel (H, W), texels."""
+    h, w = inside.shape
+    mask = inside.astype(np.float64)
+    counts = np.bincount(texel, minlength=h * w).reshape(h, w) * mask
+    density = [_pooled(counts, s) for s in POOLING_SCALES]
+    n_eff = [d * _effective_count(s) for d, s in zip(density, POOLING_SCALES, strict=True)]
+    level = np.full((h, w), len(POOLING_SCALES) - 1)
+    for k in range(len(POOLING_SCALES) - 2, -1, -1):
+        level[n_eff[k] >= min_points] = k
+    chosen_n = np.choose(level, n_eff)
+    clipped, spread = offsets, np.inf
+    for _ in range(rounds):
+        sums = np.bincount(texel, clipped, h * w).reshape(h, w) * mask
+        pooled = [_pooled(sums, s) for s in POOLING_SCALES]
+        mean = np.choose(level, [np.where(d > 1e-12, p / np.maximum(d, 1e-12), 0.0)
+                                 for p, d in zip(pooled, density, strict=True)])
+        centre = mean.ravel()[texel]
+        spread = 1.4826 * float(np.median(np.abs(offsets - centre))) + 1e-6
+        clipped = np.clip(offsets, centre - clip * spread, centre + clip * spread)
+    return mean * mask, chosen_n * mask, spread, np.asarray(POOLING_SCALES)[level]
+
+
+def garrote(values: np.ndarray, errors: np.ndarray, n: int) -> np.ndarray:
+    """``values`` thresholded at ``λ = errors · √(2 ln n)`` by the non-negative garrote
+    ``v − λ²/v`` for ``|v| > λ``, else 0 (same shapes)."""
+    lam2 = errors**2 * 2.0 * np.log(max(n, 2))
+    big = values**2 > lam2
+    return np.where(big, values - lam2 / np.where(big, values, 1.0), 0.0)
+
+
 def displacement_map(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray,
                      uvs: np.ndarray, uv_faces: np.ndarray, atlas: UvAtlas, *,
-                     max_distance: float = 0.01, window: int = 5, pad: int = 2
+                     max_distance: float = 0.01, min_points: float = 16.0, pad: int = 2
                      ) -> tuple[np.ndarray, dict[str, float]]:
     """D (H, W) float32 metres of ``points (N, 3)`` (P∪) over the mesh ``vertices (V, 3)``,
     ``faces (F, 3)`` with the layout ``uvs (Vt, 2)``, ``uv_faces (F, 3)`` rasterised as
     ``atlas`` (:func:`delta_core.geometry.uv_atlas.uv_atlas`; see the module docstring), and
-    its statistics (points used, texels measured, median points per measured texel, share of
-    the chart texels measured)."""
+    its statistics (points used, share of the chart texels with a point, points per such
+    texel, the offsets' spread, the share of texels kept at one texel's scale)."""
     h = w = atlas.size
     tri, bary, offset, dist = normal_offsets(points, vertices, faces)
     near = dist < max_distance
     uv = np.einsum("nk,nkc->nc", bary[near], np.asarray(uvs, np.float64)[uv_faces[tri[near]]])
     col = np.clip((uv[:, 0] * w).astype(np.int64), 0, w - 1)
     row = np.clip(((1.0 - uv[:, 1]) * h).astype(np.int64), 0, h - 1)
-    median, counts = texel_medians(row * w + col, offset[near], h * w)
+    texel = row * w + col
     inside = atlas.covered
-    measured = median.reshape(h, w)
-    measured[~inside] = np.nan
-    pooled = window_median(measured, window)
-    pooled[~inside] = np.nan
-    filled = pad_charts(fill_charts(pooled, inside), inside, pad)
-    hit = inside.ravel() & (counts > 0)
+    mean, n_eff, spread, scale = pooled_offsets(texel, offset[near], inside,
+                                                min_points=min_points)
+    d = pad_charts(np.where(inside, garrote(mean, spread / np.sqrt(np.maximum(n_eff, 1e-12)),
+                                            int(inside.sum())), np.nan), inside, pad)
+    counts = np.bincount(texel[inside.ravel()[texel]], minlength=h * w)
+    hit = counts > 0
     stats = {"points": int(len(points)), "points_used": int(near.sum()),
-             "texels_measured": int(hit.sum()),
              "measured_share": float(hit.sum() / max(inside.sum(), 1)),
-             "median_points_per_texel": float(np.median(counts[hit])) if hit.any() else 0.0}
-    return filled.astype(np.float32), stats
+             "median_points_per_texel": float(np.median(counts[hit])) if hit.any() else 0.0,
+             "offset_spread_mm": spread * 1e3,
+             "single_texel_share": float(np.mean(scale[inside] == 0))}
+    return d.astype(np.float32), stats

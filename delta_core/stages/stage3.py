@@ -64,7 +64,7 @@ class Stage3Settings:
     shape_weight: float = 1.0      # β, β_head prior (unit normal)
     displacement_size: int = 512   # D is size × size texels
     displacement_max_m: float = 0.01  # P∪ points farther from the body do not enter D
-    displacement_window: int = 5   # texel medians pooled over this many texels squared
+    displacement_min_points: float = 16.0  # D pools each texel's offsets over at least this many
     seed: int = 0
 
 
@@ -235,7 +235,7 @@ def run_stage3(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray,
     disp, disp_stats = displacement_map(fused.astype(np.float64), rest, np.asarray(body.faces),
                                         uvs, uv_faces, atlas,
                                         max_distance=settings.displacement_max_m,
-                                        window=settings.displacement_window)
+                                        min_points=settings.displacement_min_points)
     stats = {"fused_points": int(len(fused)),
              "sample_points": int(min(settings.sample_size, len(fused))),
              "rounds": list(shape.rounds), "displacement": disp_stats,

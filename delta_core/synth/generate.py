@@ -22,6 +22,7 @@ from delta_core import __version__
 from delta_core.errors import DeltaError
 from delta_core.geometry.camera import Intrinsics
 from delta_core.geometry.color import to_srgb8
+from delta_core.geometry.uv_atlas import sample_uv
 from delta_core.synth import render, scene, sensor, subject, texture
 from delta_core.synth.motion import MOTIONS
 from delta_core.synth.posing import pose_frame
@@ -213,7 +214,7 @@ def _albedo(hits: render.Hits, view: View, studio: Studio, body: Body | None) ->
     if body is not None:
         on = np.flatnonzero(hits.mesh == len(studio.surfaces))
         uv = render.interpolate(body.uvs, body.uv_faces, hits.triangle[on], hits.bary[on])
-        albedo[on] = render.sample_texture(body.albedo, uv)
+        albedo[on] = sample_uv(body.albedo, uv)
     return albedo
 
 
@@ -266,7 +267,7 @@ def _vertex_colors(body: Body) -> np.ndarray:
     """sRGB (V,3) uint8 of the texture at each vertex's (first) uv point."""
     uv_of_vertex = np.zeros(len(body.rest), dtype=np.int64)
     uv_of_vertex[body.faces.ravel()] = body.uv_faces.ravel()
-    return to_srgb8(render.sample_texture(body.albedo, body.uvs[uv_of_vertex]))
+    return to_srgb8(sample_uv(body.albedo, body.uvs[uv_of_vertex]))
 
 
 def _rounded(a: np.ndarray, decimals: int = 6) -> list:

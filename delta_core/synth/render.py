@@ -106,20 +106,6 @@ def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     return np.asarray(trimesh.Trimesh(vertices, faces, process=False).vertex_normals)
 
 
-def sample_texture(image: np.ndarray, uv: np.ndarray) -> np.ndarray:
-    """Bilinear lookup of ``image (T,T',C)`` at ``uv (N,2)`` in [0,1] (v up) -> (N,C) float."""
-    height, width = image.shape[:2]
-    x = np.clip(uv[:, 0] * width - 0.5, 0, width - 1)
-    y = np.clip((1.0 - uv[:, 1]) * height - 0.5, 0, height - 1)
-    x0, y0 = np.floor(x).astype(np.int64), np.floor(y).astype(np.int64)
-    x1, y1 = np.minimum(x0 + 1, width - 1), np.minimum(y0 + 1, height - 1)
-    fx, fy = (x - x0)[:, None], (y - y0)[:, None]
-    img = np.asarray(image, dtype=np.float64)
-    top = img[y0, x0] * (1 - fx) + img[y0, x1] * fx
-    bottom = img[y1, x0] * (1 - fx) + img[y1, x1] * fx
-    return top * (1 - fy) + bottom * fy
-
-
 def lambert(albedo: np.ndarray, normal: np.ndarray, points: np.ndarray, light: np.ndarray,
             ambient: float = 0.35) -> np.ndarray:
     """Linear radiance (N,3) of ``albedo (N,3)`` lit by a point ``light (3,)`` plus ambient;

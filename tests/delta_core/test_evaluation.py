@@ -3,7 +3,13 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
-from delta_core.evaluation import bounded_rotations, heat_map_image, register, tracking_error
+from delta_core.evaluation import (
+    bounded_rotations,
+    displaced_registration,
+    heat_map_image,
+    register,
+    tracking_error,
+)
 
 
 @pytest.mark.unit
@@ -66,3 +72,19 @@ def test_registration_undoes_rigid_motion_and_a_small_pose_change(male_model):
     other = register(male_model, beta, None, np.asarray(taller), np.asarray(body.faces))
     assert other.scan_to_avatar_mm["mean"] > reg.scan_to_avatar_mm["mean"] + 2.0
     assert other.max_joint_change_deg <= 25.0
+
+    # a scan 3 mm "thicker" than the body: only the displacement map explains it
+    from delta_core.export.displaced import displaced_surface
+
+    d = np.full((64, 64), 0.003)
+    thick, thick_faces, *_ = displaced_surface(scan, np.asarray(body.faces),
+                                               np.asarray(male_model.uvs),
+                                               np.asarray(male_model.uv_faces), d, 1)
+    plain = register(male_model, beta, None, thick, thick_faces)
+    with_d = displaced_registration(male_model, plain, d, thick, thick_faces)
+    assert plain.scan_to_avatar_mm["mean"] > 2.0
+    # (the pose and rigid adjustment is the undisplaced avatar's: it shifts towards the
+    # thicker side, so D closes the gap by half or more, not to zero)
+    assert with_d["scan_to_avatar_mm"]["mean"] < 0.5 * plain.scan_to_avatar_mm["mean"]
+    assert with_d["avatar_to_scan_mm"]["mean"] < 0.5 * with_d[
+        "undisplaced_avatar_to_scan_mm"]["mean"]

@@ -48,6 +48,10 @@ class ExportOptions(BaseModel):
     pose: Annotated[str | None, Field(pattern=r"^(a-pose|t-pose|\d+)$",
                                       description="a-pose, t-pose or a frame index.")] = None
     animation: bool | None = Field(None, description="Include the recorded motion (GLB).")
+    subdivisions: Annotated[int | None, Field(ge=0, le=2, description="1 or 2: the fine mesh "
+                                              "subdivided (4x or 16x the triangles) with the "
+                                              "displacement map baked in, instead of the "
+                                              "normal map (needs stage 3).")] = None
     anonymise_face: bool | None = Field(
         None, description="Blur the face region of the texture and use the mean face shape "
         "(default: the tenant's anonymise_faces setting).")

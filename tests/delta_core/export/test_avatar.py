@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import zipfile
+from dataclasses import replace
 
 import numpy as np
 import pygltflib as gl
@@ -14,6 +15,7 @@ from scipy.ndimage import gaussian_filter
 from delta_core.errors import DeltaError
 from delta_core.export.avatar import ExportOptionError, FittedAvatar, export_avatar, measure_avatar
 from delta_core.export.measurements import DEFINITIONS
+from delta_core.stages.displacement import closest_points
 
 pytestmark = pytest.mark.slow
 
@@ -65,11 +67,33 @@ def test_frame_pose_obj_and_ply(model, avatar, gltf_validate):
     (dict(fmt="fbx"), "unknown format"), (dict(lod=0), "level of detail 0"),
     (dict(texture_size=300), "texture size 300"), (dict(pose="sitting"), "unknown pose"),
     (dict(pose=3), "frame 3 does not exist"), (dict(fmt="ply", animation=True), "only in GLB"),
-    (dict(pose="t-pose", animation=True), "needs the a-pose")])
+    (dict(pose="t-pose", animation=True), "needs the a-pose"),
+    (dict(subdivisions=3), "3 subdivisions"), (dict(subdivisions=1, lod=2), "use lod 1")])
 def test_bad_options_are_refused_with_a_reason(model, avatar, options, message):
     with pytest.raises(ExportOptionError, match=message) as caught:
         export_avatar(model, avatar, **options)
     assert isinstance(caught.value, DeltaError)
+
+
+def test_subdivided_glb_carries_the_displacement_in_its_vertices(model, avatar,
+                                                                  gltf_validate):
+    plain = trimesh.load(io.BytesIO(export_avatar(model, avatar, "ply")), file_type="ply",
+                         process=False)
+    glb = export_avatar(model, avatar, "glb", subdivisions=1, animation=True)
+    report = gltf_validate(glb)
+    assert report["issues"]["numErrors"] == 0, report["issues"]["messages"]
+    gltf = gl.GLTF2.load_from_bytes(glb)
+    assert gltf.materials[0].normalTexture is None  # D is in the geometry instead
+    assert gltf.asset.extras["subdivisions"] == 1
+    fine = trimesh.load(io.BytesIO(export_avatar(model, avatar, "ply", subdivisions=1)),
+                        file_type="ply", process=False)
+    assert len(fine.faces) == 4 * len(plain.faces)
+    _, _, closest = closest_points(np.asarray(fine.vertices), np.asarray(plain.vertices),
+                                   np.asarray(plain.faces))
+    moved = np.linalg.norm(np.asarray(fine.vertices) - closest, axis=1)
+    assert 0.001 < moved.max() <= 0.0021  # the map's ±2 mm, along the normal
+    with pytest.raises(ExportOptionError, match="has none"):
+        export_avatar(model, replace(avatar, displacement=None), subdivisions=1)
 
 
 def test_measure_avatar(model, avatar):

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from delta_core.geometry.uv_atlas import pad_seams, uv_atlas
+from delta_core.geometry.uv_atlas import pad_seams, sample_uv, uv_atlas
 
 pytestmark = pytest.mark.unit
 
@@ -28,3 +28,13 @@ def test_pad_seams_fills_empty_texels_from_the_nearest_filled_one():
     out = pad_seams(img, filled)
     assert (out[0, 1] == (1, 0, 0)).all() and (out[3, 2] == (0, 0, 1)).all()
     assert (out[filled] == img[filled]).all()
+
+
+def test_texture_lookup_is_bilinear_with_v_up():
+    image = np.arange(16, dtype=np.float64).reshape(4, 4, 1)
+    centre_top_left = np.array([[0.125, 0.875]])  # texel row 0 is v = 1
+    assert sample_uv(image, centre_top_left)[0, 0] == pytest.approx(0.0)
+    between = np.array([[0.25, 0.875]])
+    assert sample_uv(image, between)[0, 0] == pytest.approx(0.5)
+    gray = np.arange(16, dtype=np.float64).reshape(4, 4)  # a map without channels
+    assert sample_uv(gray, between)[0] == pytest.approx(0.5)

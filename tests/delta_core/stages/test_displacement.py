@@ -4,10 +4,9 @@ import pytest
 from delta_core.geometry.uv_atlas import uv_atlas
 from delta_core.stages.displacement import (
     displacement_map,
-    fill_charts,
+    garrote,
     pad_charts,
-    texel_medians,
-    window_median,
+    pooled_offsets,
 )
 
 pytestmark = pytest.mark.unit
@@ -44,45 +43,52 @@ def test_median_along_the_normal_recovers_a_known_bump():
     centres = (np.arange(size) + 0.5) / size
     u, v = np.meshgrid(centres, 1.0 - centres)  # row 0 = v 1
     truth = bump(np.stack([u, v], -1))
-    assert np.abs(d - truth).max() < 0.0006
+    error = np.abs(d - truth)
+    # detail below the threshold (~4.6 standard errors: 0.5 mm here) is given up for noise
+    assert error.max() < 0.0008 and np.sqrt(np.mean(error**2)) < 0.0002
+    assert np.abs(d[np.abs(truth) < 1e-6]).max() < 1e-4  # flat where the surface is
     assert abs(d[np.unravel_index(np.argmax(truth), truth.shape)] - 0.004) < 0.0004
     assert stats["measured_share"] == 1.0 and stats["points_used"] < 0.96 * len(points)
 
 
-def test_texel_medians_match_numpy():
-    rng = np.random.default_rng(1)
-    index = rng.integers(0, 7, 500)
-    values = rng.normal(size=500)
-    median, counts = texel_medians(index, values, 9)
-    for k in range(7):
-        assert median[k] == pytest.approx(np.median(values[index == k]))
-        assert counts[k] == (index == k).sum()
-    assert np.isnan(median[7:]).all() and (counts[7:] == 0).all()
+def test_noise_alone_gives_no_displacement_and_sparse_data_pools_wider():
+    # a flat surface seen through 2 mm noise, ~2 points per texel: nothing to find
+    rng = np.random.default_rng(2)
+    vertices, faces, uvs = plane(21)
+    xy = rng.uniform(0, 1, size=(8_000, 2))
+    points = np.c_[xy, rng.normal(0, 0.002, len(xy))]
+    atlas = uv_atlas(uvs, faces, 64)
+    d, stats = displacement_map(points, vertices, faces, uvs, faces, atlas)
+    assert np.abs(d[atlas.covered]).max() < 1e-4  # the plain texel median: ~2 mm
+    assert stats["single_texel_share"] == 0.0
+    assert stats["offset_spread_mm"] == pytest.approx(2.0, rel=0.15)
 
 
-def test_filling_and_padding_stay_inside_the_charts():
+def test_pooling_picks_the_finest_scale_with_enough_points():
+    inside = np.ones((32, 32), bool)
+    texel = np.concatenate([np.repeat(np.arange(16), 40),          # dense: 40 per texel
+                            np.arange(16 * 32, 32 * 32, 3)])       # sparse: every 3rd texel
+    offsets = np.where(texel < 16, 0.001, -0.002).astype(float)
+    mean, n, spread, scale = pooled_offsets(texel, offsets, inside, min_points=16)
+    assert (scale.ravel()[:16] == 0).all() and np.allclose(mean.ravel()[:16], 0.001)
+    assert (scale[16:] > 0).all() and (n[16:] >= 16).all()
+    assert np.allclose(mean[24:, :], -0.002, atol=1e-5)  # far from the dense row
+
+
+def test_garrote_keeps_large_values_nearly_unbiased_and_zeroes_noise():
+    errors = np.full(4, 0.001)
+    lam = 0.001 * np.sqrt(2 * np.log(1000))  # 3.7 mm
+    out = garrote(np.array([0.0005, -0.003, 0.02, -0.02]), errors, 1000)
+    assert out[0] == 0.0 and out[1] == 0.0  # below the threshold
+    assert out[2] == pytest.approx(0.02 - lam**2 / 0.02) and out[3] == -out[2]
+    assert abs(out[2] - 0.02) < 0.1 * 0.02
+
+
+def test_padding_stays_near_the_charts():
     uvs = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
     texels = uv_atlas(uvs, np.array([[0, 1, 2]]), 16)
-    values = np.full((16, 16), np.nan)
-    values[15, 0], values[15, 10] = 1.0, 3.0  # two measured texels of the bottom row
-    filled = fill_charts(values, texels.covered)
-    assert np.isnan(filled[~texels.covered]).all()
-    assert np.isfinite(filled[texels.covered]).all()
-    row = filled[15, :11]
-    assert np.all(np.diff(row) > 0) and 1.0 < row[5] < 3.0  # smooth between them
-    assert np.all(np.abs(filled[texels.covered]) <= 3.0)
-    padded = pad_charts(filled, texels.covered, 1)
+    values = np.where(texels.covered, 1.0, np.nan)
+    padded = pad_charts(values, texels.covered, 1)
     ring = ~texels.covered & np.isfinite(padded)
-    assert ring.any() and np.isnan(padded[~texels.covered & ~ring]).all()
-    no_data = fill_charts(np.full((16, 16), np.nan), texels.covered)
-    assert np.allclose(no_data[texels.covered], 0.0)
-
-
-def test_pooling_removes_a_lone_outlier_texel_and_keeps_holes_apart():
-    values = np.full((12, 12), 0.001)
-    values[5, 5] = 0.05  # one texel of a wild median
-    values[:, 9:] = np.nan  # no data there
-    pooled = window_median(values, 5)
-    assert np.allclose(pooled[:, :8], 0.001)
-    assert np.isfinite(pooled[:, 9:11]).all() and np.isnan(pooled[:, 11]).all()
-    assert np.array_equal(window_median(values, 1), values, equal_nan=True)
+    assert ring.any() and np.allclose(padded[ring], 1.0)
+    assert np.isnan(padded[~texels.covered & ~ring]).all()

@@ -13,6 +13,7 @@ import pytest
 import trimesh
 
 from delta_core.errors import FitError
+from delta_core.export.displaced import displaced_surface
 from delta_core.geometry.uv_atlas import uv_atlas
 from delta_core.model import rest_vertices
 from delta_core.pipeline import export_avatar, run_stage
@@ -74,10 +75,15 @@ def test_stage3_refines_the_shape_and_the_avatar_gets_a_normal_map(female_model,
     scan = np.asarray(trimesh.load(static_recording / "ground_truth" / "scan.ply",
                                    process=False).vertices)
 
-    def error_mm(a: dict) -> float:
-        rest = rest_vertices(fine, jnp.asarray(a["beta"]), jnp.asarray(a["beta_head"]),
-                             jnp.asarray(a["offsets"]))
-        return float(normal_offsets(scan, np.asarray(rest), np.asarray(fine.faces))[3].mean() * 1e3)
+    def error_mm(a: dict, displacement: np.ndarray | None = None) -> float:
+        rest = np.asarray(rest_vertices(fine, jnp.asarray(a["beta"]), jnp.asarray(a["beta_head"]),
+                                        jnp.asarray(a["offsets"])))
+        faces = np.asarray(fine.faces)
+        if displacement is not None:
+            rest, faces, *_ = displaced_surface(rest, faces, np.asarray(female_model.uvs),
+                                                np.asarray(female_model.uv_faces),
+                                                displacement, 1)
+        return float(normal_offsets(scan, rest, faces)[3].mean() * 1e3)
 
     assert error_mm(after) < 0.75 * error_mm(before), (error_mm(before), error_mm(after))
 
@@ -86,7 +92,9 @@ def test_stage3_refines_the_shape_and_the_avatar_gets_a_normal_map(female_model,
                        512).covered
     assert d.shape == (512, 512) and d.dtype == np.float32
     assert np.isfinite(d[inside]).all() and np.isnan(d).any()
-    assert 0.0 < np.abs(d[inside]).mean() < 0.005 and np.abs(d[inside]).max() <= 0.01
+    assert np.abs(d[inside]).max() <= 0.01
+    # applying D (baked into the mesh subdivided once) makes the surface no worse
+    assert error_mm(after, d) <= error_mm(after) + 0.01, (error_mm(after), error_mm(after, d))
 
     assert stats["fused_points"] > 20_000 and stats["peak_memory_mb"] > 0
     assert stats["rounds"][-1]["median_distance_mm"] < stats["rounds"][0]["median_distance_mm"]

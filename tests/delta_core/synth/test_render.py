@@ -7,7 +7,6 @@ from delta_core.synth.render import (
     cast,
     interpolate,
     pixel_grid_rays,
-    sample_texture,
 )
 
 pytestmark = pytest.mark.unit
@@ -57,11 +56,3 @@ def test_interpolate_uses_barycentric_corners():
     out = interpolate(values, np.array([[0, 1, 2]]), np.array([0, 0]),
                       np.array([[0.0, 0.0], [0.25, 0.5]]))
     assert out[:, 0].tolist() == pytest.approx([0.0, 12.5])
-
-
-def test_texture_lookup_is_bilinear_with_v_up():
-    image = np.arange(16, dtype=np.float64).reshape(4, 4, 1)
-    centre_top_left = np.array([[0.125, 0.875]])  # texel row 0 is v = 1
-    assert sample_texture(image, centre_top_left)[0, 0] == pytest.approx(0.0)
-    between = np.array([[0.25, 0.875]])
-    assert sample_texture(image, between)[0, 0] == pytest.approx(0.5)

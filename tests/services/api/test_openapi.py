@@ -15,4 +15,4 @@ def test_openapi_documents_resources_schemas_and_auth(gateway):
     assert set(spec["components"]["securitySchemes"]) == {"APIKeyHeader", "HTTPBearer"}
     assert paths["/v1/jobs"]["get"]["security"] == [{"APIKeyHeader": []}, {"HTTPBearer": []}]
     glb_params = {p["name"] for p in paths["/v1/avatars/{avatar_id}.glb"]["get"]["parameters"]}
-    assert {"lod", "texture_size", "pose", "animation"} <= glb_params
+    assert {"lod", "texture_size", "pose", "animation", "subdivisions"} <= glb_params

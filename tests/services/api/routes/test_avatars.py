@@ -60,6 +60,9 @@ def test_bad_export_options_and_unknown_avatars(gateway):
     r = gw.client.get(f"/v1/avatars/{aid}.glb", params={"texture_size": 10},
                       headers=gw.h("read"))
     assert r.status_code == 422
+    r = gw.client.get(f"/v1/avatars/{aid}.glb", params={"subdivisions": 3},
+                      headers=gw.h("read"))
+    assert r.status_code == 422 and "subdivisions" in r.json()["detail"]
     r = gw.client.get(f"/v1/avatars/{aid}.glb", params={"lod": "2"}, headers=gw.h("read"))
     assert r.status_code == 400 and r.json()["detail"]  # export attempted: no fit in work/
     assert not list(gw.client.app.state.storage.list(f"{WORK}/exports"))
