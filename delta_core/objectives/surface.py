@@ -1,4 +1,5 @@
-"""Posed model surface points at correspondences, evaluated without posing the whole mesh.
+"""Posed model surface points at correspondences, evaluated without posing the whole mesh,
+and the Jacobian of their projections.
 
 A correspondence is a triangle (three vertex ids) and barycentric weights. Template, shape
 components and skin weights are interpolated at the point once per correspondence round
@@ -6,7 +7,10 @@ components and skin weights are interpolated at the point once per correspondenc
 strongest weights), so a residual and its Jacobian cost O(N), not O(mesh). At a vertex this is
 exact linear blend skinning; inside a triangle it blends the weights instead of the skinned
 corners, a second-order difference. Joints follow the shape linearly (the regressor is folded into
-``joint_dirs``). Model frame as in :mod:`delta_core.model.body`; ``camera_rotation`` maps it
+``joint_dirs``). :func:`projected_point_jacobian` differentiates the points through the
+chain rule, forward-mode autodiff only over the joints' transforms (J × 12 numbers): a point
+depends on the pose only through the transforms of its few joints, so this costs a fraction
+of forward-mode over all N points. Model frame as in :mod:`delta_core.model.body`; ``camera_rotation`` maps it
 into the depth camera's frame (x right, y down, z forward).
 """
 
@@ -106,6 +110,58 @@ def surface_samples(s: SkinnedSurface, body_weights: np.ndarray, vertex_ids: np.
     dt = s.template.dtype
     return SurfaceSamples(jnp.asarray(rest, dt), jnp.asarray(dirs, dt), jnp.asarray(head, dt),
                           jnp.asarray(ids, jnp.int32), jnp.asarray(vals, dt))
+
+
+def joint_transforms(s: SkinnedSurface, beta: jax.Array, beta_head: jax.Array,
+                     theta: jax.Array) -> jax.Array:
+    """The skinning transforms (J, 12) of each joint, rotation row-major then translation:
+    a rest point ``x`` moved by joint j alone goes to ``R_j x + t_j`` (model frame)."""
+    joints = rest_joints_of(s, beta, beta_head)
+    g_rot, g_pos = global_transforms(s.parents, axis_angle_to_matrix(theta), joints)
+    g_trans = g_pos - jnp.einsum("jab,jb->ja", g_rot, joints)
+    return jnp.concatenate([g_rot.reshape(-1, 9), g_trans], axis=1)
+
+
+def projected_point_jacobian(s: SkinnedSurface, samples: SurfaceSamples, beta: jax.Array,
+                             beta_head: jax.Array, theta: jax.Array,
+                             camera_rotation: jax.Array, directions: jax.Array,
+                             free: jax.Array | None = None
+                             ) -> tuple[jax.Array, jax.Array, jax.Array]:
+    """Jacobian of ``directions[n] · posed_n`` (``directions (N,3)`` in the camera frame,
+    ``posed`` as :func:`posed_samples`) with respect to ``beta (K,)``, ``beta_head (Kh,)`` and
+    the rotations of the joints ``free (Jf,)`` (default all) of ``theta (J,3)``: (N,K),
+    (N,Kh), (N,Jf,3). With respect to the translation it is ``directions`` itself.
+
+    Chain rule: ``posed_n = C Σ_m w_nm (R_m x_n + t_m) + trans``. With ``a_n = Cᵀ d_n`` the
+    derivative of ``d_n · posed_n`` by joint j's transform is ``w_nj [a_n ⊗ x_n, a_n]``, by the
+    rest point ``x_n`` it is ``(Σ_m w_nm R_m)ᵀ a_n``; the transforms' own Jacobian (J × 12 by
+    K + Kh + 3J) comes from forward-mode autodiff."""
+    n = samples.rest.shape[0]
+    n_joints = len(s.parents)
+    free = jnp.arange(n_joints) if free is None else free
+
+    def transforms(b: jax.Array, h: jax.Array, theta_free: jax.Array) -> jax.Array:
+        return joint_transforms(s, b, h, theta.at[free].set(theta_free))
+
+    g = joint_transforms(s, beta, beta_head, theta)
+    dg_beta, dg_head, dg_theta = jax.jacfwd(transforms, argnums=(0, 1, 2))(
+        beta, beta_head, theta[free])
+    rest = (samples.rest + jnp.einsum("nck,k->nc", samples.dirs, beta)
+            + jnp.einsum("nck,k->nc", samples.head_dirs, beta_head))
+    a = directions @ camera_rotation                                   # (N,3) model frame
+    a12 = jnp.concatenate([(a[:, :, None] * rest[:, None, :]).reshape(n, 9), a], axis=1)
+    per_joint = jnp.zeros((n, n_joints, 12), a.dtype).at[
+        jnp.arange(n)[:, None], samples.weight_ids].add(
+        samples.weight_vals[..., None] * a12[:, None, :]).reshape(n, n_joints * 12)
+    j_beta = per_joint @ dg_beta.reshape(n_joints * 12, -1)
+    j_head = per_joint @ dg_head.reshape(n_joints * 12, -1)
+    j_theta = (per_joint @ dg_theta.reshape(n_joints * 12, -1)).reshape(n, -1, 3)
+    rot = jnp.einsum("nm,nmab->nab", samples.weight_vals,
+                     g[:, :9].reshape(n_joints, 3, 3)[samples.weight_ids])
+    by_rest = jnp.einsum("na,nab->nb", a, rot)                          # d(d·posed)/dx_n
+    j_beta = j_beta + jnp.einsum("nc,nck->nk", by_rest, samples.dirs)
+    j_head = j_head + jnp.einsum("nc,nck->nk", by_rest, samples.head_dirs)
+    return j_beta, j_head, j_theta
 
 
 def posed_samples(s: SkinnedSurface, samples: SurfaceSamples, beta: jax.Array,

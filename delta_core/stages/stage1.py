@@ -51,6 +51,7 @@ from delta_core.objectives.surface import (
     SkinnedSurface,
     SurfaceSamples,
     posed_samples,
+    projected_point_jacobian,
     skinned_surface,
     surface_samples,
 )
@@ -215,13 +216,25 @@ class _LevelSolver:
         def residuals(p: dict, d: IntervalData) -> jax.Array:
             return jnp.concatenate([data_residuals(p, d), prior_residuals(p, d.scales)])
 
+        def frame_jacobian(beta, beta_head, theta_t, trans_t, smp, nrm, tgt, w, sigma, scale):
+            """A frame's data residuals by (beta, beta_head, theta_t, trans_t), (N,K), (N,Kh),
+            (N,Jf,3), (N,3): the robust slope times the point-to-plane direction, through
+            the chain rule of :func:`projected_point_jacobian`."""
+            theta = full_pose(theta_t)
+            pts, _ = posed_samples(self.surface, smp, beta, beta_head, theta, trans_t, cam)
+            e = jnp.sum(nrm * (tgt - pts), axis=-1)
+            slope = jax.vmap(jax.grad(geman_mcclure_residual), in_axes=(0, None))(e, sigma)
+            direction = -(slope * w * scale)[:, None] * nrm
+            jb, jh, jth = projected_point_jacobian(self.surface, smp, beta, beta_head, theta,
+                                                   cam, direction, free_j)
+            return jb, jh, jth, direction
+
         def jacobian(flat: jax.Array, d: IntervalData, unravel) -> jax.Array:
             """(m, n) in ravel order (beta, beta_head, theta, trans), block-sparse per frame."""
             p = unravel(flat)
             t = p["trans"].shape[0]
-            jac_frame = jax.jacfwd(frame_residuals, argnums=(0, 1, 2, 3))
             jb, jh, jth, jtr = jax.vmap(
-                jac_frame, in_axes=(None, None, 0, 0, 0, 0, 0, 0, None, None))(
+                frame_jacobian, in_axes=(None, None, 0, 0, 0, 0, 0, 0, None, None))(
                 p["beta"], p["beta_head"], p["theta"], p["trans"], d.samples, d.normals,
                 d.targets, d.weights, d.sigma, d.scales[0])
             n_pts = jb.shape[1]
@@ -256,6 +269,9 @@ class _LevelSolver:
             return jax.vmap(one)(p["theta"], p["trans"])
 
         self.solve, self.cost, self.posed = solve, cost, posed
+        self.residuals = residuals
+        self.jacobian = jax.jit(lambda p, d: jacobian(ravel_pytree(p)[0], d,
+                                                      ravel_pytree(p)[1]))
 
     def interval_data(self, matches: Sequence[Correspondences]) -> IntervalData:
         """Stack the (padded) matches of an interval's frames for the solver."""

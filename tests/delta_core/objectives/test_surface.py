@@ -10,6 +10,7 @@ from delta_core.model import BodyModel, pose_vertices, rest_vertices
 from delta_core.objectives.surface import (
     MODEL_TO_CAMERA,
     posed_samples,
+    projected_point_jacobian,
     skinned_surface,
     surface_samples,
 )
@@ -86,3 +87,33 @@ def test_jacobian_matches_finite_differences():
         fd = np.stack([(f(x0.at[i].add(eps)) - f(x0.at[i].add(-eps))) / (2 * eps)
                        for i in range(13)], axis=1)
         np.testing.assert_allclose(jac, fd, atol=1e-6)
+
+
+def test_projected_point_jacobian_matches_autodiff():
+    with jax.enable_x64(True):
+        body = chain_model(4)
+        s = skinned_surface(body, 4, 2)
+        rng = np.random.default_rng(5)
+        faces = np.asarray(body.faces)
+        tri = faces[rng.integers(0, len(faces), 40)]
+        smp = surface_samples(s, np.asarray(body.skin_weights), tri,
+                              rng.dirichlet(np.ones(3), 40), max_influences=3)
+        cam = jnp.asarray(MODEL_TO_CAMERA)
+        beta, head = jnp.asarray(rng.normal(size=4)), jnp.asarray(rng.normal(size=2))
+        theta = jnp.asarray(rng.normal(size=(3, 3)) * 0.5)
+        trans = jnp.array([0.1, -0.2, 2.0])
+        directions = jnp.asarray(rng.normal(size=(40, 3)))
+
+        def projected(b, h, th):
+            pts = posed_samples(s, smp, b, h, th, trans, cam)[0]
+            return jnp.sum(directions * pts, axis=1)
+
+        expect = jax.jacfwd(projected, argnums=(0, 1, 2))(beta, head, theta)
+        got = projected_point_jacobian(s, smp, beta, head, theta, cam, directions)
+        for e, g in zip(expect, got, strict=True):
+            assert g.shape == e.shape
+            np.testing.assert_allclose(g, e, atol=1e-10)
+        free = jnp.array([0, 2])  # only some joints' rotations
+        got = projected_point_jacobian(s, smp, beta, head, theta, cam, directions, free)
+        np.testing.assert_allclose(got[2], expect[2][:, free], atol=1e-10)
+        np.testing.assert_allclose(got[0], expect[0], atol=1e-10)
