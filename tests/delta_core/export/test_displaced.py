@@ -9,19 +9,9 @@ import trimesh
 
 from delta_core.export.displaced import displaced_surface
 from delta_core.stages.displacement import closest_points
+from tests.delta_core.conftest import uv_plane
 
 pytestmark = pytest.mark.unit
-
-
-def plane(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """A flat 1 m square in z = 0 (normal +z), n x n vertices; UVs = (x, y)."""
-    x, y = np.meshgrid(np.linspace(0, 1, n), np.linspace(0, 1, n))
-    vertices = np.stack([x.ravel(), y.ravel(), np.zeros(n * n)], axis=1)
-    i = np.arange(n - 1)
-    a = (i[None, :] + n * i[:, None]).ravel()
-    faces = np.concatenate([np.stack([a, a + 1, a + n + 1], 1),
-                            np.stack([a, a + n + 1, a + n], 1)])
-    return vertices, faces, vertices[:, :2].copy()
 
 
 def test_zero_displacement_keeps_the_surface_and_splits_each_face_in_four_per_level():
@@ -39,7 +29,7 @@ def test_zero_displacement_keeps_the_surface_and_splits_each_face_in_four_per_le
 
 
 def test_displacement_moves_vertices_along_the_normal_by_the_map_at_their_uv():
-    vertices, faces, uvs = plane(5)
+    vertices, faces, uvs = uv_plane(5)
     size = 64
     centres = (np.arange(size) + 0.5) / size
     u = np.tile(centres, (size, 1))

@@ -8,18 +8,9 @@ from delta_core.stages.displacement import (
     pad_charts,
     pooled_offsets,
 )
+from tests.delta_core.conftest import uv_plane
 
 pytestmark = pytest.mark.unit
-
-
-def plane(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """A flat 1 m square in z = 0 (normal +z) as an n x n grid; UVs = (x, y)."""
-    x, y = np.meshgrid(np.linspace(0, 1, n), np.linspace(0, 1, n))
-    vertices = np.stack([x.ravel(), y.ravel(), np.zeros(n * n)], axis=1)
-    i = np.arange(n - 1)
-    a = (i[None, :] + n * i[:, None]).ravel()
-    faces = np.concatenate([np.stack([a, a + 1, a + n + 1], 1), np.stack([a, a + n + 1, a + n], 1)])
-    return vertices, faces, vertices[:, :2].copy()
 
 
 def bump(xy: np.ndarray) -> np.ndarray:
@@ -31,7 +22,7 @@ def bump(xy: np.ndarray) -> np.ndarray:
 
 def test_median_along_the_normal_recovers_a_known_bump():
     rng = np.random.default_rng(0)
-    vertices, faces, uvs = plane(21)
+    vertices, faces, uvs = uv_plane(21)
     size = 64
     xy = rng.uniform(0, 1, size=(400_000, 2))
     noise = rng.normal(0, 0.001, len(xy))
@@ -54,7 +45,7 @@ def test_median_along_the_normal_recovers_a_known_bump():
 def test_noise_alone_gives_no_displacement_and_sparse_data_pools_wider():
     # a flat surface seen through 2 mm noise, ~2 points per texel: nothing to find
     rng = np.random.default_rng(2)
-    vertices, faces, uvs = plane(21)
+    vertices, faces, uvs = uv_plane(21)
     xy = rng.uniform(0, 1, size=(8_000, 2))
     points = np.c_[xy, rng.normal(0, 0.002, len(xy))]
     atlas = uv_atlas(uvs, faces, 64)
