@@ -1,8 +1,13 @@
-"""Meshes built by code for the core's tests."""
+"""Meshes and work folders built by code for the core's tests."""
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import numpy as np
+
+from delta_core.synth.truth import truth_stage_arrays
 
 
 def uv_plane(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -15,3 +20,23 @@ def uv_plane(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     faces = np.concatenate([np.stack([a, a + 1, a + n + 1], 1),
                             np.stack([a, a + n + 1, a + n], 1)])
     return vertices, faces, vertices[:, :2].copy()
+
+
+def truth_work_folder(model, recording: Path, work: Path, beta_error: float,
+                      stages: tuple[str, ...] = ("stage1", "stage2")) -> dict:
+    """``stages``' files (stage1, stage2) of a `delta synth` recording from its true poses
+    and a shape ``beta_error`` off (per component); returns the stage-2 arrays."""
+    gt = recording / "ground_truth"
+    subject = json.loads((gt / "subject.json").read_text())
+    frames = json.loads((gt / "frames.json").read_text())
+    wrong = np.asarray(subject["beta"]) + beta_error * np.random.default_rng(0).normal(size=20)
+    arrays = truth_stage_arrays(model, {**subject, "beta": wrong.tolist()}, frames)
+    work.mkdir(parents=True)
+    stats = {"sex": model.sex, "fps": 1.0, "frames": len(arrays["frames"])}
+    for stage in stages:
+        (work / f"{stage}.json").write_text(json.dumps({"stage": stage, **stats}))
+    np.savez(work / "stage1.npz", **{k: v for k, v in arrays.items()
+                                     if k not in ("offsets", "alignments")})
+    if "stage2" in stages:
+        np.savez(work / "stage2.npz", **arrays)
+    return arrays

@@ -1,4 +1,4 @@
-"""The pipeline's work-folder plumbing (no fitting)."""
+"""The pipeline's work-folder plumbing, and the stage-2 driver on a short recording."""
 
 import io
 import json
@@ -11,14 +11,13 @@ import trimesh
 from delta_core.errors import FitError
 from delta_core.pipeline import alignment_sequence, latest_result, run_stage
 
-pytestmark = pytest.mark.unit
-
-
+@pytest.mark.unit
 def test_a_stage_needs_the_ones_before_it(tmp_path):
     with pytest.raises(FitError, match="stage2 needs the result of stage1"):
         run_stage("stage2", tmp_path / "rec", tmp_path / "work")
 
 
+@pytest.mark.unit
 def test_alignments_are_exported_as_one_ply_per_frame(female_model, tmp_path):
     work = tmp_path / "work"
     work.mkdir()
@@ -37,6 +36,46 @@ def test_alignments_are_exported_as_one_ply_per_frame(female_model, tmp_path):
     assert len(mesh.faces) == len(female_model.fine.faces)
 
 
+@pytest.mark.unit
 def test_no_alignments_before_stage_2(tmp_path):
     with pytest.raises(FitError, match="no stage-2 alignments"):
         alignment_sequence(tmp_path)
+
+
+@pytest.mark.slow
+def test_stage2_driver_writes_the_avatar_so_far(female_model, tmp_path):
+    """``run_stage("stage2")`` on a short recording from stage-1 files of its true poses
+    (the mean of the first shape components only): what later stages and exports read."""
+    import pygltflib
+
+    from delta_core.io.images import read_texture
+    from delta_core.pipeline import export_avatar
+    from delta_core.synth.generate import SynthSpec, generate
+    from tests.delta_core.conftest import truth_work_folder
+
+    spec = SynthSpec(motion="static8", frames=3, sex="female", seed=3, color_size=(96, 54),
+                     texture_size=256)
+    recording = generate(tmp_path / "rec", spec, female_model)
+    work = tmp_path / "work"
+    truth = truth_work_folder(female_model, recording, work, beta_error=0.3,
+                              stages=("stage1",))
+    stats = run_stage("stage2", recording, work)
+
+    stage, doc, z = latest_result(work)
+    assert stage == "stage2" and doc == stats and stats["frames_used"] == 3
+    n_v = female_model.fine.template.shape[0]
+    assert z["alignments"].shape == (3, n_v, 3) and z["offsets"].shape == (n_v, 3)
+    for key in ("beta", "beta_head", "frames", "t_ms"):
+        assert np.array_equal(z[key], truth[key])  # carried over from stage 1
+    assert z["theta"].shape == truth["theta"].shape and z["joints"].shape == truth["joints"].shape
+    # each alignment lies on its frame's data and near the true surface
+    assert stats["mean_residual_mm"] < 4.0
+    assert np.linalg.norm(z["alignments"] - truth["alignments"], axis=-1).mean() < 0.006
+    pe = stats["photometric_error"]
+    assert pe["alignments_final_texture"] < pe["stage1_model_stage1_texture"]
+    texture = read_texture(work / "texture.png")
+    assert texture.shape == (2048, 2048, 3) and (work / "texture_stage1.png").is_file()
+    assert 0.3 < stats["texture_seen_fraction"] < 1.0
+    assert set(stats["timings"]) >= {"load_s", "total_s"}
+    gltf = pygltflib.GLTF2.load_from_bytes(export_avatar(work, "glb"))
+    assert gltf.materials[0].pbrMetallicRoughness.baseColorTexture is not None

@@ -19,7 +19,7 @@ from delta_core.model import rest_vertices
 from delta_core.pipeline import export_avatar, run_stage
 from delta_core.stages.displacement import normal_offsets
 from delta_core.stages.stage3 import run_stage3
-from delta_core.synth.truth import truth_stage_arrays
+from tests.delta_core.conftest import truth_work_folder
 
 
 @pytest.fixture(scope="module")
@@ -30,23 +30,6 @@ def static_recording(female_model, tmp_path_factory) -> Path:
     spec = SynthSpec(motion="static8", frames=6, sex="female", seed=11, color_size=(96, 54),
                      texture_size=256)
     return generate(tmp_path_factory.mktemp("stage3") / "rec", spec, female_model)
-
-
-def truth_work_folder(model, recording: Path, work: Path, beta_error: float) -> dict:
-    """stage1/stage2 files from the true poses and a shape ``beta_error`` off (per component)."""
-    gt = recording / "ground_truth"
-    subject = json.loads((gt / "subject.json").read_text())
-    frames = json.loads((gt / "frames.json").read_text())
-    wrong = np.asarray(subject["beta"]) + beta_error * np.random.default_rng(0).normal(size=20)
-    arrays = truth_stage_arrays(model, {**subject, "beta": wrong.tolist()}, frames)
-    work.mkdir(parents=True)
-    stats = {"sex": model.sex, "fps": 1.0, "frames": len(arrays["frames"])}
-    for stage in ("stage1", "stage2"):
-        (work / f"{stage}.json").write_text(json.dumps({"stage": stage, **stats}))
-    np.savez(work / "stage1.npz", **{k: v for k, v in arrays.items()
-                                     if k not in ("offsets", "alignments")})
-    np.savez(work / "stage2.npz", **arrays)
-    return arrays
 
 
 @pytest.mark.unit
