@@ -106,3 +106,44 @@ def test_a_residual_jump_or_lost_points_mark_an_interval_as_failed():
     lost = _matches(rng.uniform(0, 0.007, 1000))
     lost.weights[:600] = 0  # most points unexplained by the model
     assert _failed(good[:2] + [lost], 1000, s, [])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("level", ["coarse", "fine"])
+def test_the_interval_jacobian_matches_autodiff(male_model, level):
+    """The chain-rule Jacobian the solver uses equals forward-mode autodiff of its residuals
+    (data terms of three frames, priors, velocities) at a random pose and shape."""
+    import jax
+    import jax.numpy as jnp
+    from jax.flatten_util import ravel_pytree
+
+    from delta_core.stages.stage1 import _frozen_free, _LevelSolver
+
+    settings = Stage1Settings()
+    free = _frozen_free(male_model, settings.frozen_joints)
+    solver = _LevelSolver(male_model, getattr(settings, level), settings, free)
+    rng = np.random.default_rng(0)
+    lv = solver.level
+    params = {"beta": jnp.asarray(rng.normal(0, 0.5, lv.n_shape), jnp.float32),
+              "beta_head": jnp.asarray(rng.normal(0, 0.5, lv.n_head), jnp.float32),
+              "theta": jnp.asarray(rng.normal(0, 0.2, (3, len(free), 3)), jnp.float32),
+              "trans": jnp.asarray([[0.0, 0.1, 2.0 + 0.02 * t] for t in range(3)], jnp.float32)}
+    verts = np.asarray(solver.posed(params))
+    faces = solver.faces
+    matches = []
+    for t in range(3):
+        tri = faces[rng.integers(0, len(faces), 200)]
+        bary = rng.dirichlet(np.ones(3), 200).astype(np.float32)
+        surface = np.einsum("nk,nkc->nc", bary, verts[t][tri])
+        normals = rng.normal(size=(200, 3)).astype(np.float32)
+        normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+        matches.append(Correspondences(
+            tri.astype(np.int32), bary, (surface + rng.normal(0, 0.02, (200, 3))).astype(
+                np.float32), np.ones(200, np.float32), np.zeros(200, np.float32), normals))
+    data = solver.interval_data(matches)
+    flat, unravel = ravel_pytree(params)
+    expect = jax.jacfwd(lambda f: solver.residuals(unravel(f), data))(flat)
+    got = solver.jacobian(params, data)
+    assert got.shape == expect.shape
+    scale = float(jnp.abs(expect).max())
+    assert float(jnp.abs(got - expect).max()) < 1e-4 * scale
