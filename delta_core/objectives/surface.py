@@ -10,8 +10,8 @@ corners, a second-order difference. Joints follow the shape linearly (the regres
 ``joint_dirs``). :func:`projected_point_jacobian` differentiates the points through the
 chain rule, forward-mode autodiff only over the joints' transforms (J × 12 numbers): a point
 depends on the pose only through the transforms of its few joints, so this costs a fraction
-of forward-mode over all N points. Model frame as in :mod:`delta_core.model.body`; ``camera_rotation`` maps it
-into the depth camera's frame (x right, y down, z forward).
+of forward-mode over all N points. Model frame as in :mod:`delta_core.model.body`;
+``camera_rotation`` maps it into the depth camera's frame (x right, y down, z forward).
 """
 
 from __future__ import annotations

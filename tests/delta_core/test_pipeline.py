@@ -11,6 +11,7 @@ import trimesh
 from delta_core.errors import FitError
 from delta_core.pipeline import alignment_sequence, latest_result, run_stage
 
+
 @pytest.mark.unit
 def test_a_stage_needs_the_ones_before_it(tmp_path):
     with pytest.raises(FitError, match="stage2 needs the result of stage1"):
