@@ -19,6 +19,7 @@ import jax.numpy as jnp
 import numpy as np
 import open3d as o3d
 
+from delta_core.export.displaced import displaced_surface
 from delta_core.model import DeltaModel, pose_vertices, rest_vertices
 from delta_core.objectives.robust import geman_mcclure_residual
 from delta_core.objectives.surface import posed_samples, skinned_surface, surface_samples
@@ -150,22 +151,18 @@ def displaced_registration(model: DeltaModel, registration: Registration,
     distances (mm) scan→avatar and avatar→scan and their symmetric mean, and — for a fair
     reverse distance, sampled at the same subdivided vertices — avatar→scan of the
     subdivided avatar without D."""
-    from delta_core.export.displaced import displaced_surface
-
     faces, uvs, uv_faces = np.asarray(model.fine.faces), np.asarray(model.uvs), np.asarray(
         model.uv_faces)
-    out: dict[str, dict | float] = {}
-    for name, d in (("displaced", displacement), ("undisplaced", np.zeros_like(displacement))):
-        verts, sub_faces, *_ = displaced_surface(registration.vertices, faces, uvs, uv_faces, d,
-                                                 levels)
-        rev = _summary(_distances(verts, scan_vertices, scan_faces))
-        if name == "undisplaced":
-            out["undisplaced_avatar_to_scan_mm"] = rev
-            continue
-        fwd = _summary(_distances(scan_vertices, verts, sub_faces))
-        out.update(scan_to_avatar_mm=fwd, avatar_to_scan_mm=rev,
-                   symmetric_mean_mm=0.5 * (fwd["mean"] + rev["mean"]))
-    return out
+    verts, sub_faces, *_ = displaced_surface(registration.vertices, faces, uvs, uv_faces,
+                                             displacement, levels)
+    plain, *_ = displaced_surface(registration.vertices, faces, uvs, uv_faces,
+                                  np.zeros_like(displacement), levels)
+    fwd = _summary(_distances(scan_vertices, verts, sub_faces))
+    rev = _summary(_distances(verts, scan_vertices, scan_faces))
+    return {"scan_to_avatar_mm": fwd, "avatar_to_scan_mm": rev,
+            "symmetric_mean_mm": 0.5 * (fwd["mean"] + rev["mean"]),
+            "undisplaced_avatar_to_scan_mm": _summary(_distances(plain, scan_vertices,
+                                                                 scan_faces))}
 
 
 def tracking_error(estimated: dict[int, np.ndarray], truth: dict[int, np.ndarray]

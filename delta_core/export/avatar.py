@@ -77,7 +77,8 @@ def export_avatar(model: DeltaModel, avatar: FittedAvatar, fmt: str = "glb", *, 
     _check_options(avatar, fmt, lod, texture_size, pose, animation, subdivisions)
     if anonymise_face:
         avatar = _anonymised(model, avatar)
-    texture, normal_map = _maps(model, avatar, texture_size)
+    texture, normal_map = _maps(model, avatar, texture_size,
+                                  with_normal_map=not subdivisions)
     theta = avatar.theta[int(pose)] if isinstance(pose, int | np.integer) else pose
     mesh = rigged_mesh_from_model(model, avatar.beta, avatar.beta_head, avatar.offsets,
                                   pose=theta, lod=lod, texture=texture, normal_map=normal_map)
@@ -109,12 +110,13 @@ def _anonymised(model: DeltaModel, avatar: FittedAvatar) -> FittedAvatar:
         else flatten_face_displacement(model, avatar.displacement))
 
 
-def _maps(model: DeltaModel, avatar: FittedAvatar, size: int | None
-          ) -> tuple[np.ndarray | None, np.ndarray | None]:
-    """The texture and the normal map (from the displacement map), resized to ``size``."""
+def _maps(model: DeltaModel, avatar: FittedAvatar, size: int | None,
+          with_normal_map: bool = True) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """The texture and (when ``with_normal_map``) the normal map from the displacement map,
+    resized to ``size``."""
     texture = avatar.texture
     normal_map = None
-    if avatar.displacement is not None:
+    if with_normal_map and avatar.displacement is not None:
         rest = rigged_mesh_from_model(model, avatar.beta, avatar.beta_head, avatar.offsets)
         su, sv = uv_scale(rest.vertices, rest.faces, rest.uvs, rest.uv_faces)
         normal_map = normal_map_from_displacement(avatar.displacement, su, sv)

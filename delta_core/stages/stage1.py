@@ -270,8 +270,13 @@ class _LevelSolver:
 
         self.solve, self.cost, self.posed = solve, cost, posed
         self.residuals = residuals
-        self.jacobian = jax.jit(lambda p, d: jacobian(ravel_pytree(p)[0], d,
-                                                      ravel_pytree(p)[1]))
+
+        @jax.jit
+        def interval_jacobian(p: dict, d: IntervalData) -> jax.Array:
+            flat, unravel = ravel_pytree(p)
+            return jacobian(flat, d, unravel)
+
+        self.jacobian = interval_jacobian
 
     def interval_data(self, matches: Sequence[Correspondences]) -> IntervalData:
         """Stack the (padded) matches of an interval's frames for the solver."""
