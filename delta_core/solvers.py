@@ -1,15 +1,18 @@
 """Nonlinear least squares behind one small interface.
 
 Every solver call of the fitting stages goes through :func:`least_squares`, so the backend
-(jaxopt's Levenberg–Marquardt today; optimistix would fit the same signature) can be replaced
-here alone. Parameters are any pytree of arrays; they are flattened for the backend.
+can be replaced here alone (optimistix would fit the same signature). Dense problems use
+jaxopt's Levenberg–Marquardt with a materialised Jacobian. Large ones (free-form meshes) use
+our matrix-free Levenberg–Marquardt below: jaxopt's matrix-free variant re-linearises the
+residuals in every conjugate-gradient product, evaluates both branches of its accept/reject
+step and has no preconditioner, which made stage 2's alignment solves 2–4× slower at equal
+cost. Parameters are any pytree of arrays; they are flattened for the backend.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from functools import partial
 from typing import Any, NamedTuple
 
 import jax
@@ -21,6 +24,9 @@ ResidualFn = Callable[[Params, Any], jax.Array]
 #: Optional Jacobian of the residuals with respect to the *flattened* parameters:
 #: ``jac_fn(flat_params (n,), args) -> (m, n)``. Default: forward-mode autodiff.
 JacobianFn = Callable[[jax.Array, Any], jax.Array]
+#: Optional (approximate) diagonal of JᵀJ for the matrix-free solver's Jacobi preconditioner:
+#: ``precondition_fn(flat_params (n,), args) -> (n,)``, non-negative.
+DiagonalFn = Callable[[jax.Array, Any], jax.Array]
 
 
 @dataclass(frozen=True)
@@ -30,10 +36,12 @@ class LeastSquaresSettings:
     max_iter: int = 20
     tol: float = 1e-6          # stop when the gradient's L2 norm is below this
     damping: float = 1e-3      # initial LM damping, relative to max(diag(JᵀJ))
-    #: Matrix-free steps: (JᵀJ + λI)δ = Jᵀr by conjugate gradients on Jacobian-vector
-    #: products, for problems with many parameters (e.g. free-form meshes); ``jac_fn`` unused.
+    #: Matrix-free steps: (JᵀJ + λI)δ = −Jᵀr by (Jacobi-preconditioned) conjugate gradients
+    #: on Jacobian-vector products, for problems with many parameters (e.g. free-form
+    #: meshes); ``jac_fn`` unused.
     matrix_free: bool = False
-    cg_iterations: int = 50    # conjugate-gradient iterations per step when matrix-free
+    cg_iterations: int = 50    # most conjugate-gradient iterations per step when matrix-free
+    cg_tol: float = 1e-3       # ... stopping at this residual, relative to the right-hand side
 
 
 class Solution(NamedTuple):
@@ -45,11 +53,13 @@ class Solution(NamedTuple):
 
 def least_squares(residual_fn: ResidualFn, params0: Params, args: Any = None, *,
                   settings: LeastSquaresSettings = LeastSquaresSettings(),
-                  jac_fn: JacobianFn | None = None) -> Solution:
+                  jac_fn: JacobianFn | None = None,
+                  precondition_fn: DiagonalFn | None = None) -> Solution:
     """Minimise ``0.5 * ||residual_fn(params, args)||²`` from ``params0``.
 
     Jit-compatible: call it inside ``jax.jit`` with ``settings`` static. Failures do not raise;
-    the caller reads ``cost`` and ``gradient_norm``.
+    the caller reads ``cost`` and ``gradient_norm``. ``jac_fn`` serves the dense solver,
+    ``precondition_fn`` the matrix-free one.
     """
     import jaxopt  # imported here: the one place that knows the backend
 
@@ -59,21 +69,9 @@ def least_squares(residual_fn: ResidualFn, params0: Params, args: Any = None, *,
         return residual_fn(unravel(flat), args)
 
     if settings.matrix_free:
-        cg = partial(jaxopt.linear_solve.solve_cg, maxiter=settings.cg_iterations)
-        solver = jaxopt.LevenbergMarquardt(
-            residual_fun=flat_residuals, materialize_jac=False, solver=cg,
-            maxiter=settings.max_iter, tol=settings.tol, damping_parameter=settings.damping,
-            implicit_diff=False, jit=True)
-        # jaxopt 0.8.5 takes diag(JᵀJ), for the initial damping only, by one JᵀJ product per
-        # unit vector (an n×n identity: impossible for large n); estimate it from a few random
-        # ±1 probes instead (Hutchinson: E[z ⊙ JᵀJz] = diag(JᵀJ)).
-        def jtj_diag(params, *a, **kw):
-            z = jax.random.rademacher(jax.random.PRNGKey(0), (4, params.size), params.dtype)
-            return jnp.mean(jax.vmap(lambda v: v * solver._jtj_op(params, v, *a, **kw))(z), 0)
-
-        solver._jtj_diag_op = jtj_diag
-        flat, state = solver.run(flat0, args)
-        return Solution(unravel(flat), state.value, state.iter_num, state.error)
+        flat, cost, iterations, grad_norm = _matrix_free_lm(flat_residuals, flat0, args,
+                                                            settings, precondition_fn)
+        return Solution(unravel(flat), cost, iterations, grad_norm)
 
     if jac_fn is None:
         def jac_fn(flat: jax.Array, args: Any) -> jax.Array:
@@ -88,6 +86,66 @@ def least_squares(residual_fn: ResidualFn, params0: Params, args: Any = None, *,
     solver._jac_fun = jac_fn
     flat, state = solver.run(flat0, args)
     return Solution(unravel(flat), state.value, state.iter_num, state.error)
+
+
+def _matrix_free_lm(fun: Callable[[jax.Array, Any], jax.Array], x0: jax.Array, args: Any,
+                    s: LeastSquaresSettings, diagonal: DiagonalFn | None
+                    ) -> tuple[jax.Array, jax.Array, jax.Array, jax.Array]:
+    """Levenberg–Marquardt with matrix-free, Jacobi-preconditioned CG steps.
+
+    Each iteration linearises the residuals once (``jax.linearize``) and reuses that
+    linearisation for every product of the step's CG solve, and evaluates only the
+    candidate's residuals for the gain ratio; damping λI with Nielsen's update (jaxopt's
+    rule). Returns (x, cost, iterations, ‖Jᵀr‖ at x)."""
+    def residuals(x):
+        return fun(x, args)
+
+    def cost_of(r):
+        return 0.5 * jnp.sum(r * r)
+
+    def gradient(x):
+        r, vjp = jax.vjp(residuals, x)
+        return vjp(r)[0]
+
+    def jtj_diagonal(x):
+        if diagonal is not None:
+            return diagonal(x, args)
+        # Hutchinson's estimate E[z ⊙ JᵀJz] from a few ±1 probes
+        r, lin = jax.linearize(residuals, x)
+        lin_t = jax.linear_transpose(lin, x)
+        z = jax.random.rademacher(jax.random.PRNGKey(0), (4, x.size), x.dtype)
+        return jnp.abs(jnp.mean(jax.vmap(lambda v: v * lin_t(lin(v))[0])(z), 0))
+
+    def step(state):
+        x, f, lam, nu, it, _, delta0 = state
+        r, lin = jax.linearize(residuals, x)
+        lin_t = jax.linear_transpose(lin, x)
+        g = lin_t(r)[0]
+        pre = 1.0 / (jtj_diagonal(x) + lam)
+        delta, _ = jax.scipy.sparse.linalg.cg(
+            lambda v: lin_t(lin(v))[0] + lam * v, -g, x0=delta0, tol=s.cg_tol,
+            maxiter=s.cg_iterations, M=lambda v: pre * v)
+        jd = lin(delta)
+        predicted = -(jnp.vdot(g, delta) + 0.5 * jnp.vdot(jd, jd))
+        f_new = cost_of(residuals(x + delta))
+        rho = (f - f_new) / jnp.where(predicted > 0, predicted, jnp.inf)
+        ok = (rho > 0) & jnp.isfinite(f_new)
+        x = jnp.where(ok, x + delta, x)
+        lam = jnp.where(ok, lam * jnp.maximum(1.0 / 3.0, 1.0 - (2.0 * rho - 1.0) ** 3),
+                        lam * nu)
+        nu = jnp.where(ok, 2.0, 2.0 * nu)
+        return (x, jnp.where(ok, f_new, f), lam, nu, it + 1, jnp.linalg.norm(g),
+                jnp.where(ok, delta, jnp.zeros_like(delta)))
+
+    def running(state):
+        return (state[4] < s.max_iter) & (state[5] > s.tol)
+
+    dtype = x0.dtype
+    lam0 = s.damping * jnp.max(jtj_diagonal(x0))
+    state = (x0, cost_of(residuals(x0)), lam0.astype(dtype), jnp.asarray(2.0, dtype),
+             jnp.asarray(0), jnp.asarray(jnp.inf, dtype), jnp.zeros_like(x0))
+    x, f, _, _, it, _, _ = jax.lax.while_loop(running, step, state)
+    return x, f, it, jnp.linalg.norm(gradient(x))
 
 
 def solution_cost(residual_fn: ResidualFn, params: Params, args: Any = None) -> jax.Array:

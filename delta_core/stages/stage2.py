@@ -79,10 +79,10 @@ class Stage2Settings:
     image_scales: tuple[int, ...] = (0, 4, 2)
     correspondence_rounds: int = 2
     lm_iterations: int = 8
-    cg_iterations: int = 120
+    cg_iterations: int = 30
     #: rounds with E_U refine an alignment already close to the data: fewer, costlier steps
     photometric_lm_iterations: int = 3
-    photometric_cg_iterations: int = 40
+    photometric_cg_iterations: int = 30
     n_points: int = 5000           # data points per frame
     sigma_m: float = 0.01          # Geman–McClure scale of E_S
     noise_m: float = 0.002         # E_S residuals are divided by this
@@ -198,6 +198,23 @@ def alignment_residuals(vertices: jax.Array, d: AlignmentData, shared: SharedDat
     return jnp.concatenate(parts)
 
 
+def alignment_jtj_diagonal(vertices: jax.Array, d: AlignmentData, edges: jax.Array,
+                           s: Stage2Settings) -> jax.Array:
+    """diag(JᵀJ) (V·3,) of the geometric residuals of :func:`alignment_residuals` (E_S,
+    E_cpl, anchor) at ``vertices (V,3)``: the Jacobi preconditioner of the alignment solve
+    (E_U's share is left to the conjugate gradients)."""
+    pts = jnp.einsum("nk,nkc->nc", d.bary, vertices[d.vertex_ids])
+    r = jnp.sum(d.normals * (d.targets - pts), -1)
+    sigma2 = s.sigma_m * s.sigma_m
+    slope = s.sigma_m * sigma2 * jax.lax.rsqrt(r * r + sigma2) ** 3  # d GM(r) / dr
+    scale = (slope * d.weights / s.noise_m) ** 2                     # (N,)
+    data = (scale[:, None, None] * d.bary[..., None] ** 2 * d.normals[:, None, :] ** 2)
+    diag = jnp.zeros_like(vertices).at[d.vertex_ids].add(data)
+    e2 = (d.edge_scale ** 2)[:, None]
+    diag = diag.at[edges[:, 0]].add(e2).at[edges[:, 1]].add(e2)
+    return (diag + 1.0 / s.anchor_m ** 2).reshape(-1)
+
+
 def make_alignment_solver(faces: np.ndarray, edges: np.ndarray, uv_corners: np.ndarray,
                           s: Stage2Settings, photometric: bool = False):
     """``solve(vertices (T,V,3), data (batched AlignmentData), shared) -> (T,V,3)``, jitted,
@@ -212,7 +229,9 @@ def make_alignment_solver(faces: np.ndarray, edges: np.ndarray, uv_corners: np.n
     def one(v, d, shared):
         return least_squares(
             lambda x, a: alignment_residuals(x, a[0], a[1], edges_j, faces_j, uv_j, s),
-            v, (d, shared), settings=lm).params
+            v, (d, shared), settings=lm,
+            precondition_fn=lambda x, a: alignment_jtj_diagonal(x.reshape(-1, 3), a[0],
+                                                                edges_j, s)).params
 
     return jax.jit(jax.vmap(one, in_axes=(0, 0, None)))
 

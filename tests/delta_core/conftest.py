@@ -5,7 +5,9 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import jax
 import numpy as np
+import pytest
 
 from delta_core.synth.truth import truth_stage_arrays
 
@@ -40,3 +42,12 @@ def truth_work_folder(model, recording: Path, work: Path, beta_error: float,
     if "stage2" in stages:
         np.savez(work / "stage2.npz", **arrays)
     return arrays
+
+
+@pytest.fixture()
+def x64():
+    """Enable float64 for the test, restore afterwards."""
+    previous = jax.config.jax_enable_x64
+    jax.config.update("jax_enable_x64", True)
+    yield
+    jax.config.update("jax_enable_x64", previous)

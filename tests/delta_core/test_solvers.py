@@ -60,3 +60,22 @@ def test_matrix_free_steps_solve_a_large_sparse_problem():
     x = np.asarray(sol.params)
     np.testing.assert_allclose(x[[0, 700, 1999]], [0.0, 1.0, -1.0], atol=0.02)
     assert np.all(np.diff(x[:700]) >= -1e-4) and np.all(np.diff(x[700:]) <= 1e-4)
+
+
+def test_matrix_free_steps_use_the_jacobi_preconditioner():
+    # badly scaled independent residuals: with the exact diagonal of JᵀJ one preconditioned
+    # CG iteration per step solves each Gauss–Newton system; plain CG needs one per scale
+    scales = jnp.logspace(-2, 2, 50)
+    target = jnp.linspace(-1.0, 1.0, 50)
+
+    def residuals(x, args):
+        return scales * (x - target)
+
+    settings = LeastSquaresSettings(max_iter=3, matrix_free=True, cg_iterations=1, tol=0.0,
+                                    damping=1e-12)
+    with_diagonal = least_squares(residuals, jnp.zeros(50), settings=settings,
+                                  precondition_fn=lambda x, args: scales**2)
+    plain = least_squares(residuals, jnp.zeros(50), settings=settings,
+                          precondition_fn=lambda x, args: jnp.ones(50))
+    np.testing.assert_allclose(with_diagonal.params, target, atol=1e-4)
+    assert np.abs(np.asarray(plain.params) - np.asarray(target)).max() > 0.1

@@ -2,10 +2,8 @@
 
 from __future__ import annotations
 
-import jax
 import jax.numpy as jnp
 import numpy as np
-import pytest
 
 from delta_core.model import BodyModel, DeltaModel, PosePrior
 
@@ -67,12 +65,3 @@ def toy_model(dtype=jnp.float64) -> DeltaModel:
                       uv_faces=jnp.zeros((0, 3), jnp.int32),
                       head_mask=jnp.asarray(fine.template[:, 1] > 2.5), pose_prior=prior,
                       sex="female", joint_names=("Root", "Mid", "Tip"))
-
-
-@pytest.fixture()
-def x64():
-    """Enable float64 for the test, restore afterwards."""
-    previous = jax.config.jax_enable_x64
-    jax.config.update("jax_enable_x64", True)
-    yield
-    jax.config.update("jax_enable_x64", previous)

@@ -44,6 +44,49 @@ def test_offsets_are_recovered_from_alignments_in_known_poses(female_model):
     assert np.linalg.norm(got[100] - truth[100]) < 1e-3
 
 
+@pytest.mark.unit
+def test_the_alignment_preconditioner_is_the_diagonal_of_the_geometric_gauss_newton_matrix(x64):
+    import jax
+
+    from delta_core.objectives.coupling import mesh_edges
+    from delta_core.stages.stage2 import (
+        AlignmentData,
+        SharedData,
+        alignment_jtj_diagonal,
+        alignment_residuals,
+    )
+
+    rng = np.random.default_rng(3)
+    # a 6 x 6 vertex grid of triangles, the alignment a noisy copy of the "model"
+    u, v = np.meshgrid(np.arange(6.0), np.arange(6.0))
+    model = np.stack([0.02 * u.ravel(), 0.02 * v.ravel(), np.full(36, 2.0)], 1)
+    quads = np.array([[i * 6 + j, i * 6 + j + 1, i * 6 + j + 7, i * 6 + j + 6]
+                      for i in range(5) for j in range(5)])
+    faces = np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]])
+    edges = mesh_edges(faces)
+    vertices = model + rng.normal(0, 0.003, model.shape)
+    n = 40
+    normals = rng.normal(size=(n, 3))
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    bary = rng.dirichlet(np.ones(3), n)
+    s = Stage2Settings()
+    data = AlignmentData(
+        model=jnp.asarray(model), vertex_ids=jnp.asarray(faces[rng.integers(0, len(faces), n)]),
+        bary=jnp.asarray(bary), normals=jnp.asarray(normals),
+        targets=jnp.asarray(model[rng.integers(0, 36, n)] + rng.normal(0, 0.01, (n, 3))),
+        weights=jnp.asarray(rng.uniform(0, 1, n)),
+        edge_scale=jnp.asarray(rng.choice([1 / s.coupling_m, 1 / s.hidden_coupling_m],
+                                          len(edges))),
+        colour=None, photometric_scale=jnp.ones(()))
+    shared = SharedData(jnp.eye(3), jnp.zeros(3), jnp.zeros((4, 4, 3)))
+    jac = jax.jacfwd(lambda x: alignment_residuals(
+        x.reshape(-1, 3), data, shared, jnp.asarray(edges), jnp.asarray(faces), None, s))(
+        jnp.asarray(vertices).reshape(-1))
+    expect = np.sum(np.asarray(jac) ** 2, axis=0)
+    got = np.asarray(alignment_jtj_diagonal(jnp.asarray(vertices), data, jnp.asarray(edges), s))
+    np.testing.assert_allclose(got, expect, rtol=1e-6)
+
+
 @pytest.fixture(scope="module")
 def detailed_static(female_model, tmp_path_factory):
     """Four frames of a body with personal detail beyond the PCA space, turning."""
