@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import jax
 import jax.numpy as jnp
@@ -36,7 +36,7 @@ import numpy as np
 
 from delta_core.geometry.camera import StereoRig
 from delta_core.geometry.cloud import FrameCloud
-from delta_core.geometry.color import from_srgb8
+from delta_core.geometry.color import from_srgb8, to_srgb8
 from delta_core.geometry.uv_atlas import uv_atlas
 from delta_core.model import (
     DeltaModel,
@@ -406,13 +406,29 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
         if progress:
             progress(f, msg)
 
+    atlases = {s.texture.size: atlas}
+
+    def blend(surfaces: np.ndarray, image_scale: int = 0) -> TextureMap:
+        """The texture of ``surfaces (T,V,3)`` (depth-camera frame): full size, or for E_U at
+        1/``image_scale`` the size matching those images, blended from them."""
+        size = s.texture.size // (2 * image_scale) if image_scale else s.texture.size
+        if size not in atlases:
+            atlases[size] = uv_atlas(np.asarray(model.uvs), np.asarray(model.uv_faces), size)
+        intr, images = colour_intr, [f.color for f in frames]
+        if image_scale:
+            intr = replace(colour_intr, fx=colour_intr.fx / image_scale,
+                           fy=colour_intr.fy / image_scale,
+                           cx=(colour_intr.cx + 0.5) / image_scale - 0.5,
+                           cy=(colour_intr.cy + 0.5) / image_scale - 0.5)
+            images = [to_srgb8(downsample(from_srgb8(im), image_scale)) for im in images]
+        return blend_texture(atlases[size], faces,
+                             ((to_colour(v, rig), im, _depth_check(f, rig))
+                              for v, im, f in zip(surfaces, images, frames, strict=True)),
+                             intr, replace(s.texture, size=size))
+
     model_verts = np.asarray(posed_model(model, beta, beta_head, offsets, theta, trans))
     t0 = time.perf_counter()
-    initial_texture = blend_texture(atlas, faces, ((to_colour(v, rig), f.color,
-                                                    _depth_check(f, rig))
-                                                   for v, f in zip(model_verts, frames,
-                                                                   strict=True)),
-                                    colour_intr, s.texture)
+    initial_texture = blend(model_verts)
     timings["texture_s"] = time.perf_counter() - t0
     texture = initial_texture
     alignments = model_verts.copy()
@@ -424,10 +440,9 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
     steps = s.rounds * (s.correspondence_rounds + 2)
     step = 0
     for rnd in range(s.rounds):
-        scale = s.image_scales[min(rnd, len(s.image_scales) - 1)] if s.image_scales else 0
+        scale = _image_scale(s, rnd)
         # the texture at about the image's sampling (a texel ~1 mm, a full pixel ~2 mm)
-        tex_lin = jnp.asarray(downsample(from_srgb8(texture.srgb), max(2 * scale, 1)),
-                              jnp.float32)
+        tex_lin = _eu_texture(texture, scale, s.texture.size)
         shared = SharedData(jnp.asarray(rig.rotation, jnp.float32),
                             jnp.asarray(rig.translation_m, jnp.float32), tex_lin)
         t0 = time.perf_counter()
@@ -470,9 +485,9 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
         timings[f"shape_round{rnd + 1}_s"] = time.perf_counter() - t0
         # texture
         t0 = time.perf_counter()
-        texture = blend_texture(atlas, faces, ((to_colour(a, rig), f.color, _depth_check(f, rig))
-                                               for a, f in zip(alignments, frames, strict=True)),
-                                colour_intr, s.texture)
+        # a texture only E_U reads next is blended at that round's image resolution
+        last = rnd == s.rounds - 1
+        texture = blend(alignments, 0 if last else _image_scale(s, rnd + 1))
         timings[f"texture_round{rnd + 1}_s"] = time.perf_counter() - t0
         step += 1
         say(step / steps, f"round {rnd + 1}: shape and texture")
@@ -536,6 +551,18 @@ def photometric_error(vertices: Sequence[np.ndarray], faces: np.ndarray,
         diff = jnp.abs(f.observed_rog - ratio_of_gaussians(shown)) * f.mask[..., None]
         errors.append(float(diff.sum() / (3 * jnp.maximum(f.mask.sum(), 1))))
     return float(np.mean(errors))
+
+
+def _eu_texture(texture: TextureMap, image_scale: int, full_size: int) -> jax.Array:
+    """``texture`` in linear light at about E_U's image sampling at 1/``image_scale`` (a texel
+    of the ``full_size`` map ~1 mm, a full-resolution pixel ~2 mm)."""
+    factor = texture.srgb.shape[0] * max(2 * image_scale, 1) // full_size
+    return jnp.asarray(downsample(from_srgb8(texture.srgb), max(factor, 1)), jnp.float32)
+
+
+def _image_scale(s: Stage2Settings, rnd: int) -> int:
+    """E_U's image downsampling in round ``rnd`` (0: none)."""
+    return s.image_scales[min(rnd, len(s.image_scales) - 1)] if s.image_scales else 0
 
 
 def _batch(data, colour, s: Stage2Settings) -> AlignmentData:
