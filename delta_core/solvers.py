@@ -107,21 +107,22 @@ def _matrix_free_lm(fun: Callable[[jax.Array, Any], jax.Array], x0: jax.Array, a
         r, vjp = jax.vjp(residuals, x)
         return vjp(r)[0]
 
-    def jtj_diagonal(x):
+    def jtj_diagonal(x, lin, lin_t):
+        """diag(JᵀJ) at x: the caller's, else Hutchinson's E[z ⊙ JᵀJz] from 4 ±1 probes."""
         if diagonal is not None:
             return diagonal(x, args)
-        # Hutchinson's estimate E[z ⊙ JᵀJz] from a few ±1 probes
-        r, lin = jax.linearize(residuals, x)
-        lin_t = jax.linear_transpose(lin, x)
         z = jax.random.rademacher(jax.random.PRNGKey(0), (4, x.size), x.dtype)
         return jnp.abs(jnp.mean(jax.vmap(lambda v: v * lin_t(lin(v))[0])(z), 0))
 
+    def linearised(x):
+        r, lin = jax.linearize(residuals, x)
+        return r, lin, jax.linear_transpose(lin, x)
+
     def step(state):
         x, f, lam, nu, it, _, delta0 = state
-        r, lin = jax.linearize(residuals, x)
-        lin_t = jax.linear_transpose(lin, x)
+        r, lin, lin_t = linearised(x)
         g = lin_t(r)[0]
-        pre = 1.0 / (jtj_diagonal(x) + lam)
+        pre = 1.0 / (jtj_diagonal(x, lin, lin_t) + lam)
         delta, _ = jax.scipy.sparse.linalg.cg(
             lambda v: lin_t(lin(v))[0] + lam * v, -g, x0=delta0, tol=s.cg_tol,
             maxiter=s.cg_iterations, M=lambda v: pre * v)
@@ -141,7 +142,7 @@ def _matrix_free_lm(fun: Callable[[jax.Array, Any], jax.Array], x0: jax.Array, a
         return (state[4] < s.max_iter) & (state[5] > s.tol)
 
     dtype = x0.dtype
-    lam0 = s.damping * jnp.max(jtj_diagonal(x0))
+    lam0 = s.damping * jnp.max(jtj_diagonal(x0, *linearised(x0)[1:]))
     state = (x0, cost_of(residuals(x0)), lam0.astype(dtype), jnp.asarray(2.0, dtype),
              jnp.asarray(0), jnp.asarray(jnp.inf, dtype), jnp.zeros_like(x0))
     x, f, _, _, it, _, _ = jax.lax.while_loop(running, step, state)

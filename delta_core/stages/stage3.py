@@ -11,13 +11,15 @@ the displacement map.
    E_S a Geman–McClure penalty (by iteratively reweighted least squares) of each sample
    point's distance to its closest point on T∪; E_cpl the edge-vector coupling of T∪ to
    ``M(S)`` (:mod:`delta_core.objectives.coupling`) plus a weak per-vertex tie ``T∪ − M(S)``
-   that fixes the translation edge vectors leave free; the offsets are kept a body by a
-   bi-Laplacian smoothness term (uniform "umbrella" Laplacian) and a weak size prior, β by
-   its unit-normal prior. As in the paper the problem is solved alternately: correspondences,
-   then (T∪, O) — for fixed correspondences a sparse linear least-squares problem of 2V
-   unknowns per coordinate (2 × 13,380), far too large for the dense Levenberg–Marquardt of
-   :mod:`delta_core.solvers`, so it is solved by a sparse LU factorisation (SciPy) — then
-   (β, β_head) with :func:`delta_core.solvers.least_squares`.
+   that fixes the translation edge vectors leave free; the offsets' change from the starting
+   ones (stage 2's personalised shape, which P∪ refines) is kept smooth by a bi-Laplacian term
+   (uniform "umbrella" Laplacian) and small by a weak size prior, β by its unit-normal prior.
+   (With these priors on the offsets themselves, stage 3 smoothed away stage 2's shape where
+   P∪ is thin: on rotate-f102 2.46 mm against 2.36 mm.) As in the paper the problem is solved
+   alternately: correspondences, then (T∪, O) — for fixed correspondences a sparse linear
+   least-squares problem of 2V unknowns per coordinate (2 × 13,380), far too large for the
+   dense Levenberg–Marquardt of :mod:`delta_core.solvers`, so it is solved by a sparse LU
+   factorisation (SciPy) — then (β, β_head) with :func:`delta_core.solvers.least_squares`.
 3. **D** from P∪ against the refined body (:mod:`delta_core.stages.displacement`).
 """
 
@@ -59,8 +61,8 @@ class Stage3Settings:
     data_m: float = 0.002          # E_S residual scale, for one point per vertex on average
     coupling_m: float = 0.001      # E_cpl edge-vector residual scale
     anchor_m: float = 0.01         # per-vertex T∪ − M(S) residual scale
-    smooth_m: float = 0.0005       # Laplacian of the offsets
-    offset_m: float = 0.05         # size of the offsets
+    smooth_m: float = 0.0005       # Laplacian of the offsets' change
+    offset_m: float = 0.05         # size of the offsets' change
     shape_weight: float = 1.0      # β, β_head prior (unit normal)
     displacement_size: int = 512   # D is size × size texels
     displacement_max_m: float = 0.01  # P∪ points farther from the body do not enter D
@@ -172,6 +174,7 @@ def refine_shape(body: BodyModel, beta: np.ndarray, beta_head: np.ndarray,
     body32 = body.with_dtype(jnp.float32)
     base = np.asarray(rest_vertices(body32, params["beta"], params["beta_head"]), np.float64)
     o = np.zeros((n_v, 3)) if offsets is None else np.asarray(offsets, np.float64)
+    o_start = o.copy()
     t = base + o
     rounds = []
     for _ in range(s.rounds):
@@ -185,7 +188,8 @@ def refine_shape(body: BodyModel, beta: np.ndarray, beta_head: np.ndarray,
                                               faces[tri].reshape(-1))), shape=(len(sample), n_v))
         data = b.T @ sp.diags(a) @ b
         system = sp.bmat([[data + tie, -tie], [-tie, tie + reg]], format="csc")
-        rhs = np.concatenate([b.T @ (a[:, None] * sample) + tie @ base, -(tie @ base)])
+        rhs = np.concatenate([b.T @ (a[:, None] * sample) + tie @ base,
+                              -(tie @ base) + reg @ o_start])
         x = splu(system).solve(rhs)
         t, o = x[:n_v], x[n_v:]
         params = _solve_shape(params, (body32, jnp.asarray(t, jnp.float32),

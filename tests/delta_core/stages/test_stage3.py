@@ -39,6 +39,27 @@ def test_alignments_that_match_nothing_are_a_clear_error(female_model):
 
 
 @pytest.mark.slow
+def test_a_cloud_on_the_starting_surface_keeps_its_personal_detail(female_model):
+    from delta_core.model import vertex_normals
+    from delta_core.stages.stage3 import refine_shape
+
+    fine = female_model.fine
+    rng = np.random.default_rng(4)
+    beta = rng.normal(0, 0.5, 20).astype(np.float32)
+    head = np.zeros(20, np.float32)
+    base = np.asarray(rest_vertices(fine, jnp.asarray(beta), jnp.asarray(head)))
+    normals = np.asarray(vertex_normals(jnp.asarray(base), fine.faces))
+    # stage 2's detail: ±3 mm ripples along the normals, a few centimetres across
+    start = (0.003 * np.sin(40 * base[:, 1]) * np.cos(30 * base[:, 0]))[:, None] * normals
+    surface = trimesh.Trimesh(base + start, np.asarray(fine.faces), process=False)
+    cloud = np.asarray(trimesh.sample.sample_surface(surface, 200_000, seed=1)[0])
+    got = refine_shape(fine, beta, head, start.astype(np.float32), cloud)
+    change = np.linalg.norm(got.offsets - start, axis=1)
+    assert np.sqrt(np.mean(change**2)) < 0.3e-3, np.sqrt(np.mean(change**2))
+    np.testing.assert_allclose(got.beta, beta, atol=0.05)
+
+
+@pytest.mark.slow
 def test_stage3_refines_the_shape_and_the_avatar_gets_a_normal_map(female_model,
                                                                   static_recording, tmp_path):
     work = tmp_path / "work"
