@@ -107,22 +107,24 @@ def _matrix_free_lm(fun: Callable[[jax.Array, Any], jax.Array], x0: jax.Array, a
         r, vjp = jax.vjp(residuals, x)
         return vjp(r)[0]
 
-    def jtj_diagonal(x, lin, lin_t):
-        """diag(JᵀJ) at x: the caller's, else Hutchinson's E[z ⊙ JᵀJz] from 4 ±1 probes."""
-        if diagonal is not None:
-            return diagonal(x, args)
-        z = jax.random.rademacher(jax.random.PRNGKey(0), (4, x.size), x.dtype)
-        return jnp.abs(jnp.mean(jax.vmap(lambda v: v * lin_t(lin(v))[0])(z), 0))
-
     def linearised(x):
         r, lin = jax.linearize(residuals, x)
         return r, lin, jax.linear_transpose(lin, x)
+
+    def jtj_diagonal(x, linear=None):
+        """diag(JᵀJ) at x: the caller's, else Hutchinson's E[z ⊙ JᵀJz] from 4 ±1 probes
+        (on ``linear``, the step's (lin, lin_t), when given)."""
+        if diagonal is not None:
+            return diagonal(x, args)
+        lin, lin_t = linear if linear is not None else linearised(x)[1:]
+        z = jax.random.rademacher(jax.random.PRNGKey(0), (4, x.size), x.dtype)
+        return jnp.abs(jnp.mean(jax.vmap(lambda v: v * lin_t(lin(v))[0])(z), 0))
 
     def step(state):
         x, f, lam, nu, it, _, delta0 = state
         r, lin, lin_t = linearised(x)
         g = lin_t(r)[0]
-        pre = 1.0 / (jtj_diagonal(x, lin, lin_t) + lam)
+        pre = 1.0 / (jtj_diagonal(x, (lin, lin_t)) + lam)
         delta, _ = jax.scipy.sparse.linalg.cg(
             lambda v: lin_t(lin(v))[0] + lam * v, -g, x0=delta0, tol=s.cg_tol,
             maxiter=s.cg_iterations, M=lambda v: pre * v)
@@ -142,7 +144,7 @@ def _matrix_free_lm(fun: Callable[[jax.Array, Any], jax.Array], x0: jax.Array, a
         return (state[4] < s.max_iter) & (state[5] > s.tol)
 
     dtype = x0.dtype
-    lam0 = s.damping * jnp.max(jtj_diagonal(x0, *linearised(x0)[1:]))
+    lam0 = s.damping * jnp.max(jtj_diagonal(x0))
     state = (x0, cost_of(residuals(x0)), lam0.astype(dtype), jnp.asarray(2.0, dtype),
              jnp.asarray(0), jnp.asarray(jnp.inf, dtype), jnp.zeros_like(x0))
     x, f, _, _, it, _, _ = jax.lax.while_loop(running, step, state)

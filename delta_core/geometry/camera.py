@@ -7,7 +7,7 @@ frame is the world frame; ``StereoRig`` maps it into the colour camera.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -33,6 +33,12 @@ class Intrinsics:
     def distorted(self) -> bool:
         """Whether any distortion coefficient is non-zero."""
         return any((self.k1, self.k2, self.p1, self.p2, self.k3))
+
+    def downsampled(self, factor: int) -> Intrinsics:
+        """The same camera for its image averaged over ``factor``² pixel blocks (pixel
+        centres kept; distortion acts on normalised coordinates and is unchanged)."""
+        return replace(self, fx=self.fx / factor, fy=self.fy / factor,
+                       cx=(self.cx + 0.5) / factor - 0.5, cy=(self.cy + 0.5) / factor - 0.5)
 
 
 @dataclass(frozen=True)

@@ -47,11 +47,6 @@ class Camera:
     cx: jax.Array
     cy: jax.Array
 
-    def scaled(self, factor: float) -> Camera:
-        """The same camera for an image downsampled by ``factor`` (pixel centres kept)."""
-        return Camera(self.fx / factor, self.fy / factor, (self.cx + 0.5) / factor - 0.5,
-                      (self.cy + 0.5) / factor - 0.5)
-
 
 def rasterise(vertices: np.ndarray, faces: np.ndarray, camera: Camera, height: int,
               width: int) -> PixelRaster:

@@ -256,8 +256,8 @@ def photometric_frames(vertices_colour: Sequence[np.ndarray], faces: np.ndarray,
     ``images`` and ``background`` (Hc,Wc,3) uint8 sRGB. ``window`` (height, width, pixels)
     fixes the crop and raster sizes (so repeated solves reuse one compiled program); the one
     used is returned, rounded up from the data when not given."""
-    c = rig.color
-    cam = Camera(*(jnp.float32(x) for x in (c.fx, c.fy, c.cx, c.cy))).scaled(scale)
+    c = rig.color.downsampled(scale)
+    cam = Camera(*(jnp.float32(x) for x in (c.fx, c.fy, c.cx, c.cy)))
     bg = downsample(from_srgb8(background), scale).astype(np.float32)
     h, w = bg.shape[:2]
     rasters = [rasterise(v, faces, cam, h, w) for v in vertices_colour]
@@ -416,10 +416,7 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
             atlases[size] = uv_atlas(np.asarray(model.uvs), np.asarray(model.uv_faces), size)
         intr, images = colour_intr, [f.color for f in frames]
         if image_scale:
-            intr = replace(colour_intr, fx=colour_intr.fx / image_scale,
-                           fy=colour_intr.fy / image_scale,
-                           cx=(colour_intr.cx + 0.5) / image_scale - 0.5,
-                           cy=(colour_intr.cy + 0.5) / image_scale - 0.5)
+            intr = colour_intr.downsampled(image_scale)
             images = [to_srgb8(downsample(from_srgb8(im), image_scale)) for im in images]
         return blend_texture(atlases[size], faces,
                              ((to_colour(v, rig), im, _depth_check(f, rig))
@@ -441,8 +438,7 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
     step = 0
     for rnd in range(s.rounds):
         scale = _image_scale(s, rnd)
-        # the texture at about the image's sampling (a texel ~1 mm, a full pixel ~2 mm)
-        tex_lin = _eu_texture(texture, scale, s.texture.size)
+        tex_lin = _eu_texture(texture.srgb, scale, s.texture.size)
         shared = SharedData(jnp.asarray(rig.rotation, jnp.float32),
                             jnp.asarray(rig.translation_m, jnp.float32), tex_lin)
         t0 = time.perf_counter()
@@ -540,7 +536,7 @@ def photometric_error(vertices: Sequence[np.ndarray], faces: np.ndarray,
     the colour frames, at 1/``scale`` resolution."""
     from delta_core.objectives.photometric import render
 
-    tex = jnp.asarray(downsample(from_srgb8(texture_srgb), max(2 * scale, 1)), jnp.float32)
+    tex = _eu_texture(texture_srgb, scale, texture_srgb.shape[0])
     errors = []
     cams = [to_colour(v, rig) for v in vertices]
     for v, f in zip(cams, photometric_frames(cams, faces, images, background, rig, scale)[0],
@@ -553,11 +549,12 @@ def photometric_error(vertices: Sequence[np.ndarray], faces: np.ndarray,
     return float(np.mean(errors))
 
 
-def _eu_texture(texture: TextureMap, image_scale: int, full_size: int) -> jax.Array:
-    """``texture`` in linear light at about E_U's image sampling at 1/``image_scale`` (a texel
-    of the ``full_size`` map ~1 mm, a full-resolution pixel ~2 mm)."""
-    factor = texture.srgb.shape[0] * max(2 * image_scale, 1) // full_size
-    return jnp.asarray(downsample(from_srgb8(texture.srgb), max(factor, 1)), jnp.float32)
+def _eu_texture(srgb: np.ndarray, image_scale: int, full_size: int) -> jax.Array:
+    """A texture ``srgb (S,S,3)`` uint8 in linear light at about E_U's image sampling at
+    1/``image_scale`` (a texel of the ``full_size`` map ~1 mm, a full-resolution pixel
+    ~2 mm)."""
+    factor = srgb.shape[0] * max(2 * image_scale, 1) // full_size
+    return jnp.asarray(downsample(from_srgb8(srgb), max(factor, 1)), jnp.float32)
 
 
 def _image_scale(s: Stage2Settings, rnd: int) -> int:
