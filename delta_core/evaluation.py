@@ -2,8 +2,11 @@
 
 Registration error: for every ground-truth scan vertex, the distance to the closest point on
 the avatar's surface, after the avatar's pose and a rigid transform (no scale) are adjusted to
-minimise it. The pose adjustment is kept plausible: hands, fingers and toes fixed, every other
-joint within ``max_joint_deg`` of the avatar's A-pose (a smooth bound), and a rotation prior.
+minimise it. The pose adjustment starts from the scan's own pose where the ground truth gives
+the scan's skeleton (each limb bone of the avatar turned onto the scan's bone: a scan's
+"A-pose" need not bend its elbows like the model's rest pose) and is kept plausible from
+there: hands, fingers and toes fixed, every other joint within ``max_joint_deg`` of the start
+(a smooth bound), and a rotation prior.
 Also the reverse (avatar-to-scan) distance, their symmetric mean and the standing-height
 difference. Tracking error: per-joint distances between estimated and true joints per frame.
 Frames: the scan and the avatar in the model's y-up frame (metres); joints in the depth
@@ -20,19 +23,24 @@ import numpy as np
 import open3d as o3d
 
 from delta_core.export.displaced import displaced_surface
-from delta_core.model import DeltaModel, pose_vertices, rest_vertices
+from delta_core.model import DeltaModel, pose_vertices, rest_joints, rest_vertices
 from delta_core.objectives.robust import geman_mcclure_residual
 from delta_core.objectives.surface import posed_samples, skinned_surface, surface_samples
 from delta_core.solvers import LeastSquaresSettings, least_squares
 from delta_core.stages.correspondence import match
 
+#: Limb bones (joint, its child joint) the starting pose turns onto the scan's skeleton.
+LIMB_BONES = (("LeftArm", "LeftForeArm"), ("LeftForeArm", "LeftHand"),
+              ("RightArm", "RightForeArm"), ("RightForeArm", "RightHand"),
+              ("LeftUpLeg", "LeftLeg"), ("LeftLeg", "LeftFoot"),
+              ("RightUpLeg", "RightLeg"), ("RightLeg", "RightFoot"))
 FIXED_JOINTS = ("LeftHand", "RightHand", "LThumb", "LeftFingerBase", "LeftHandFinger1",
                 "RThumb", "RightFingerBase", "RightHandFinger1", "LeftToeBase", "RightToeBase")
 
 
 @dataclass(frozen=True)
 class RegistrationSettings:
-    max_joint_deg: float = 25.0   # bound on every adjusted joint's rotation from the A-pose
+    max_joint_deg: float = 25.0   # bound on every adjusted joint's rotation from the start
     prior_weight: float = 1.0     # rotation prior, per radian, relative to data per 1000 points
     n_points: int = 4000          # scan vertices used while fitting (all are measured)
     rounds: int = 5
@@ -44,7 +52,8 @@ class RegistrationSettings:
 @dataclass(frozen=True)
 class Registration:
     """Distances (mm) scan→avatar and avatar→scan after the adjustment; the adjusted avatar
-    vertices (V,3); per-scan-vertex errors (S,) in metres; max joint change (deg)."""
+    vertices (V,3); per-scan-vertex errors (S,) in metres; the largest joint rotation (deg) of
+    the adjustment from its starting pose."""
 
     scan_to_avatar_mm: dict[str, float]
     avatar_to_scan_mm: dict[str, float]
@@ -53,6 +62,42 @@ class Registration:
     max_joint_change_deg: float
     vertices: np.ndarray
     scan_errors_m: np.ndarray
+
+
+def scan_skeleton(frames_doc: dict) -> dict[str, np.ndarray] | None:
+    """The scan's rest joints (name -> (3,), scan coordinates, metres) from a ground-truth
+    ``frames.json`` that has per-bone ``skin_matrices`` (bind pose -> camera, 3x4): each joint
+    is the head of its bone, so ``x_bind = R⁻¹ (x_camera - t)`` in any frame. None without."""
+    frame = frames_doc["frames"][0] if frames_doc.get("frames") else {}
+    if "skin_matrices" not in frame:
+        return None
+    m = np.asarray(frame["skin_matrices"], np.float64)
+    x = np.asarray(frame["joints_m"], np.float64)
+    return {name: np.linalg.solve(m[j, :, :3], x[j] - m[j, :, 3])
+            for j, name in enumerate(frames_doc["joints"])}
+
+
+def skeleton_pose(names: tuple[str, ...], parents: tuple[int, ...], rest_joints: np.ndarray,
+                  target: dict[str, np.ndarray], bones=LIMB_BONES) -> np.ndarray:
+    """Local axis-angles (J,3) that turn each of ``bones`` of a skeleton with ``rest_joints
+    (J,3)`` onto the same bone's direction in ``target`` by the smallest rotation, down the
+    kinematic chain (``parents[j] < j``); every other joint stays at rest."""
+    from scipy.spatial.transform import Rotation
+
+    child = {a: b for a, b in bones if a in target and b in target}
+    theta = np.zeros((len(names), 3))
+    world = np.repeat(np.eye(3)[None], len(names), axis=0)
+    for j, name in enumerate(names):
+        up = world[parents[j]] if parents[j] >= 0 else np.eye(3)
+        if name in child:
+            c = names.index(child[name])
+            a = rest_joints[c] - rest_joints[j]
+            b = up.T @ (target[child[name]] - target[name])
+            axis = np.cross(a, b)
+            angle = np.arctan2(np.linalg.norm(axis), a @ b)
+            theta[j] = axis / max(np.linalg.norm(axis), 1e-12) * angle
+        world[j] = up @ Rotation.from_rotvec(theta[j]).as_matrix()
+    return theta
 
 
 def _summary(d: np.ndarray) -> dict[str, float]:
@@ -81,9 +126,11 @@ def bounded_rotations(phi: jax.Array, max_angle: float) -> jax.Array:
 def register(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray | None,
              scan_vertices: np.ndarray, scan_faces: np.ndarray,
              settings: RegistrationSettings = RegistrationSettings(),
-             seed: int = 0, offsets: np.ndarray | None = None) -> Registration:
+             seed: int = 0, offsets: np.ndarray | None = None,
+             scan_joints: dict[str, np.ndarray] | None = None) -> Registration:
     """Adjust the avatar (A-pose, y-up; shape β, β_head and the personalised ``offsets
-    (V,3)`` when given) to the scan and measure the registration error."""
+    (V,3)`` when given) to the scan and measure the registration error. ``scan_joints`` (see
+    :func:`scan_skeleton`), when given, set the starting pose of the limbs."""
     body = model.fine
     names = model.joint_names
     adjust = np.array([j for j, n in enumerate(names) if n not in settings.fixed_joints and j],
@@ -100,21 +147,30 @@ def register(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray | None,
     data_scale = np.sqrt(1000.0 / settings.n_points) / 0.01
     prior_scale = np.sqrt(settings.prior_weight)
 
+    rest = rest_vertices(body, beta_j, head_j if kh else None,
+                         None if offsets is None else jnp.asarray(offsets, jnp.float32))
+    start = np.zeros((n_j, 3), np.float32)
+    if scan_joints is not None:
+        start = skeleton_pose(names, body.parents, np.asarray(rest_joints(body, rest)),
+                              scan_joints).astype(np.float32)
+    start_j = jnp.asarray(start)
+
+    def change_of(p: dict) -> jax.Array:
+        return bounded_rotations(p["phi"], max_angle)
+
     def theta_of(p: dict) -> jax.Array:
-        theta = jnp.zeros((n_j, 3), jnp.float32).at[0].set(p["root"])
-        return theta.at[adjust].set(bounded_rotations(p["phi"], max_angle))
+        theta = start_j.at[0].set(p["root"])
+        return theta.at[adjust].add(change_of(p))
 
     def residuals(p: dict, d: tuple) -> jax.Array:
         smp, nrm, tgt, w = d
         pts, _ = posed_samples(surf, smp, beta_j, head_j, theta_of(p), p["trans"], eye)
         r = jnp.sum(nrm * (tgt - pts), axis=-1)
         data = geman_mcclure_residual(r, settings.sigma_m) * w * data_scale
-        return jnp.concatenate([data, theta_of(p)[adjust].reshape(-1) * prior_scale])
+        return jnp.concatenate([data, change_of(p).reshape(-1) * prior_scale])
 
     solve = jax.jit(lambda p, d: least_squares(
         residuals, p, d, settings=LeastSquaresSettings(max_iter=settings.lm_iterations)).params)
-    rest = rest_vertices(body, beta_j, head_j if kh else None,
-                         None if offsets is None else jnp.asarray(offsets, jnp.float32))
 
     @jax.jit
     def posed(p: dict) -> jax.Array:
@@ -137,7 +193,7 @@ def register(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray | None,
     rev = _distances(verts, scan_vertices, scan_faces)
     rest_np = np.asarray(rest)
     height = (np.ptp(rest_np[:, 1]) - np.ptp(scan_vertices[:, 1])) * 1000.0
-    change = np.degrees(np.linalg.norm(np.asarray(theta_of(params))[adjust], axis=1).max())
+    change = np.degrees(np.linalg.norm(np.asarray(change_of(params)), axis=1).max())
     fwd_s, rev_s = _summary(fwd), _summary(rev)
     return Registration(fwd_s, rev_s, 0.5 * (fwd_s["mean"] + rev_s["mean"]), float(height),
                         float(change), verts, fwd)

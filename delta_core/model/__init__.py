@@ -14,13 +14,18 @@ from delta_core.model.body import (
     with_sparse_weights,
 )
 from delta_core.model.priors import (
+    FROZEN_JOINTS,
+    UNSHAPED_JOINTS,
     joint_limit_residuals,
     pose_prior_residuals,
     shape_prior_residuals,
+    shaped_share,
 )
 from delta_core.model.rotation import axis_angle_to_matrix
 
 __all__ = [
+    "FROZEN_JOINTS",
+    "UNSHAPED_JOINTS",
     "BodyModel",
     "DeltaModel",
     "PosePrior",
@@ -34,6 +39,7 @@ __all__ = [
     "rest_joints",
     "rest_vertices",
     "shape_prior_residuals",
+    "shaped_share",
     "vertex_normals",
     "with_sparse_weights",
 ]

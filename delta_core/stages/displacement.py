@@ -126,13 +126,15 @@ def garrote(values: np.ndarray, errors: np.ndarray, n: int) -> np.ndarray:
 
 def displacement_map(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray,
                      uvs: np.ndarray, uv_faces: np.ndarray, atlas: UvAtlas, *,
-                     max_distance: float = 0.01, min_points: float = 16.0, pad: int = 2
-                     ) -> tuple[np.ndarray, dict[str, float]]:
+                     max_distance: float = 0.01, min_points: float = 16.0, pad: int = 2,
+                     share: np.ndarray | None = None) -> tuple[np.ndarray, dict[str, float]]:
     """D (H, W) float32 metres of ``points (N, 3)`` (P∪) over the mesh ``vertices (V, 3)``,
     ``faces (F, 3)`` with the layout ``uvs (Vt, 2)``, ``uv_faces (F, 3)`` rasterised as
     ``atlas`` (:func:`delta_core.geometry.uv_atlas.uv_atlas`; see the module docstring), and
     its statistics (points used, share of the chart texels with a point, points per such
-    texel, the offsets' spread, the share of texels kept at one texel's scale)."""
+    texel, the offsets' spread, the share of texels kept at one texel's scale). ``share (V,)``
+    in [0, 1], when given, scales D by its value interpolated at each texel (none where the
+    shape is not personalised: :func:`~delta_core.model.shaped_share`)."""
     h = w = atlas.size
     tri, bary, offset, dist = normal_offsets(points, vertices, faces)
     near = dist < max_distance
@@ -143,8 +145,11 @@ def displacement_map(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray
     inside = atlas.covered
     mean, n_eff, spread, scale = pooled_offsets(texel, offset[near], inside,
                                                 min_points=min_points)
-    d = pad_charts(np.where(inside, garrote(mean, spread / np.sqrt(np.maximum(n_eff, 1e-12)),
-                                            int(inside.sum())), np.nan), inside, pad)
+    kept = garrote(mean, spread / np.sqrt(np.maximum(n_eff, 1e-12)), int(inside.sum()))
+    if share is not None:
+        corner = np.asarray(share, np.float64)[np.asarray(faces)[np.maximum(atlas.face, 0)]]
+        kept = kept * np.einsum("hwk,hwk->hw", corner, atlas.bary)
+    d = pad_charts(np.where(inside, kept, np.nan), inside, pad)
     counts = np.bincount(texel[inside.ravel()[texel]], minlength=h * w)
     hit = counts > 0
     stats = {"points": int(len(points)), "points_used": int(near.sum()),

@@ -38,6 +38,7 @@ from scipy.spatial.transform import Rotation
 from delta_core.errors import FitError
 from delta_core.geometry.cloud import FrameCloud
 from delta_core.model import (
+    FROZEN_JOINTS,
     BodyModel,
     DeltaModel,
     joint_limit_residuals,
@@ -68,11 +69,6 @@ from delta_core.stages.correspondence import (
 )
 
 Progress = Callable[[float, str], None]
-
-#: Joints kept at their rest rotation in stage 1 (hands, fingers and toes: too few points).
-FROZEN_JOINTS = ("LThumb", "LeftFingerBase", "LeftHandFinger1", "RThumb", "RightFingerBase",
-                 "RightHandFinger1", "LeftToeBase", "RightToeBase", "LeftHand", "RightHand")
-
 
 @dataclass(frozen=True)
 class Level:

@@ -39,11 +39,14 @@ from delta_core.geometry.cloud import FrameCloud
 from delta_core.geometry.color import from_srgb8, to_srgb8
 from delta_core.geometry.uv_atlas import uv_atlas
 from delta_core.model import (
+    FROZEN_JOINTS,
+    UNSHAPED_JOINTS,
     DeltaModel,
     joint_limit_residuals,
     pose_prior_residuals,
     pose_vertices,
     rest_vertices,
+    shaped_share,
 )
 from delta_core.objectives.coupling import coupling_residuals, mesh_edges
 from delta_core.objectives.photometric import (
@@ -99,7 +102,8 @@ class Stage2Settings:
     shape_smoothness: float = 1.0   # λ_sh relative to one seen vertex in one frame
     shape_hidden_weight: float = 0.02   # weight of a vertex no depth pixel saw, per frame
     shape_cg_iterations: int = 300
-    frozen_joints: tuple[str, ...] = ()
+    frozen_joints: tuple[str, ...] = FROZEN_JOINTS  # kept at stage 1's rotation
+    unshaped_joints: tuple[str, ...] = UNSHAPED_JOINTS  # their vertices get no offsets
     texture: TextureSettings = field(default_factory=TextureSettings)
     seed: int = 0
 
@@ -341,36 +345,42 @@ def make_pose_solver(model: DeltaModel, free: np.ndarray, s: Stage2Settings):
 
 def solve_offsets(model: DeltaModel, beta: jax.Array, beta_head: jax.Array, theta: jax.Array,
                   trans: jax.Array, targets: jax.Array, confidence: jax.Array,
-                  edges: jax.Array, smoothness: float, iterations: int) -> jax.Array:
-    """Offsets O (V,3) minimising ``Σ_t Σ_v c_v^t |M(S(β) + O, θ^t)_v − T_v^t|²
-    + smoothness · Σ_(i,j)∈edges |O_i − O_j|² + 1e-6 |O|²``.
+                  edges: jax.Array, smoothness: float, iterations: int,
+                  share: jax.Array) -> jax.Array:
+    """Offsets O = share ⊙ X (V,3) minimising ``Σ_t Σ_v share_v c_v^t |M(S(β) + O, θ^t)_v −
+    T_v^t|² + smoothness · Σ_(i,j)∈edges |O_i − O_j|² + 1e-6 |X|²``: ``share (V,)`` in [0, 1]
+    (:func:`~delta_core.model.shaped_share`) confines them and weighs the evidence, so where
+    the pose is not fitted the alignments neither shape the body nor move it.
 
     For fixed poses the posed model is affine in O (the joints follow O through the
     regressor), so this is a linear least-squares problem: conjugate gradients on its normal
     equations with Jacobian products of the posing, Jacobi-preconditioned. theta (T,J,3),
     trans (T,3) camera frame, targets (T,V,3) the alignments, confidence (T,V), edges (E,2).
     """
+    m = share[:, None]
+
     def posed(o):
         return posed_model(model, beta, beta_head, o, theta, trans)
 
     zero = jnp.zeros_like(model.fine.template)
     base, linear = jax.linearize(posed, zero)
     linear_t = jax.linear_transpose(linear, zero)
-    c = confidence[..., None]
+    c = (confidence * share)[..., None]
     i, j = edges[:, 0], edges[:, 1]
     n = zero.shape[0]
     degree = jnp.zeros(n).at[i].add(1.0).at[j].add(1.0)
 
-    def matvec(o):
+    def matvec(x):
+        o = m * x
         diff = o[i] - o[j]
         lap = jnp.zeros_like(o).at[i].add(diff).at[j].add(-diff)
-        return linear_t(c * linear(o))[0] + smoothness * lap + 1e-6 * o
+        return m * (linear_t(c * linear(o))[0] + smoothness * lap) + 1e-6 * x
 
-    rhs = linear_t(c * (targets - base))[0]
-    pre = 1.0 / (confidence.sum(0) + smoothness * degree + 1e-6)
-    o, _ = jax.scipy.sparse.linalg.cg(matvec, rhs, maxiter=iterations,
+    rhs = m * linear_t(c * (targets - base))[0]
+    pre = 1.0 / (share**2 * (share * confidence.sum(0) + smoothness * degree) + 1e-6)
+    x, _ = jax.scipy.sparse.linalg.cg(matvec, rhs, maxiter=iterations,
                                       M=lambda x: pre[:, None] * x)
-    return o
+    return m * x
 
 
 # --- the stage ----------------------------------------------------------------------------------
@@ -621,7 +631,8 @@ def _refit_shape(model, beta_j, head_j, theta, trans, alignments, seen_vertices,
     conf = np.where(seen_vertices, 1.0, s.shape_hidden_weight).astype(np.float32)
     o = solve_offsets(model, beta_j, head_j, jnp.asarray(theta), jnp.asarray(trans),
                       jnp.asarray(alignments), jnp.asarray(conf), jnp.asarray(edges),
-                      s.shape_smoothness * len(alignments), s.shape_cg_iterations)
+                      s.shape_smoothness * len(alignments), s.shape_cg_iterations,
+                      shaped_share(model, s.unshaped_joints))
     return np.asarray(o, np.float32)
 
 

@@ -38,7 +38,7 @@ from scipy.spatial import cKDTree
 from delta_core.errors import FitError
 from delta_core.geometry.cloud import FrameCloud
 from delta_core.geometry.uv_atlas import uv_atlas
-from delta_core.model import BodyModel, DeltaModel, rest_vertices
+from delta_core.model import BodyModel, DeltaModel, rest_vertices, shaped_share
 from delta_core.objectives.coupling import coupling_residuals, mesh_edges
 from delta_core.solvers import LeastSquaresSettings, least_squares
 from delta_core.stages.correspondence import PinholeGrid, match
@@ -152,10 +152,13 @@ def _solve_shape(params: dict, args: tuple) -> dict:
 
 def refine_shape(body: BodyModel, beta: np.ndarray, beta_head: np.ndarray,
                  offsets: np.ndarray | None, fused: np.ndarray,
-                 settings: Stage3Settings = Stage3Settings()) -> RefinedShape:
+                 settings: Stage3Settings = Stage3Settings(),
+                 share: np.ndarray | None = None) -> RefinedShape:
     """Minimise objective (10) (see the module docstring) from the shape ``beta (K,)``,
     ``beta_head (Kh,)``, ``offsets (V, 3)`` or None, on P∪ ``fused (N, 3)`` (model frame,
-    rest pose, metres) with ``body`` the fine model."""
+    rest pose, metres) with ``body`` the fine model. ``share (V,)`` in [0, 1] scales each
+    vertex's size prior (:func:`~delta_core.model.shaped_share`: offsets keep their start
+    where it is 0)."""
     s = settings
     faces = np.asarray(body.faces).astype(np.int64)
     n_v = body.template.shape[0]
@@ -167,7 +170,8 @@ def refine_shape(body: BodyModel, beta: np.ndarray, beta_head: np.ndarray,
     lap = uniform_laplacian(faces, n_v)
     eye = sp.identity(n_v, format="csr")
     tie = (inc.T @ inc) / s.coupling_m**2 + eye / s.anchor_m**2       # G: E_cpl + tie
-    reg = (lap.T @ lap) / s.smooth_m**2 + eye / s.offset_m**2         # R: offsets' priors
+    size = np.ones(n_v) if share is None else np.maximum(np.asarray(share, np.float64), 1e-3)
+    reg = (lap.T @ lap) / s.smooth_m**2 + sp.diags(1.0 / (s.offset_m * size)**2)  # R: priors
     params = {"beta": jnp.asarray(beta, jnp.float32), "beta_head": jnp.asarray(beta_head,
                                                                               jnp.float32)}
     scales = jnp.asarray([s.coupling_m, s.anchor_m, np.sqrt(s.shape_weight)], jnp.float32)
@@ -229,7 +233,8 @@ def run_stage3(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray,
                        f"of their frame's alignment (at least {MIN_FUSED_POINTS} needed): the "
                        "stage-2 alignments do not match the recording")
     started = time.perf_counter()
-    shape = refine_shape(model.fine, beta, beta_head, offsets, fused, settings)
+    share = np.asarray(shaped_share(model))
+    shape = refine_shape(model.fine, beta, beta_head, offsets, fused, settings, share)
     refine_s = time.perf_counter() - started
     body = model.fine
     rest = np.asarray(rest_vertices(body, jnp.asarray(shape.beta), jnp.asarray(shape.beta_head),
@@ -239,7 +244,8 @@ def run_stage3(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray,
     disp, disp_stats = displacement_map(fused.astype(np.float64), rest, np.asarray(body.faces),
                                         uvs, uv_faces, atlas,
                                         max_distance=settings.displacement_max_m,
-                                        min_points=settings.displacement_min_points)
+                                        min_points=settings.displacement_min_points,
+                                        share=share)
     stats = {"fused_points": int(len(fused)),
              "sample_points": int(min(settings.sample_size, len(fused))),
              "rounds": list(shape.rounds), "displacement": disp_stats,

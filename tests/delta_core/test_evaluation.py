@@ -2,14 +2,18 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
+from scipy.spatial.transform import Rotation
 
 from delta_core.evaluation import (
     bounded_rotations,
     displaced_registration,
     heat_map_image,
     register,
+    scan_skeleton,
+    skeleton_pose,
     tracking_error,
 )
+from delta_core.model import pose_vertices, rest_joints, rest_vertices
 
 
 @pytest.mark.unit
@@ -48,12 +52,65 @@ def test_heat_map_shows_front_and_back_surfaces():
 
 
 
+def _bent_elbows(model, degrees: float):
+    """The male model with both forearms bent forward by ``degrees``: vertices, joints."""
+    theta = np.zeros((len(model.joint_names), 3), np.float32)
+    for side, sign in (("Left", 1.0), ("Right", -1.0)):
+        theta[model.joint_names.index(f"{side}ForeArm")] = [0.0, sign * np.radians(degrees), 0.0]
+    rest = rest_vertices(model.fine, jnp.zeros(20))
+    verts, joints = pose_vertices(model.fine, rest, jnp.asarray(theta), jnp.zeros(3))
+    return np.asarray(verts), np.asarray(joints), np.asarray(rest)
+
+
+@pytest.mark.unit
+def test_skeleton_pose_turns_limb_bones_onto_the_target_skeleton(male_model):
+    names, parents = male_model.joint_names, male_model.fine.parents
+    _, joints, rest = _bent_elbows(male_model, 40.0)
+    rest_j = np.asarray(rest_joints(male_model.fine, jnp.asarray(rest)))
+    target = dict(zip(names, joints, strict=True))
+    theta = skeleton_pose(names, parents, rest_j, target)
+    _, posed = pose_vertices(male_model.fine, jnp.asarray(rest), jnp.asarray(theta, jnp.float32),
+                             jnp.zeros(3))
+    posed = np.asarray(posed)
+    for a, b in (("LeftForeArm", "LeftHand"), ("RightForeArm", "RightHand"),
+                 ("LeftArm", "LeftForeArm")):
+        i, j = names.index(a), names.index(b)
+        u, v = posed[j] - posed[i], joints[j] - joints[i]
+        angle = np.degrees(np.arccos(np.clip(u @ v / np.linalg.norm(u) / np.linalg.norm(v), -1, 1)))
+        assert angle < 0.5, (a, angle)
+    assert np.allclose(theta[names.index("Spine")], 0.0)   # not a limb bone: left at rest
+
+
+@pytest.mark.unit
+def test_scan_skeleton_inverts_the_skin_matrices():
+    rng = np.random.default_rng(0)
+    bind = rng.normal(size=(3, 3))
+    mats = []
+    for _ in range(3):
+        r = Rotation.from_rotvec(rng.normal(size=3)).as_matrix()
+        mats.append(np.concatenate([r, rng.normal(size=(3, 1))], axis=1))
+    camera = [m[:, :3] @ x + m[:, 3] for m, x in zip(mats, bind, strict=True)]
+    doc = {"joints": ["a", "b", "c"], "frames": [{"joints_m": np.asarray(camera).tolist(),
+                                                  "skin_matrices": np.asarray(mats).tolist()}]}
+    skel = scan_skeleton(doc)
+    np.testing.assert_allclose([skel[n] for n in "abc"], bind, atol=1e-9)
+    assert scan_skeleton({"joints": ["a"], "frames": [{"joints_m": [[0, 0, 0]]}]}) is None
+
+
+@pytest.mark.slow
+def test_registration_reaches_a_scan_pose_beyond_its_bound_from_the_scan_skeleton(male_model):
+    scan, joints, _ = _bent_elbows(male_model, 40.0)   # beyond the 25° bound from the A-pose
+    faces = np.asarray(male_model.fine.faces)
+    beta = np.zeros(20, np.float32)
+    blind = register(male_model, beta, None, scan, faces)
+    seeing = register(male_model, beta, None, scan, faces,
+                      scan_joints=dict(zip(male_model.joint_names, joints, strict=True)))
+    assert blind.scan_to_avatar_mm["mean"] > 1.0 and blind.max_joint_change_deg > 24.0
+    assert seeing.scan_to_avatar_mm["mean"] < 0.3   # (the forearms' twist is left to the fit)
+
+
 @pytest.mark.slow
 def test_registration_undoes_rigid_motion_and_a_small_pose_change(male_model):
-    from scipy.spatial.transform import Rotation
-
-    from delta_core.model import pose_vertices, rest_vertices
-
     body = male_model.fine
     beta = np.zeros(20, np.float32)
     beta[:3] = [1.0, -0.5, 0.3]

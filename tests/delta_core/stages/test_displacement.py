@@ -41,6 +41,13 @@ def test_median_along_the_normal_recovers_a_known_bump():
     assert abs(d[np.unravel_index(np.argmax(truth), truth.shape)] - 0.004) < 0.0004
     assert stats["measured_share"] == 1.0 and stats["points_used"] < 0.96 * len(points)
 
+    # scaled by the shaped share: none where it is 0 (the plane's right half), as is where 1
+    share = (vertices[:, 0] < 0.5 - 1e-9).astype(float)
+    confined, _ = displacement_map(points, vertices, faces, uvs, faces, atlas, share=share)
+    assert np.abs(d[:, u[0] > 0.5]).max() > 1e-3 and np.abs(confined[:, u[0] > 0.5]).max() == 0
+    left = u[0] < 0.45
+    np.testing.assert_allclose(confined[:, left], d[:, left], atol=1e-7)
+
 
 def test_noise_alone_gives_no_displacement_and_sparse_data_pools_wider():
     # a flat surface seen through 2 mm noise, ~2 points per texel: nothing to find

@@ -9,8 +9,9 @@ import pytest
 
 from delta_core.errors import FitError
 from delta_core.geometry.cloud import FrameCloud
+from delta_core.model import FROZEN_JOINTS
 from delta_core.stages.correspondence import Correspondences, PinholeGrid
-from delta_core.stages.stage1 import FROZEN_JOINTS, Stage1Settings, _failed, run_stage1
+from delta_core.stages.stage1 import Stage1Settings, _failed, run_stage1
 
 GRID = PinholeGrid.from_intrinsics(365.5, 365.5, 255.5, 211.5, 512, 424)
 

@@ -9,6 +9,7 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
+from delta_core.model import shaped_share
 from delta_core.stages.correspondence import PinholeGrid
 from delta_core.stages.stage2 import Stage2Settings, posed_model, solve_offsets
 from delta_core.stages.texture_map import TextureSettings
@@ -34,14 +35,26 @@ def test_offsets_are_recovered_from_alignments_in_known_poses(female_model):
     aligned = posed_model(female_model, beta, head, truth, theta, trans)
     edges = jnp.asarray(mesh_edges(np.asarray(body.faces)))
     conf = jnp.ones(aligned.shape[:2])
+    everywhere = jnp.ones(rest.shape[0])
     got = np.asarray(solve_offsets(female_model, beta, head, theta, trans, aligned, conf, edges,
-                                   1e-3, 300))
+                                   1e-3, 300, everywhere))
     assert np.linalg.norm(got - truth, axis=1).mean() < 1e-4
     # smoothing pulls an unseen vertex towards its neighbours' offsets
-    conf = conf.at[:, 100].set(0.0)
-    got = np.asarray(solve_offsets(female_model, beta, head, theta, trans, aligned, conf, edges,
-                                   1e-2, 300))
+    unseen = conf.at[:, 100].set(0.0)
+    got = np.asarray(solve_offsets(female_model, beta, head, theta, trans, aligned, unseen,
+                                   edges, 1e-2, 300, everywhere))
     assert np.linalg.norm(got[100] - truth[100]) < 1e-3
+    # confined by the shaped share: none on the hands and fingers, whatever the
+    # alignments say there; offsets the share allows are recovered
+    share = np.asarray(shaped_share(female_model))
+    allowed = truth * share[:, None]
+    aligned = posed_model(female_model, beta, head, allowed, theta, trans)
+    aligned = aligned.at[:, share == 0].add(0.01)
+    got = np.asarray(solve_offsets(female_model, beta, head, theta, trans, aligned, conf, edges,
+                                   1e-3, 300, jnp.asarray(share)))
+    assert np.abs(got[share == 0]).max() == 0.0 and (share == 0).sum() > 500
+    body = share == 1
+    assert np.linalg.norm(got[body] - allowed[body], axis=1).mean() < 2e-4
 
 
 @pytest.mark.unit

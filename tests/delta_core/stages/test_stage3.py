@@ -58,6 +58,20 @@ def test_a_cloud_on_the_starting_surface_keeps_its_personal_detail(female_model)
     assert np.sqrt(np.mean(change**2)) < 0.3e-3, np.sqrt(np.mean(change**2))
     np.testing.assert_allclose(got.beta, beta, atol=0.05)
 
+    # a cloud 3 mm outside it: the body follows, the hands (no fitted pose) keep
+    # their starting offsets
+    from delta_core.model import shaped_share
+
+    share = np.asarray(shaped_share(female_model))
+    normals_c = np.asarray(vertex_normals(jnp.asarray(base + start), fine.faces))
+    thicker = trimesh.Trimesh(base + start + 0.003 * normals_c, np.asarray(fine.faces),
+                              process=False)
+    cloud = np.asarray(trimesh.sample.sample_surface(thicker, 200_000, seed=2)[0])
+    got = refine_shape(fine, beta, head, start.astype(np.float32), cloud, share=share)
+    moved = np.linalg.norm(got.offsets - start, axis=1)
+    assert np.abs(moved[share == 0]).max() < 1e-5
+    assert np.median(moved[share == 1]) > 1.5e-3
+
 
 @pytest.mark.slow
 def test_stage3_refines_the_shape_and_the_avatar_gets_a_normal_map(female_model,
