@@ -145,3 +145,15 @@ def test_registration_undoes_rigid_motion_and_a_small_pose_change(male_model):
     assert with_d["scan_to_avatar_mm"]["mean"] < 0.5 * plain.scan_to_avatar_mm["mean"]
     assert with_d["avatar_to_scan_mm"]["mean"] < 0.5 * with_d[
         "undisplaced_avatar_to_scan_mm"]["mean"]
+
+
+@pytest.mark.unit
+@pytest.mark.parametrize("name", ["static8-m101", "rotate-f102", "dance-m103"])
+def test_the_fixtures_scan_skeleton_is_the_same_from_every_frame(shared_fixtures, name):
+    import json
+
+    doc = json.loads((shared_fixtures / name / "ground_truth" / "frames.json").read_text())
+    first = scan_skeleton(doc)
+    last = scan_skeleton({**doc, "frames": doc["frames"][-1:]})
+    assert set(first) == set(doc["joints"])
+    np.testing.assert_allclose([first[n] for n in first], [last[n] for n in first], atol=1e-4)
