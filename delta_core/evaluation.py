@@ -21,6 +21,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 import open3d as o3d
+from scipy.spatial.transform import Rotation
 
 from delta_core.export.displaced import displaced_surface
 from delta_core.model import DeltaModel, pose_vertices, rest_joints, rest_vertices
@@ -82,8 +83,6 @@ def skeleton_pose(names: tuple[str, ...], parents: tuple[int, ...], rest_joints:
     """Local axis-angles (J,3) that turn each of ``bones`` of a skeleton with ``rest_joints
     (J,3)`` onto the same bone's direction in ``target`` by the smallest rotation, down the
     kinematic chain (``parents[j] < j``); every other joint stays at rest."""
-    from scipy.spatial.transform import Rotation
-
     child = {a: b for a, b in bones if a in target and b in target}
     theta = np.zeros((len(names), 3))
     world = np.repeat(np.eye(3)[None], len(names), axis=0)

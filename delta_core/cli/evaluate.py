@@ -43,16 +43,15 @@ def _run(args: argparse.Namespace) -> int:
         scan = trimesh.load(gt / "scan.ply", process=False)
         frames_doc = json.loads((gt / "frames.json").read_text()) \
             if (gt / "frames.json").is_file() else None
+    skeleton = scan_skeleton(frames_doc) if frames_doc else None
     reg = register(model, avatar.beta, avatar.beta_head, np.asarray(scan.vertices),
-                   np.asarray(scan.faces), offsets=avatar.offsets,
-                   scan_joints=scan_skeleton(frames_doc) if frames_doc else None)
+                   np.asarray(scan.faces), offsets=avatar.offsets, scan_joints=skeleton)
     report = {"registration": {"scan_to_avatar_mm": reg.scan_to_avatar_mm,
                                "avatar_to_scan_mm": reg.avatar_to_scan_mm,
                                "symmetric_mean_mm": reg.symmetric_mean_mm,
                                "height_difference_mm": reg.height_difference_mm,
                                "max_joint_change_deg": reg.max_joint_change_deg,
-                               "started_from_scan_skeleton": frames_doc is not None
-                               and scan_skeleton(frames_doc) is not None}}
+                               "started_from_scan_skeleton": skeleton is not None}}
     if avatar.displacement is not None:
         report["registration_with_displacement"] = displaced_registration(
             model, reg, avatar.displacement, np.asarray(scan.vertices), np.asarray(scan.faces))

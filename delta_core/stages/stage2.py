@@ -12,11 +12,12 @@ From stage 1's shape and poses, at resolution 1 only, alternate for ``rounds`` r
    frames are independent problems, solved together under ``vmap`` by matrix-free
    Levenberg–Marquardt.
 2. **Poses** θ^t: the posed model refitted to its alignment (visible vertices) with the pose
-   prior and joint limits.
+   prior and joint limits; hands, fingers and toes keep stage 1's rotation.
 3. **Shape** S = S(β) + O: a free per-vertex offset field O (V,3), solved by linear least
    squares from all alignments "unposed" through the skinning of their frames (seen vertices
-   weigh more) with a smoothness term over mesh edges (E_sh; the paper penalises differences of
-   adjacent triangles' deformation gradients, here the membrane energy of O over edges).
+   weigh more; none on the hands, whose pose is not fitted) with a smoothness term over mesh
+   edges (E_sh; the paper penalises differences of adjacent triangles' deformation
+   gradients, here the membrane energy of O over edges).
 4. **Texture** U: blended from all frames on the alignments (:mod:`texture_map`).
 
 Camera frame as in stage 1 (depth camera, x right, y down, z forward, metres): posed model

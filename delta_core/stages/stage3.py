@@ -13,14 +13,16 @@ the displacement map.
    ``M(S)`` (:mod:`delta_core.objectives.coupling`) plus a weak per-vertex tie ``T∪ − M(S)``
    that fixes the translation edge vectors leave free; the offsets' change from the starting
    ones (stage 2's personalised shape, which P∪ refines) is kept smooth by a bi-Laplacian term
-   (uniform "umbrella" Laplacian) and small by a weak size prior, β by its unit-normal prior.
+   (uniform "umbrella" Laplacian) and small by a weak size prior (its scale times the vertex's
+   shaped share: the hands keep stage 2's), β by its unit-normal prior.
    (With these priors on the offsets themselves, stage 3 smoothed away stage 2's shape where
    P∪ is thin: on rotate-f102 2.46 mm against 2.36 mm.) As in the paper the problem is solved
    alternately: correspondences, then (T∪, O) — for fixed correspondences a sparse linear
    least-squares problem of 2V unknowns per coordinate (2 × 13,380), far too large for the
    dense Levenberg–Marquardt of :mod:`delta_core.solvers`, so it is solved by a sparse LU
    factorisation (SciPy) — then (β, β_head) with :func:`delta_core.solvers.least_squares`.
-3. **D** from P∪ against the refined body (:mod:`delta_core.stages.displacement`).
+3. **D** from P∪ against the refined body (:mod:`delta_core.stages.displacement`), scaled by
+   the shaped share (none on the hands).
 """
 
 from __future__ import annotations
