@@ -41,7 +41,6 @@ from delta_core.geometry.color import from_srgb8, to_srgb8
 from delta_core.geometry.uv_atlas import uv_atlas
 from delta_core.model import (
     FROZEN_JOINTS,
-    UNSHAPED_JOINTS,
     DeltaModel,
     joint_limit_residuals,
     pose_prior_residuals,
@@ -104,7 +103,6 @@ class Stage2Settings:
     shape_hidden_weight: float = 0.02   # weight of a vertex no depth pixel saw, per frame
     shape_cg_iterations: int = 300
     frozen_joints: tuple[str, ...] = FROZEN_JOINTS  # kept at stage 1's rotation
-    unshaped_joints: tuple[str, ...] = UNSHAPED_JOINTS  # their vertices get no offsets
     texture: TextureSettings = field(default_factory=TextureSettings)
     seed: int = 0
 
@@ -633,7 +631,7 @@ def _refit_shape(model, beta_j, head_j, theta, trans, alignments, seen_vertices,
     o = solve_offsets(model, beta_j, head_j, jnp.asarray(theta), jnp.asarray(trans),
                       jnp.asarray(alignments), jnp.asarray(conf), jnp.asarray(edges),
                       s.shape_smoothness * len(alignments), s.shape_cg_iterations,
-                      shaped_share(model, s.unshaped_joints))
+                      shaped_share(model))  # the hands: as stage 3 confines them
     return np.asarray(o, np.float32)
 
 
