@@ -3,12 +3,15 @@
 Registration error: for every ground-truth scan vertex, the distance to the closest point on
 the avatar's surface, after the avatar's pose and a rigid transform (no scale) are adjusted to
 minimise it. The pose adjustment starts from the scan's own pose where the ground truth gives
-the scan's skeleton (each limb bone of the avatar turned onto the scan's bone: a scan's
-"A-pose" need not bend its elbows like the model's rest pose) and is kept plausible from
-there: hands, fingers and toes fixed, every other joint within ``max_joint_deg`` of the start
-(a smooth bound), and a rotation prior.
+the scan's skeleton (each bone of the avatar's trunk and limbs turned onto the scan's bone:
+a scan's "A-pose" need not bend its elbows or pitch its head like the model's rest pose) and
+is kept plausible from there: hands, fingers and toes fixed, every other joint within
+``max_joint_deg`` of the start (a smooth bound), and a rotation prior.
 Also the reverse (avatar-to-scan) distance, their symmetric mean and the standing-height
-difference. Tracking error: per-joint distances between estimated and true joints per frame.
+difference, in the same posture: the avatar in the scan's skeleton pose (not fitted to the
+surface) where the skeleton is known, else its rest pose (a head pitched 5° further back
+alone raises the crown by ~5 mm). Tracking error: per-joint distances between estimated and
+true joints per frame.
 Frames: the scan and the avatar in the model's y-up frame (metres); joints in the depth
 camera's frame.
 """
@@ -30,11 +33,15 @@ from delta_core.objectives.surface import posed_samples, skinned_surface, surfac
 from delta_core.solvers import LeastSquaresSettings, least_squares
 from delta_core.stages.correspondence import match
 
-#: Limb bones (joint, its child joint) the starting pose turns onto the scan's skeleton.
-LIMB_BONES = (("LeftArm", "LeftForeArm"), ("LeftForeArm", "LeftHand"),
-              ("RightArm", "RightForeArm"), ("RightForeArm", "RightHand"),
-              ("LeftUpLeg", "LeftLeg"), ("LeftLeg", "LeftFoot"),
-              ("RightUpLeg", "RightLeg"), ("RightLeg", "RightFoot"))
+#: Bones (joint, its child joint) the starting pose turns onto the scan's skeleton: the trunk
+#: from the pelvis to the head, the hips, the limbs.
+SKELETON_BONES = (("Hips", "LowerBack"), ("LowerBack", "Spine"), ("Spine", "Spine1"),
+                  ("Spine1", "Neck"), ("Neck", "Neck1"), ("Neck1", "Head"),
+                  ("LHipJoint", "LeftUpLeg"), ("RHipJoint", "RightUpLeg"),
+                  ("LeftArm", "LeftForeArm"), ("LeftForeArm", "LeftHand"),
+                  ("RightArm", "RightForeArm"), ("RightForeArm", "RightHand"),
+                  ("LeftUpLeg", "LeftLeg"), ("LeftLeg", "LeftFoot"),
+                  ("RightUpLeg", "RightLeg"), ("RightLeg", "RightFoot"))
 FIXED_JOINTS = ("LeftHand", "RightHand", "LThumb", "LeftFingerBase", "LeftHandFinger1",
                 "RThumb", "RightFingerBase", "RightHandFinger1", "LeftToeBase", "RightToeBase")
 
@@ -52,14 +59,16 @@ class RegistrationSettings:
 
 @dataclass(frozen=True)
 class Registration:
-    """Distances (mm) scan→avatar and avatar→scan after the adjustment; the adjusted avatar
-    vertices (V,3); per-scan-vertex errors (S,) in metres; the largest joint rotation (deg) of
-    the adjustment from its starting pose."""
+    """Distances (mm) scan→avatar and avatar→scan after the adjustment; standing height
+    minus the scan's (mm) in the starting posture and in the rest pose; the largest joint
+    rotation (deg) of the adjustment from its starting pose; the adjusted avatar vertices
+    (V,3); per-scan-vertex errors (S,) in metres."""
 
     scan_to_avatar_mm: dict[str, float]
     avatar_to_scan_mm: dict[str, float]
     symmetric_mean_mm: float
     height_difference_mm: float
+    rest_height_difference_mm: float
     max_joint_change_deg: float
     vertices: np.ndarray
     scan_errors_m: np.ndarray
@@ -79,7 +88,7 @@ def scan_skeleton(frames_doc: dict) -> dict[str, np.ndarray] | None:
 
 
 def skeleton_pose(names: tuple[str, ...], parents: tuple[int, ...], rest_joints: np.ndarray,
-                  target: dict[str, np.ndarray], bones=LIMB_BONES) -> np.ndarray:
+                  target: dict[str, np.ndarray], bones=SKELETON_BONES) -> np.ndarray:
     """Local axis-angles (J,3) that turn each of ``bones`` of a skeleton with ``rest_joints
     (J,3)`` onto the same bone's direction in ``target`` by the smallest rotation, down the
     kinematic chain (``parents[j] < j``); every other joint stays at rest."""
@@ -129,7 +138,8 @@ def register(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray | None,
              scan_joints: dict[str, np.ndarray] | None = None) -> Registration:
     """Adjust the avatar (A-pose, y-up; shape β, β_head and the personalised ``offsets
     (V,3)`` when given) to the scan and measure the registration error. ``scan_joints`` (see
-    :func:`scan_skeleton`), when given, set the starting pose of the limbs."""
+    :func:`scan_skeleton`), when given, set the starting pose of the trunk and limbs and the
+    posture the height is compared in."""
     body = model.fine
     names = model.joint_names
     adjust = np.array([j for j, n in enumerate(names) if n not in settings.fixed_joints and j],
@@ -179,7 +189,7 @@ def register(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray | None,
     pick = rng.choice(len(scan_vertices), min(settings.n_points, len(scan_vertices)),
                       replace=False)
     targets = scan_vertices[pick].astype(np.float32)
-    params = {"root": jnp.zeros(3), "trans": jnp.zeros(3),
+    params = {"root": start_j[0], "trans": jnp.zeros(3),
               "phi": jnp.zeros((len(adjust), 3))}
     for _ in range(settings.rounds):
         verts = np.asarray(posed(params))
@@ -190,12 +200,15 @@ def register(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray | None,
     verts = np.asarray(posed(params))
     fwd = _distances(scan_vertices, verts, faces)
     rev = _distances(verts, scan_vertices, scan_faces)
-    rest_np = np.asarray(rest)
-    height = (np.ptp(rest_np[:, 1]) - np.ptp(scan_vertices[:, 1])) * 1000.0
+    scan_height = np.ptp(scan_vertices[:, 1])
+    rest_height = np.ptp(np.asarray(rest)[:, 1]) - scan_height
+    in_posture = np.asarray(pose_vertices(body, rest, start_j, jnp.zeros(3))[0])
+    height = np.ptp(in_posture[:, 1]) - scan_height
     change = np.degrees(np.linalg.norm(np.asarray(change_of(params)), axis=1).max())
     fwd_s, rev_s = _summary(fwd), _summary(rev)
-    return Registration(fwd_s, rev_s, 0.5 * (fwd_s["mean"] + rev_s["mean"]), float(height),
-                        float(change), verts, fwd)
+    return Registration(fwd_s, rev_s, 0.5 * (fwd_s["mean"] + rev_s["mean"]),
+                        float(height * 1000.0), float(rest_height * 1000.0), float(change),
+                        verts, fwd)
 
 
 def displaced_registration(model: DeltaModel, registration: Registration,

@@ -50,6 +50,8 @@ def _run(args: argparse.Namespace) -> int:
                                "avatar_to_scan_mm": reg.avatar_to_scan_mm,
                                "symmetric_mean_mm": reg.symmetric_mean_mm,
                                "height_difference_mm": reg.height_difference_mm,
+                               "rest_pose_height_difference_mm":
+                                   reg.rest_height_difference_mm,
                                "max_joint_change_deg": reg.max_joint_change_deg,
                                "started_from_scan_skeleton": skeleton is not None}}
     if avatar.displacement is not None:
@@ -73,7 +75,8 @@ def _run(args: argparse.Namespace) -> int:
           f"{r['scan_to_avatar_mm']['median']:.2f}, p95 {r['scan_to_avatar_mm']['p95']:.2f}")
     print(f"avatar→scan mean {r['avatar_to_scan_mm']['mean']:.2f} mm; symmetric "
           f"{r['symmetric_mean_mm']:.2f} mm; height difference "
-          f"{r['height_difference_mm']:+.1f} mm; max joint change "
+          f"{r['height_difference_mm']:+.1f} mm (rest pose "
+          f"{r['rest_pose_height_difference_mm']:+.1f}); max joint change "
           f"{r['max_joint_change_deg']:.1f}°")
     if "registration_with_displacement" in report:
         d = report["registration_with_displacement"]

@@ -63,7 +63,7 @@ def _bent_elbows(model, degrees: float):
 
 
 @pytest.mark.unit
-def test_skeleton_pose_turns_limb_bones_onto_the_target_skeleton(male_model):
+def test_skeleton_pose_turns_bones_onto_the_target_skeleton(male_model):
     names, parents = male_model.joint_names, male_model.fine.parents
     _, joints, rest = _bent_elbows(male_model, 40.0)
     rest_j = np.asarray(rest_joints(male_model.fine, jnp.asarray(rest)))
@@ -78,7 +78,30 @@ def test_skeleton_pose_turns_limb_bones_onto_the_target_skeleton(male_model):
         u, v = posed[j] - posed[i], joints[j] - joints[i]
         angle = np.degrees(np.arccos(np.clip(u @ v / np.linalg.norm(u) / np.linalg.norm(v), -1, 1)))
         assert angle < 0.5, (a, angle)
-    assert np.allclose(theta[names.index("Spine")], 0.0)   # not a limb bone: left at rest
+    assert np.allclose(theta[names.index("Spine")], 0.0, atol=1e-6)  # straight: left at rest
+    assert np.allclose(theta[names.index("LeftHand")], 0.0)   # not turned: no child bone
+
+
+@pytest.mark.slow
+def test_height_is_compared_in_the_scans_posture(male_model):
+    """A scan of the avatar's own shape with its spine bent and head bowed is as tall as the
+    avatar in that posture, though shorter than its rest pose."""
+    names = male_model.joint_names
+    theta = np.zeros((len(names), 3), np.float32)
+    for joint, deg in (("Spine1", 12.0), ("Neck1", 10.0)):
+        theta[names.index(joint)] = [np.radians(deg), 0.0, 0.0]
+    rest = rest_vertices(male_model.fine, jnp.zeros(20))
+    scan, joints = pose_vertices(male_model.fine, rest, jnp.asarray(theta), jnp.zeros(3))
+    scan = np.asarray(scan)
+    rest_np = np.asarray(rest)
+    assert np.ptp(rest_np[:, 1]) - np.ptp(scan[:, 1]) > 0.01    # the posture costs > 1 cm
+    reg = register(male_model, np.zeros(20, np.float32), None, scan,
+                   np.asarray(male_model.fine.faces),
+                   scan_joints=dict(zip(names, np.asarray(joints), strict=True)))
+    assert abs(reg.height_difference_mm) < 0.5
+    assert reg.rest_height_difference_mm == pytest.approx(
+        (np.ptp(rest_np[:, 1]) - np.ptp(scan[:, 1])) * 1000, abs=1e-3)
+    assert reg.scan_to_avatar_mm["mean"] < 0.3
 
 
 @pytest.mark.unit
