@@ -11,13 +11,16 @@ From stage 1's shape and poses, at resolution 1 only, alternate for ``rounds`` r
    image space, one scale per round) + a weak pull of each vertex towards the model. The
    frames are independent problems, solved together under ``vmap`` by matrix-free
    Levenberg–Marquardt.
-2. **Poses** θ^t: the posed model refitted to its alignment (visible vertices) with the pose
-   prior and joint limits; hands, fingers and toes keep stage 1's rotation.
+2. **Poses** θ^t: the posed model refitted to its alignment (visible vertices; the hidden ones,
+   which follow the model, weakly) with the pose prior and joint limits; hands, fingers and
+   toes keep stage 1's rotation.
 3. **Shape** S = S(β) + O: a free per-vertex offset field O (V,3), solved by linear least
    squares from all alignments "unposed" through the skinning of their frames (seen vertices
    weigh more; none on the hands, whose pose is not fitted) with a smoothness term over mesh
    edges (E_sh; the paper penalises differences of adjacent triangles' deformation
    gradients, here the membrane energy of O over edges).
+   Then the head's rotation alone is refitted to the head's depth points on the personalised
+   head (:mod:`head_pose`; the paper refines the head pose for the face).
 4. **Texture** U: blended from all frames on the alignments (:mod:`texture_map`).
 
 Camera frame as in stage 1 (depth camera, x right, y down, z forward, metres): posed model
@@ -67,6 +70,7 @@ from delta_core.objectives.surface import (
 )
 from delta_core.solvers import LeastSquaresSettings, least_squares
 from delta_core.stages.correspondence import PinholeGrid, match, pad, visible_faces
+from delta_core.stages.head_pose import HeadPoseSettings, make_head_solver, refine_head_poses
 from delta_core.stages.texture_map import DepthCheck, TextureMap, TextureSettings, blend_texture
 
 Progress = Callable[[float, str], None]
@@ -95,7 +99,12 @@ class Stage2Settings:
     photometric_weight: float = 1.0     # λ_U per 10,000 compared pixels
     max_match_m: float = 0.1
     pose_noise_m: float = 0.005    # pose refit: vertex residuals divided by this
-    pose_points: int = 3000        # vertices used in the pose refit
+    pose_points: int = 3000        # seen vertices used in the pose refit
+    #: unseen vertices in the pose refit, held at their alignment (which follows the model
+    #: there) with this weight relative to a seen one: a limb the camera does not see stays
+    #: where the last pose put it instead of drifting with the prior
+    pose_hidden_points: int = 1000
+    pose_hidden_weight: float = 0.3
     pose_weight: float = 1.0
     limit_weight: float = 1000.0
     pose_iterations: int = 8
@@ -103,6 +112,9 @@ class Stage2Settings:
     shape_hidden_weight: float = 0.02   # weight of a vertex no depth pixel saw, per frame
     shape_cg_iterations: int = 300
     frozen_joints: tuple[str, ...] = FROZEN_JOINTS  # kept at stage 1's rotation
+    #: the head's rotation refitted to the head's depth points after each shape refit, so
+    #: the next alignments (and the texture) see the face where it is; None: not refined
+    head_pose: HeadPoseSettings | None = field(default_factory=HeadPoseSettings)
     texture: TextureSettings = field(default_factory=TextureSettings)
     seed: int = 0
 
@@ -299,9 +311,10 @@ def photometric_frames(vertices_colour: Sequence[np.ndarray], faces: np.ndarray,
     return frames, window
 
 
-def _depth_check(frame: Stage2Frame, rig: StereoRig) -> DepthCheck:
+def depth_check(depth_m: np.ndarray, rig: StereoRig) -> DepthCheck:
+    """The texture blend's check of a colour view against the frame's ``depth_m (H,W)``."""
     rot = np.asarray(rig.rotation, np.float64)
-    return DepthCheck(frame.depth_m, rig.depth, rot.T, -rot.T @ np.asarray(rig.translation_m))
+    return DepthCheck(depth_m, rig.depth, rot.T, -rot.T @ np.asarray(rig.translation_m))
 
 
 def to_colour(vertices: np.ndarray, rig: StereoRig) -> np.ndarray:
@@ -428,7 +441,7 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
             intr = colour_intr.downsampled(image_scale)
             images = [to_srgb8(downsample(from_srgb8(im), image_scale)) for im in images]
         return blend_texture(atlases[size], faces,
-                             ((to_colour(v, rig), im, _depth_check(f, rig))
+                             ((to_colour(v, rig), im, depth_check(f.depth_m, rig))
                               for v, im, f in zip(surfaces, images, frames, strict=True)),
                              intr, replace(s.texture, size=size))
 
@@ -441,6 +454,7 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
     align_solve = make_alignment_solver(faces, edges, uv_corners, s)
     align_solve_photometric = make_alignment_solver(faces, edges, uv_corners, s, True)
     pose_solve = make_pose_solver(model, free, s)
+    head_solve = make_head_solver(model, s.head_pose) if s.head_pose else None
     rounds_stats = []
     solve_times: list[float] = []  # each batched alignment solve (the first compiles)
     steps = s.rounds * (s.correspondence_rounds + 2)
@@ -478,7 +492,7 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
         # poses
         t0 = time.perf_counter()
         seen = np.stack([_seen_vertices(a, faces, grid) for a in alignments])  # (T,V)
-        theta, trans = _refit_poses(model, pose_solve, free, beta_j, head_j, offsets, theta,
+        theta, trans = refit_poses(model, pose_solve, free, beta_j, head_j, offsets, theta,
                                     trans, alignments, seen, s, rng)
         step += 1
         say(step / steps, f"round {rnd + 1}: poses")
@@ -486,8 +500,15 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
         # shape
         t0 = time.perf_counter()
         offsets = _refit_shape(model, beta_j, head_j, theta, trans, alignments, seen, edges, s)
-        model_verts = np.asarray(posed_model(model, beta, beta_head, offsets, theta, trans))
         timings[f"shape_round{rnd + 1}_s"] = time.perf_counter() - t0
+        head_stats = {}
+        if s.head_pose:
+            t0 = time.perf_counter()
+            theta, head_stats = refine_head_poses(
+                model, beta, beta_head, offsets, theta, trans, [f.cloud for f in frames],
+                grid, s.head_pose, s.seed + rnd, head_solve)
+            timings[f"head_round{rnd + 1}_s"] = time.perf_counter() - t0
+        model_verts = np.asarray(posed_model(model, beta, beta_head, offsets, theta, trans))
         # texture
         t0 = time.perf_counter()
         # a texture only E_U reads next is blended at that round's image resolution
@@ -501,8 +522,8 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
                              "alignment_to_model_mm_mean": float(dev.mean() * 1000),
                              "alignment_to_model_mm_p95": float(np.percentile(dev, 95) * 1000),
                              "offset_mm_mean": float(np.linalg.norm(offsets, axis=1).mean()
-                                                     * 1000)})
-    joints = _camera_joints(model, beta, beta_head, offsets, theta, trans)
+                                                     * 1000), **head_stats})
+    joints = camera_joints(model, beta, beta_head, offsets, theta, trans)
     timings["fit_s"] = time.perf_counter() - t_start
     t0 = time.perf_counter()
     images = [f.color for f in frames]
@@ -596,20 +617,29 @@ def _seen_vertices(vertices: np.ndarray, faces: np.ndarray, grid: PinholeGrid) -
     return seen
 
 
-def _refit_poses(model, pose_solve, free, beta_j, head_j, offsets, theta, trans, alignments,
-                 seen_vertices, s, rng):
-    """θ^t, trans^t of the posed model fitted to the seen vertices (T,V) of each alignment."""
+def refit_poses(model, pose_solve, free, beta_j, head_j, offsets, theta, trans, alignments,
+                seen_vertices, s, rng):
+    """θ^t (T,J,3), trans^t (T,3) of the posed model fitted to each of ``alignments (T,V,3)``
+    (camera frame) from ``theta``, ``trans``: a sample of its ``seen_vertices (T,V)`` and,
+    ``pose_hidden_weight`` as strongly, of the unseen ones; ``pose_solve`` from
+    :func:`make_pose_solver` for the ``free`` joints, the shape ``beta_j``, ``head_j``,
+    ``offsets (V,3)``."""
     body = model.fine
     surf = skinned_surface(body, beta_j.shape[0], head_j.shape[0], offsets)
     weights = np.asarray(body.skin_weights)
+    n = s.pose_points + s.pose_hidden_points
     smp, tgt, w = [], [], []
     for t in range(len(alignments)):
-        seen = np.flatnonzero(seen_vertices[t])
-        ids = np.sort(rng.choice(seen, min(s.pose_points, len(seen)), replace=False))
-        ids = np.concatenate([ids, np.zeros(s.pose_points - len(ids), np.int64)])
-        ww = np.zeros(s.pose_points, np.float32)
-        ww[: min(s.pose_points, len(seen))] = 1.0
-        one_hot = np.zeros((s.pose_points, 3), np.float32)
+        ids, ww = [], []
+        for pool, count, weight in ((np.flatnonzero(seen_vertices[t]), s.pose_points, 1.0),
+                                    (np.flatnonzero(~seen_vertices[t]), s.pose_hidden_points,
+                                     s.pose_hidden_weight)):
+            k = min(count, len(pool))
+            ids.append(np.sort(rng.choice(pool, k, replace=False)))
+            ids.append(np.zeros(count - k, np.int64))
+            ww += [np.full(k, weight, np.float32), np.zeros(count - k, np.float32)]
+        ids, ww = np.concatenate(ids), np.concatenate(ww)
+        one_hot = np.zeros((n, 3), np.float32)
         one_hot[:, 0] = 1.0
         smp.append(surface_samples(surf, weights, np.repeat(ids[:, None], 3, 1), one_hot))
         tgt.append(alignments[t][ids])
@@ -635,7 +665,9 @@ def _refit_shape(model, beta_j, head_j, theta, trans, alignments, seen_vertices,
     return np.asarray(o, np.float32)
 
 
-def _camera_joints(model, beta, beta_head, offsets, theta, trans) -> np.ndarray:
+def camera_joints(model, beta, beta_head, offsets, theta, trans) -> np.ndarray:
+    """Camera-frame joints (T,J,3) of the model with shape (β, β_head, offsets (V,3)) in the
+    poses ``theta (T,J,3)``, ``trans (T,3)``."""
     body = model.fine
     rest = rest_vertices(body, jnp.asarray(beta), jnp.asarray(beta_head), jnp.asarray(offsets))
     cam = jnp.asarray(MODEL_TO_CAMERA, jnp.float32)

@@ -58,6 +58,41 @@ def test_offsets_are_recovered_from_alignments_in_known_poses(female_model):
 
 
 @pytest.mark.unit
+def test_the_pose_refit_keeps_a_hidden_limb_where_it_was(female_model):
+    """An arm the camera does not see stays in its last pose: without the unseen vertices in
+    the fit, the prior alone would move it."""
+    from dataclasses import replace
+
+    from delta_core.model import FROZEN_JOINTS
+    from delta_core.stages.stage2 import camera_joints, make_pose_solver, refit_poses
+
+    names = female_model.joint_names
+    theta = np.zeros((1, len(names), 3), np.float32)
+    theta[0, names.index("LeftArm")] = [0.0, 0.0, 0.6]
+    theta[0, names.index("LeftForeArm")] = [0.0, 1.0, 0.0]
+    trans = np.array([[0.0, 0.2, 2.2]], np.float32)
+    beta, head = jnp.zeros(20), jnp.zeros(20)
+    offsets = np.zeros((len(female_model.fine.template), 3), np.float32)
+    aligned = np.asarray(posed_model(female_model, beta, head, offsets, theta, trans))
+    arm = [names.index(n) for n in ("LeftArm", "LeftForeArm", "LeftHand", "LThumb",
+                                    "LeftFingerBase", "LeftHandFinger1")]
+    seen = (np.asarray(female_model.fine.skin_weights)[:, arm].sum(1) <= 0.1)[None]
+    free = np.array([j for j, n in enumerate(names) if n not in FROZEN_JOINTS], np.int32)
+    before = camera_joints(female_model, beta, head, offsets, theta, trans)[0]
+    moved = {}
+    for hidden_points in (0, 1000):
+        s = replace(Stage2Settings(), pose_hidden_points=hidden_points)
+        th, tr = refit_poses(female_model, make_pose_solver(female_model, free, s), free, beta,
+                             head, offsets, theta, trans, aligned, seen, s,
+                             np.random.default_rng(0))
+        after = camera_joints(female_model, beta, head, offsets, th, tr)[0]
+        moved[hidden_points] = np.linalg.norm(after - before, axis=1)
+    hand = names.index("LeftHand")
+    assert moved[0][hand] > 0.05                    # the prior takes the unseen arm away
+    assert moved[1000][hand] < 0.005 and moved[1000].max() < 0.005
+
+
+@pytest.mark.unit
 def test_the_alignment_preconditioner_is_the_diagonal_of_the_geometric_gauss_newton_matrix(x64):
     import jax
 
