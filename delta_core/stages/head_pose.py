@@ -33,6 +33,7 @@ from delta_core.objectives.surface import (
 )
 from delta_core.solvers import LeastSquaresSettings, least_squares
 from delta_core.stages.correspondence import PinholeGrid, match, pad, visible_faces
+from delta_core.stages.posed import posed_model
 
 #: Joints whose rotations the refinement changes: the head's own. (Freeing the neck too lets
 #: opposed neck and head turns shift the head sideways, which the fit then uses to absorb
@@ -103,8 +104,6 @@ def refine_head_poses(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray
     Fit it to a personalised shape: against stage 1's PCA head (static8-m101) the rotation
     absorbed the shape's mismatch and the head's error grew (2.4° → 3.9° mean); after stage
     2's shape it fell (2.5° → 1.8°)."""
-    from delta_core.stages.stage2 import posed_model
-
     s = settings
     rng = np.random.default_rng(seed)
     body = model.fine

@@ -67,6 +67,7 @@ from delta_core.stages.correspondence import (
     pad,
     visible_faces,
 )
+from delta_core.stages.posed import camera_joints
 
 Progress = Callable[[float, str], None]
 
@@ -450,19 +451,10 @@ def run_stage1(model: DeltaModel, clouds: Sequence[FrameCloud], frame_indices: S
     beta, beta_head = shape[: settings.fine.n_shape], shape[settings.fine.n_shape:]
     thetas, transes = zip(*(_average_poses(estimates[i]) for i in usable), strict=True)
     theta, trans = np.stack(thetas).astype(np.float32), np.stack(transes).astype(np.float32)
-    joints = _camera_joints(model, beta, beta_head, theta, trans)
+    joints = camera_joints(model, beta, beta_head, None, theta, trans)
     return Stage1Result(beta.astype(np.float32), beta_head.astype(np.float32), theta, trans,
                         joints, tuple(frame_indices[i] for i in usable), skipped,
                         tuple(fits[i] for i in usable), timings)
-
-
-def _camera_joints(model: DeltaModel, beta, beta_head, theta, trans) -> np.ndarray:
-    body = model.fine
-    rest = rest_vertices(body, jnp.asarray(beta), jnp.asarray(beta_head))
-    cam = jnp.asarray(MODEL_TO_CAMERA, jnp.float32)
-    joints = jax.vmap(lambda th: pose_vertices(body, rest, th, jnp.zeros(3))[1])(
-        jnp.asarray(theta))
-    return np.asarray(joints @ cam.T) + trans[:, None, :]
 
 
 def _coarse_then_fine(coarse, fine, params, cl, tr, grid, settings, rng, rounds):

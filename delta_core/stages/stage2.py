@@ -47,8 +47,6 @@ from delta_core.model import (
     DeltaModel,
     joint_limit_residuals,
     pose_prior_residuals,
-    pose_vertices,
-    rest_vertices,
     shaped_share,
 )
 from delta_core.objectives.coupling import coupling_residuals, mesh_edges
@@ -71,6 +69,7 @@ from delta_core.objectives.surface import (
 from delta_core.solvers import LeastSquaresSettings, least_squares
 from delta_core.stages.correspondence import PinholeGrid, match, pad, visible_faces
 from delta_core.stages.head_pose import HeadPoseSettings, make_head_solver, refine_head_poses
+from delta_core.stages.posed import camera_joints, posed_model
 from delta_core.stages.texture_map import DepthCheck, TextureMap, TextureSettings, blend_texture
 
 Progress = Callable[[float, str], None]
@@ -149,19 +148,6 @@ class Stage2Result:
 
 
 # --- posing -------------------------------------------------------------------------------
-
-def posed_model(model: DeltaModel, beta, beta_head, offsets, theta, trans) -> jax.Array:
-    """Camera-frame vertices (T,V,3) of the fine model with shape (β, β_head, offsets) in the
-    poses ``theta (T,J,3)``, ``trans (T,3)``."""
-    body = model.fine
-    rest = rest_vertices(body, jnp.asarray(beta), jnp.asarray(beta_head), jnp.asarray(offsets))
-    cam = jnp.asarray(MODEL_TO_CAMERA, rest.dtype)
-
-    def one(th, tr):
-        return pose_vertices(body, rest, th, jnp.zeros(3, rest.dtype))[0] @ cam.T + tr
-
-    return jax.vmap(one)(jnp.asarray(theta), jnp.asarray(trans))
-
 
 # --- alignments ---------------------------------------------------------------------------
 
@@ -663,14 +649,3 @@ def _refit_shape(model, beta_j, head_j, theta, trans, alignments, seen_vertices,
                       s.shape_smoothness * len(alignments), s.shape_cg_iterations,
                       shaped_share(model))  # the hands: as stage 3 confines them
     return np.asarray(o, np.float32)
-
-
-def camera_joints(model, beta, beta_head, offsets, theta, trans) -> np.ndarray:
-    """Camera-frame joints (T,J,3) of the model with shape (β, β_head, offsets (V,3)) in the
-    poses ``theta (T,J,3)``, ``trans (T,3)``."""
-    body = model.fine
-    rest = rest_vertices(body, jnp.asarray(beta), jnp.asarray(beta_head), jnp.asarray(offsets))
-    cam = jnp.asarray(MODEL_TO_CAMERA, jnp.float32)
-    joints = jax.vmap(lambda th: pose_vertices(body, rest, th, jnp.zeros(3))[1])(
-        jnp.asarray(theta))
-    return np.asarray(joints @ cam.T) + trans[:, None, :]

@@ -12,7 +12,7 @@ from delta_core.model.body import global_transforms
 from delta_core.model.rotation import axis_angle_to_matrix
 from delta_core.stages.correspondence import PinholeGrid
 from delta_core.stages.head_pose import head_vertices, refine_head_poses
-from delta_core.stages.stage2 import posed_model
+from delta_core.stages.posed import posed_model
 
 GRID = PinholeGrid.from_intrinsics(365.5, 365.5, 255.5, 211.5, 512, 424)
 

@@ -11,7 +11,8 @@ import pytest
 
 from delta_core.model import shaped_share
 from delta_core.stages.correspondence import PinholeGrid
-from delta_core.stages.stage2 import Stage2Settings, posed_model, solve_offsets
+from delta_core.stages.posed import posed_model
+from delta_core.stages.stage2 import Stage2Settings, solve_offsets
 from delta_core.stages.texture_map import TextureSettings
 from delta_core.synth.truth import stage_poses
 
@@ -64,7 +65,8 @@ def test_the_pose_refit_keeps_a_hidden_limb_where_it_was(female_model):
     from dataclasses import replace
 
     from delta_core.model import FROZEN_JOINTS
-    from delta_core.stages.stage2 import camera_joints, make_pose_solver, refit_poses
+    from delta_core.stages.posed import camera_joints
+    from delta_core.stages.stage2 import make_pose_solver, refit_poses
 
     names = female_model.joint_names
     theta = np.zeros((1, len(names), 3), np.float32)
