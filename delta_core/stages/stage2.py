@@ -147,8 +147,6 @@ class Stage2Result:
     timings: dict[str, float | list[float]]
 
 
-# --- posing -------------------------------------------------------------------------------
-
 # --- alignments ---------------------------------------------------------------------------
 
 @jax.tree_util.register_dataclass
@@ -479,7 +477,7 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
         t0 = time.perf_counter()
         seen = np.stack([_seen_vertices(a, faces, grid) for a in alignments])  # (T,V)
         theta, trans = refit_poses(model, pose_solve, free, beta_j, head_j, offsets, theta,
-                                    trans, alignments, seen, s, rng)
+                                   trans, alignments, seen, s, rng)
         step += 1
         say(step / steps, f"round {rnd + 1}: poses")
         timings[f"poses_round{rnd + 1}_s"] = time.perf_counter() - t0
