@@ -2,12 +2,12 @@
 
 Stage 1 fits the whole body at once; its neck and head rotations are what the body's many
 points leave over, a few degrees off per frame, which smears the face across frames in the
-texture and in stage 3's fused cloud. Here, per frame, only the rotations of the neck and head
-joints change, fitted to the depth points on the head: each point whose closest visible model
-triangle is on the head (skinning on those joints ≥ ``head_share``) is matched to that
+texture and in stage 3's fused cloud. Here, per frame, only the rotation of the head joint
+(``joints``) changes, fitted to the depth points on the head: each point whose closest visible
+model triangle is on the head (skinning on those joints ≥ ``head_share``) is matched to that
 triangle, the Geman–McClure point-to-plane distance is minimised by Levenberg–Marquardt, and
 the correspondences are recomputed ``icp_rounds`` times. A Gaussian prior of ``prior_deg``
-per axis holds each joint near its start. The head is not a sphere (nose, chin, brow, ears),
+per axis holds each round's change small. The head is not a sphere (nose, chin, brow, ears),
 so its depth surface fixes its rotation; the paper starts the face from an average face and
 uses its appearance, here the depth surface of the personalised head does the job. Camera
 frame as in stage 1 (depth camera, metres); frames are solved together under ``vmap``.
@@ -32,7 +32,7 @@ from delta_core.objectives.surface import (
     surface_samples,
 )
 from delta_core.solvers import LeastSquaresSettings, least_squares
-from delta_core.stages.correspondence import PinholeGrid, match, pad, visible_faces
+from delta_core.stages.correspondence import PinholeGrid, match, pad
 from delta_core.stages.posed import posed_model
 
 #: Joints whose rotations the refinement changes: the head's own. (Freeing the neck too lets
@@ -53,7 +53,7 @@ class HeadPoseSettings:
     sigma_m: float = 0.01        # Geman–McClure scale
     noise_m: float = 0.002       # point-to-plane residuals are divided by this
     max_match_m: float = 0.03
-    prior_deg: float = 5.0       # per joint and axis, change from the start
+    prior_deg: float = 5.0       # per joint and axis, on each round's change
 
 
 def head_vertices(model: DeltaModel, settings: HeadPoseSettings = HeadPoseSettings()
@@ -108,8 +108,6 @@ def refine_head_poses(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray
     rng = np.random.default_rng(seed)
     body = model.fine
     faces = np.asarray(body.faces)
-    offsets = np.zeros(np.asarray(body.template).shape, np.float32) if offsets is None \
-        else np.asarray(offsets, np.float32)
     on_head = head_vertices(model, s)
     surf = skinned_surface(body, len(beta), len(beta_head), offsets)
     skin = np.asarray(body.skin_weights)
@@ -124,9 +122,7 @@ def refine_head_poses(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray
         smp, nrm, tgt, w = [], [], [], []
         matched = []
         for t, cloud in enumerate(clouds):
-            seen = visible_faces(verts[t], faces, grid)
-            c = match(cloud.points, verts[t], faces, grid, face_ids=seen,
-                      max_distance=s.max_match_m)
+            c = match(cloud.points, verts[t], faces, grid, max_distance=s.max_match_m)
             keep = (c.weights > 0) & on_head[c.vertex_ids].all(1)
             c = pad(type(c)(*(getattr(c, f)[keep] for f in type(c).FIELDS)), s.n_points, rng)
             matched.append(int(keep.sum()))
