@@ -12,7 +12,8 @@ from __future__ import annotations
 import json
 import time
 from collections.abc import Callable
-from dataclasses import asdict
+from dataclasses import asdict, dataclass
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -111,45 +112,176 @@ def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
 
 def _stage2(recording_dir: Path, work_dir: Path, sex: str | None,
             progress: Progress | None) -> dict:
-    """Per-frame alignments, personalised shape and texture from stage 1's fit."""
-    from delta_core.geometry.background import background_model
-    from delta_core.geometry.cloud import frame_cloud
-    from delta_core.io.images import write_color
-    from delta_core.io.model_file import load_model
-    from delta_core.io.recording import open_recording
-    from delta_core.stages.correspondence import PinholeGrid
-    from delta_core.stages.stage2 import Stage2Frame, run_stage2
+    """Per-frame alignments, personalised shape and texture from stage 1's fit, in one
+    process (:func:`begin_stage2_steps` and the functions after it run it in parts)."""
+    from delta_core.stages.stage2 import run_stage2
 
     started = time.perf_counter()
-    stage1 = json.loads((work_dir / "stage1.json").read_text())
+    inputs = _stage2_inputs(recording_dir, work_dir, progress=progress)
+    load_s = time.perf_counter() - started
+
+    def step(f: float, msg: str) -> None:
+        if progress:
+            progress(0.05 + 0.95 * f, msg)
+
+    s1 = inputs.stage1
+    result = run_stage2(inputs.model, s1["beta"], s1["beta_head"], s1["theta"], s1["trans"],
+                        inputs.frames, inputs.background_color, inputs.rig, inputs.grid,
+                        progress=step, solvers=_stage2_solvers(inputs.stats["sex"]))
+    return _write_stage2(work_dir, inputs, result,
+                         {"load_s": load_s, **result.timings,
+                          "total_s": time.perf_counter() - started})
+
+
+# --- stage 2 in parts ---------------------------------------------------------------------
+#
+# The service spreads stage 2's per-frame steps over workers: ``begin_stage2_steps`` once,
+# then per round ``stage2_part`` for each part of the frames (any worker, any order) and
+# ``stage2_merge`` when all are done. They meet in the work folder: ``stage2/state_<r>.npz``
+# (round r's start), ``stage2/part_<r>_<k>.npz`` (part k's alignments and poses); after the
+# last round the folder holds what ``run_stage("stage2")`` writes and ``stage2/`` is removed.
+
+def stage2_split(n_frames: int, frames_per_part: int) -> list[list[int]]:
+    """The frames (0-based indices into stage 1's used frames) of each part: consecutive
+    runs of ``frames_per_part``, the last run shorter."""
+    if frames_per_part < 1:
+        raise ValueError(f"frames_per_part must be >= 1, got {frames_per_part}")
+    return [list(range(i, min(i + frames_per_part, n_frames)))
+            for i in range(0, n_frames, frames_per_part)]
+
+
+def begin_stage2_steps(recording_dir: Path, work_dir: Path) -> dict:
+    """Round 0's state (``stage2/state_0.npz``) and stage 1's texture
+    (``texture_stage1.png``); returns ``{"frames": T, "rounds": R}``."""
+    from delta_core.io.images import write_color
+    from delta_core.stages.stage2 import begin_stage2
+
+    if not (work_dir / "stage1.json").is_file():
+        raise FitError(f"stage2 needs the result of stage1 in {work_dir}")
+    inputs = _stage2_inputs(recording_dir, work_dir)
+    s1, p = inputs.stage1, inputs.problem()
+    state, initial = begin_stage2(p, s1["theta"], s1["trans"], inputs.frames)
+    write_color(work_dir / "texture_stage1.png", initial.srgb)
+    _save_state(work_dir, state, rounds=[])
+    return {"frames": len(inputs.frames), "rounds": p.settings.rounds}
+
+
+def stage2_part(recording_dir: Path, work_dir: Path, rnd: int, part: int,
+                frame_ids: list[int]) -> dict:
+    """Round ``rnd``'s alignments and poses of ``frame_ids`` into
+    ``stage2/part_<rnd>_<part>.npz``; returns its seconds."""
+    from delta_core.stages.stage2 import align_frames
+
+    inputs = _stage2_inputs(recording_dir, work_dir, frame_ids)
+    state, _ = _load_state(work_dir, rnd)
+    aligned = align_frames(inputs.problem(), _stage2_solvers(inputs.stats["sex"]), state,
+                           frame_ids, inputs.frames)
+    np.savez(work_dir / "stage2" / f"part_{rnd}_{part}.npz", frame_ids=np.asarray(frame_ids),
+             alignments=aligned.alignments, theta=aligned.theta, trans=aligned.trans,
+             seen=aligned.seen)
+    return aligned.seconds
+
+
+def stage2_merge(recording_dir: Path, work_dir: Path, rnd: int, n_parts: int) -> dict | None:
+    """Round ``rnd``'s step over all frames from its ``n_parts`` parts: the next round's state,
+    or after the last round stage 2's outputs (returns their statistics; None before)."""
+    from delta_core.io.images import read_texture
+    from delta_core.stages.stage2 import AlignedFrames, finish_stage2, merge_aligned, next_round
+    from delta_core.stages.texture_map import TextureMap
+
+    started = time.perf_counter()
+    inputs = _stage2_inputs(recording_dir, work_dir)
+    p, solvers = inputs.problem(), _stage2_solvers(inputs.stats["sex"])
+    state, rounds = _load_state(work_dir, rnd)
+    parts = []
+    for k in range(n_parts):
+        path = work_dir / "stage2" / f"part_{rnd}_{k}.npz"
+        if not path.is_file():
+            raise FitError(f"stage2 round {rnd + 1}: part {k + 1} of {n_parts} is missing")
+        with np.load(path) as z:
+            parts.append((z["frame_ids"].tolist(), AlignedFrames(
+                z["alignments"], z["theta"], z["trans"], z["seen"], {})))
+    order = [i for ids, _ in parts for i in ids]
+    if order != list(range(len(inputs.frames))):
+        raise FitError(f"stage2 round {rnd + 1}: its parts do not cover the frames in order")
+    state, stats = next_round(p, solvers, state, merge_aligned([a for _, a in parts]),
+                              inputs.frames)
+    rounds = [*rounds, stats]
+    if state.rnd < p.settings.rounds:
+        _save_state(work_dir, state, rounds)
+        return None
+    initial = read_texture(work_dir / "texture_stage1.png")  # only its colours are stored
+    s1 = inputs.stage1
+    result = finish_stage2(p, state, inputs.frames,
+                           TextureMap(initial, np.ones(initial.shape[:2], np.float32)),
+                           s1["theta"], s1["trans"], rounds)
+    stats = _write_stage2(work_dir, inputs, result,
+                          {"merge_s": time.perf_counter() - started})
+    import shutil
+
+    shutil.rmtree(work_dir / "stage2")
+    return stats
+
+
+@dataclass(frozen=True)
+class _Stage2Inputs:
+    """Stage 2's inputs read from a recording and stage 1's files."""
+
+    stats: dict
+    stage1: dict
+    model: object
+    frames: list
+    background_color: np.ndarray
+    rig: object
+    grid: object
+
+    def problem(self):
+        from delta_core.stages.stage2 import make_stage2_problem
+
+        return make_stage2_problem(self.model, self.stage1["beta"], self.stage1["beta_head"],
+                                   self.rig, self.grid, self.background_color)
+
+
+def _stage2_inputs(recording_dir: Path, work_dir: Path, frame_ids: list[int] | None = None,
+                   progress: Progress | None = None) -> _Stage2Inputs:
+    """Stage 1's files and the recording's frames ``frame_ids`` (indices into stage 1's used
+    frames; all when None)."""
+    from delta_core.geometry.background import background_model
+    from delta_core.geometry.cloud import frame_cloud
+    from delta_core.io.recording import open_recording
+    from delta_core.stages.correspondence import PinholeGrid
+    from delta_core.stages.stage2 import Stage2Frame
+
+    stats = json.loads((work_dir / "stage1.json").read_text())
     with np.load(work_dir / "stage1.npz") as z:
         s1 = {k: z[k] for k in z.files}
     used = [int(i) for i in s1["frames"]]
+    chosen = range(len(used)) if frame_ids is None else frame_ids
     with open_recording(Path(recording_dir)) as rec:
         manifest = rec.manifest
         rig = manifest.rig
         bg = background_model(rec.background_depth_m(), rig.depth)
         by_index = {f.index: k for k, f in enumerate(manifest.frames)}
         frames = []
-        for n, i in enumerate(used):
-            k = by_index[i]
+        for n, i in enumerate(chosen):
+            k = by_index[used[i]]
             depth = rec.depth_m(k)
             frames.append(Stage2Frame(frame_cloud(depth, None, bg, rig, max_points=8000, seed=k),
                                       rec.color(k), depth))
             if progress:
-                progress(0.05 * (n + 1) / len(used), f"frame {n + 1}/{len(used)} read")
+                progress(0.05 * (n + 1) / len(chosen), f"frame {n + 1}/{len(chosen)} read")
         background_color = rec.background_color()
-    load_s = time.perf_counter() - started
     d, intr = manifest.depth, rig.depth
     grid = PinholeGrid.from_intrinsics(intr.fx, intr.fy, intr.cx, intr.cy, d.width, d.height)
+    return _Stage2Inputs(stats, s1, _model(stats["sex"]), frames, background_color, rig, grid)
 
-    def step(f: float, msg: str) -> None:
-        if progress:
-            progress(0.05 + 0.95 * f, msg)
 
-    model = load_model(stage1["sex"])
-    result = run_stage2(model, s1["beta"], s1["beta_head"], s1["theta"], s1["trans"], frames,
-                        background_color, rig, grid, progress=step)
+def _write_stage2(work_dir: Path, inputs: _Stage2Inputs, result, timings: dict) -> dict:
+    """Stage 2's outputs: ``stage2.npz``, ``stage2.json``, ``texture.png``,
+    ``texture_stage1.png``; returns the statistics."""
+    from delta_core.io.images import write_color
+
+    s1, stage1 = inputs.stage1, inputs.stats
     np.savez(work_dir / "stage2.npz", beta=s1["beta"], beta_head=s1["beta_head"],
              offsets=result.offsets, theta=result.theta, trans=result.trans,
              joints=result.joints, frames=s1["frames"], t_ms=s1["t_ms"],
@@ -158,16 +290,56 @@ def _stage2(recording_dir: Path, work_dir: Path, sex: str | None,
     write_color(work_dir / "texture_stage1.png", result.initial_texture.srgb)
     stats = {
         "stage": "stage2", "sex": stage1["sex"], "fps": stage1["fps"],
-        "frames": stage1["frames"], "frames_used": len(used),
+        "frames": stage1["frames"], "frames_used": len(s1["frames"]),
         "texture_size": int(result.texture.srgb.shape[0]),
         "texture_seen_fraction": float((result.texture.weight > 0).mean()),
-        **result.stats,
-        "timings": {"load_s": load_s, **result.timings,
-                    "total_s": time.perf_counter() - started},
+        **result.stats, "timings": timings,
         "mean_residual_mm": float(np.nanmean([f["residual_mm"] for f in result.stats["fits"]])),
     }
     (work_dir / "stage2.json").write_text(json.dumps(stats, indent=1))
     return stats
+
+
+def _save_state(work_dir: Path, state, rounds: list[dict]) -> None:
+    (work_dir / "stage2").mkdir(exist_ok=True)
+    texture = {} if state.texture is None else {"texture_srgb": state.texture.srgb,
+                                                "texture_weight": state.texture.weight}
+    np.savez(work_dir / "stage2" / f"state_{state.rnd}.npz", rnd=state.rnd,
+             offsets=state.offsets, theta=state.theta, trans=state.trans,
+             alignments=state.alignments, window=np.asarray(state.window or (), np.int64),
+             rounds=json.dumps(rounds), **texture)
+
+
+def _load_state(work_dir: Path, rnd: int):
+    """Round ``rnd``'s state and the figures of the rounds before it."""
+    from delta_core.stages.stage2 import Stage2State
+    from delta_core.stages.texture_map import TextureMap
+
+    path = work_dir / "stage2" / f"state_{rnd}.npz"
+    if not path.is_file():
+        raise FitError(f"stage2 round {rnd + 1} has no starting state ({path.name})")
+    with np.load(path) as z:
+        texture = (TextureMap(z["texture_srgb"], z["texture_weight"])
+                   if "texture_srgb" in z.files else None)
+        window = tuple(int(x) for x in z["window"]) or None
+        state = Stage2State(int(z["rnd"]), z["offsets"], z["theta"], z["trans"],
+                            z["alignments"], texture, window)
+        return state, json.loads(str(z["rounds"]))
+
+
+@cache
+def _model(sex: str):
+    from delta_core.io.model_file import load_model
+
+    return load_model(sex)
+
+
+@cache
+def _stage2_solvers(sex: str):
+    """Stage 2's compiled solves for the model of ``sex`` (made once per process)."""
+    from delta_core.stages.stage2 import make_stage2_solvers
+
+    return make_stage2_solvers(_model(sex))
 
 
 def _stage3(recording_dir: Path, work_dir: Path, sex: str | None,

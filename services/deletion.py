@@ -10,11 +10,20 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from sqlalchemy import select, update
+from sqlalchemy import delete, select, update
 from sqlalchemy.orm import Session
 
 from services import audit, jobs
-from services.models import ApiKey, Avatar, Job, ScanSession, Tenant, Upload, utcnow
+from services.models import (
+    ApiKey,
+    Avatar,
+    Job,
+    ScanSession,
+    StagePart,
+    Tenant,
+    Upload,
+    utcnow,
+)
 from services.storage import LocalStore, S3Store
 from services.tenants import job_prefix, session_prefix, tenant_prefix
 
@@ -70,6 +79,7 @@ def delete_session(db: Session, store: Store, session: ScanSession, spool: Path,
     removed += delete_recording(db, store, session, key, reason)
     db.flush()
     for job in db.scalars(select(Job).where(Job.session_id == session.id)):
+        db.execute(delete(StagePart).where(StagePart.job_id == job.id))
         db.delete(job)
     audit.record(db, session.tenant_id, key, "session.delete", "session", session.id,
                  objects=removed, reason=reason)

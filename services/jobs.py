@@ -66,6 +66,24 @@ def report_progress(job: Job, stage: str, fraction: float, message: str) -> None
                heartbeat=utcnow().isoformat())
 
 
+def start_parts(job: Job, stage: str, split: list[list[int]], rounds: int) -> None:
+    """``stage`` now runs in parts: per round, one step per run of frames in ``split``, then
+    one over all frames (see ``services.worker.tasks``); ``attempt`` tells a step of this run
+    from a leftover of an earlier one."""
+    _set_stage(job, stage, split=split, rounds=rounds, attempt=job.attempts)
+
+
+def parts_of(job: Job, stage: str, attempt: int) -> dict | None:
+    """The running ``stage``'s split (``split``, ``rounds``) if it runs in parts in
+    ``attempt``; None for a job that is final, not running that stage or on another
+    attempt."""
+    record = (job.stages or {}).get(stage, {})
+    if (job.state in FINAL_JOB_STATES or record.get("state") != "running"
+            or record.get("attempt") != attempt or "split" not in record):
+        return None
+    return record
+
+
 def finish_stage(job: Job, stage: str, seconds: float, stats: dict[str, Any]) -> None:
     _set_stage(job, stage, state="done", progress=1.0, finished_at=utcnow().isoformat(),
                seconds=round(seconds, 3), stats=stats)

@@ -1,5 +1,5 @@
-"""Tables of the job database: tenants, API keys, scan sessions, uploads, jobs, avatars and the
-audit log.
+"""Tables of the job database: tenants, API keys, scan sessions, uploads, jobs and the parts
+of their stages, avatars and the audit log.
 
 Every key and every row made through it belongs to one tenant (``tenant_id``); the gateway
 filters every read by it. Ids are random hex strings (tenant ids are chosen slugs); times are
@@ -14,7 +14,17 @@ import secrets
 from datetime import UTC, datetime
 from typing import Any
 
-from sqlalchemy import JSON, BigInteger, Boolean, DateTime, ForeignKey, Integer, String, Text
+from sqlalchemy import (
+    JSON,
+    BigInteger,
+    Boolean,
+    DateTime,
+    Float,
+    ForeignKey,
+    Integer,
+    String,
+    Text,
+)
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
 from sqlalchemy.types import TypeDecorator
 
@@ -137,6 +147,26 @@ class Job(Base):
     created_at: Mapped[datetime] = mapped_column(default=utcnow, index=True)
     updated_at: Mapped[datetime] = mapped_column(default=utcnow, onupdate=utcnow)
     finished_at: Mapped[datetime | None] = mapped_column(default=None)
+
+
+class StagePart(Base):
+    """A finished step of a stage that runs in parts on several workers (stage 2: per round
+    from 0, ``part`` 0..n−1 the per-frame steps, ``MERGE_PART`` the step over all frames;
+    round −1 the preparation), and which worker ran it. One row per step: a step delivered
+    twice adds nothing."""
+
+    __tablename__ = "stage_parts"
+    job_id: Mapped[str] = mapped_column(String(16), primary_key=True)
+    stage: Mapped[str] = mapped_column(String(16), primary_key=True)
+    round: Mapped[int] = mapped_column(Integer, primary_key=True)
+    part: Mapped[int] = mapped_column(Integer, primary_key=True)
+    worker: Mapped[str] = mapped_column(String(200), default="")
+    seconds: Mapped[float] = mapped_column(Float, default=0.0)
+    finished_at: Mapped[datetime] = mapped_column(default=utcnow)
+
+
+#: ``StagePart.part`` of a round's step over all frames.
+MERGE_PART = -1
 
 
 class Avatar(Base):

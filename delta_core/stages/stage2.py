@@ -41,7 +41,7 @@ import numpy as np
 from delta_core.geometry.camera import StereoRig
 from delta_core.geometry.cloud import FrameCloud
 from delta_core.geometry.color import from_srgb8, to_srgb8
-from delta_core.geometry.uv_atlas import uv_atlas
+from delta_core.geometry.uv_atlas import UvAtlas, uv_atlas
 from delta_core.model import (
     FROZEN_JOINTS,
     DeltaModel,
@@ -250,28 +250,16 @@ def photometric_frames(vertices_colour: Sequence[np.ndarray], faces: np.ndarray,
                        margin_px: int = 16) -> tuple[list[PhotometricFrame],
                                                      tuple[int, int, int]]:
     """E_U's inputs for each frame at 1/``scale`` resolution, cropped to one window size
-    around the body (its covered pixels plus ``margin_px``) so frames batch and the filters
-    run on the body's pixels only. ``vertices_colour`` (V,3) per frame, colour-camera frame;
-    ``images`` and ``background`` (Hc,Wc,3) uint8 sRGB. ``window`` (height, width, pixels)
-    fixes the crop and raster sizes (so repeated solves reuse one compiled program); the one
-    used is returned, rounded up from the data when not given."""
-    c = rig.color.downsampled(scale)
-    cam = Camera(*(jnp.float32(x) for x in (c.fx, c.fy, c.cx, c.cy)))
+    around the body so frames batch and the filters run on the body's pixels only.
+    ``vertices_colour`` (V,3) per frame, colour-camera frame; ``images`` and ``background``
+    (Hc,Wc,3) uint8 sRGB. ``window`` (height, width, pixels) fixes the crop and raster sizes
+    (so repeated solves reuse one compiled program); when not given it is
+    :func:`photometric_window`'s. Returns the frames and the window used."""
+    cam, (h, w) = _colour_camera(rig, scale)
     bg = downsample(from_srgb8(background), scale).astype(np.float32)
-    h, w = bg.shape[:2]
     rasters = [rasterise(v, faces, cam, h, w) for v in vertices_colour]
-    boxes = []
-    for r in rasters:
-        rows, cols = np.asarray(r.rows), np.asarray(r.cols)
-        boxes.append((rows.min(), rows.max(), cols.min(), cols.max()) if len(rows)
-                     else (0, 0, 0, 0))
-    if window is None:
-        def up(x: float, q: int) -> int:
-            return int(np.ceil(x / q) * q)
-
-        window = (min(h, up(max(b[1] - b[0] for b in boxes) + 1 + 2 * margin_px, 32)),
-                  min(w, up(max(b[3] - b[2] for b in boxes) + 1 + 2 * margin_px, 32)),
-                  up(1.2 * max(max(len(np.asarray(r.rows)) for r in rasters), 1), 4096))
+    boxes = [_box(r) for r in rasters]
+    window = window or _window_of(rasters, boxes, h, w, margin_px)
     hc, wc, n_px = window
     frames = []
     for r, box, img in zip(rasters, boxes, images, strict=True):
@@ -293,6 +281,37 @@ def photometric_frames(vertices_colour: Sequence[np.ndarray], faces: np.ndarray,
                                        jnp.asarray(bg[r0:r0 + hc, c0:c0 + wc]),
                                        jnp.asarray(mask), raster, crop_cam))
     return frames, window
+
+
+def photometric_window(vertices_colour: Sequence[np.ndarray], faces: np.ndarray,
+                       rig: StereoRig, scale: int, margin_px: int = 16) -> tuple[int, int, int]:
+    """The crop (height, width, pixels) at 1/``scale`` that holds every frame's body
+    (``vertices_colour`` (V,3) per frame) with ``margin_px`` around it, rounded up."""
+    cam, (h, w) = _colour_camera(rig, scale)
+    rasters = [rasterise(v, faces, cam, h, w) for v in vertices_colour]
+    return _window_of(rasters, [_box(r) for r in rasters], h, w, margin_px)
+
+
+def _colour_camera(rig: StereoRig, scale: int) -> tuple[Camera, tuple[int, int]]:
+    """The colour camera at 1/``scale`` and its image's (height, width) (see ``downsample``)."""
+    c = rig.color.downsampled(scale)
+    width, height = rig.color_size
+    return (Camera(*(jnp.float32(x) for x in (c.fx, c.fy, c.cx, c.cy))),
+            (height // scale, width // scale))
+
+
+def _box(r) -> tuple[int, int, int, int]:
+    rows, cols = np.asarray(r.rows), np.asarray(r.cols)
+    return (rows.min(), rows.max(), cols.min(), cols.max()) if len(rows) else (0, 0, 0, 0)
+
+
+def _window_of(rasters, boxes, h: int, w: int, margin_px: int) -> tuple[int, int, int]:
+    def up(x: float, q: int) -> int:
+        return int(np.ceil(x / q) * q)
+
+    return (min(h, up(max(b[1] - b[0] for b in boxes) + 1 + 2 * margin_px, 32)),
+            min(w, up(max(b[3] - b[2] for b in boxes) + 1 + 2 * margin_px, 32)),
+            up(1.2 * max(max(len(np.asarray(r.rows)) for r in rasters), 1), 4096))
 
 
 def depth_check(depth_m: np.ndarray, rig: StereoRig) -> DepthCheck:
@@ -380,165 +399,304 @@ def solve_offsets(model: DeltaModel, beta: jax.Array, beta_head: jax.Array, thet
 
 
 # --- the stage ----------------------------------------------------------------------------------
+#
+# One round is a per-frame step (alignments and poses: independent problems, any subset of
+# frames at a time, on any machine) and a step over all frames (shape, head poses, texture).
+# ``run_stage2`` runs them in one process; the service runs the per-frame step in parts on
+# several workers (``delta_core.pipeline``'s stage-2 steps). A frame's random samples depend on
+# the seed, the round and the frame's index only, and E_U's crop is fixed per round from all
+# frames, so a part gives the same result whichever frames share its batch.
 
-def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta: np.ndarray,
-               trans: np.ndarray, frames: Sequence[Stage2Frame], background_color: np.ndarray,
-               rig: StereoRig, grid: PinholeGrid, settings: Stage2Settings = Stage2Settings(),
-               progress: Progress | None = None) -> Stage2Result:
-    """Refine stage 1's fit (``beta (K,)``, ``beta_head (Kh,)``, per frame ``theta (T,J,3)``,
-    ``trans (T,3)`` camera frame) on ``frames`` (their clouds and colour images);
-    ``background_color (Hc,Wc,3)`` uint8 is the colour background shot, ``grid`` the depth
-    camera's visibility rays."""
+@dataclass(frozen=True)
+class Stage2Problem:
+    """What every step of stage 2 reads and no step changes: the model and stage 1's shape
+    ``beta (K,)``, ``beta_head (Kh,)``; the ``rig``, the depth camera's visibility ``grid`` and
+    the colour background shot ``background_color (Hc,Wc,3)`` uint8; the mesh's ``faces
+    (F,3)``, ``edges (E,2)``, ``uv_corners (F,3,2)``, the ``free`` joints' indices and a UV
+    ``atlases`` per texture size the stage blends."""
+
+    model: DeltaModel
+    beta: np.ndarray
+    beta_head: np.ndarray
+    rig: StereoRig
+    grid: PinholeGrid
+    background_color: np.ndarray
+    settings: Stage2Settings
+    faces: np.ndarray
+    edges: np.ndarray
+    uv_corners: np.ndarray
+    free: np.ndarray
+    atlases: dict[int, UvAtlas]
+
+
+@dataclass(frozen=True)
+class Stage2Solvers:
+    """The compiled solves (one per model and settings; reusable across recordings):
+    alignments without and with E_U, poses, head poses (None when not refined)."""
+
+    align: Callable
+    align_photometric: Callable
+    pose: Callable
+    head: Callable | None
+
+
+@dataclass(frozen=True)
+class Stage2State:
+    """The fit at the start of round ``rnd`` (0-based; ``rnd == rounds`` after the last):
+    ``offsets (V,3)`` (rest pose, model frame, metres), per frame ``theta (T,J,3)``,
+    ``trans (T,3)`` and ``alignments (T,V,3)`` (camera frame); ``texture`` the map this
+    round's E_U reads (None without E_U; after the last round the final full-size map) and
+    ``window`` E_U's crop (see :func:`photometric_frames`)."""
+
+    rnd: int
+    offsets: np.ndarray
+    theta: np.ndarray
+    trans: np.ndarray
+    alignments: np.ndarray
+    texture: TextureMap | None
+    window: tuple[int, int, int] | None
+
+
+@dataclass(frozen=True)
+class AlignedFrames:
+    """A round's per-frame step for some frames, in their order: ``alignments (t,V,3)``,
+    ``theta (t,J,3)``, ``trans (t,3)`` (camera frame), ``seen (t,V)`` the vertices the depth
+    camera sees; ``seconds`` of its alignment solves and pose refit."""
+
+    alignments: np.ndarray
+    theta: np.ndarray
+    trans: np.ndarray
+    seen: np.ndarray
+    seconds: dict[str, float]
+
+
+def make_stage2_problem(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray,
+                        rig: StereoRig, grid: PinholeGrid, background_color: np.ndarray,
+                        settings: Stage2Settings = Stage2Settings()) -> Stage2Problem:
     s = settings
-    t_start = time.perf_counter()
-    timings: dict[str, float | list[float]] = {}
-    rng = np.random.default_rng(s.seed)
-    body = model.fine
-    faces = np.asarray(body.faces)
+    faces = np.asarray(model.fine.faces)
+    uvs, uv_faces = np.asarray(model.uvs), np.asarray(model.uv_faces)
+    sizes = {s.texture.size} | {s.texture.size // (2 * k) for k in s.image_scales if k}
+    return Stage2Problem(
+        model, np.asarray(beta, np.float32), np.asarray(beta_head, np.float32), rig, grid,
+        background_color, s, faces, mesh_edges(faces), uvs[uv_faces],
+        np.array([j for j, n in enumerate(model.joint_names) if n not in s.frozen_joints],
+                 np.int32),
+        {size: uv_atlas(uvs, uv_faces, size) for size in sorted(sizes)})
+
+
+def make_stage2_solvers(model: DeltaModel,
+                        settings: Stage2Settings = Stage2Settings()) -> Stage2Solvers:
+    s = settings
+    faces = np.asarray(model.fine.faces)
     edges = mesh_edges(faces)
     uv_corners = np.asarray(model.uvs)[np.asarray(model.uv_faces)]
-    atlas = uv_atlas(np.asarray(model.uvs), np.asarray(model.uv_faces), s.texture.size)
-    names = model.joint_names
-    free = np.array([j for j, n in enumerate(names) if n not in s.frozen_joints], np.int32)
-    n_frames = len(frames)
-    offsets = np.zeros(np.asarray(body.template).shape, np.float32)
-    theta_stage1 = np.asarray(theta, np.float32)
-    trans_stage1 = np.asarray(trans, np.float32)
-    theta, trans = theta_stage1.copy(), trans_stage1.copy()
-    beta_j, head_j = jnp.asarray(beta, jnp.float32), jnp.asarray(beta_head, jnp.float32)
-    colour_intr = rig.color
+    free = np.array([j for j, n in enumerate(model.joint_names) if n not in s.frozen_joints],
+                    np.int32)
+    return Stage2Solvers(make_alignment_solver(faces, edges, uv_corners, s),
+                         make_alignment_solver(faces, edges, uv_corners, s, True),
+                         make_pose_solver(model, free, s),
+                         make_head_solver(model, s.head_pose) if s.head_pose else None)
 
-    def say(f: float, msg: str) -> None:
-        if progress:
-            progress(f, msg)
 
-    atlases = {s.texture.size: atlas}
+def begin_stage2(p: Stage2Problem, theta: np.ndarray, trans: np.ndarray,
+                 frames: Sequence[Stage2Frame]) -> tuple[Stage2State, TextureMap]:
+    """Round 0's state from stage 1's ``theta (T,J,3)``, ``trans (T,3)`` (the alignments
+    start on the posed model, no offsets) and the texture blended on that posed model."""
+    offsets = np.zeros(np.asarray(p.model.fine.template).shape, np.float32)
+    theta = np.asarray(theta, np.float32)
+    trans = np.asarray(trans, np.float32)
+    verts = np.asarray(posed_model(p.model, p.beta, p.beta_head, offsets, theta, trans))
+    initial = _blend(p, verts, frames)
+    scale = _image_scale(p.settings, 0)
+    window = _window(p, verts, frames, scale) if scale else None
+    return Stage2State(0, offsets, theta, trans, verts, initial if scale else None,
+                       window), initial
 
-    def blend(surfaces: np.ndarray, image_scale: int = 0) -> TextureMap:
-        """The texture of ``surfaces (T,V,3)`` (depth-camera frame): full size, or for E_U at
-        1/``image_scale`` the size matching those images, blended from them."""
-        size = s.texture.size // (2 * image_scale) if image_scale else s.texture.size
-        if size not in atlases:
-            atlases[size] = uv_atlas(np.asarray(model.uvs), np.asarray(model.uv_faces), size)
-        intr, images = colour_intr, [f.color for f in frames]
-        if image_scale:
-            intr = colour_intr.downsampled(image_scale)
-            images = [to_srgb8(downsample(from_srgb8(im), image_scale)) for im in images]
-        return blend_texture(atlases[size], faces,
-                             ((to_colour(v, rig), im, depth_check(f.depth_m, rig))
-                              for v, im, f in zip(surfaces, images, frames, strict=True)),
-                             intr, replace(s.texture, size=size))
 
-    model_verts = np.asarray(posed_model(model, beta, beta_head, offsets, theta, trans))
+def align_frames(p: Stage2Problem, solvers: Stage2Solvers, state: Stage2State,
+                 frame_ids: Sequence[int], frames: Sequence[Stage2Frame]) -> AlignedFrames:
+    """Round ``state.rnd``'s alignments and then poses of the frames ``frame_ids`` (indices
+    into the state's frames), ``frames`` their inputs."""
+    s, faces, ids = p.settings, p.faces, np.asarray(frame_ids, int)
+    rngs = [np.random.default_rng([s.seed, state.rnd, int(i)]) for i in ids]
+    theta, trans = state.theta[ids], state.trans[ids]
+    model_verts = np.asarray(posed_model(p.model, p.beta, p.beta_head, state.offsets, theta,
+                                         trans))
+    alignments = state.alignments[ids]
+    scale = _image_scale(s, state.rnd)
+    texture = (_eu_texture(state.texture.srgb, scale, s.texture.size) if scale
+               else jnp.zeros((1, 1, 3), jnp.float32))
+    shared = SharedData(jnp.asarray(p.rig.rotation, jnp.float32),
+                        jnp.asarray(p.rig.translation_m, jnp.float32), texture)
+    solve = solvers.align_photometric if scale else solvers.align
     t0 = time.perf_counter()
-    initial_texture = blend(model_verts)
+    for _ in range(s.correspondence_rounds):
+        data = []
+        for t, fr in enumerate(frames):
+            seen = visible_faces(alignments[t], faces, p.grid)
+            pts = fr.cloud.points
+            if len(pts) > s.n_points:
+                pts = pts[np.sort(rngs[t].choice(len(pts), s.n_points, replace=False))]
+            c = pad(match(pts, alignments[t], faces, p.grid, face_ids=seen,
+                          max_distance=s.max_match_m), s.n_points, rngs[t])
+            data.append((model_verts[t], c, _edge_scales(faces, p.edges, seen, s)))
+        colour = []
+        if scale:
+            colour, _ = photometric_frames(
+                [to_colour(a, p.rig) for a in alignments], faces, [fr.color for fr in frames],
+                p.background_color, p.rig, scale, state.window)
+        alignments = np.asarray(solve(jnp.asarray(alignments), _batch(data, colour, s), shared))
+    t1 = time.perf_counter()
+    seen = np.stack([_seen_vertices(a, faces, p.grid) for a in alignments])  # (t,V)
+    theta, trans = refit_poses(p.model, solvers.pose, p.free, jnp.asarray(p.beta),
+                               jnp.asarray(p.beta_head), state.offsets, theta, trans,
+                               alignments, seen, s, rngs)
+    return AlignedFrames(alignments, theta, trans, seen,
+                         {"alignments_s": t1 - t0, "poses_s": time.perf_counter() - t1})
+
+
+def merge_aligned(parts: Sequence[AlignedFrames]) -> AlignedFrames:
+    """Parts of one round, in frame order, as one."""
+    return AlignedFrames(*(np.concatenate([getattr(a, k) for a in parts])
+                           for k in ("alignments", "theta", "trans", "seen")),
+                         {k: sum(a.seconds.get(k, 0.0) for a in parts)
+                          for k in ("alignments_s", "poses_s")})
+
+
+def next_round(p: Stage2Problem, solvers: Stage2Solvers, state: Stage2State,
+               aligned: AlignedFrames, frames: Sequence[Stage2Frame]
+               ) -> tuple[Stage2State, dict]:
+    """The step over all frames that ends round ``state.rnd``, given its per-frame step
+    ``aligned`` (every frame): the shape refit, the head poses, the texture (at the next
+    round's E_U resolution, full size after the last round). Returns the next round's state
+    and this round's figures."""
+    s, model = p.settings, p.model
+    timings = {}
+    t0 = time.perf_counter()
+    offsets = _refit_shape(model, jnp.asarray(p.beta), jnp.asarray(p.beta_head), aligned.theta,
+                           aligned.trans, aligned.alignments, aligned.seen, p.edges, s)
+    timings["shape_s"] = time.perf_counter() - t0
+    theta, head_stats = aligned.theta, {}
+    if s.head_pose:
+        t0 = time.perf_counter()
+        theta, head_stats = refine_head_poses(
+            model, p.beta, p.beta_head, offsets, theta, aligned.trans,
+            [f.cloud for f in frames], p.grid, s.head_pose, s.seed + state.rnd, solvers.head)
+        timings["head_s"] = time.perf_counter() - t0
+    model_verts = np.asarray(posed_model(model, p.beta, p.beta_head, offsets, theta,
+                                         aligned.trans))
+    t0 = time.perf_counter()
+    rnd = state.rnd + 1
+    scale = _image_scale(s, rnd) if rnd < s.rounds else 0
+    # a texture only E_U reads next is blended at that round's image resolution
+    texture = _blend(p, aligned.alignments, frames, scale)
+    window = _window(p, aligned.alignments, frames, scale) if scale else None
     timings["texture_s"] = time.perf_counter() - t0
-    texture = initial_texture
-    alignments = model_verts.copy()
-    align_solve = make_alignment_solver(faces, edges, uv_corners, s)
-    align_solve_photometric = make_alignment_solver(faces, edges, uv_corners, s, True)
-    pose_solve = make_pose_solver(model, free, s)
-    head_solve = make_head_solver(model, s.head_pose) if s.head_pose else None
-    rounds_stats = []
-    solve_times: list[float] = []  # each batched alignment solve (the first compiles)
-    steps = s.rounds * (s.correspondence_rounds + 2)
-    step = 0
-    for rnd in range(s.rounds):
-        scale = _image_scale(s, rnd)
-        tex_lin = _eu_texture(texture.srgb, scale, s.texture.size)
-        shared = SharedData(jnp.asarray(rig.rotation, jnp.float32),
-                            jnp.asarray(rig.translation_m, jnp.float32), tex_lin)
-        t0 = time.perf_counter()
-        window = None  # E_U's crop, fixed within a round
-        for _ in range(s.correspondence_rounds):
-            data = []
-            colour = []
-            for t, fr in enumerate(frames):
-                seen = visible_faces(alignments[t], faces, grid)
-                pts = fr.cloud.points
-                if len(pts) > s.n_points:
-                    pts = pts[np.sort(rng.choice(len(pts), s.n_points, replace=False))]
-                c = pad(match(pts, alignments[t], faces, grid, face_ids=seen,
-                              max_distance=s.max_match_m), s.n_points, rng)
-                data.append((model_verts[t], c, _edge_scales(faces, edges, seen, s)))
-            if scale:
-                colour, window = photometric_frames(
-                    [to_colour(a, rig) for a in alignments], faces, [fr.color for fr in frames],
-                    background_color, rig, scale, window)
-            batch = _batch(data, colour, s)
-            t1 = time.perf_counter()
-            solve = align_solve_photometric if scale else align_solve
-            alignments = np.asarray(solve(jnp.asarray(alignments), batch, shared))
-            solve_times.append(time.perf_counter() - t1)
-            step += 1
-            say(step / steps, f"round {rnd + 1}: alignments")
-        timings[f"alignments_round{rnd + 1}_s"] = time.perf_counter() - t0
-        # poses
-        t0 = time.perf_counter()
-        seen = np.stack([_seen_vertices(a, faces, grid) for a in alignments])  # (T,V)
-        theta, trans = refit_poses(model, pose_solve, free, beta_j, head_j, offsets, theta,
-                                   trans, alignments, seen, s, rng)
-        step += 1
-        say(step / steps, f"round {rnd + 1}: poses")
-        timings[f"poses_round{rnd + 1}_s"] = time.perf_counter() - t0
-        # shape
-        t0 = time.perf_counter()
-        offsets = _refit_shape(model, beta_j, head_j, theta, trans, alignments, seen, edges, s)
-        timings[f"shape_round{rnd + 1}_s"] = time.perf_counter() - t0
-        head_stats = {}
-        if s.head_pose:
-            t0 = time.perf_counter()
-            theta, head_stats = refine_head_poses(
-                model, beta, beta_head, offsets, theta, trans, [f.cloud for f in frames],
-                grid, s.head_pose, s.seed + rnd, head_solve)
-            timings[f"head_round{rnd + 1}_s"] = time.perf_counter() - t0
-        model_verts = np.asarray(posed_model(model, beta, beta_head, offsets, theta, trans))
-        # texture
-        t0 = time.perf_counter()
-        # a texture only E_U reads next is blended at that round's image resolution
-        last = rnd == s.rounds - 1
-        texture = blend(alignments, 0 if last else _image_scale(s, rnd + 1))
-        timings[f"texture_round{rnd + 1}_s"] = time.perf_counter() - t0
-        step += 1
-        say(step / steps, f"round {rnd + 1}: shape and texture")
-        dev = np.linalg.norm(alignments - model_verts, axis=-1)
-        rounds_stats.append({"round": rnd + 1, "image_scale": scale,
-                             "alignment_to_model_mm_mean": float(dev.mean() * 1000),
-                             "alignment_to_model_mm_p95": float(np.percentile(dev, 95) * 1000),
-                             "offset_mm_mean": float(np.linalg.norm(offsets, axis=1).mean()
-                                                     * 1000), **head_stats})
-    joints = camera_joints(model, beta, beta_head, offsets, theta, trans)
-    timings["fit_s"] = time.perf_counter() - t_start
-    t0 = time.perf_counter()
+    dev = np.linalg.norm(aligned.alignments - model_verts, axis=-1)
+    stats = {"round": rnd, "image_scale": _image_scale(s, state.rnd),
+             "alignment_to_model_mm_mean": float(dev.mean() * 1000),
+             "alignment_to_model_mm_p95": float(np.percentile(dev, 95) * 1000),
+             "offset_mm_mean": float(np.linalg.norm(offsets, axis=1).mean() * 1000),
+             **head_stats, "seconds": {**aligned.seconds, **timings}}
+    return Stage2State(rnd, offsets, theta, aligned.trans, aligned.alignments, texture,
+                       window), stats
+
+
+def finish_stage2(p: Stage2Problem, state: Stage2State, frames: Sequence[Stage2Frame],
+                  initial_texture: TextureMap, theta_stage1: np.ndarray,
+                  trans_stage1: np.ndarray, rounds: Sequence[dict]) -> Stage2Result:
+    """The result of the last round's state (its ``texture`` the final map), with the
+    figures that compare it with stage 1's fit (``theta_stage1``, ``trans_stage1``,
+    ``initial_texture``) and the ``rounds``' figures."""
+    model, faces = p.model, p.faces
+    theta, trans, offsets, alignments = state.theta, state.trans, state.offsets, state.alignments
+    joints = camera_joints(model, p.beta, p.beta_head, offsets, theta, trans)
+    model_verts = np.asarray(posed_model(model, p.beta, p.beta_head, offsets, theta, trans))
     images = [f.color for f in frames]
-    stage1_verts = np.asarray(posed_model(model, beta, beta_head, np.zeros_like(offsets),
+    stage1_verts = np.asarray(posed_model(model, p.beta, p.beta_head, np.zeros_like(offsets),
                                           theta_stage1, trans_stage1))
-    stats = {"rounds": rounds_stats, "photometric_error": {
+    args = (faces, p.uv_corners)
+    stats = {"rounds": list(rounds), "photometric_error": {
         "stage1_model_stage1_texture": photometric_error(
-            stage1_verts, faces, uv_corners, initial_texture.srgb, images, background_color,
-            rig),
+            stage1_verts, *args, initial_texture.srgb, images, p.background_color, p.rig),
         "alignments_final_texture": photometric_error(
-            alignments, faces, uv_corners, texture.srgb, images, background_color, rig),
+            alignments, *args, state.texture.srgb, images, p.background_color, p.rig),
         "model_final_texture": photometric_error(
-            model_verts, faces, uv_corners, texture.srgb, images, background_color, rig)}}
+            model_verts, *args, state.texture.srgb, images, p.background_color, p.rig)}}
     fits = []
     for t, fr in enumerate(frames):
         fit = {}
         for name, verts in (("", alignments[t]), ("stage1_", stage1_verts[t])):
-            c = match(fr.cloud.points, verts, faces, grid, max_distance=s.max_match_m)
+            c = match(fr.cloud.points, verts, faces, p.grid, max_distance=p.settings.max_match_m)
             d = c.distances[c.weights > 0] * 1000
             fit |= {f"{name}residual_mm": float(d.mean()) if len(d) else float("nan"),
                     f"{name}residual_median_mm": float(np.median(d)) if len(d) else float("nan"),
                     f"{name}inlier_ratio": float((d < 10).sum() / max(len(c.weights), 1))}
         fits.append(fit)
     stats["fits"] = fits
+    return Stage2Result(offsets.astype(np.float32), theta, trans, joints,
+                        alignments.astype(np.float32), state.texture, initial_texture, stats,
+                        {})
+
+
+def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta: np.ndarray,
+               trans: np.ndarray, frames: Sequence[Stage2Frame], background_color: np.ndarray,
+               rig: StereoRig, grid: PinholeGrid, settings: Stage2Settings = Stage2Settings(),
+               progress: Progress | None = None,
+               solvers: Stage2Solvers | None = None) -> Stage2Result:
+    """Refine stage 1's fit (``beta (K,)``, ``beta_head (Kh,)``, per frame ``theta (T,J,3)``,
+    ``trans (T,3)`` camera frame) on ``frames`` (their clouds and colour images), all rounds
+    in this process, every frame in one batch; ``background_color (Hc,Wc,3)`` uint8 is the
+    colour background shot, ``grid`` the depth camera's visibility rays."""
+    t_start = time.perf_counter()
+    p = make_stage2_problem(model, beta, beta_head, rig, grid, background_color, settings)
+    solvers = solvers or make_stage2_solvers(model, settings)
+    t0 = time.perf_counter()
+    state, initial = begin_stage2(p, theta, trans, frames)
+    timings: dict[str, float] = {"texture_s": time.perf_counter() - t0}
+    rounds = []
+    everyone = range(len(frames))
+    for rnd in range(settings.rounds):
+        aligned = align_frames(p, solvers, state, everyone, frames)
+        if progress:
+            progress((2 * rnd + 1) / (2 * settings.rounds), f"round {rnd + 1}: alignments, poses")
+        state, stats = next_round(p, solvers, state, aligned, frames)
+        rounds.append(stats)
+        timings |= {f"{k.removesuffix('_s')}_round{rnd + 1}_s": v
+                    for k, v in stats["seconds"].items()}
+        if progress:
+            progress((2 * rnd + 2) / (2 * settings.rounds), f"round {rnd + 1}: shape, texture")
+    timings["fit_s"] = time.perf_counter() - t_start
+    t0 = time.perf_counter()
+    result = finish_stage2(p, state, frames, initial, theta, trans, rounds)
     timings["evaluation_s"] = time.perf_counter() - t0
     timings["total_s"] = time.perf_counter() - t_start
-    timings["fit_per_frame_s"] = timings["fit_s"] / max(n_frames, 1)
-    timings["alignment_solves_s"] = solve_times
-    return Stage2Result(offsets.astype(np.float32), theta, trans, joints,
-                        alignments.astype(np.float32), texture, initial_texture, stats,
-                        timings)
+    timings["fit_per_frame_s"] = timings["fit_s"] / max(len(frames), 1)
+    return replace(result, timings=timings)
+
+
+def _blend(p: Stage2Problem, surfaces: np.ndarray, frames: Sequence[Stage2Frame],
+           image_scale: int = 0) -> TextureMap:
+    """The texture of ``surfaces (T,V,3)`` (depth-camera frame): full size, or for E_U at
+    1/``image_scale`` the size matching those images, blended from them."""
+    s = p.settings
+    size = s.texture.size // (2 * image_scale) if image_scale else s.texture.size
+    intr, images = p.rig.color, [f.color for f in frames]
+    if image_scale:
+        intr = p.rig.color.downsampled(image_scale)
+        images = [to_srgb8(downsample(from_srgb8(im), image_scale)) for im in images]
+    return blend_texture(p.atlases[size], p.faces,
+                         ((to_colour(v, p.rig), im, depth_check(f.depth_m, p.rig))
+                          for v, im, f in zip(surfaces, images, frames, strict=True)),
+                         intr, replace(s.texture, size=size))
+
+
+def _window(p: Stage2Problem, surfaces: np.ndarray, frames: Sequence[Stage2Frame],
+            scale: int) -> tuple[int, int, int]:
+    """E_U's crop for a round at 1/``scale`` from every frame's ``surfaces (T,V,3)``."""
+    return photometric_frames([to_colour(v, p.rig) for v in surfaces], p.faces,
+                              [f.color for f in frames], p.background_color, p.rig, scale)[1]
 
 
 def photometric_error(vertices: Sequence[np.ndarray], faces: np.ndarray,
@@ -589,10 +747,11 @@ def _batch(data, colour, s: Stage2Settings) -> AlignmentData:
     }
     t = len(data)
     frames = jax.tree_util.tree_map(lambda *a: jnp.stack(a), *colour) if colour else None
-    px = 10_000.0 if not colour else float(np.mean([np.asarray(c.mask).sum() for c in colour]))
-    scale = np.sqrt(s.photometric_weight * 10_000.0 / max(px, 1.0))
+    px = (np.array([np.asarray(c.mask).sum() for c in colour]) if colour
+          else np.full(t, 10_000.0))
+    scale = np.sqrt(s.photometric_weight * 10_000.0 / np.maximum(px, 1.0))
     return AlignmentData(**{k: jnp.asarray(v) for k, v in stack.items()}, colour=frames,
-                         photometric_scale=jnp.full((t,), scale, jnp.float32))
+                         photometric_scale=jnp.asarray(scale, jnp.float32))
 
 
 def _seen_vertices(vertices: np.ndarray, faces: np.ndarray, grid: PinholeGrid) -> np.ndarray:
@@ -602,12 +761,12 @@ def _seen_vertices(vertices: np.ndarray, faces: np.ndarray, grid: PinholeGrid) -
 
 
 def refit_poses(model, pose_solve, free, beta_j, head_j, offsets, theta, trans, alignments,
-                seen_vertices, s, rng):
+                seen_vertices, s, rngs):
     """θ^t (T,J,3), trans^t (T,3) of the posed model fitted to each of ``alignments (T,V,3)``
     (camera frame) from ``theta``, ``trans``: a sample of its ``seen_vertices (T,V)`` and,
     ``pose_hidden_weight`` as strongly, of the unseen ones; ``pose_solve`` from
     :func:`make_pose_solver` for the ``free`` joints, the shape ``beta_j``, ``head_j``,
-    ``offsets (V,3)``."""
+    ``offsets (V,3)``; ``rngs`` one generator per frame draws its sample."""
     body = model.fine
     surf = skinned_surface(body, beta_j.shape[0], head_j.shape[0], offsets)
     weights = np.asarray(body.skin_weights)
@@ -619,7 +778,7 @@ def refit_poses(model, pose_solve, free, beta_j, head_j, offsets, theta, trans, 
                                     (np.flatnonzero(~seen_vertices[t]), s.pose_hidden_points,
                                      s.pose_hidden_weight)):
             k = min(count, len(pool))
-            ids.append(np.sort(rng.choice(pool, k, replace=False)))
+            ids.append(np.sort(rngs[t].choice(pool, k, replace=False)))
             ids.append(np.zeros(count - k, np.int64))
             ww += [np.full(k, weight, np.float32), np.zeros(count - k, np.float32)]
         ids, ww = np.concatenate(ids), np.concatenate(ww)

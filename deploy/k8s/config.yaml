@@ -51,3 +51,5 @@ data:
   DELTA_CONCURRENCY: "1"
   # the workers' termination grace period (workers.yaml) exceeds this
   DELTA_STAGE_TIME_LIMIT_S: "3600"
+  # stage 2 runs in parts of this many frames, spread over the stage2 Deployment's pods
+  DELTA_STAGE2_FRAMES_PER_PART: "8"

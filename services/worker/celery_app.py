@@ -31,6 +31,8 @@ def create_celery(settings: ServiceSettings | None = None) -> Celery:
         # one direct exchange per queue: a task sent to a queue reaches that queue only
         task_queues=[Queue(q, Exchange(q, type="direct"), routing_key=q) for q in QUEUES],
         task_routes={**{f"delta.{q}": {"queue": q} for q in QUEUES},
+                     "delta.stage2_part": {"queue": "stage2"},
+                     "delta.stage2_merge": {"queue": "stage2"},
                      "delta.retention": {"queue": "export"}},
         beat_schedule={"retention": {"task": "delta.retention",
                                      "schedule": float(settings.retention_interval_s),
@@ -74,9 +76,11 @@ def stage_signature(celery: Celery, stage: str, job_id: str):
     return celery.signature(f"delta.{stage}", args=(job_id,), immutable=True, queue=stage)
 
 
-def send_job(celery: Celery, job_id: str, stages: list[str]) -> None:
-    """Queue ``stages`` of a job as one chain: each stage starts when the one before is done."""
+def send_job(celery: Celery, job_id: str, stages: list[str],
+             retry_policy: dict | None = None) -> None:
+    """Queue ``stages`` of a job as one chain: each stage starts when the one before is done.
+    Publishing gives up after ``retry_policy`` (default: the gateway's, about a second)."""
     from celery import chain
 
     chain(*(stage_signature(celery, s, job_id) for s in stages)).apply_async(
-        retry_policy=GATEWAY_RETRY)
+        retry_policy=retry_policy or GATEWAY_RETRY)

@@ -80,3 +80,56 @@ def test_stage2_driver_writes_the_avatar_so_far(female_model, tmp_path):
     assert set(stats["timings"]) >= {"load_s", "total_s"}
     gltf = pygltflib.GLTF2.load_from_bytes(export_avatar(work, "glb"))
     assert gltf.materials[0].pbrMetallicRoughness.baseColorTexture is not None
+
+
+@pytest.mark.slow
+def test_stage2_in_parts_gives_what_the_whole_stage_gives(female_model, tmp_path):
+    """The service's stage 2, per round a part per run of frames then the step over all of
+    them (each reading and writing the work folder as a worker would), gives the avatar
+    ``run_stage("stage2")`` gives in one process: equal to float32 rounding of the solves'
+    batches (in one part the two are bit for bit equal; in parts of two and one frames the
+    alignments differ by 0.02 mm on average, 0.8 mm at most)."""
+    import shutil
+
+    from delta_core.io.images import read_texture
+    from delta_core.pipeline import begin_stage2_steps, stage2_merge, stage2_part, stage2_split
+    from delta_core.synth.generate import SynthSpec, generate
+    from tests.delta_core.conftest import truth_work_folder
+
+    spec = SynthSpec(motion="static8", frames=3, sex="female", seed=4, color_size=(96, 54),
+                     texture_size=256)
+    recording = generate(tmp_path / "rec", spec, female_model)
+    whole, parts = tmp_path / "whole", tmp_path / "parts"
+    truth_work_folder(female_model, recording, whole, beta_error=0.3, stages=("stage1",))
+    shutil.copytree(whole, parts)
+    run_stage("stage2", recording, whole)
+
+    info = begin_stage2_steps(recording, parts)
+    split = stage2_split(info["frames"], 2)
+    assert info == {"frames": 3, "rounds": 3} and split == [[0, 1], [2]]
+    for rnd in range(info["rounds"]):
+        for k in reversed(range(len(split))):  # any order
+            stage2_part(recording, parts, rnd, k, split[k])
+        stats = stage2_merge(recording, parts, rnd, len(split))
+        assert (stats is None) == (rnd < info["rounds"] - 1)
+    assert not (parts / "stage2").exists()
+    with np.load(whole / "stage2.npz") as a, np.load(parts / "stage2.npz") as b:
+        assert sorted(a.files) == sorted(b.files)
+        for key in ("alignments", "joints", "offsets"):
+            diff = np.abs(b[key] - a[key])
+            assert diff.mean() < 1e-4 and diff.max() < 0.002, (key, diff.mean(), diff.max())
+    assert np.abs(read_texture(parts / "texture.png").astype(int)
+                  - read_texture(whole / "texture.png").astype(int)).mean() < 1.0
+    doc = json.loads((whole / "stage2.json").read_text())
+    assert stats["mean_residual_mm"] == pytest.approx(doc["mean_residual_mm"], abs=0.05)
+    assert [r["round"] for r in stats["rounds"]] == [1, 2, 3]
+
+
+@pytest.mark.unit
+def test_stage2_split_covers_the_frames_in_runs():
+    from delta_core.pipeline import stage2_split
+
+    assert stage2_split(5, 2) == [[0, 1], [2, 3], [4]]
+    assert stage2_split(3, 8) == [[0, 1, 2]]
+    with pytest.raises(ValueError, match="frames_per_part"):
+        stage2_split(3, 0)

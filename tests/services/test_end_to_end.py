@@ -27,11 +27,12 @@ JOB_TIMEOUT_S = 600
 SYNTH_ARGS = ("--motion", "static8", "--frames", "4", "--color-size", "480x270")
 
 
-def _recording(tmp_path: Path) -> Path:
-    """A short ``delta synth`` recording, packed as a kiosk uploads it."""
+def _recording(tmp_path: Path, *args: str) -> Path:
+    """A short ``delta synth`` recording, packed as a kiosk uploads it (``args`` after
+    ``SYNTH_ARGS`` override them)."""
     archive = tmp_path / "synth.tar.zst"
-    subprocess.run([sys.executable, "-m", "delta_core", "synth", *SYNTH_ARGS, str(archive)],
-                   check=True, timeout=600)
+    subprocess.run([sys.executable, "-m", "delta_core", "synth", *SYNTH_ARGS, *args,
+                    str(archive)], check=True, timeout=600)
     return archive
 
 
@@ -267,3 +268,41 @@ def _wait_ready(base: str, timeout_s: float = 30) -> None:
     while httpx.get(base + "/readyz").status_code != 200:
         assert time.monotonic() < deadline, httpx.get(base + "/readyz").json()
         time.sleep(0.5)
+
+
+def test_stage2_parts_spread_over_two_workers(service_env, tmp_path, redis_server, seaweedfs):
+    """Redis, SeaweedFS and two worker processes; a job up to stage 2 in parts of two frames:
+    both workers run parts of it, and the work folder keeps stage 2's outputs only."""
+    import boto3
+
+    service_env.update(
+        DELTA_BROKER_URL=redis_server.url, DELTA_STORAGE_URL=f"s3://{seaweedfs.bucket}/delta",
+        DELTA_S3_ENDPOINT_URL=seaweedfs.endpoint, DELTA_S3_ACCESS_KEY=seaweedfs.access_key,
+        DELTA_S3_SECRET_KEY=seaweedfs.secret_key, DELTA_EMBEDDED_WORKER="false",
+        DELTA_UNTIL_STAGE="stage2", DELTA_STAGE2_FRAMES_PER_PART="2")
+    svc = Service(service_env, tmp_path / "svc")
+    try:
+        svc.serve()
+        svc.worker()
+        svc.worker()
+        job = dashboard(svc, kiosk(svc, _recording(tmp_path, "--frames", "3")))
+        check_outcome(svc, job)
+        assert job["plan"] == ["stage1", "stage2", "export"]
+        parts = job["stages"]["stage2"]["stats"]["parts"]
+        frames = job["stages"]["stage1"]["stats"]["frames_used"]
+        assert parts["split"] == [list(range(i, min(i + 2, frames))) for i in range(0, frames, 2)]
+        assert len(parts["workers"]) == 2, parts          # both took parts
+        rounds = job["stages"]["stage2"]["stats"]["rounds"]
+        assert len(parts["steps"]) == 1 + len(rounds) * (len(parts["split"]) + 1)
+        s3 = boto3.client("s3", endpoint_url=seaweedfs.endpoint, region_name="us-east-1",
+                          aws_access_key_id=seaweedfs.access_key,
+                          aws_secret_access_key=seaweedfs.secret_key)
+        listed = s3.list_objects_v2(Bucket=seaweedfs.bucket,
+                                    Prefix=f"delta/tenants/default/jobs/{job['id']}/work/"
+                                    )["Contents"]
+        names = sorted(o["Key"].split("/work/", 1)[1] for o in listed)
+        assert names == ["avatar/avatar.glb", "avatar/avatar.json", "avatar/poses.json",
+                         "stage1.json", "stage1.npz", "stage2.json", "stage2.npz",
+                         "texture.png", "texture_stage1.png"], names
+    finally:
+        svc.stop()

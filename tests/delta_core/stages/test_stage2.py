@@ -86,7 +86,7 @@ def test_the_pose_refit_keeps_a_hidden_limb_where_it_was(female_model):
         s = replace(Stage2Settings(), pose_hidden_points=hidden_points)
         th, tr = refit_poses(female_model, make_pose_solver(female_model, free, s), free, beta,
                              head, offsets, theta, trans, aligned, seen, s,
-                             np.random.default_rng(0))
+                             [np.random.default_rng(0)])
         after = camera_joints(female_model, beta, head, offsets, th, tr)[0]
         moved[hidden_points] = np.linalg.norm(after - before, axis=1)
     hand = names.index("LeftHand")

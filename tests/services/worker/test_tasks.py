@@ -92,3 +92,124 @@ def test_a_job_whose_recording_was_deleted_fails_clearly(ctx):
         tasks.run_stage_task(TASK, "j1", "stage1")
     job = _job(ctx)
     assert job.state == "failed" and "recording was deleted" in job.error
+
+
+class _App:
+    """What a task sends, instead of a broker."""
+
+    def __init__(self):
+        self.sent: list[tuple[str, tuple]] = []
+        self.conf = SimpleNamespace(task_publish_retry_policy={"max_retries": 1})
+
+    def signature(self, name, args, immutable, queue):
+        assert immutable and queue == "stage2"
+        return SimpleNamespace(apply_async=lambda: self.sent.append((name, tuple(args))))
+
+
+def _worker(app: _App, name: str):
+    return SimpleNamespace(request=SimpleNamespace(retries=0, hostname=name), app=app)
+
+
+@pytest.fixture()
+def in_parts(ctx, monkeypatch):
+    """Stage 2 in parts of two frames (three frames, two rounds), stage 1 done; the fitting
+    steps replaced by ones that write their files and count their calls."""
+    from delta_core import pipeline
+
+    calls = {"begin": 0, "part": [], "merge": []}
+
+    def begin(rec, work):
+        calls["begin"] += 1
+        (work / "stage2").mkdir()
+        (work / "stage2" / "state_0.npz").write_bytes(b"state 0")
+        return {"frames": 3, "rounds": 2}
+
+    def part(rec, work, rnd, k, frame_ids):
+        assert (work / "stage2" / f"state_{rnd}.npz").is_file()
+        calls["part"].append((rnd, k, frame_ids))
+        (work / "stage2" / f"part_{rnd}_{k}.npz").write_bytes(b"part")
+        return {}
+
+    def merge(rec, work, rnd, n_parts):
+        assert all((work / "stage2" / f"part_{rnd}_{k}.npz").is_file() for k in range(n_parts))
+        calls["merge"].append(rnd)
+        if rnd == 0:
+            (work / "stage2" / "state_1.npz").write_bytes(b"state 1")
+            return None
+        (work / "stage2.json").write_text("{}")
+        return {"stage": "stage2", "frames_used": 3}
+
+    monkeypatch.setattr(pipeline, "begin_stage2_steps", begin)
+    monkeypatch.setattr(pipeline, "stage2_part", part)
+    monkeypatch.setattr(pipeline, "stage2_merge", merge)
+    sent_jobs = []
+    monkeypatch.setattr("services.worker.celery_app.send_job",
+                        lambda app, job_id, stages, retry_policy=None: sent_jobs.append(
+                            (job_id, stages)))
+    ctx.settings.stage2_frames_per_part = 2
+    with transaction(ctx.db) as db:
+        job = db.get(Job, "j1")
+        jobs.start_stage(job, "stage1")
+        jobs.finish_stage(job, "stage1", 1.0, {})
+    return calls, sent_jobs
+
+
+def test_stage2_in_parts_spreads_the_frames_and_the_last_merge_sends_the_rest(ctx, in_parts):
+    calls, sent_jobs = in_parts
+    app = _App()
+    a, b = _worker(app, "worker-a"), _worker(app, "worker-b")
+    with pytest.raises(Ignore):  # the chain stops here: the last merge sends the rest
+        tasks.run_stage_task(a, "j1", "stage2")
+    record = _job(ctx).stages["stage2"]
+    assert record["state"] == "running" and record["split"] == [[0, 1], [2]]
+    assert app.sent == [("delta.stage2_part", ("j1", 0, 0, 1)),
+                        ("delta.stage2_part", ("j1", 0, 1, 1))]
+    app.sent.clear()
+    tasks.run_stage2_part(b, "j1", 0, 1, 1)
+    assert app.sent == []                               # one part of two done
+    tasks.run_stage2_part(a, "j1", 0, 0, 1)
+    assert app.sent == [("delta.stage2_merge", ("j1", 0, 1))]
+    tasks.run_stage2_part(a, "j1", 0, 0, 1)             # delivered twice: not run again
+    assert calls["part"] == [(0, 1, [2]), (0, 0, [0, 1])]
+    app.sent.clear()
+    tasks.run_stage2_merge(b, "j1", 0, 1)
+    assert app.sent == [("delta.stage2_part", ("j1", 1, 0, 1)),
+                        ("delta.stage2_part", ("j1", 1, 1, 1))]
+    prefix = "tenants/t1/jobs/j1/work/stage2"
+    assert sorted(ctx.store.list(prefix)) == [f"{prefix}/state_1.npz"]  # round 0's are gone
+    tasks.run_stage2_part(a, "j1", 0, 1, 1)             # a late duplicate of a merged round
+    assert len(calls["part"]) == 2
+    assert 0.4 < _job(ctx).stages["stage2"]["progress"] < 0.6
+    app.sent.clear()
+    tasks.run_stage2_part(a, "j1", 1, 0, 1)
+    tasks.run_stage2_part(a, "j1", 1, 1, 1)
+    tasks.run_stage2_merge(b, "j1", 1, 1)
+    job = _job(ctx)
+    stats = job.stages["stage2"]["stats"]
+    assert job.stages["stage2"]["state"] == "done" and job.state == "running"
+    assert stats["parts"]["workers"] == ["worker-a", "worker-b"]
+    assert [(s["round"], s["part"], s["worker"]) for s in stats["parts"]["steps"]] == [
+        (-1, -1, "worker-a"), (0, -1, "worker-b"), (0, 0, "worker-a"), (0, 1, "worker-b"),
+        (1, -1, "worker-b"), (1, 0, "worker-a"), (1, 1, "worker-a")]
+    assert sent_jobs == [("j1", ["stage3", "export"])]
+    assert list(ctx.store.list(prefix)) == []
+    assert ctx.store.exists("tenants/t1/jobs/j1/work/stage2.json")
+    assert calls["merge"] == [0, 1] and calls["begin"] == 1
+    tasks.run_stage2_merge(b, "j1", 1, 1)               # the last merge delivered again
+    assert calls["merge"] == [0, 1] and sent_jobs[-1] == ("j1", ["stage3", "export"])
+
+
+def test_stage2_parts_of_a_cancelled_job_or_an_earlier_attempt_are_skipped(ctx, in_parts):
+    calls, _ = in_parts
+    app = _App()
+    with pytest.raises(Ignore):
+        tasks.run_stage_task(_worker(app, "a"), "j1", "stage2")
+    with pytest.raises(Ignore):                         # left over from attempt 0
+        tasks.run_stage2_part(_worker(app, "a"), "j1", 0, 0, 0)
+    with transaction(ctx.db) as db:
+        jobs.cancel(db.get(Job, "j1"))
+    with pytest.raises(Ignore):
+        tasks.run_stage2_part(_worker(app, "a"), "j1", 0, 0, 1)
+    with pytest.raises(Ignore):
+        tasks.run_stage2_merge(_worker(app, "a"), "j1", 0, 1)
+    assert calls["part"] == [] and calls["merge"] == []
