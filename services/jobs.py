@@ -8,6 +8,7 @@ mutated in place, so that SQLAlchemy sees the change.
 
 from __future__ import annotations
 
+import secrets
 from datetime import datetime
 from typing import Any
 
@@ -66,20 +67,21 @@ def report_progress(job: Job, stage: str, fraction: float, message: str) -> None
                heartbeat=utcnow().isoformat())
 
 
-def start_parts(job: Job, stage: str, split: list[list[int]], rounds: int) -> None:
+def start_parts(job: Job, stage: str, split: list[list[int]], rounds: int) -> str:
     """``stage`` now runs in parts: per round, one step per run of frames in ``split``, then
-    one over all frames (see ``services.worker.tasks``); ``attempt`` tells a step of this run
-    from a leftover of an earlier one."""
-    _set_stage(job, stage, split=split, rounds=rounds, attempt=job.attempts)
+    one over all frames (see ``services.worker.tasks``). Returns the run's token, which tells
+    this run's steps from leftovers of an earlier one."""
+    run = secrets.token_hex(6)
+    _set_stage(job, stage, split=split, rounds=rounds, run=run)
+    return run
 
 
-def parts_of(job: Job, stage: str, attempt: int) -> dict | None:
-    """The running ``stage``'s split (``split``, ``rounds``) if it runs in parts in
-    ``attempt``; None for a job that is final, not running that stage or on another
-    attempt."""
+def parts_of(job: Job, stage: str, run: str) -> dict | None:
+    """The running ``stage``'s record with its split (``split``, ``rounds``) if it runs in
+    parts as ``run``; None for a job that is final, not running that stage, or another run."""
     record = (job.stages or {}).get(stage, {})
     if (job.state in FINAL_JOB_STATES or record.get("state") != "running"
-            or record.get("attempt") != attempt or "split" not in record):
+            or record.get("run") != run or "split" not in record):
         return None
     return record
 

@@ -275,14 +275,14 @@ def _begin_parts(task, ctx: WorkerContext, job_id: str, prefix: str, recording_k
     goes on from the last merge."""
     from delta_core import pipeline
 
-    def run() -> dict:
+    def prepare() -> dict:
         _enable_cache()
+        ctx.store.delete_prefix(f"{prefix}/stage2")  # an earlier run's steps
         with _workspace(ctx, job_id, "stage2-begin", prefix, recording_key) as (work, rec):
             return pipeline.begin_stage2_steps(rec, work)
 
     t0 = time.monotonic()
-    ctx.store.delete_prefix(f"{prefix}/stage2")  # an earlier attempt's steps
-    info = _guarded(task, ctx, job_id, STAGE, run)
+    info = _guarded(task, ctx, job_id, STAGE, prepare)
     split = pipeline.stage2_split(info["frames"], ctx.settings.stage2_frames_per_part)
     with transaction(ctx.db) as db:
         db.execute(delete(StagePart).where(StagePart.job_id == job_id,
@@ -290,39 +290,38 @@ def _begin_parts(task, ctx: WorkerContext, job_id: str, prefix: str, recording_k
         job = db.get(Job, job_id)
         if job is None or job.state in FINAL_JOB_STATES:
             raise Ignore()
-        jobs.start_parts(job, STAGE, split, info["rounds"])
+        run = jobs.start_parts(job, STAGE, split, info["rounds"])
         jobs.report_progress(job, STAGE, 0.0, f"round 1: {len(split)} parts queued")
-        attempt = job.attempts
         db.add(StagePart(job_id=job_id, stage=STAGE, round=-1, part=MERGE_PART,  # the start
                          worker=task.request.hostname or "", seconds=time.monotonic() - t0))
-    _send_parts(task, job_id, attempt, 0, len(split))
+    _send_parts(task, job_id, run, 0, len(split))
     raise Ignore()
 
 
-def run_stage2_part(task, job_id: str, rnd: int, part: int, attempt: int) -> None:
+def run_stage2_part(task, job_id: str, rnd: int, part: int, run: str) -> None:
     """Round ``rnd``'s alignments and poses of the frames of ``part``."""
     from delta_core import pipeline
 
     ctx = context()
-    plan, prefix, recording_key = _parts_plan(ctx, job_id, attempt)
+    plan, prefix, recording_key = _parts_plan(ctx, job_id, run)
     if _step_done(ctx, job_id, rnd, MERGE_PART):
         return  # its round is merged: a late duplicate
     seconds = 0.0
     if not _step_done(ctx, job_id, rnd, part):
-        def run() -> None:
+        def step() -> None:
             _enable_cache()
             with _workspace(ctx, job_id, f"stage2-{rnd}-{part}", prefix,
                             recording_key) as (work, rec):
                 pipeline.stage2_part(rec, work, rnd, part, plan["split"][part])
 
         t0 = time.monotonic()
-        _guarded(task, ctx, job_id, STAGE, run)
+        _guarded(task, ctx, job_id, STAGE, step)
         seconds = time.monotonic() - t0
     if _record_step(task, ctx, job_id, rnd, part, seconds, plan):
-        _send(task, "delta.stage2_merge", job_id, rnd, attempt)
+        _send(task, "delta.stage2_merge", job_id, rnd, run)
 
 
-def run_stage2_merge(task, job_id: str, rnd: int, attempt: int) -> None:
+def run_stage2_merge(task, job_id: str, rnd: int, run: str) -> None:
     """Round ``rnd``'s step over all frames; after the last round, stage 2's end."""
     from delta_core import pipeline
 
@@ -336,25 +335,25 @@ def run_stage2_merge(task, job_id: str, rnd: int, attempt: int) -> None:
             ctx.store.delete_prefix(f"{prefix}/stage2")
             _send_remaining(task, job_id, remaining)
             return
-    plan, prefix, recording_key = _parts_plan(ctx, job_id, attempt)
+    plan, prefix, recording_key = _parts_plan(ctx, job_id, run)
     n_parts, last = len(plan["split"]), rnd + 1 == plan["rounds"]
     stats, seconds = None, 0.0
     if last or not _step_done(ctx, job_id, rnd, MERGE_PART):
-        def run() -> dict | None:
+        def step() -> dict | None:
             _enable_cache()
             with _workspace(ctx, job_id, f"stage2-{rnd}-merge", prefix,
                             recording_key) as (work, rec):
                 return pipeline.stage2_merge(rec, work, rnd, n_parts)
 
         t0 = time.monotonic()
-        stats = _guarded(task, ctx, job_id, STAGE, run)
+        stats = _guarded(task, ctx, job_id, STAGE, step)
         seconds = time.monotonic() - t0
         _record_step(task, ctx, job_id, rnd, MERGE_PART, seconds, plan)
     if not last:
         for key in [f"{prefix}/stage2/state_{rnd}.npz",
                     *(f"{prefix}/stage2/part_{rnd}_{k}.npz" for k in range(n_parts))]:
             ctx.store.delete(key)
-        _send_parts(task, job_id, attempt, rnd + 1, n_parts)
+        _send_parts(task, job_id, run, rnd + 1, n_parts)
         return
     with transaction(ctx.db) as db:
         steps = db.scalars(select(StagePart).where(StagePart.job_id == job_id,
@@ -374,14 +373,14 @@ def run_stage2_merge(task, job_id: str, rnd: int, attempt: int) -> None:
     _send_remaining(task, job_id, remaining)
 
 
-def _parts_plan(ctx: WorkerContext, job_id: str, attempt: int) -> tuple[dict, str, str]:
+def _parts_plan(ctx: WorkerContext, job_id: str, run: str) -> tuple[dict, str, str]:
     """The running stage 2's split, the work prefix and the recording key; ``Ignore`` for a
-    step of a job that is final or cancelled, or left over from another attempt."""
+    step of a job that is final or cancelled, or left over from another run."""
     with ctx.db() as db:
         job = db.get(Job, job_id)
-        plan = jobs.parts_of(job, STAGE, attempt) if job is not None else None
+        plan = jobs.parts_of(job, STAGE, run) if job is not None else None
         if plan is None:
-            log.info("job %s: stage-2 step of attempt %s skipped", job_id, attempt)
+            log.info("job %s: stage-2 step of run %s skipped", job_id, run)
             raise Ignore()
         session = db.get(ScanSession, job.session_id)
         if not session.recording_key:
@@ -424,9 +423,9 @@ def _send(task, name: str, *args) -> None:
     task.app.signature(name, args=args, immutable=True, queue=STAGE).apply_async()
 
 
-def _send_parts(task, job_id: str, attempt: int, rnd: int, n_parts: int) -> None:
+def _send_parts(task, job_id: str, run: str, rnd: int, n_parts: int) -> None:
     for k in range(n_parts):
-        _send(task, "delta.stage2_part", job_id, rnd, k, attempt)
+        _send(task, "delta.stage2_part", job_id, rnd, k, run)
 
 
 def _send_remaining(task, job_id: str, stages: list[str]) -> None:
@@ -445,16 +444,29 @@ def _stage_task(stage: str):
     return task
 
 
+def _retried(task, job_id: str, body: Callable[[], None]) -> None:
+    """``body()``, retried with back-off when the database or storage is unreachable in its
+    bookkeeping (the fitting inside is guarded on its own): a step whose record is lost
+    would leave its round unmerged."""
+    try:
+        body()
+    except TRANSIENT as exc:
+        if task.request.retries >= MAX_RETRIES:
+            _fail(context(), job_id, STAGE, f"{STAGE}: storage or database unreachable: {exc}")
+            raise Ignore() from None
+        raise task.retry(exc=exc, countdown=2 ** task.request.retries) from None
+
+
 @shared_task(bind=True, name="delta.stage2_part", acks_late=True, max_retries=MAX_RETRIES)
-def stage2_part(self, job_id: str, rnd: int, part: int, attempt: int) -> None:
+def stage2_part(self, job_id: str, rnd: int, part: int, run: str) -> None:
     """Round ``rnd`` of stage 2 for the frames of ``part`` (see the module's docstring)."""
-    run_stage2_part(self, job_id, rnd, part, attempt)
+    _retried(self, job_id, lambda: run_stage2_part(self, job_id, rnd, part, run))
 
 
 @shared_task(bind=True, name="delta.stage2_merge", acks_late=True, max_retries=MAX_RETRIES)
-def stage2_merge(self, job_id: str, rnd: int, attempt: int) -> None:
+def stage2_merge(self, job_id: str, rnd: int, run: str) -> None:
     """Round ``rnd`` of stage 2 over all frames, once its parts are done."""
-    run_stage2_merge(self, job_id, rnd, attempt)
+    _retried(self, job_id, lambda: run_stage2_merge(self, job_id, rnd, run))
 
 
 stage1 = _stage_task("stage1")

@@ -11,7 +11,7 @@ import pytest
 
 from services.db import transaction
 from services.keys import create_key
-from services.models import Avatar, Job
+from services.models import Avatar, Job, StagePart
 from services.tenants import create_tenant, job_work_prefix
 from tests.services.api.conftest import Gateway, make_gateway
 
@@ -58,6 +58,7 @@ class Tenants:
                             glb_key=f"{work}/avatar/avatar.glb", work_prefix=work,
                             measurements={"height_m": 1.7})
             db.add(avatar)
+            db.add(StagePart(job_id=job_id, stage="stage2", round=0, part=0, worker="w"))
             db.flush()
             db.get(Job, job_id).avatar_id = avatar.id
             aid = avatar.id

@@ -162,28 +162,29 @@ def test_stage2_in_parts_spreads_the_frames_and_the_last_merge_sends_the_rest(ct
         tasks.run_stage_task(a, "j1", "stage2")
     record = _job(ctx).stages["stage2"]
     assert record["state"] == "running" and record["split"] == [[0, 1], [2]]
-    assert app.sent == [("delta.stage2_part", ("j1", 0, 0, 1)),
-                        ("delta.stage2_part", ("j1", 0, 1, 1))]
+    run = record["run"]
+    assert app.sent == [("delta.stage2_part", ("j1", 0, 0, run)),
+                        ("delta.stage2_part", ("j1", 0, 1, run))]
     app.sent.clear()
-    tasks.run_stage2_part(b, "j1", 0, 1, 1)
+    tasks.run_stage2_part(b, "j1", 0, 1, run)
     assert app.sent == []                               # one part of two done
-    tasks.run_stage2_part(a, "j1", 0, 0, 1)
-    assert app.sent == [("delta.stage2_merge", ("j1", 0, 1))]
-    tasks.run_stage2_part(a, "j1", 0, 0, 1)             # delivered twice: not run again
+    tasks.run_stage2_part(a, "j1", 0, 0, run)
+    assert app.sent == [("delta.stage2_merge", ("j1", 0, run))]
+    tasks.run_stage2_part(a, "j1", 0, 0, run)             # delivered twice: not run again
     assert calls["part"] == [(0, 1, [2]), (0, 0, [0, 1])]
     app.sent.clear()
-    tasks.run_stage2_merge(b, "j1", 0, 1)
-    assert app.sent == [("delta.stage2_part", ("j1", 1, 0, 1)),
-                        ("delta.stage2_part", ("j1", 1, 1, 1))]
+    tasks.run_stage2_merge(b, "j1", 0, run)
+    assert app.sent == [("delta.stage2_part", ("j1", 1, 0, run)),
+                        ("delta.stage2_part", ("j1", 1, 1, run))]
     prefix = "tenants/t1/jobs/j1/work/stage2"
     assert sorted(ctx.store.list(prefix)) == [f"{prefix}/state_1.npz"]  # round 0's are gone
-    tasks.run_stage2_part(a, "j1", 0, 1, 1)             # a late duplicate of a merged round
+    tasks.run_stage2_part(a, "j1", 0, 1, run)             # a late duplicate of a merged round
     assert len(calls["part"]) == 2
     assert 0.4 < _job(ctx).stages["stage2"]["progress"] < 0.6
     app.sent.clear()
-    tasks.run_stage2_part(a, "j1", 1, 0, 1)
-    tasks.run_stage2_part(a, "j1", 1, 1, 1)
-    tasks.run_stage2_merge(b, "j1", 1, 1)
+    tasks.run_stage2_part(a, "j1", 1, 0, run)
+    tasks.run_stage2_part(a, "j1", 1, 1, run)
+    tasks.run_stage2_merge(b, "j1", 1, run)
     job = _job(ctx)
     stats = job.stages["stage2"]["stats"]
     assert job.stages["stage2"]["state"] == "done" and job.state == "running"
@@ -195,7 +196,7 @@ def test_stage2_in_parts_spreads_the_frames_and_the_last_merge_sends_the_rest(ct
     assert list(ctx.store.list(prefix)) == []
     assert ctx.store.exists("tenants/t1/jobs/j1/work/stage2.json")
     assert calls["merge"] == [0, 1] and calls["begin"] == 1
-    tasks.run_stage2_merge(b, "j1", 1, 1)               # the last merge delivered again
+    tasks.run_stage2_merge(b, "j1", 1, run)               # the last merge delivered again
     assert calls["merge"] == [0, 1] and sent_jobs[-1] == ("j1", ["stage3", "export"])
 
 
@@ -204,12 +205,13 @@ def test_stage2_parts_of_a_cancelled_job_or_an_earlier_attempt_are_skipped(ctx, 
     app = _App()
     with pytest.raises(Ignore):
         tasks.run_stage_task(_worker(app, "a"), "j1", "stage2")
-    with pytest.raises(Ignore):                         # left over from attempt 0
-        tasks.run_stage2_part(_worker(app, "a"), "j1", 0, 0, 0)
+    run = _job(ctx).stages["stage2"]["run"]
+    with pytest.raises(Ignore):                         # left over from an earlier run
+        tasks.run_stage2_part(_worker(app, "a"), "j1", 0, 0, "earlier")
     with transaction(ctx.db) as db:
         jobs.cancel(db.get(Job, "j1"))
     with pytest.raises(Ignore):
-        tasks.run_stage2_part(_worker(app, "a"), "j1", 0, 0, 1)
+        tasks.run_stage2_part(_worker(app, "a"), "j1", 0, 0, run)
     with pytest.raises(Ignore):
-        tasks.run_stage2_merge(_worker(app, "a"), "j1", 0, 1)
+        tasks.run_stage2_merge(_worker(app, "a"), "j1", 0, run)
     assert calls["part"] == [] and calls["merge"] == []
