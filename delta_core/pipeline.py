@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from functools import cache
 from pathlib import Path
 
@@ -36,20 +36,34 @@ NAMED_JOINTS = {
 
 
 def run_stage(stage: str, recording_dir: Path, work_dir: Path, *, sex: str | None = None,
-              progress: Progress | None = None) -> dict:
-    """Run one stage on the recording (folder or archive); returns its JSON-able statistics."""
+              progress: Progress | None = None, full_resolution: bool | None = None) -> dict:
+    """Run one stage on the recording (folder or archive); returns its JSON-able statistics.
+    ``full_resolution``: stage 2's E_U also at the colour camera's full resolution (None:
+    ``CoreSettings.stage2_full_resolution``)."""
     if stage not in STAGES:
         raise DeltaError(f"unknown stage {stage!r} (stages: {', '.join(STAGES)})")
-    drivers = {"stage1": _stage1, "stage2": _stage2, "stage3": _stage3}
-    if stage not in drivers:
-        raise FitError(f"{stage} is not implemented yet: use --until "
-                       f"{list(drivers)[-1]}")
     earlier = STAGES[: STAGES.index(stage)]
     missing = [s for s in earlier if not (work_dir / f"{s}.json").is_file()]
     if missing:
         raise FitError(f"{stage} needs the result of {missing[0]} in {work_dir}")
     work_dir.mkdir(parents=True, exist_ok=True)
-    return drivers[stage](recording_dir, work_dir, sex, progress)
+    if stage == "stage2":
+        return _stage2(recording_dir, work_dir, progress, full_resolution)
+    return {"stage1": _stage1, "stage3": _stage3}[stage](recording_dir, work_dir, sex, progress)
+
+
+def stage2_settings(full_resolution: bool | None = None):
+    """Stage 2's settings: the defaults, or with ``full_resolution`` a fourth round with E_U
+    at the colour camera's full resolution (None: ``CoreSettings.stage2_full_resolution``)."""
+    from delta_core.settings import CoreSettings
+    from delta_core.stages.stage2 import Stage2Settings
+
+    if full_resolution is None:
+        full_resolution = CoreSettings().stage2_full_resolution
+    settings = Stage2Settings()
+    if full_resolution:
+        settings = replace(settings, rounds=4, image_scales=(0, 4, 2, 1))
+    return settings
 
 
 def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
@@ -110,8 +124,8 @@ def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
     return stats
 
 
-def _stage2(recording_dir: Path, work_dir: Path, sex: str | None,
-            progress: Progress | None) -> dict:
+def _stage2(recording_dir: Path, work_dir: Path, progress: Progress | None,
+            full_resolution: bool | None) -> dict:
     """Per-frame alignments, personalised shape and texture from stage 1's fit, in one
     process (:func:`begin_stage2_steps` and the functions after it run it in parts)."""
     from delta_core.stages.stage2 import run_stage2
@@ -124,10 +138,11 @@ def _stage2(recording_dir: Path, work_dir: Path, sex: str | None,
         if progress:
             progress(0.05 + 0.95 * f, msg)
 
-    s1 = inputs.stage1
+    s1, settings = inputs.stage1, stage2_settings(full_resolution)
     result = run_stage2(inputs.model, s1["beta"], s1["beta_head"], s1["theta"], s1["trans"],
                         inputs.frames, inputs.background_color, inputs.rig, inputs.grid,
-                        progress=step, solvers=_stage2_solvers(inputs.stats["sex"]))
+                        settings, progress=step,
+                        solvers=_stage2_solvers(inputs.stats["sex"], settings))
     return _write_stage2(work_dir, inputs, result,
                          {"load_s": load_s, **result.timings,
                           "total_s": time.perf_counter() - started})
@@ -150,19 +165,23 @@ def stage2_split(n_frames: int, frames_per_part: int) -> list[list[int]]:
             for i in range(0, n_frames, frames_per_part)]
 
 
-def begin_stage2_steps(recording_dir: Path, work_dir: Path) -> dict:
-    """Round 0's state (``stage2/state_0.npz``) and stage 1's texture
-    (``texture_stage1.png``); returns ``{"frames": T, "rounds": R}``."""
+def begin_stage2_steps(recording_dir: Path, work_dir: Path,
+                       full_resolution: bool | None = None) -> dict:
+    """Round 0's state (``stage2/state_0.npz``, with the settings' choice that the later
+    steps follow) and stage 1's texture (``texture_stage1.png``); returns
+    ``{"frames": T, "rounds": R}``."""
     from delta_core.io.images import write_color
     from delta_core.stages.stage2 import begin_stage2
 
     if not (work_dir / "stage1.json").is_file():
         raise FitError(f"stage2 needs the result of stage1 in {work_dir}")
     inputs = _stage2_inputs(recording_dir, work_dir)
-    s1, p = inputs.stage1, inputs.problem()
+    settings = stage2_settings(full_resolution)
+    full_resolution = settings.image_scales[-1] == 1
+    s1, p = inputs.stage1, inputs.problem(settings)
     state, initial = begin_stage2(p, s1["theta"], s1["trans"], inputs.frames)
     write_color(work_dir / "texture_stage1.png", initial.srgb)
-    _save_state(work_dir, state, rounds=[])
+    save_stage2_state(work_dir, state, rounds=[], full_resolution=full_resolution)
     return {"frames": len(inputs.frames), "rounds": p.settings.rounds}
 
 
@@ -173,9 +192,10 @@ def stage2_part(recording_dir: Path, work_dir: Path, rnd: int, part: int,
     from delta_core.stages.stage2 import align_frames
 
     inputs = _stage2_inputs(recording_dir, work_dir, frame_ids)
-    state, _ = _load_state(work_dir, rnd)
-    aligned = align_frames(inputs.problem(), _stage2_solvers(inputs.stats["sex"]), state,
-                           frame_ids, inputs.frames)
+    state, _, settings = load_stage2_state(work_dir, rnd)
+    aligned = align_frames(inputs.problem(settings),
+                           _stage2_solvers(inputs.stats["sex"], settings), state, frame_ids,
+                           inputs.frames)
     np.savez(work_dir / "stage2" / f"part_{rnd}_{part}.npz", frame_ids=np.asarray(frame_ids),
              alignments=aligned.alignments, theta=aligned.theta, trans=aligned.trans,
              seen=aligned.seen)
@@ -191,8 +211,8 @@ def stage2_merge(recording_dir: Path, work_dir: Path, rnd: int, n_parts: int) ->
 
     started = time.perf_counter()
     inputs = _stage2_inputs(recording_dir, work_dir)
-    p, solvers = inputs.problem(), _stage2_solvers(inputs.stats["sex"])
-    state, rounds = _load_state(work_dir, rnd)
+    state, rounds, settings = load_stage2_state(work_dir, rnd)
+    p, solvers = inputs.problem(settings), _stage2_solvers(inputs.stats["sex"], settings)
     parts = []
     for k in range(n_parts):
         path = work_dir / "stage2" / f"part_{rnd}_{k}.npz"
@@ -208,7 +228,7 @@ def stage2_merge(recording_dir: Path, work_dir: Path, rnd: int, n_parts: int) ->
                               inputs.frames)
     rounds = [*rounds, stats]
     if state.rnd < p.settings.rounds:
-        _save_state(work_dir, state, rounds)
+        save_stage2_state(work_dir, state, rounds, full_resolution=settings.image_scales[-1] == 1)
         return None
     initial = read_texture(work_dir / "texture_stage1.png")  # only its colours are stored
     s1 = inputs.stage1
@@ -235,11 +255,11 @@ class _Stage2Inputs:
     rig: object
     grid: object
 
-    def problem(self):
+    def problem(self, settings):
         from delta_core.stages.stage2 import make_stage2_problem
 
         return make_stage2_problem(self.model, self.stage1["beta"], self.stage1["beta_head"],
-                                   self.rig, self.grid, self.background_color)
+                                   self.rig, self.grid, self.background_color, settings)
 
 
 def _stage2_inputs(recording_dir: Path, work_dir: Path, frame_ids: list[int] | None = None,
@@ -300,18 +320,20 @@ def _write_stage2(work_dir: Path, inputs: _Stage2Inputs, result, timings: dict) 
     return stats
 
 
-def _save_state(work_dir: Path, state, rounds: list[dict]) -> None:
+def save_stage2_state(work_dir: Path, state, rounds: list[dict], full_resolution: bool) -> None:
+    """``stage2/state_<round>.npz``: a :class:`~delta_core.stages.stage2.Stage2State`, the
+    figures of the rounds before it and whether the run has the full-resolution round."""
     (work_dir / "stage2").mkdir(exist_ok=True)
     texture = {} if state.texture is None else {"texture_srgb": state.texture.srgb,
                                                 "texture_weight": state.texture.weight}
     np.savez(work_dir / "stage2" / f"state_{state.rnd}.npz", rnd=state.rnd,
              offsets=state.offsets, theta=state.theta, trans=state.trans,
              alignments=state.alignments, window=np.asarray(state.window or (), np.int64),
-             rounds=json.dumps(rounds), **texture)
+             rounds=json.dumps(rounds), full_resolution=full_resolution, **texture)
 
 
-def _load_state(work_dir: Path, rnd: int):
-    """Round ``rnd``'s state and the figures of the rounds before it."""
+def load_stage2_state(work_dir: Path, rnd: int):
+    """Round ``rnd``'s state, the figures of the rounds before it and the settings."""
     from delta_core.stages.stage2 import Stage2State
     from delta_core.stages.texture_map import TextureMap
 
@@ -324,7 +346,8 @@ def _load_state(work_dir: Path, rnd: int):
         window = tuple(int(x) for x in z["window"]) or None
         state = Stage2State(int(z["rnd"]), z["offsets"], z["theta"], z["trans"],
                             z["alignments"], texture, window)
-        return state, json.loads(str(z["rounds"]))
+        return (state, json.loads(str(z["rounds"])),
+                stage2_settings(bool(z["full_resolution"])))
 
 
 @cache
@@ -335,11 +358,11 @@ def _model(sex: str):
 
 
 @cache
-def _stage2_solvers(sex: str):
+def _stage2_solvers(sex: str, settings):
     """Stage 2's compiled solves for the model of ``sex`` (made once per process)."""
     from delta_core.stages.stage2 import make_stage2_solvers
 
-    return make_stage2_solvers(_model(sex))
+    return make_stage2_solvers(_model(sex), settings)
 
 
 def _stage3(recording_dir: Path, work_dir: Path, sex: str | None,

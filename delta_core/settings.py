@@ -20,6 +20,10 @@ class CoreSettings(BaseSettings):
         description="Body-model assets and built model files (default ~/.cache/delta).",
     )
 
+    stage2_full_resolution: bool = Field(
+        False, description="Stage 2 adds a fourth round with E_U at the colour camera's full "
+        "resolution (rounds at 1/4, 1/2, full); on a CPU about 2.4x the fitting time.")
+
     @property
     def assets_dir(self) -> Path:
         """Unpacked MakeHuman/anny source assets."""

@@ -15,6 +15,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="last stage to run (default stage1)")
     p.add_argument("--alignments", action="store_true",
                    help="also write stage 2's per-frame meshes as alignments.zip (PLY files)")
+    p.add_argument("--full-resolution", action="store_true", default=None,
+                   help="stage 2: E_U also at the colour camera's full resolution (about 2.4x "
+                   "the fitting time on a CPU; default DELTA_STAGE2_FULL_RESOLUTION)")
     p.add_argument("--sex", choices=("female", "male"),
                    help="body model (default: the recording's subject.sex, else fit both)")
     p.set_defaults(func=_run)
@@ -41,7 +44,8 @@ def _run(args: argparse.Namespace) -> int:
                 bar.n = round(100 * fraction, 1)
                 bar.set_postfix_str(message)
 
-            stats = run_stage(stage, args.recording, work, sex=args.sex, progress=progress)
+            stats = run_stage(stage, args.recording, work, sex=args.sex, progress=progress,
+                              full_resolution=args.full_resolution)
             bar.n = 100
         print(f"{stage}: {stats['frames_used']}/{stats['frames']} frames, mean residual "
               f"{stats['mean_residual_mm']:.1f} mm, {stats['timings']['total_s']:.1f} s")

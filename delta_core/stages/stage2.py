@@ -23,6 +23,10 @@ From stage 1's shape and poses, at resolution 1 only, alternate for ``rounds`` r
    head (:mod:`head_pose`; the paper refines the head pose for the face).
 4. **Texture** U: blended from all frames on the alignments (:mod:`texture_map`).
 
+Steps 1–2 are per frame (:func:`align_frames`, on any subset of the frames), 3–4 over all
+frames (:func:`next_round`); :func:`run_stage2` runs the rounds in one process, the service
+runs the per-frame step in parts on several workers (``delta_core.pipeline``).
+
 Camera frame as in stage 1 (depth camera, x right, y down, z forward, metres): posed model
 vertices are ``MODEL_TO_CAMERA @ pose_vertices(...) + trans``. The colour camera is reached by
 the rig's ``rotation``/``translation_m``.
@@ -461,13 +465,15 @@ class Stage2State:
 class AlignedFrames:
     """A round's per-frame step for some frames, in their order: ``alignments (t,V,3)``,
     ``theta (t,J,3)``, ``trans (t,3)`` (camera frame), ``seen (t,V)`` the vertices the depth
-    camera sees; ``seconds`` of its alignment solves and pose refit."""
+    camera sees; ``seconds`` of its alignments and pose refit, ``solve_seconds`` of each
+    batched alignment solve (the first of a shape compiles)."""
 
     alignments: np.ndarray
     theta: np.ndarray
     trans: np.ndarray
     seen: np.ndarray
     seconds: dict[str, float]
+    solve_seconds: tuple[float, ...] = ()
 
 
 def make_stage2_problem(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray,
@@ -531,6 +537,7 @@ def align_frames(p: Stage2Problem, solvers: Stage2Solvers, state: Stage2State,
                         jnp.asarray(p.rig.translation_m, jnp.float32), texture)
     solve = solvers.align_photometric if scale else solvers.align
     t0 = time.perf_counter()
+    solve_seconds = []
     for _ in range(s.correspondence_rounds):
         data = []
         for t, fr in enumerate(frames):
@@ -546,14 +553,18 @@ def align_frames(p: Stage2Problem, solvers: Stage2Solvers, state: Stage2State,
             colour, _ = photometric_frames(
                 [to_colour(a, p.rig) for a in alignments], faces, [fr.color for fr in frames],
                 p.background_color, p.rig, scale, state.window)
-        alignments = np.asarray(solve(jnp.asarray(alignments), _batch(data, colour, s), shared))
+        batch = _batch(data, colour, s)
+        t_solve = time.perf_counter()
+        alignments = np.asarray(solve(jnp.asarray(alignments), batch, shared))
+        solve_seconds.append(time.perf_counter() - t_solve)
     t1 = time.perf_counter()
     seen = np.stack([_seen_vertices(a, faces, p.grid) for a in alignments])  # (t,V)
     theta, trans = refit_poses(p.model, solvers.pose, p.free, jnp.asarray(p.beta),
                                jnp.asarray(p.beta_head), state.offsets, theta, trans,
                                alignments, seen, s, rngs)
     return AlignedFrames(alignments, theta, trans, seen,
-                         {"alignments_s": t1 - t0, "poses_s": time.perf_counter() - t1})
+                         {"alignments_s": t1 - t0, "poses_s": time.perf_counter() - t1},
+                         tuple(solve_seconds))
 
 
 def merge_aligned(parts: Sequence[AlignedFrames]) -> AlignedFrames:
@@ -654,11 +665,13 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
     solvers = solvers or make_stage2_solvers(model, settings)
     t0 = time.perf_counter()
     state, initial = begin_stage2(p, theta, trans, frames)
-    timings: dict[str, float] = {"texture_s": time.perf_counter() - t0}
+    timings: dict[str, float | list[float]] = {"texture_s": time.perf_counter() - t0}
+    solve_seconds: list[float] = []
     rounds = []
     everyone = range(len(frames))
     for rnd in range(settings.rounds):
         aligned = align_frames(p, solvers, state, everyone, frames)
+        solve_seconds += aligned.solve_seconds
         if progress:
             progress((2 * rnd + 1) / (2 * settings.rounds), f"round {rnd + 1}: alignments, poses")
         state, stats = next_round(p, solvers, state, aligned, frames)
@@ -673,6 +686,7 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
     timings["evaluation_s"] = time.perf_counter() - t0
     timings["total_s"] = time.perf_counter() - t_start
     timings["fit_per_frame_s"] = timings["fit_s"] / max(len(frames), 1)
+    timings["alignment_solves_s"] = solve_seconds
     return replace(result, timings=timings)
 
 

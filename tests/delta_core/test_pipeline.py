@@ -133,3 +133,46 @@ def test_stage2_split_covers_the_frames_in_runs():
     assert stage2_split(3, 8) == [[0, 1, 2]]
     with pytest.raises(ValueError, match="frames_per_part"):
         stage2_split(3, 0)
+
+
+@pytest.mark.unit
+def test_full_resolution_adds_a_round_at_the_colour_cameras_resolution(monkeypatch):
+    from delta_core.pipeline import stage2_settings
+
+    assert stage2_settings(False).image_scales == (0, 4, 2)
+    full = stage2_settings(True)
+    assert full.image_scales == (0, 4, 2, 1) and full.rounds == 4
+    monkeypatch.setenv("DELTA_STAGE2_FULL_RESOLUTION", "true")
+    assert stage2_settings() == full
+
+
+@pytest.mark.unit
+@pytest.mark.parametrize("full_resolution", [False, True])
+def test_a_stage2_state_is_read_back_as_written_with_its_settings(tmp_path, full_resolution):
+    """What the parts of stage 2 hand each other through the work folder."""
+    from delta_core.pipeline import load_stage2_state, save_stage2_state, stage2_settings
+    from delta_core.stages.stage2 import Stage2State
+    from delta_core.stages.texture_map import TextureMap
+
+    rng = np.random.default_rng(0)
+    texture = TextureMap(rng.integers(0, 255, (8, 8, 3), dtype=np.uint8),
+                         rng.uniform(0, 1, (8, 8)).astype(np.float32))
+    state = Stage2State(2, rng.normal(size=(5, 3)).astype(np.float32),
+                        rng.normal(size=(3, 4, 3)).astype(np.float32),
+                        rng.normal(size=(3, 3)).astype(np.float32),
+                        rng.normal(size=(3, 5, 3)).astype(np.float32), texture, (64, 96, 4096))
+    save_stage2_state(tmp_path, state, [{"round": 1}, {"round": 2}], full_resolution)
+    back, rounds, settings = load_stage2_state(tmp_path, 2)
+    assert rounds == [{"round": 1}, {"round": 2}]
+    assert settings == stage2_settings(full_resolution)
+    assert back.rnd == 2 and back.window == (64, 96, 4096)
+    for key in ("offsets", "theta", "trans", "alignments"):
+        assert np.array_equal(getattr(back, key), getattr(state, key))
+    assert np.array_equal(back.texture.srgb, texture.srgb)
+    assert np.array_equal(back.texture.weight, texture.weight)
+    save_stage2_state(tmp_path, Stage2State(0, state.offsets, state.theta, state.trans,
+                                      state.alignments, None, None), [], full_resolution)
+    first, rounds, _ = load_stage2_state(tmp_path, 0)
+    assert first.texture is None and first.window is None and rounds == []
+    with pytest.raises(FitError, match="round 4 has no starting state"):
+        load_stage2_state(tmp_path, 3)
