@@ -406,12 +406,13 @@ def _stage3(recording_dir: Path, work_dir: Path, sex: str | None,
             if progress:
                 progress(0.6 * (n + 1) / len(s2["frames"]), f"frame {n + 1} reposed")
     fused_points = np.concatenate(fused)
+    even = np.concatenate([np.full(len(f), n % 2 == 0) for n, f in enumerate(fused)])
     del fused
     fuse_s = time.perf_counter() - started
     if progress:
         progress(0.6, f"P∪: {len(fused_points)} points; refining the shape")
     result = run_stage3(model, s2["beta"], s2["beta_head"], s2["offsets"], fused_points,
-                        settings)
+                        settings, even)
     preview = np.random.default_rng(0).choice(len(fused_points),
                                               min(len(fused_points), 20_000), replace=False)
     np.savez(work_dir / "stage3.npz", **{**s2, "beta": result.shape.beta,

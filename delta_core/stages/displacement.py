@@ -22,6 +22,13 @@ made every registration figure worse. So the estimate here is noise-aware:
   above the noise), and is 0 below it. Texels far from any data (``n`` → 0) are 0.
   Measured on our recordings, every weaker rule (the plain median, a Wiener shrinkage) made
   the registration error worse: what P∪ holds below the mesh's resolution is mostly noise.
+* **Split-half agreement** (when the points' frames are given). A detail of the surface is
+  in every frame that sees it; a bias of some frames (a misregistered alignment, grazing
+  views) is not. So the map is estimated from the even and from the odd frames apart and a
+  texel keeps the smaller of the two offsets where both have the same sign, else 0. The
+  threshold rule alone left such biases in: on rotate-f102 (stage 3 of session 7) D with
+  the thresholds only made the scan→avatar median 0.005 mm and the avatar→scan mean
+  0.009 mm worse; with the agreement 0.001 and 0.001 mm, the mean and p95 better.
 
 Outside the charts the map is NaN, except that the charts are padded by ``pad`` texels so that
 bilinear lookups along their borders stay inside the data. Layout: row 0 = v 1, column 0 =
@@ -75,7 +82,11 @@ def pad_charts(values: np.ndarray, inside: np.ndarray, pad: int) -> np.ndarray:
 
 
 #: Gaussian pooling radii (standard deviations, texels) tried from the finest; 0 = one texel.
-POOLING_SCALES = (0.0, 1.0, 2.0, 4.0, 8.0)
+#: No wider: at 4–8 texels (1.4–2.7 cm on a 512² map, until session 8) a pool estimates what
+#: the mesh resolves itself and, where P∪ is sparse (the crown, which no frame sees from
+#: above), extrapolates — on rotate-f102 that put all of D's damage on the head (its scan
+#: vertices 0.91 → 0.98 mm with D).
+POOLING_SCALES = (0.0, 1.0, 2.0)
 
 
 def _pooled(values: np.ndarray, scale: float) -> np.ndarray:
@@ -124,17 +135,27 @@ def garrote(values: np.ndarray, errors: np.ndarray, n: int) -> np.ndarray:
     return np.where(big, values - lam2 / np.where(big, values, 1.0), 0.0)
 
 
+def agreement(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Per element the smaller magnitude of ``a`` and ``b`` where both have the same sign,
+    else 0 (NaN where either is NaN)."""
+    agree = np.sign(a) * np.minimum(np.abs(a), np.abs(b))
+    return np.where(a * b > 0, agree, np.where(np.isnan(a) | np.isnan(b), np.nan, 0.0))
+
+
 def displacement_map(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray,
                      uvs: np.ndarray, uv_faces: np.ndarray, atlas: UvAtlas, *,
                      max_distance: float = 0.01, min_points: float = 16.0, pad: int = 2,
-                     share: np.ndarray | None = None) -> tuple[np.ndarray, dict[str, float]]:
+                     share: np.ndarray | None = None, even: np.ndarray | None = None
+                     ) -> tuple[np.ndarray, dict[str, float]]:
     """D (H, W) float32 metres of ``points (N, 3)`` (P∪) over the mesh ``vertices (V, 3)``,
     ``faces (F, 3)`` with the layout ``uvs (Vt, 2)``, ``uv_faces (F, 3)`` rasterised as
     ``atlas`` (:func:`delta_core.geometry.uv_atlas.uv_atlas`; see the module docstring), and
     its statistics (points used, share of the chart texels with a point, points per such
-    texel, the offsets' spread, the share of texels kept at one texel's scale). ``share (V,)``
-    in [0, 1], when given, scales D by its value interpolated at each texel (none where the
-    shape is not personalised: :func:`~delta_core.model.shaped_share`)."""
+    texel, the offsets' spread, the share of texels kept at one texel's scale, the share
+    with a displacement). ``share (V,)`` in [0, 1], when given, scales D by its value
+    interpolated at each texel (none where the shape is not personalised:
+    :func:`~delta_core.model.shaped_share`). ``even (N,)`` bool, when given, marks the points
+    of even-numbered frames: D is then what the even and the odd frames agree on."""
     h = w = atlas.size
     tri, bary, offset, dist = normal_offsets(points, vertices, faces)
     near = dist < max_distance
@@ -143,9 +164,18 @@ def displacement_map(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray
     row = np.clip(((1.0 - uv[:, 1]) * h).astype(np.int64), 0, h - 1)
     texel = row * w + col
     inside = atlas.covered
-    mean, n_eff, spread, scale = pooled_offsets(texel, offset[near], inside,
-                                                min_points=min_points)
-    kept = garrote(mean, spread / np.sqrt(np.maximum(n_eff, 1e-12)), int(inside.sum()))
+    n_chart = int(inside.sum())
+
+    def estimate(sel: np.ndarray | slice) -> tuple[np.ndarray, float, np.ndarray]:
+        mean, n_eff, spread, scale = pooled_offsets(texel[sel], offset[near][sel], inside,
+                                                    min_points=min_points)
+        return garrote(mean, spread / np.sqrt(np.maximum(n_eff, 1e-12)), n_chart), spread, scale
+
+    if even is None:
+        kept, spread, scale = estimate(slice(None))
+    else:
+        (a, spread_a, scale), (b, spread_b, _) = (estimate(e) for e in (even[near], ~even[near]))
+        kept, spread = agreement(a, b), 0.5 * (spread_a + spread_b)
     if share is not None:
         corner = np.asarray(share, np.float64)[np.asarray(faces)[np.maximum(atlas.face, 0)]]
         kept = kept * np.einsum("hwk,hwk->hw", corner, atlas.bary)
@@ -153,8 +183,9 @@ def displacement_map(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray
     counts = np.bincount(texel[inside.ravel()[texel]], minlength=h * w)
     hit = counts > 0
     stats = {"points": int(len(points)), "points_used": int(near.sum()),
-             "measured_share": float(hit.sum() / max(inside.sum(), 1)),
+             "measured_share": float(hit.sum() / max(n_chart, 1)),
              "median_points_per_texel": float(np.median(counts[hit])) if hit.any() else 0.0,
              "offset_spread_mm": spread * 1e3,
-             "single_texel_share": float(np.mean(scale[inside] == 0))}
+             "single_texel_share": float(np.mean(scale[inside] == 0)),
+             "displaced_share": float(np.mean(kept[inside] != 0))}
     return d.astype(np.float32), stats

@@ -227,9 +227,12 @@ class Stage3Result:
 
 def run_stage3(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray,
                offsets: np.ndarray | None, fused: np.ndarray,
-               settings: Stage3Settings = Stage3Settings()) -> Stage3Result:
+               settings: Stage3Settings = Stage3Settings(),
+               even: np.ndarray | None = None) -> Stage3Result:
     """Objective (10) and D on P∪ ``fused (N, 3)`` (built with :func:`fuse_frame` on the body
-    ``rest_vertices(model.fine, beta, beta_head, offsets)``)."""
+    ``rest_vertices(model.fine, beta, beta_head, offsets)``); ``even (N,)`` bool marks the
+    points of even-numbered frames, for D's split-half agreement
+    (:func:`~delta_core.stages.displacement.displacement_map`)."""
     if len(fused) < MIN_FUSED_POINTS:
         raise FitError(f"stage 3 found {len(fused)} points within {settings.repose_max_m:g} m "
                        f"of their frame's alignment (at least {MIN_FUSED_POINTS} needed): the "
@@ -247,7 +250,7 @@ def run_stage3(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray,
                                         uvs, uv_faces, atlas,
                                         max_distance=settings.displacement_max_m,
                                         min_points=settings.displacement_min_points,
-                                        share=share)
+                                        share=share, even=even)
     stats = {"fused_points": int(len(fused)),
              "sample_points": int(min(settings.sample_size, len(fused))),
              "rounds": list(shape.rounds), "displacement": disp_stats,

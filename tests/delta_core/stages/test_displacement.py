@@ -3,6 +3,7 @@ import pytest
 
 from delta_core.geometry.uv_atlas import uv_atlas
 from delta_core.stages.displacement import (
+    agreement,
     displacement_map,
     garrote,
     pad_charts,
@@ -65,11 +66,11 @@ def test_noise_alone_gives_no_displacement_and_sparse_data_pools_wider():
 def test_pooling_picks_the_finest_scale_with_enough_points():
     inside = np.ones((32, 32), bool)
     texel = np.concatenate([np.repeat(np.arange(16), 40),          # dense: 40 per texel
-                            np.arange(16 * 32, 32 * 32, 3)])       # sparse: every 3rd texel
+                            np.arange(16 * 32, 32 * 32)])          # sparse: one per texel
     offsets = np.where(texel < 16, 0.001, -0.002).astype(float)
     mean, n, spread, scale = pooled_offsets(texel, offsets, inside, min_points=16)
     assert (scale.ravel()[:16] == 0).all() and np.allclose(mean.ravel()[:16], 0.001)
-    assert (scale[16:] > 0).all() and (n[16:] >= 16).all()
+    assert (scale[16:] > 0).all() and (n[20:30, 2:30] >= 16).all()  # away from the border
     assert np.allclose(mean[24:, :], -0.002, atol=1e-5)  # far from the dense row
 
 
@@ -90,3 +91,33 @@ def test_padding_stays_near_the_charts():
     ring = ~texels.covered & np.isfinite(padded)
     assert ring.any() and np.allclose(padded[ring], 1.0)
     assert np.isnan(padded[~texels.covered & ~ring]).all()
+
+
+def test_what_only_some_frames_show_is_dropped_by_the_split_half_agreement():
+    """A bump every frame sees is kept; a 3 mm shift of one patch in the odd frames only (a
+    bias of some frames' alignments) is dropped when the frames are known, not otherwise."""
+    rng = np.random.default_rng(4)
+    vertices, faces, uvs = uv_plane(21)
+    size = 64
+    xy = rng.uniform(0, 1, size=(400_000, 2))
+    even = rng.random(len(xy)) < 0.5
+    biased = ~even & (np.abs(xy - [0.7, 0.7]).max(1) < 0.1)
+    z = 0.004 * np.exp(-0.5 * ((xy - [0.3, 0.3]) ** 2).sum(-1) / 0.08**2) + 0.003 * biased
+    points = np.c_[xy, z + rng.normal(0, 0.001, len(xy))]
+    atlas = uv_atlas(uvs, faces, size)
+    alone, _ = displacement_map(points, vertices, faces, uvs, faces, atlas)
+    split, stats = displacement_map(points, vertices, faces, uvs, faces, atlas, even=even)
+    centres = (np.arange(size) + 0.5) / size
+    u, v = np.meshgrid(centres, 1.0 - centres)
+    patch = (np.abs(u - 0.7) < 0.08) & (np.abs(v - 0.7) < 0.08)
+    peak = (np.abs(u - 0.3) < 0.02) & (np.abs(v - 0.3) < 0.02)
+    assert alone[patch].mean() > 0.001                   # half the frames' shift, kept
+    assert np.abs(split[patch]).max() == 0.0
+    assert np.abs(split[peak] - 0.004).max() < 0.0008    # the bump, kept
+    assert 0.0 < stats["displaced_share"] < 0.5
+
+
+def test_agreement_keeps_the_smaller_of_two_offsets_of_one_sign():
+    a = np.array([0.002, 0.001, -0.003, 0.002, 0.0, np.nan])
+    b = np.array([0.001, 0.004, -0.001, -0.002, 0.001, 0.001])
+    np.testing.assert_array_equal(agreement(a, b), [0.001, 0.001, -0.001, 0.0, 0.0, np.nan])
