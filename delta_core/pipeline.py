@@ -10,6 +10,7 @@ so stages can run on different machines with the folder synced through object st
 from __future__ import annotations
 
 import json
+import shutil
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, replace
@@ -171,14 +172,15 @@ def begin_stage2_steps(recording_dir: Path, work_dir: Path,
     steps follow) and stage 1's texture (``texture_stage1.png``); returns
     ``{"frames": T, "rounds": R}``."""
     from delta_core.io.images import write_color
+    from delta_core.settings import CoreSettings
     from delta_core.stages.stage2 import begin_stage2
 
     if not (work_dir / "stage1.json").is_file():
         raise FitError(f"stage2 needs the result of stage1 in {work_dir}")
     inputs = _stage2_inputs(recording_dir, work_dir)
-    settings = stage2_settings(full_resolution)
-    full_resolution = settings.image_scales[-1] == 1
-    s1, p = inputs.stage1, inputs.problem(settings)
+    if full_resolution is None:
+        full_resolution = CoreSettings().stage2_full_resolution
+    s1, p = inputs.stage1, inputs.problem(stage2_settings(full_resolution))
     state, initial = begin_stage2(p, s1["theta"], s1["trans"], inputs.frames)
     write_color(work_dir / "texture_stage1.png", initial.srgb)
     save_stage2_state(work_dir, state, rounds=[], full_resolution=full_resolution)
@@ -192,13 +194,14 @@ def stage2_part(recording_dir: Path, work_dir: Path, rnd: int, part: int,
     from delta_core.stages.stage2 import align_frames
 
     inputs = _stage2_inputs(recording_dir, work_dir, frame_ids)
-    state, _, settings = load_stage2_state(work_dir, rnd)
+    state, _, full_resolution = load_stage2_state(work_dir, rnd)
+    settings = stage2_settings(full_resolution)
     aligned = align_frames(inputs.problem(settings),
                            _stage2_solvers(inputs.stats["sex"], settings), state, frame_ids,
                            inputs.frames)
     np.savez(work_dir / "stage2" / f"part_{rnd}_{part}.npz", frame_ids=np.asarray(frame_ids),
              alignments=aligned.alignments, theta=aligned.theta, trans=aligned.trans,
-             seen=aligned.seen)
+             seen=aligned.seen, seconds=json.dumps(aligned.seconds))
     return aligned.seconds
 
 
@@ -211,7 +214,8 @@ def stage2_merge(recording_dir: Path, work_dir: Path, rnd: int, n_parts: int) ->
 
     started = time.perf_counter()
     inputs = _stage2_inputs(recording_dir, work_dir)
-    state, rounds, settings = load_stage2_state(work_dir, rnd)
+    state, rounds, full_resolution = load_stage2_state(work_dir, rnd)
+    settings = stage2_settings(full_resolution)
     p, solvers = inputs.problem(settings), _stage2_solvers(inputs.stats["sex"], settings)
     parts = []
     for k in range(n_parts):
@@ -220,7 +224,8 @@ def stage2_merge(recording_dir: Path, work_dir: Path, rnd: int, n_parts: int) ->
             raise FitError(f"stage2 round {rnd + 1}: part {k + 1} of {n_parts} is missing")
         with np.load(path) as z:
             parts.append((z["frame_ids"].tolist(), AlignedFrames(
-                z["alignments"], z["theta"], z["trans"], z["seen"], {})))
+                z["alignments"], z["theta"], z["trans"], z["seen"],
+                json.loads(str(z["seconds"])))))
     order = [i for ids, _ in parts for i in ids]
     if order != list(range(len(inputs.frames))):
         raise FitError(f"stage2 round {rnd + 1}: its parts do not cover the frames in order")
@@ -228,7 +233,7 @@ def stage2_merge(recording_dir: Path, work_dir: Path, rnd: int, n_parts: int) ->
                               inputs.frames)
     rounds = [*rounds, stats]
     if state.rnd < p.settings.rounds:
-        save_stage2_state(work_dir, state, rounds, full_resolution=settings.image_scales[-1] == 1)
+        save_stage2_state(work_dir, state, rounds, full_resolution)
         return None
     initial = read_texture(work_dir / "texture_stage1.png")  # only its colours are stored
     s1 = inputs.stage1
@@ -237,8 +242,6 @@ def stage2_merge(recording_dir: Path, work_dir: Path, rnd: int, n_parts: int) ->
                            s1["theta"], s1["trans"], rounds)
     stats = _write_stage2(work_dir, inputs, result,
                           {"merge_s": time.perf_counter() - started})
-    import shutil
-
     shutil.rmtree(work_dir / "stage2")
     return stats
 
@@ -333,7 +336,8 @@ def save_stage2_state(work_dir: Path, state, rounds: list[dict], full_resolution
 
 
 def load_stage2_state(work_dir: Path, rnd: int):
-    """Round ``rnd``'s state, the figures of the rounds before it and the settings."""
+    """Round ``rnd``'s state, the figures of the rounds before it and whether the run has the
+    full-resolution round (:func:`stage2_settings`)."""
     from delta_core.stages.stage2 import Stage2State
     from delta_core.stages.texture_map import TextureMap
 
@@ -346,8 +350,7 @@ def load_stage2_state(work_dir: Path, rnd: int):
         window = tuple(int(x) for x in z["window"]) or None
         state = Stage2State(int(z["rnd"]), z["offsets"], z["theta"], z["trans"],
                             z["alignments"], texture, window)
-        return (state, json.loads(str(z["rounds"])),
-                stage2_settings(bool(z["full_resolution"])))
+        return state, json.loads(str(z["rounds"])), bool(z["full_resolution"])
 
 
 @cache

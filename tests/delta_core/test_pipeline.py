@@ -44,22 +44,37 @@ def test_no_alignments_before_stage_2(tmp_path):
 
 
 @pytest.mark.slow
-def test_stage2_driver_writes_the_avatar_so_far(female_model, tmp_path):
+def test_stage2_driver_writes_the_avatar_so_far_and_its_parts_agree(female_model, tmp_path):
     """``run_stage("stage2")`` on a short recording from stage-1 files of its true poses
-    (the mean of the first shape components only): what later stages and exports read."""
+    (the mean of the first shape components only): what later stages and exports read.
+
+    The service's stage 2, per round a part per run of frames then the step over all of
+    them (each reading and writing the work folder as a worker would), gives the same
+    avatar: equal to float32 rounding of the solves' batches (in one part the two are bit for
+    bit equal; in parts of two and one frames the alignments differ by 0.02 mm on average,
+    0.8 mm at most)."""
+    import shutil
+
     import pygltflib
 
     from delta_core.io.images import read_texture
-    from delta_core.pipeline import export_avatar
+    from delta_core.pipeline import (
+        begin_stage2_steps,
+        export_avatar,
+        stage2_merge,
+        stage2_part,
+        stage2_split,
+    )
     from delta_core.synth.generate import SynthSpec, generate
     from tests.delta_core.conftest import truth_work_folder
 
     spec = SynthSpec(motion="static8", frames=3, sex="female", seed=3, color_size=(96, 54),
                      texture_size=256)
     recording = generate(tmp_path / "rec", spec, female_model)
-    work = tmp_path / "work"
+    work, parts = tmp_path / "work", tmp_path / "parts"
     truth = truth_work_folder(female_model, recording, work, beta_error=0.3,
                               stages=("stage1",))
+    shutil.copytree(work, parts)
     stats = run_stage("stage2", recording, work)
 
     stage, doc, z = latest_result(work)
@@ -81,48 +96,24 @@ def test_stage2_driver_writes_the_avatar_so_far(female_model, tmp_path):
     gltf = pygltflib.GLTF2.load_from_bytes(export_avatar(work, "glb"))
     assert gltf.materials[0].pbrMetallicRoughness.baseColorTexture is not None
 
-
-@pytest.mark.slow
-def test_stage2_in_parts_gives_what_the_whole_stage_gives(female_model, tmp_path):
-    """The service's stage 2, per round a part per run of frames then the step over all of
-    them (each reading and writing the work folder as a worker would), gives the avatar
-    ``run_stage("stage2")`` gives in one process: equal to float32 rounding of the solves'
-    batches (in one part the two are bit for bit equal; in parts of two and one frames the
-    alignments differ by 0.02 mm on average, 0.8 mm at most)."""
-    import shutil
-
-    from delta_core.io.images import read_texture
-    from delta_core.pipeline import begin_stage2_steps, stage2_merge, stage2_part, stage2_split
-    from delta_core.synth.generate import SynthSpec, generate
-    from tests.delta_core.conftest import truth_work_folder
-
-    spec = SynthSpec(motion="static8", frames=3, sex="female", seed=4, color_size=(96, 54),
-                     texture_size=256)
-    recording = generate(tmp_path / "rec", spec, female_model)
-    whole, parts = tmp_path / "whole", tmp_path / "parts"
-    truth_work_folder(female_model, recording, whole, beta_error=0.3, stages=("stage1",))
-    shutil.copytree(whole, parts)
-    run_stage("stage2", recording, whole)
-
     info = begin_stage2_steps(recording, parts)
     split = stage2_split(info["frames"], 2)
     assert info == {"frames": 3, "rounds": 3} and split == [[0, 1], [2]]
     for rnd in range(info["rounds"]):
         for k in reversed(range(len(split))):  # any order
             stage2_part(recording, parts, rnd, k, split[k])
-        stats = stage2_merge(recording, parts, rnd, len(split))
-        assert (stats is None) == (rnd < info["rounds"] - 1)
+        in_parts = stage2_merge(recording, parts, rnd, len(split))
+        assert (in_parts is None) == (rnd < info["rounds"] - 1)
     assert not (parts / "stage2").exists()
-    with np.load(whole / "stage2.npz") as a, np.load(parts / "stage2.npz") as b:
+    with np.load(work / "stage2.npz") as a, np.load(parts / "stage2.npz") as b:
         assert sorted(a.files) == sorted(b.files)
         for key in ("alignments", "joints", "offsets"):
             diff = np.abs(b[key] - a[key])
             assert diff.mean() < 1e-4 and diff.max() < 0.002, (key, diff.mean(), diff.max())
-    assert np.abs(read_texture(parts / "texture.png").astype(int)
-                  - read_texture(whole / "texture.png").astype(int)).mean() < 1.0
-    doc = json.loads((whole / "stage2.json").read_text())
-    assert stats["mean_residual_mm"] == pytest.approx(doc["mean_residual_mm"], abs=0.05)
-    assert [r["round"] for r in stats["rounds"]] == [1, 2, 3]
+    assert np.abs(read_texture(parts / "texture.png").astype(int) - texture).mean() < 1.0
+    assert in_parts["mean_residual_mm"] == pytest.approx(stats["mean_residual_mm"], abs=0.05)
+    assert [r["round"] for r in in_parts["rounds"]] == [1, 2, 3]
+    assert all(r["seconds"]["alignments_s"] > 0 for r in in_parts["rounds"])
 
 
 @pytest.mark.unit
@@ -150,7 +141,7 @@ def test_full_resolution_adds_a_round_at_the_colour_cameras_resolution(monkeypat
 @pytest.mark.parametrize("full_resolution", [False, True])
 def test_a_stage2_state_is_read_back_as_written_with_its_settings(tmp_path, full_resolution):
     """What the parts of stage 2 hand each other through the work folder."""
-    from delta_core.pipeline import load_stage2_state, save_stage2_state, stage2_settings
+    from delta_core.pipeline import load_stage2_state, save_stage2_state
     from delta_core.stages.stage2 import Stage2State
     from delta_core.stages.texture_map import TextureMap
 
@@ -162,9 +153,8 @@ def test_a_stage2_state_is_read_back_as_written_with_its_settings(tmp_path, full
                         rng.normal(size=(3, 3)).astype(np.float32),
                         rng.normal(size=(3, 5, 3)).astype(np.float32), texture, (64, 96, 4096))
     save_stage2_state(tmp_path, state, [{"round": 1}, {"round": 2}], full_resolution)
-    back, rounds, settings = load_stage2_state(tmp_path, 2)
-    assert rounds == [{"round": 1}, {"round": 2}]
-    assert settings == stage2_settings(full_resolution)
+    back, rounds, full = load_stage2_state(tmp_path, 2)
+    assert rounds == [{"round": 1}, {"round": 2}] and full == full_resolution
     assert back.rnd == 2 and back.window == (64, 96, 4096)
     for key in ("offsets", "theta", "trans", "alignments"):
         assert np.array_equal(getattr(back, key), getattr(state, key))

@@ -99,6 +99,18 @@ def wait_running(svc: Service, job_id: str, min_progress: float = 0.0) -> dict:
         time.sleep(0.2)
 
 
+def work_folder(seaweedfs, job_id: str) -> list[str]:
+    """The names in a job's work folder in the S3 store, read with boto3 directly."""
+    import boto3
+
+    s3 = boto3.client("s3", endpoint_url=seaweedfs.endpoint, region_name="us-east-1",
+                      aws_access_key_id=seaweedfs.access_key,
+                      aws_secret_access_key=seaweedfs.secret_key)
+    listed = s3.list_objects_v2(Bucket=seaweedfs.bucket,
+                                Prefix=f"delta/tenants/default/jobs/{job_id}/work/")["Contents"]
+    return sorted(o["Key"].split("/work/", 1)[1] for o in listed)
+
+
 def check_outcome(svc: Service, job: dict) -> None:
     assert job["state"] == "succeeded", (job, svc.logs())
     assert all(job["stages"][s]["state"] == "done" for s in job["plan"])
@@ -144,7 +156,6 @@ def test_redis_and_s3_end_to_end_with_a_killed_worker(service_env, tmp_path, red
                                                       seaweedfs):
     """Redis broker, SeaweedFS storage, gateway and worker processes; the worker is SIGKILLed
     in the middle of stage 1 and a new one finishes the job."""
-    import boto3
 
     service_env.update(
         DELTA_BROKER_URL=redis_server.url, DELTA_STORAGE_URL=f"s3://{seaweedfs.bucket}/delta",
@@ -164,13 +175,7 @@ def test_redis_and_s3_end_to_end_with_a_killed_worker(service_env, tmp_path, red
         svc.worker()
         job = dashboard(svc, job_id)
         check_outcome(svc, job)
-        s3 = boto3.client("s3", endpoint_url=seaweedfs.endpoint, region_name="us-east-1",
-                          aws_access_key_id=seaweedfs.access_key,
-                          aws_secret_access_key=seaweedfs.secret_key)
-        listed = s3.list_objects_v2(Bucket=seaweedfs.bucket,
-                                    Prefix=f"delta/tenants/default/jobs/{job_id}/work/"
-                                    )["Contents"]
-        names = sorted(o["Key"].split("/work/", 1)[1] for o in listed)
+        names = work_folder(seaweedfs, job_id)
         assert names == ["avatar/avatar.glb", "avatar/avatar.json", "avatar/poses.json",
                          "stage1.json", "stage1.npz"], names
     finally:
@@ -273,7 +278,6 @@ def _wait_ready(base: str, timeout_s: float = 30) -> None:
 def test_stage2_parts_spread_over_two_workers(service_env, tmp_path, redis_server, seaweedfs):
     """Redis, SeaweedFS and two worker processes; a job up to stage 2 in parts of two frames:
     both workers run parts of it, and the work folder keeps stage 2's outputs only."""
-    import boto3
 
     service_env.update(
         DELTA_BROKER_URL=redis_server.url, DELTA_STORAGE_URL=f"s3://{seaweedfs.bucket}/delta",
@@ -294,13 +298,7 @@ def test_stage2_parts_spread_over_two_workers(service_env, tmp_path, redis_serve
         assert len(parts["workers"]) == 2, parts          # both took parts
         rounds = job["stages"]["stage2"]["stats"]["rounds"]
         assert len(parts["steps"]) == 1 + len(rounds) * (len(parts["split"]) + 1)
-        s3 = boto3.client("s3", endpoint_url=seaweedfs.endpoint, region_name="us-east-1",
-                          aws_access_key_id=seaweedfs.access_key,
-                          aws_secret_access_key=seaweedfs.secret_key)
-        listed = s3.list_objects_v2(Bucket=seaweedfs.bucket,
-                                    Prefix=f"delta/tenants/default/jobs/{job['id']}/work/"
-                                    )["Contents"]
-        names = sorted(o["Key"].split("/work/", 1)[1] for o in listed)
+        names = work_folder(seaweedfs, job["id"])
         assert names == ["avatar/avatar.glb", "avatar/avatar.json", "avatar/poses.json",
                          "stage1.json", "stage1.npz", "stage2.json", "stage2.npz",
                          "texture.png", "texture_stage1.png"], names
