@@ -3,14 +3,12 @@
 from __future__ import annotations
 
 import argparse
-import os
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("worker", help="run a Celery stage worker")
     p.add_argument("--queues", help="comma-separated queues (default DELTA_QUEUES or all)")
     p.add_argument("--concurrency", type=int, help="jobs at once (default DELTA_CONCURRENCY)")
-    p.add_argument("--name", help="node name in job records (default delta-<pid>@<host>)")
     p.set_defaults(func=_run)
 
 
@@ -31,8 +29,7 @@ def _run(args: argparse.Namespace) -> int:
         raise ConfigError(f"unknown queue(s) {', '.join(unknown)} (known: {', '.join(QUEUES)})")
     celery = create_celery(settings)
     # prefork even for one job at a time: Celery enforces the stage time limit only there
-    name = args.name or f"delta-{os.getpid()}@%h"
-    celery.worker_main(["worker", "--loglevel=INFO", "-Q", ",".join(queues), "-n", name,
+    celery.worker_main(["worker", "--loglevel=INFO", "-Q", ",".join(queues),
                         f"--concurrency={args.concurrency or settings.concurrency}",
                         "--pool=prefork", "--without-gossip", "--without-mingle"])
     return 0

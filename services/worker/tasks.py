@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import tempfile
 import threading
 import time
@@ -293,7 +294,7 @@ def _begin_parts(task, ctx: WorkerContext, job_id: str, prefix: str, recording_k
         run = jobs.start_parts(job, STAGE, split, info["rounds"])
         jobs.report_progress(job, STAGE, 0.0, f"round 1: {len(split)} parts queued")
         db.add(StagePart(job_id=job_id, stage=STAGE, round=-1, part=MERGE_PART,  # the start
-                         worker=task.request.hostname or "", seconds=time.monotonic() - t0))
+                         worker=_worker_name(task), seconds=time.monotonic() - t0))
     _send_parts(task, job_id, run, 0, len(split))
     raise Ignore()
 
@@ -404,7 +405,7 @@ def _record_step(task, ctx: WorkerContext, job_id: str, rnd: int, part: int, sec
     with transaction(ctx.db) as db:
         if db.get(StagePart, (job_id, STAGE, rnd, part)) is None:
             db.add(StagePart(job_id=job_id, stage=STAGE, round=rnd, part=part,
-                             worker=task.request.hostname or "", seconds=seconds))
+                             worker=_worker_name(task), seconds=seconds))
             db.flush()
         db.execute(update(Job).where(Job.id == job_id).values(updated_at=utcnow()))
         job = db.get(Job, job_id, populate_existing=True)
@@ -417,6 +418,11 @@ def _record_step(task, ctx: WorkerContext, job_id: str, rnd: int, part: int, sec
             what = "merged" if part == MERGE_PART else f"{in_round}/{n_parts} parts done"
             jobs.report_progress(job, STAGE, len(rows) / steps, f"round {rnd + 1}: {what}")
         return part != MERGE_PART and in_round == n_parts
+
+
+def _worker_name(task) -> str:
+    """Which worker ran a step: the Celery node (``celery@<host>``) and the process."""
+    return f"{task.request.hostname or '?'} pid {os.getpid()}"
 
 
 def _send(task, name: str, *args) -> None:

@@ -27,12 +27,11 @@ JOB_TIMEOUT_S = 600
 SYNTH_ARGS = ("--motion", "static8", "--frames", "4", "--color-size", "480x270")
 
 
-def _recording(tmp_path: Path, *args: str) -> Path:
-    """A short ``delta synth`` recording, packed as a kiosk uploads it (``args`` after
-    ``SYNTH_ARGS`` override them)."""
+def _recording(tmp_path: Path) -> Path:
+    """A short ``delta synth`` recording, packed as a kiosk uploads it."""
     archive = tmp_path / "synth.tar.zst"
-    subprocess.run([sys.executable, "-m", "delta_core", "synth", *SYNTH_ARGS, *args,
-                    str(archive)], check=True, timeout=600)
+    subprocess.run([sys.executable, "-m", "delta_core", "synth", *SYNTH_ARGS, str(archive)],
+                   check=True, timeout=600)
     return archive
 
 
@@ -152,32 +151,44 @@ def test_embedded_default_end_to_end(service_env, tmp_path):
         svc.stop()
 
 
-def test_redis_and_s3_end_to_end_with_a_killed_worker(service_env, tmp_path, redis_server,
-                                                      seaweedfs):
-    """Redis broker, SeaweedFS storage, gateway and worker processes; the worker is SIGKILLed
-    in the middle of stage 1 and a new one finishes the job."""
-
+def test_redis_and_s3_end_to_end_with_killed_workers_and_stage2_in_parts(
+        service_env, tmp_path, redis_server, seaweedfs):
+    """Redis broker, SeaweedFS storage, gateway and worker processes, a job up to stage 2 in
+    parts of two frames: both workers are SIGKILLed in the middle of stage 1, two new ones
+    finish the job — each running parts of stage 2 — and the work folder keeps the stages'
+    outputs only."""
     service_env.update(
         DELTA_BROKER_URL=redis_server.url, DELTA_STORAGE_URL=f"s3://{seaweedfs.bucket}/delta",
         DELTA_S3_ENDPOINT_URL=seaweedfs.endpoint, DELTA_S3_ACCESS_KEY=seaweedfs.access_key,
         DELTA_S3_SECRET_KEY=seaweedfs.secret_key, DELTA_EMBEDDED_WORKER="false",
-        DELTA_VISIBILITY_TIMEOUT_S="30")  # > the stale-heartbeat retry delay
+        DELTA_VISIBILITY_TIMEOUT_S="30",  # > the stale-heartbeat retry delay
+        DELTA_UNTIL_STAGE="stage2", DELTA_STAGE2_FRAMES_PER_PART="2")
     svc = Service(service_env, tmp_path / "svc")
     try:
         svc.serve()
-        worker = svc.worker()
+        first = [svc.worker(), svc.worker()]
         ready = httpx.get(svc.base + "/readyz").json()
         assert ready["problems"] == [], ready
         job_id = kiosk(svc, _recording(tmp_path))
         running = wait_running(svc, job_id, min_progress=0.15)  # fitting, past the reading
-        assert running["state"] == "running", running
-        svc.kill(worker)
+        assert running["state"] == "running" and running["current_stage"] == "stage1", running
+        for worker in first:
+            svc.kill(worker)
+        svc.worker()
         svc.worker()
         job = dashboard(svc, job_id)
         check_outcome(svc, job)
+        assert job["plan"] == ["stage1", "stage2", "export"]
+        parts = job["stages"]["stage2"]["stats"]["parts"]
+        frames = job["stages"]["stage1"]["stats"]["frames_used"]
+        assert parts["split"] == [list(range(i, min(i + 2, frames))) for i in range(0, frames, 2)]
+        assert len({s["worker"] for s in parts["steps"] if s["part"] >= 0}) == 2, parts
+        rounds = job["stages"]["stage2"]["stats"]["rounds"]
+        assert len(parts["steps"]) == 1 + len(rounds) * (len(parts["split"]) + 1)
         names = work_folder(seaweedfs, job_id)
         assert names == ["avatar/avatar.glb", "avatar/avatar.json", "avatar/poses.json",
-                         "stage1.json", "stage1.npz"], names
+                         "stage1.json", "stage1.npz", "stage2.json", "stage2.npz",
+                         "texture.png", "texture_stage1.png"], names
     finally:
         svc.stop()
 
@@ -273,34 +284,3 @@ def _wait_ready(base: str, timeout_s: float = 30) -> None:
     while httpx.get(base + "/readyz").status_code != 200:
         assert time.monotonic() < deadline, httpx.get(base + "/readyz").json()
         time.sleep(0.5)
-
-
-def test_stage2_parts_spread_over_two_workers(service_env, tmp_path, redis_server, seaweedfs):
-    """Redis, SeaweedFS and two worker processes; a job up to stage 2 in parts of two frames:
-    both workers run parts of it, and the work folder keeps stage 2's outputs only."""
-
-    service_env.update(
-        DELTA_BROKER_URL=redis_server.url, DELTA_STORAGE_URL=f"s3://{seaweedfs.bucket}/delta",
-        DELTA_S3_ENDPOINT_URL=seaweedfs.endpoint, DELTA_S3_ACCESS_KEY=seaweedfs.access_key,
-        DELTA_S3_SECRET_KEY=seaweedfs.secret_key, DELTA_EMBEDDED_WORKER="false",
-        DELTA_UNTIL_STAGE="stage2", DELTA_STAGE2_FRAMES_PER_PART="2")
-    svc = Service(service_env, tmp_path / "svc")
-    try:
-        svc.serve()
-        svc.worker()
-        svc.worker()
-        job = dashboard(svc, kiosk(svc, _recording(tmp_path, "--frames", "3")))
-        check_outcome(svc, job)
-        assert job["plan"] == ["stage1", "stage2", "export"]
-        parts = job["stages"]["stage2"]["stats"]["parts"]
-        frames = job["stages"]["stage1"]["stats"]["frames_used"]
-        assert parts["split"] == [list(range(i, min(i + 2, frames))) for i in range(0, frames, 2)]
-        assert len(parts["workers"]) == 2, parts          # both took parts
-        rounds = job["stages"]["stage2"]["stats"]["rounds"]
-        assert len(parts["steps"]) == 1 + len(rounds) * (len(parts["split"]) + 1)
-        names = work_folder(seaweedfs, job["id"])
-        assert names == ["avatar/avatar.glb", "avatar/avatar.json", "avatar/poses.json",
-                         "stage1.json", "stage1.npz", "stage2.json", "stage2.npz",
-                         "texture.png", "texture_stage1.png"], names
-    finally:
-        svc.stop()

@@ -1,3 +1,4 @@
+import os
 import sys
 from types import SimpleNamespace
 
@@ -188,8 +189,10 @@ def test_stage2_in_parts_spreads_the_frames_and_the_last_merge_sends_the_rest(ct
     job = _job(ctx)
     stats = job.stages["stage2"]["stats"]
     assert job.stages["stage2"]["state"] == "done" and job.state == "running"
-    assert stats["parts"]["workers"] == ["worker-a", "worker-b"]
-    assert [(s["round"], s["part"], s["worker"]) for s in stats["parts"]["steps"]] == [
+    pid = f" pid {os.getpid()}"
+    assert stats["parts"]["workers"] == ["worker-a" + pid, "worker-b" + pid]
+    assert [(s["round"], s["part"], s["worker"].removesuffix(pid))
+            for s in stats["parts"]["steps"]] == [
         (-1, -1, "worker-a"), (0, -1, "worker-b"), (0, 0, "worker-a"), (0, 1, "worker-b"),
         (1, -1, "worker-b"), (1, 0, "worker-a"), (1, 1, "worker-a")]
     assert sent_jobs == [("j1", ["stage3", "export"])]
