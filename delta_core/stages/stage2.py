@@ -485,9 +485,7 @@ def make_stage2_problem(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarr
     sizes = {s.texture.size} | {s.texture.size // (2 * k) for k in s.image_scales if k}
     return Stage2Problem(
         model, np.asarray(beta, np.float32), np.asarray(beta_head, np.float32), rig, grid,
-        background_color, s, faces, mesh_edges(faces), uvs[uv_faces],
-        np.array([j for j, n in enumerate(model.joint_names) if n not in s.frozen_joints],
-                 np.int32),
+        background_color, s, faces, mesh_edges(faces), uvs[uv_faces], _free_joints(model, s),
         {size: uv_atlas(uvs, uv_faces, size) for size in sorted(sizes)})
 
 
@@ -497,12 +495,16 @@ def make_stage2_solvers(model: DeltaModel,
     faces = np.asarray(model.fine.faces)
     edges = mesh_edges(faces)
     uv_corners = np.asarray(model.uvs)[np.asarray(model.uv_faces)]
-    free = np.array([j for j, n in enumerate(model.joint_names) if n not in s.frozen_joints],
-                    np.int32)
     return Stage2Solvers(make_alignment_solver(faces, edges, uv_corners, s),
                          make_alignment_solver(faces, edges, uv_corners, s, True),
-                         make_pose_solver(model, free, s),
+                         make_pose_solver(model, _free_joints(model, s), s),
                          make_head_solver(model, s.head_pose) if s.head_pose else None)
+
+
+def _free_joints(model: DeltaModel, s: Stage2Settings) -> np.ndarray:
+    """Indices of the joints whose rotation stage 2 fits (not ``s.frozen_joints``)."""
+    return np.array([j for j, n in enumerate(model.joint_names) if n not in s.frozen_joints],
+                    np.int32)
 
 
 def begin_stage2(p: Stage2Problem, theta: np.ndarray, trans: np.ndarray,
