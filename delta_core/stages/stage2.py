@@ -517,7 +517,7 @@ def begin_stage2(p: Stage2Problem, theta: np.ndarray, trans: np.ndarray,
     verts = np.asarray(posed_model(p.model, p.beta, p.beta_head, offsets, theta, trans))
     initial = _blend(p, verts, frames)
     scale = _image_scale(p.settings, 0)
-    window = _window(p, verts, frames, scale) if scale else None
+    window = _window(p, verts, scale) if scale else None
     return Stage2State(0, offsets, theta, trans, verts, initial if scale else None,
                        window), initial
 
@@ -604,7 +604,7 @@ def next_round(p: Stage2Problem, solvers: Stage2Solvers, state: Stage2State,
     scale = _image_scale(s, rnd) if rnd < s.rounds else 0
     # a texture only E_U reads next is blended at that round's image resolution
     texture = _blend(p, aligned.alignments, frames, scale)
-    window = _window(p, aligned.alignments, frames, scale) if scale else None
+    window = _window(p, aligned.alignments, scale) if scale else None
     timings["texture_s"] = time.perf_counter() - t0
     dev = np.linalg.norm(aligned.alignments - model_verts, axis=-1)
     stats = {"round": rnd, "image_scale": _image_scale(s, state.rnd),
@@ -708,11 +708,9 @@ def _blend(p: Stage2Problem, surfaces: np.ndarray, frames: Sequence[Stage2Frame]
                          intr, replace(s.texture, size=size))
 
 
-def _window(p: Stage2Problem, surfaces: np.ndarray, frames: Sequence[Stage2Frame],
-            scale: int) -> tuple[int, int, int]:
+def _window(p: Stage2Problem, surfaces: np.ndarray, scale: int) -> tuple[int, int, int]:
     """E_U's crop for a round at 1/``scale`` from every frame's ``surfaces (T,V,3)``."""
-    return photometric_frames([to_colour(v, p.rig) for v in surfaces], p.faces,
-                              [f.color for f in frames], p.background_color, p.rig, scale)[1]
+    return photometric_window([to_colour(v, p.rig) for v in surfaces], p.faces, p.rig, scale)
 
 
 def photometric_error(vertices: Sequence[np.ndarray], faces: np.ndarray,
