@@ -52,7 +52,8 @@ def test_recovers_shape_and_pose_of_a_clean_model_recording(male_model, clean_tu
     with open_recording(clean_turn) as rec:
         rig = rec.manifest.rig
         bg = background_model(rec.background_depth_m(), rig.depth)
-        clouds = [frame_cloud(rec.depth_m(i), None, bg, rig, max_points=6000, seed=i)
+        clouds = [frame_cloud(rec.depth_m(i), None, bg, rig, max_points=6000, seed=i,
+                              with_free_space=True)
                   for i in range(6)]
     clouds.insert(3, empty_cloud())  # a frame where the person vanished: skipped, reported
     indices = [0, 1, 2, 99, 3, 4, 5]
