@@ -27,7 +27,13 @@ import open3d as o3d
 from scipy.spatial.transform import Rotation
 
 from delta_core.export.displaced import displaced_surface
-from delta_core.model import DeltaModel, pose_vertices, rest_joints, rest_vertices
+from delta_core.model import (
+    FROZEN_JOINTS,
+    DeltaModel,
+    pose_vertices,
+    rest_joints,
+    rest_vertices,
+)
 from delta_core.objectives.robust import geman_mcclure_residual
 from delta_core.objectives.surface import posed_samples, skinned_surface, surface_samples
 from delta_core.solvers import LeastSquaresSettings, least_squares
@@ -42,8 +48,6 @@ SKELETON_BONES = (("Hips", "LowerBack"), ("LowerBack", "Spine"), ("Spine", "Spin
                   ("RightArm", "RightForeArm"), ("RightForeArm", "RightHand"),
                   ("LeftUpLeg", "LeftLeg"), ("LeftLeg", "LeftFoot"),
                   ("RightUpLeg", "RightLeg"), ("RightLeg", "RightFoot"))
-FIXED_JOINTS = ("LeftHand", "RightHand", "LThumb", "LeftFingerBase", "LeftHandFinger1",
-                "RThumb", "RightFingerBase", "RightHandFinger1", "LeftToeBase", "RightToeBase")
 
 
 @dataclass(frozen=True)
@@ -54,7 +58,8 @@ class RegistrationSettings:
     rounds: int = 5
     lm_iterations: int = 8
     sigma_m: float = 0.02         # robust scale of the fit
-    fixed_joints: tuple[str, ...] = FIXED_JOINTS
+    #: joints the adjustment leaves at the avatar's rest rotation (those no stage fits)
+    fixed_joints: tuple[str, ...] = FROZEN_JOINTS
 
 
 @dataclass(frozen=True)
