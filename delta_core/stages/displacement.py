@@ -145,8 +145,8 @@ def agreement(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def displacement_map(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray,
                      uvs: np.ndarray, uv_faces: np.ndarray, atlas: UvAtlas, *,
                      max_distance: float = 0.01, min_points: float = 16.0, pad: int = 2,
-                     share: np.ndarray | None = None, even: np.ndarray | None = None
-                     ) -> tuple[np.ndarray, dict[str, float]]:
+                     share: np.ndarray | None = None, even: np.ndarray | None = None,
+                     floor_m: float = 0.0) -> tuple[np.ndarray, dict[str, float]]:
     """D (H, W) float32 metres of ``points (N, 3)`` (P∪) over the mesh ``vertices (V, 3)``,
     ``faces (F, 3)`` with the layout ``uvs (Vt, 2)``, ``uv_faces (F, 3)`` rasterised as
     ``atlas`` (:func:`delta_core.geometry.uv_atlas.uv_atlas`; see the module docstring), and
@@ -155,7 +155,9 @@ def displacement_map(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray
     with a displacement). ``share (V,)`` in [0, 1], when given, scales D by its value
     interpolated at each texel (none where the shape is not personalised:
     :func:`~delta_core.model.shaped_share`). ``even (N,)`` bool, when given, marks the points
-    of even-numbered frames: D is then what the even and the odd frames agree on."""
+    of even-numbered frames: D is then what the even and the odd frames agree on. Offsets are
+    then shrunk towards 0 by ``floor_m`` (soft threshold: what P∪ cannot resolve is dropped
+    and no texel jumps at the threshold)."""
     h = w = atlas.size
     tri, bary, offset, dist = normal_offsets(points, vertices, faces)
     near = dist < max_distance
@@ -176,6 +178,7 @@ def displacement_map(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray
     else:
         (a, spread_a, scale), (b, spread_b, _) = (estimate(e) for e in (even[near], ~even[near]))
         kept, spread = agreement(a, b), 0.5 * (spread_a + spread_b)
+    kept = np.sign(kept) * np.maximum(np.abs(kept) - floor_m, 0.0)
     if share is not None:
         corner = np.asarray(share, np.float64)[np.asarray(faces)[np.maximum(atlas.face, 0)]]
         kept = kept * np.einsum("hwk,hwk->hw", corner, atlas.bary)

@@ -69,6 +69,9 @@ class Stage3Settings:
     displacement_size: int = 512   # D is size × size texels
     displacement_max_m: float = 0.01  # P∪ points farther from the body do not enter D
     displacement_min_points: float = 16.0  # D pools each texel's offsets over at least this many
+    #: D's offsets are shrunk towards 0 by this (m): what P∪ cannot resolve (its points lie
+    #: ≈ 1.1 mm from the refined surface on the median) moved the medians up by micrometres
+    displacement_floor_m: float = 0.001
     seed: int = 0
 
 
@@ -250,7 +253,8 @@ def run_stage3(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray,
                                         uvs, uv_faces, atlas,
                                         max_distance=settings.displacement_max_m,
                                         min_points=settings.displacement_min_points,
-                                        share=share, even=even)
+                                        share=share, even=even,
+                                        floor_m=settings.displacement_floor_m)
     stats = {"fused_points": int(len(fused)),
              "sample_points": int(min(settings.sample_size, len(fused))),
              "rounds": list(shape.rounds), "displacement": disp_stats,

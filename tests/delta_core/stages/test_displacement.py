@@ -49,6 +49,16 @@ def test_median_along_the_normal_recovers_a_known_bump():
     left = u[0] < 0.45
     np.testing.assert_allclose(confined[:, left], d[:, left], atol=1e-7)
 
+    # with a floor: every offset shrunk towards 0 by it, the bump's top kept, its foot gone
+    floored, stats = displacement_map(points, vertices, faces, uvs, faces, atlas, floor_m=0.001)
+    inside = atlas.covered
+    np.testing.assert_allclose(floored[inside],
+                               np.sign(d[inside]) * np.maximum(np.abs(d[inside]) - 0.001, 0),
+                               atol=1e-7)
+    assert abs(floored[np.unravel_index(np.argmax(truth), truth.shape)] - 0.003) < 0.0004
+    assert (floored[np.abs(truth) < 0.0008] == 0).all()
+    assert stats["displaced_share"] < np.mean(d[inside] != 0)
+
 
 def test_noise_alone_gives_no_displacement_and_sparse_data_pools_wider():
     # a flat surface seen through 2 mm noise, ~2 points per texel: nothing to find
