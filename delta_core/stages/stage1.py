@@ -63,9 +63,7 @@ from delta_core.stages.correspondence import (
     PinholeGrid,
     concat,
     match,
-    match_free_space,
     match_model_to_data,
-    no_matches,
     pad,
     visible_faces,
 )
@@ -103,11 +101,6 @@ class Stage1Settings:
     velocity_rad: float = 0.05     # E_vel residuals divided by this (rad per frame²)
     velocity_m: float = 0.02       # translation second differences divided by this (m)
     max_match_m: float = 0.25      # correspondences farther than this are ignored
-    #: a visible model point is in free space where the camera measured this far behind it
-    free_space_margin_m: float = 0.03
-    #: weight of a free-space match relative to a data point's (one-sided: jitter of the
-    #: poses against the silhouettes would otherwise shrink the shape)
-    free_space_weight: float = 1.0
     min_points: int = 300          # frames with fewer foreground points are skipped
     inlier_m: float = 0.03         # a point within this of the model surface is an inlier
     min_inlier_ratio: float = 0.5  # below: the fit of a frame has failed -> re-initialise
@@ -180,9 +173,6 @@ class _LevelSolver:
         body: BodyModel = model.fine if level.resolution == 1 else model.coarse
         self.faces = np.asarray(body.faces)
         self.skin_weights = np.asarray(body.skin_weights)
-        #: (V,) vertices skinned mostly to fitted joints (free space ignores the hands and
-        #: toes, whose pose is not fitted: their mismatch is no evidence about the shape)
-        self.posed_by_fit = self.skin_weights[:, free].sum(axis=1) > 0.5
         self.surface: SkinnedSurface = skinned_surface(body, level.n_shape, level.n_head)
         n_joints = len(body.parents)
         cam = jnp.asarray(MODEL_TO_CAMERA, jnp.float32)
@@ -305,13 +295,11 @@ def _frozen_free(model: DeltaModel, frozen: Sequence[str]) -> np.ndarray:
 def _correspond(solver: _LevelSolver, params: dict, clouds: Sequence[FrameCloud],
                 trees: Sequence[tuple], grid: PinholeGrid, settings: Stage1Settings,
                 rng: np.random.Generator) -> tuple[IntervalData, list[Correspondences]]:
-    """Both directions per frame: data→visible model (``n_points``, the paper's E_S), visible
-    model→data (``n_points // 2``) and, where the cloud records free space, visible model
-    points the camera saw past → the silhouette (``n_points // 8``); returns the solver data
-    and the data→model matches (for statistics)."""
+    """Both directions per frame: data→visible model (``n_points``, the paper's E_S) and
+    visible model→data (``n_points // 2``); returns the solver data and the data→model
+    matches (for statistics)."""
     verts = np.asarray(solver.posed(params))
     n_data, n_model = solver.level.n_points, solver.level.n_points // 2
-    n_free = solver.level.n_points // 8 if any(c.free_space is not None for c in clouds) else 0
     raw, both = [], []
     for t, cloud in enumerate(clouds):
         background, data_tree = trees[t]
@@ -323,16 +311,8 @@ def _correspond(solver: _LevelSolver, params: dict, clouds: Sequence[FrameCloud]
                     max_distance=settings.max_match_m, face_ids=vis)
         rev = match_model_to_data(verts[t], solver.faces, vis, data_tree, cloud.normals,
                                   n_model, rng, background=background)
-        rows = concat(pad(fwd, n_data, rng), pad(rev, n_model, rng))
-        if n_free:
-            free = (match_free_space(verts[t], solver.faces, vis, cloud.free_space, n_free, rng,
-                                     margin_m=settings.free_space_margin_m,
-                                     vertex_mask=solver.posed_by_fit)
-                    if cloud.free_space is not None else no_matches())
-            free = replace(free, weights=free.weights * np.float32(settings.free_space_weight))
-            rows = concat(rows, pad(free, n_free, rng))
         raw.append(fwd)
-        both.append(rows)
+        both.append(concat(pad(fwd, n_data, rng), pad(rev, n_model, rng)))
     return solver.interval_data(both), raw
 
 

@@ -11,13 +11,7 @@ from delta_core.errors import FitError
 from delta_core.geometry.cloud import FrameCloud
 from delta_core.model import FROZEN_JOINTS
 from delta_core.stages.correspondence import Correspondences, PinholeGrid
-from delta_core.stages.stage1 import (
-    Stage1Settings,
-    _failed,
-    _frozen_free,
-    _LevelSolver,
-    run_stage1,
-)
+from delta_core.stages.stage1 import Stage1Settings, _failed, run_stage1
 
 GRID = PinholeGrid.from_intrinsics(365.5, 365.5, 255.5, 211.5, 512, 424)
 
@@ -58,8 +52,7 @@ def test_recovers_shape_and_pose_of_a_clean_model_recording(male_model, clean_tu
     with open_recording(clean_turn) as rec:
         rig = rec.manifest.rig
         bg = background_model(rec.background_depth_m(), rig.depth)
-        clouds = [frame_cloud(rec.depth_m(i), None, bg, rig, max_points=6000, seed=i,
-                              with_free_space=True)
+        clouds = [frame_cloud(rec.depth_m(i), None, bg, rig, max_points=6000, seed=i)
                   for i in range(6)]
     clouds.insert(3, empty_cloud())  # a frame where the person vanished: skipped, reported
     indices = [0, 1, 2, 99, 3, 4, 5]
@@ -98,21 +91,6 @@ def _matches(distances_m: np.ndarray) -> Correspondences:
     return Correspondences(np.zeros((n, 3), np.int32), np.full((n, 3), 1 / 3, np.float32),
                            np.zeros((n, 3), np.float32), np.ones(n, np.float32),
                            distances_m.astype(np.float32), np.zeros((n, 3), np.float32))
-
-
-@pytest.mark.unit
-def test_free_space_leaves_out_the_hands_and_toes(male_model):
-    """Their pose is not fitted: a curled finger past the silhouette says nothing about the
-    shape (with them the term shrank static8's body by 10 mm)."""
-    settings = Stage1Settings()
-    solver = _LevelSolver(male_model, settings.fine, settings,
-                          _frozen_free(male_model, FROZEN_JOINTS))
-    weights = np.asarray(male_model.fine.skin_weights)
-    frozen = [male_model.joint_names.index(n) for n in FROZEN_JOINTS]
-    on_frozen = weights[:, frozen].sum(axis=1)
-    assert not solver.posed_by_fit[on_frozen > 0.6].any()
-    assert solver.posed_by_fit[on_frozen < 0.4].all()
-    assert (on_frozen > 0.6).sum() > 500  # hands, fingers, toes
 
 
 @pytest.mark.unit
