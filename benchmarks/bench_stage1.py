@@ -46,7 +46,8 @@ def main() -> None:
         m = rec.manifest
         bg = background_model(rec.background_depth_m(), m.rig.depth)
         n = min(args.frames, len(rec))
-        clouds = [frame_cloud(rec.depth_m(i), None, bg, m.rig, max_points=6000, seed=i)
+        clouds = [frame_cloud(rec.depth_m(i), None, bg, m.rig, max_points=6000, seed=i,
+                              with_free_space=True)  # as the pipeline builds them
                   for i in range(n)]
     intr = m.rig.depth
     grid = PinholeGrid.from_intrinsics(intr.fx, intr.fy, intr.cx, intr.cy, m.depth.width,

@@ -85,7 +85,8 @@ def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
         bg = background_model(rec.background_depth_m(), rig.depth)
         clouds = []
         for i in range(len(rec)):
-            clouds.append(frame_cloud(rec.depth_m(i), None, bg, rig, max_points=6000, seed=i))
+            clouds.append(frame_cloud(rec.depth_m(i), None, bg, rig, max_points=6000, seed=i,
+                                      with_free_space=True))
             if progress:
                 progress(0.1 * (i + 1) / len(rec), f"frame {i + 1}/{len(rec)} read")
         frames = [f.index for f in manifest.frames]

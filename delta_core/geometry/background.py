@@ -88,16 +88,21 @@ def _support(depth_m: np.ndarray) -> np.ndarray:
     return count
 
 
-def foreground_mask(depth_m: np.ndarray, model: BackgroundModel,
-                    tolerance_m: float = 0.05) -> np.ndarray:
-    """Pixels (H, W) bool of a depth frame (H, W) metres that belong to the person.
-
-    ``tolerance_m`` is the least depth margin in front of the background; it is raised to
-    ``NOISE_SIGMAS`` deviations of the difference where the background is noisier.
-    """
+def at_background(depth_m: np.ndarray, model: BackgroundModel,
+                  tolerance_m: float = 0.05) -> np.ndarray:
+    """Pixels (H, W) bool of a depth frame (H, W) metres measured at the background's depth:
+    not nearer than the background by more than ``tolerance_m`` (raised to ``NOISE_SIGMAS``
+    deviations of the difference where the background is noisier)."""
     threshold = np.maximum(np.float32(tolerance_m),
                            np.float32(NOISE_SIGMAS * np.sqrt(2.0)) * model.noise_m)
-    mask = (depth_m > 0) & (depth_m < model.depth_m - threshold)
+    return (depth_m > 0) & (depth_m >= model.depth_m - threshold)
+
+
+def foreground_mask(depth_m: np.ndarray, model: BackgroundModel,
+                    tolerance_m: float = 0.05) -> np.ndarray:
+    """Pixels (H, W) bool of a depth frame (H, W) metres that belong to the person: measured
+    and not :func:`at_background`, less flying pixels and specks."""
+    mask = (depth_m > 0) & ~at_background(depth_m, model, tolerance_m)
     rows, cols = np.flatnonzero(mask.any(axis=1)), np.flatnonzero(mask.any(axis=0))
     if len(rows) == 0:
         return mask

@@ -13,9 +13,15 @@ from typing import Protocol
 
 import numpy as np
 
-from delta_core.geometry.background import BackgroundModel, background_model, foreground_mask
+from delta_core.geometry.background import (
+    BackgroundModel,
+    at_background,
+    background_model,
+    foreground_mask,
+)
 from delta_core.geometry.camera import StereoRig
 from delta_core.geometry.color import sample_colors
+from delta_core.geometry.free_space import FreeSpace, free_space
 from delta_core.geometry.normals import grid_normals
 
 #: Background points within this distance (metres) of the person's bounding box are kept.
@@ -36,7 +42,8 @@ class FrameCloud:
     ``points`` (N, 3) float32 metres; ``normals`` (N, 3) float32 unit, facing the camera;
     ``colors`` (N, 3) uint8 sRGB (0 where not seen); ``color_valid`` (N,) bool: the point is
     seen by the colour camera (inside its image, not hidden); ``pixels`` (N, 2) int32 (u, v)
-    depth pixel of each point; ``background_points`` (M, 3) float32 metres (the paper's P_bg).
+    depth pixel of each point; ``background_points`` (M, 3) float32 metres (the paper's P_bg);
+    ``free_space`` where the camera saw past the person, when asked for (else ``None``).
     """
 
     points: np.ndarray
@@ -45,6 +52,7 @@ class FrameCloud:
     color_valid: np.ndarray
     pixels: np.ndarray
     background_points: np.ndarray
+    free_space: FreeSpace | None = None
 
     def __len__(self) -> int:
         return len(self.points)
@@ -69,14 +77,15 @@ def _near_background(model: BackgroundModel, lo: np.ndarray, hi: np.ndarray,
 def frame_cloud(depth_m: np.ndarray, color: np.ndarray | None,
                 background_depth_m: np.ndarray | BackgroundModel, manifest: HasRig | StereoRig,
                 *, tolerance_m: float = 0.05, max_points: int | None = None,
-                seed: int = 0) -> FrameCloud:
+                seed: int = 0, with_free_space: bool = False) -> FrameCloud:
     """Segment one depth frame (H, W) metres against the background and build its clouds.
 
     ``color`` (Hc, Wc, 3) uint8 or ``None`` (no colours). ``background_depth_m`` is the
     background depth (H, W) metres or, to save its set-up on every frame, its
     :func:`~delta_core.geometry.background.background_model`. ``manifest`` gives the cameras
     (a ``Manifest`` or a ``StereoRig``). ``max_points`` caps each cloud by uniform random
-    subsampling (deterministic per ``seed``).
+    subsampling (deterministic per ``seed``). ``with_free_space``: also record the pixels seen
+    past the person in the box around them (:mod:`delta_core.geometry.free_space`).
     """
     rig = manifest if isinstance(manifest, StereoRig) else manifest.rig
     model = (background_depth_m if isinstance(background_depth_m, BackgroundModel)
@@ -111,4 +120,6 @@ def frame_cloud(depth_m: np.ndarray, color: np.ndarray | None,
     keep = _subsample(len(points), max_points, rng)
     background = background[_subsample(len(background), max_points, rng)]
     return FrameCloud(points[keep].astype(np.float32), normals[keep], colors[keep], seen[keep],
-                      pixels[keep], background)
+                      pixels[keep], background,
+                      free_space(depth_m, at_background(depth_m, model, tolerance_m), wide,
+                                 rig.depth) if with_free_space else None)

@@ -1,11 +1,13 @@
-"""Data-to-model correspondences for the geometric term E_S (paper Eq. 4), outside the jit.
+"""Correspondences for the geometric term E_S (paper Eq. 4), outside the jit.
 
 For each data point: the closest point on the part of the posed model surface that the depth
 camera sees, competing with the background cloud P_bg (a point closer to the background than
 to the visible model explains nothing about the body and gets weight 0). Visibility is the set
 of triangles hit by rays through the depth image's pixels (first hit), so back-facing and
-occluded triangles are excluded. Geometry via open3d's ``RaycastingScene``; all positions in
-the depth camera's frame, metres.
+occluded triangles are excluded. Also the reverse direction (visible model points to their
+nearest data point) and free space (visible model points the camera saw past, to the
+silhouette). Geometry via open3d's ``RaycastingScene``; all positions in the depth camera's
+frame, metres.
 """
 
 from __future__ import annotations
@@ -15,6 +17,9 @@ from dataclasses import dataclass
 import numpy as np
 import open3d as o3d
 from scipy.spatial import cKDTree
+
+from delta_core.geometry.camera import pixel_rays, project
+from delta_core.geometry.free_space import FreeSpace
 
 
 @dataclass(frozen=True)
@@ -99,6 +104,16 @@ def match(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray,
                            out["primitive_normals"].numpy().astype(np.float32))
 
 
+def _at_vertices(ids: np.ndarray, targets: np.ndarray, weights: np.ndarray,
+                 distances: np.ndarray, normals: np.ndarray) -> Correspondences:
+    """Matches at the model vertices ``ids`` (N,) (a triangle's corner, barycentric (1, 0, 0))."""
+    one_hot = np.zeros((len(ids), 3), np.float32)
+    one_hot[:, 0] = 1.0
+    return Correspondences(np.repeat(ids[:, None], 3, axis=1).astype(np.int32), one_hot,
+                           targets.astype(np.float32), weights.astype(np.float32),
+                           distances.astype(np.float32), normals.astype(np.float32))
+
+
 def match_model_to_data(vertices: np.ndarray, faces: np.ndarray, face_ids: np.ndarray,
                         data: cKDTree, data_normals: np.ndarray, size: int,
                         rng: np.random.Generator, *, background: cKDTree | None = None,
@@ -118,12 +133,51 @@ def match_model_to_data(vertices: np.ndarray, faces: np.ndarray, face_ids: np.nd
     if background is not None and background.n > 0:
         d_bg, _ = background.query(v, distance_upper_bound=max_distance)
         weights[d_bg < dist] = 0.0
-    one_hot = np.zeros((len(ids), 3), np.float32)
-    one_hot[:, 0] = 1.0
-    return Correspondences(np.repeat(ids[:, None], 3, axis=1).astype(np.int32), one_hot,
-                           data.data[nearest].astype(np.float32), weights,
-                           np.where(found, dist, np.inf).astype(np.float32),
-                           data_normals[nearest].astype(np.float32))
+    return _at_vertices(ids, data.data[nearest], weights, np.where(found, dist, np.inf),
+                        data_normals[nearest])
+
+
+def match_free_space(vertices: np.ndarray, faces: np.ndarray, face_ids: np.ndarray,
+                     free: FreeSpace, size: int, rng: np.random.Generator, *,
+                     margin_m: float = 0.03,
+                     vertex_mask: np.ndarray | None = None) -> Correspondences:
+    """Visible model vertices that the camera saw past (:mod:`delta_core.geometry.free_space`):
+    a vertex projecting onto a pixel whose depth was measured more than ``margin_m`` behind it
+    is matched to the silhouette, the point at its depth half a pixel from the nearest pixel
+    not seen past, towards the vertex; ``normals`` the unit direction from the vertex to that
+    point, so the point-to-plane residual is the distance past the silhouette. Up to ``size``
+    such vertices (a random subset of more); ``vertex_mask`` (V,) bool: the vertices that may
+    be matched (default all)."""
+    ids = np.unique(faces[face_ids])
+    if vertex_mask is not None:
+        ids = ids[vertex_mask[ids]]
+    v = vertices[ids]
+    uv = project(v, free.intrinsics)
+    height, width = free.seen_m.shape
+    col = np.rint(uv[:, 0]) - free.origin[0]
+    row = np.rint(uv[:, 1]) - free.origin[1]
+    inside = np.isfinite(uv).all(axis=1) & (col >= 0) & (col < width) & (row >= 0) & (row < height)
+    ids, v, uv = ids[inside], v[inside], uv[inside]
+    row, col = row[inside].astype(np.int64), col[inside].astype(np.int64)
+    past = free.seen_m[row, col] > v[:, 2] + margin_m
+    if past.sum() > size:
+        past[np.flatnonzero(past)[rng.permutation(past.sum())[size:]]] = False
+    ids, v, uv, row, col = ids[past], v[past], uv[past], row[past], col[past]
+    edge = free.nearest[row, col][:, ::-1] + np.asarray(free.origin)  # (u, v) pixel centres
+    away = uv - edge
+    edge = edge + 0.5 * away / np.maximum(np.linalg.norm(away, axis=1, keepdims=True), 1e-9)
+    targets = pixel_rays(edge, free.intrinsics) * v[:, 2:3]
+    step = targets - v
+    dist = np.linalg.norm(step, axis=1)
+    return _at_vertices(ids, targets, np.ones(len(ids)), dist,
+                        step / np.maximum(dist, 1e-9)[:, None])
+
+
+def no_matches() -> Correspondences:
+    """No rows (pads to all-zero weights)."""
+    z = np.zeros((0, 3), np.float32)
+    return Correspondences(np.zeros((0, 3), np.int32), z, z, np.zeros(0, np.float32),
+                           np.zeros(0, np.float32), z)
 
 
 def concat(a: Correspondences, b: Correspondences) -> Correspondences:

@@ -63,7 +63,9 @@ from delta_core.stages.correspondence import (
     PinholeGrid,
     concat,
     match,
+    match_free_space,
     match_model_to_data,
+    no_matches,
     pad,
     visible_faces,
 )
@@ -101,6 +103,16 @@ class Stage1Settings:
     velocity_rad: float = 0.05     # E_vel residuals divided by this (rad per frame²)
     velocity_m: float = 0.02       # translation second differences divided by this (m)
     max_match_m: float = 0.25      # correspondences farther than this are ignored
+    #: a visible model point is in free space where the camera measured this far behind it
+    free_space_margin_m: float = 0.03
+    #: weight of a free-space match relative to a data point's
+    free_space_weight: float = 3.0
+    #: the joints whose vertices free space may match: the head, whose crown a standing
+    #: person shows the camera only edge-on or as dark hair (no depth return), so E_S leaves
+    #: its height to the shape space. Not the limbs: the term is one-sided, so a limb whose
+    #: pose is off spills past its silhouette, is pulled in and the interval's shared shape
+    #: shrinks to fit it
+    free_space_joints: tuple[str, ...] = ("Head",)
     min_points: int = 300          # frames with fewer foreground points are skipped
     inlier_m: float = 0.03         # a point within this of the model surface is an inlier
     min_inlier_ratio: float = 0.5  # below: the fit of a frame has failed -> re-initialise
@@ -173,6 +185,9 @@ class _LevelSolver:
         body: BodyModel = model.fine if level.resolution == 1 else model.coarse
         self.faces = np.asarray(body.faces)
         self.skin_weights = np.asarray(body.skin_weights)
+        #: (V,) vertices that free space may match: skinned mostly to its joints
+        in_free_space = [model.joint_names.index(n) for n in settings.free_space_joints]
+        self.free_space_vertices = self.skin_weights[:, in_free_space].sum(axis=1) > 0.5
         self.surface: SkinnedSurface = skinned_surface(body, level.n_shape, level.n_head)
         n_joints = len(body.parents)
         cam = jnp.asarray(MODEL_TO_CAMERA, jnp.float32)
@@ -295,11 +310,13 @@ def _frozen_free(model: DeltaModel, frozen: Sequence[str]) -> np.ndarray:
 def _correspond(solver: _LevelSolver, params: dict, clouds: Sequence[FrameCloud],
                 trees: Sequence[tuple], grid: PinholeGrid, settings: Stage1Settings,
                 rng: np.random.Generator) -> tuple[IntervalData, list[Correspondences]]:
-    """Both directions per frame: data→visible model (``n_points``, the paper's E_S) and
-    visible model→data (``n_points // 2``); returns the solver data and the data→model
-    matches (for statistics)."""
+    """Both directions per frame: data→visible model (``n_points``, the paper's E_S), visible
+    model→data (``n_points // 2``) and, where the cloud records free space, visible head
+    points the camera saw past → the silhouette (``n_points // 8``); returns the solver data
+    and the data→model matches (for statistics)."""
     verts = np.asarray(solver.posed(params))
     n_data, n_model = solver.level.n_points, solver.level.n_points // 2
+    n_free = solver.level.n_points // 8 if any(c.free_space is not None for c in clouds) else 0
     raw, both = [], []
     for t, cloud in enumerate(clouds):
         background, data_tree = trees[t]
@@ -311,8 +328,16 @@ def _correspond(solver: _LevelSolver, params: dict, clouds: Sequence[FrameCloud]
                     max_distance=settings.max_match_m, face_ids=vis)
         rev = match_model_to_data(verts[t], solver.faces, vis, data_tree, cloud.normals,
                                   n_model, rng, background=background)
+        rows = concat(pad(fwd, n_data, rng), pad(rev, n_model, rng))
+        if n_free:
+            free = (match_free_space(verts[t], solver.faces, vis, cloud.free_space, n_free, rng,
+                                     margin_m=settings.free_space_margin_m,
+                                     vertex_mask=solver.free_space_vertices)
+                    if cloud.free_space is not None else no_matches())
+            free = replace(free, weights=free.weights * np.float32(settings.free_space_weight))
+            rows = concat(rows, pad(free, n_free, rng))
         raw.append(fwd)
-        both.append(concat(pad(fwd, n_data, rng), pad(rev, n_model, rng)))
+        both.append(rows)
     return solver.interval_data(both), raw
 
 

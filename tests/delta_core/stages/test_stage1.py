@@ -11,7 +11,13 @@ from delta_core.errors import FitError
 from delta_core.geometry.cloud import FrameCloud
 from delta_core.model import FROZEN_JOINTS
 from delta_core.stages.correspondence import Correspondences, PinholeGrid
-from delta_core.stages.stage1 import Stage1Settings, _failed, run_stage1
+from delta_core.stages.stage1 import (
+    Stage1Settings,
+    _failed,
+    _frozen_free,
+    _LevelSolver,
+    run_stage1,
+)
 
 GRID = PinholeGrid.from_intrinsics(365.5, 365.5, 255.5, 211.5, 512, 424)
 
@@ -52,7 +58,8 @@ def test_recovers_shape_and_pose_of_a_clean_model_recording(male_model, clean_tu
     with open_recording(clean_turn) as rec:
         rig = rec.manifest.rig
         bg = background_model(rec.background_depth_m(), rig.depth)
-        clouds = [frame_cloud(rec.depth_m(i), None, bg, rig, max_points=6000, seed=i)
+        clouds = [frame_cloud(rec.depth_m(i), None, bg, rig, max_points=6000, seed=i,
+                              with_free_space=True)
                   for i in range(6)]
     clouds.insert(3, empty_cloud())  # a frame where the person vanished: skipped, reported
     indices = [0, 1, 2, 99, 3, 4, 5]
@@ -91,6 +98,17 @@ def _matches(distances_m: np.ndarray) -> Correspondences:
     return Correspondences(np.zeros((n, 3), np.int32), np.full((n, 3), 1 / 3, np.float32),
                            np.zeros((n, 3), np.float32), np.ones(n, np.float32),
                            distances_m.astype(np.float32), np.zeros((n, 3), np.float32))
+
+
+@pytest.mark.unit
+def test_free_space_matches_the_head_only(male_model):
+    settings = Stage1Settings()
+    solver = _LevelSolver(male_model, settings.fine, settings,
+                          _frozen_free(male_model, FROZEN_JOINTS))
+    on_head = np.asarray(male_model.fine.skin_weights)[:, male_model.joint_names.index("Head")]
+    assert (solver.free_space_vertices == (on_head > 0.5)).all()
+    assert solver.free_space_vertices.sum() > 2000
+    assert not solver.free_space_vertices[~np.asarray(male_model.head_mask)].any()
 
 
 @pytest.mark.unit
