@@ -14,7 +14,8 @@ the displacement map.
    that fixes the translation edge vectors leave free; the offsets' change from the starting
    ones (stage 2's personalised shape, which P∪ refines) is kept smooth by a bi-Laplacian term
    (uniform "umbrella" Laplacian) and small by a weak size prior (its scale times the vertex's
-   shaped share: the hands keep stage 2's), β by its unit-normal prior.
+   shaped share: the hands keep stage 2's), β by its unit-normal prior; T∪'s vertices that
+   face the floor and that no sampled point reaches (the soles) are held at the start.
    (With these priors on the offsets themselves, stage 3 smoothed away stage 2's shape where
    P∪ is thin: on rotate-f102 2.46 mm against 2.36 mm.) As in the paper the problem is solved
    alternately: correspondences, then (T∪, O) — for fixed correspondences a sparse linear
@@ -40,7 +41,7 @@ from scipy.spatial import cKDTree
 from delta_core.errors import FitError
 from delta_core.geometry.cloud import FrameCloud
 from delta_core.geometry.uv_atlas import uv_atlas
-from delta_core.model import BodyModel, DeltaModel, rest_vertices, shaped_share
+from delta_core.model import BodyModel, DeltaModel, rest_vertices, shaped_share, vertex_normals
 from delta_core.objectives.coupling import coupling_residuals, mesh_edges
 from delta_core.solvers import LeastSquaresSettings, least_squares
 from delta_core.stages.correspondence import PinholeGrid, match
@@ -66,12 +67,18 @@ class Stage3Settings:
     smooth_m: float = 0.0005       # Laplacian of the offsets' change
     offset_m: float = 0.05         # size of the offsets' change
     shape_weight: float = 1.0      # β, β_head prior (unit normal)
+    #: T∪'s vertices that face the floor (normal's y below -0.5) and lie on no triangle a
+    #: sampled P∪ point is closest to (on the starting surface) are held there by this
+    #: residual scale (m): the soles, which no camera above the floor sees, would otherwise
+    #: follow the feet's sides outwards through the smoothness (1.6 mm lower on rotate-f102)
+    hold_m: float = 0.001
     displacement_size: int = 512   # D is size × size texels
     displacement_max_m: float = 0.01  # P∪ points farther from the body do not enter D
     displacement_min_points: float = 16.0  # D pools each texel's offsets over at least this many
-    #: D's offsets are shrunk towards 0 by this (m): what P∪ cannot resolve (its points lie
-    #: ≈ 1.1 mm from the refined surface on the median) moved the medians up by micrometres
-    displacement_floor_m: float = 0.001
+    #: D's offsets are shrunk towards 0 by this (m), about the robust spread of P∪'s offsets
+    #: (1.6-1.8 mm on the fixtures, Kinect v2 noise and the alignments' disagreement): with
+    #: 1 mm what is left below it still moved the medians up by micrometres
+    displacement_floor_m: float = 0.002
     seed: int = 0
 
 
@@ -185,6 +192,8 @@ def refine_shape(body: BodyModel, beta: np.ndarray, beta_head: np.ndarray,
     o = np.zeros((n_v, 3)) if offsets is None else np.asarray(offsets, np.float64)
     o_start = o.copy()
     t = base + o
+    t_start, hold = t.copy(), None
+    facing_floor = np.asarray(vertex_normals(jnp.asarray(t, jnp.float32), body.faces))[:, 1] < -0.5
     rounds = []
     for _ in range(s.rounds):
         started = time.perf_counter()
@@ -192,12 +201,16 @@ def refine_shape(body: BodyModel, beta: np.ndarray, beta_head: np.ndarray,
         dist = np.linalg.norm(closest - sample, axis=1)
         # Geman–McClure IRLS weight ρ'(r)/2r, points beyond match_max_m ignored
         w = (s.robust_m**2 / (dist**2 + s.robust_m**2)) ** 2 * (dist < s.match_max_m)
+        if hold is None:
+            reached = np.zeros(n_v, bool)
+            reached[faces[tri[dist < s.match_max_m]]] = True
+            hold = sp.diags((facing_floor & ~reached) / s.hold_m**2)
         a = w * (n_v / len(sample)) / s.data_m**2
         b = sp.csr_matrix((bary.reshape(-1), (np.repeat(np.arange(len(sample)), 3),
                                               faces[tri].reshape(-1))), shape=(len(sample), n_v))
         data = b.T @ sp.diags(a) @ b
-        system = sp.bmat([[data + tie, -tie], [-tie, tie + reg]], format="csc")
-        rhs = np.concatenate([b.T @ (a[:, None] * sample) + tie @ base,
+        system = sp.bmat([[data + tie + hold, -tie], [-tie, tie + reg]], format="csc")
+        rhs = np.concatenate([b.T @ (a[:, None] * sample) + tie @ base + hold @ t_start,
                               -(tie @ base) + reg @ o_start])
         x = splu(system).solve(rhs)
         t, o = x[:n_v], x[n_v:]
@@ -212,6 +225,7 @@ def refine_shape(body: BodyModel, beta: np.ndarray, beta_head: np.ndarray,
                        "within_robust_share": float(np.mean(dist < s.robust_m)),
                        "coupling_rms_mm": float(np.sqrt((cpl**2).sum(1).mean()) * 1e3),
                        "offsets_rms_mm": float(np.sqrt((o**2).sum(1).mean()) * 1e3),
+                       "held_vertices": int((hold.diagonal() > 0).sum()),
                        "seconds": time.perf_counter() - started})
     return RefinedShape(np.asarray(params["beta"], np.float32),
                         np.asarray(params["beta_head"], np.float32), o.astype(np.float32),

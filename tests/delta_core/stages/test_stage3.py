@@ -74,6 +74,39 @@ def test_a_cloud_on_the_starting_surface_keeps_its_personal_detail(female_model)
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("hold_m", [0.001, 1.0])
+def test_the_soles_no_camera_sees_stay_where_they_started(female_model, hold_m):
+    """A cloud of feet 1 cm wider, with nothing under the soles (no camera above the floor
+    sees them): the feet's sides follow it, the soles stay where they started (with the
+    hold; 1 m: none, and the smoothness takes the soles down with the sides)."""
+    from delta_core.model import vertex_normals
+    from delta_core.stages.stage3 import Stage3Settings, refine_shape
+
+    fine = female_model.fine
+    beta, head = np.zeros(20, np.float32), np.zeros(20, np.float32)
+    start = np.asarray(rest_vertices(fine, jnp.asarray(beta), jnp.asarray(head)))
+    normals = np.asarray(vertex_normals(jnp.asarray(start), fine.faces))
+    feet = start[:, 1] < 0.08
+    wider = trimesh.Trimesh(start + 0.01 * feet[:, None] * normals, np.asarray(fine.faces),
+                            process=False)
+    points, tri = trimesh.sample.sample_surface(wider, 200_000, seed=5)
+    seen = wider.face_normals[tri][:, 1] > -0.5
+    got = refine_shape(fine, beta, head, None, np.asarray(points[seen]),
+                       Stage3Settings(hold_m=hold_m))
+    after = np.asarray(rest_vertices(fine, jnp.asarray(got.beta), jnp.asarray(got.beta_head),
+                                     jnp.asarray(got.offsets)))
+    move = np.einsum("vc,vc->v", after - start, normals)  # outwards
+    soles = feet & (normals[:, 1] < -0.9)
+    sides = feet & (np.abs(normals[:, 1]) < 0.3) & (start[:, 1] > 0.03)
+    assert soles.sum() > 100 and sides.sum() > 100
+    assert np.median(move[sides]) > 0.005
+    if hold_m < 0.01:  # measured: 0.16 mm (those at the soles' rim are reached, and move)
+        assert np.median(np.abs(move[soles])) < 0.0005
+    else:  # measured: 2.3 mm
+        assert np.median(move[soles]) > 0.0015
+
+
+@pytest.mark.slow
 def test_stage3_refines_the_shape_and_the_avatar_gets_a_normal_map(female_model,
                                                                   static_recording, tmp_path):
     work = tmp_path / "work"
