@@ -201,7 +201,7 @@ def refine_shape(body: BodyModel, beta: np.ndarray, beta_head: np.ndarray,
         dist = np.linalg.norm(closest - sample, axis=1)
         # Geman–McClure IRLS weight ρ'(r)/2r, points beyond match_max_m ignored
         w = (s.robust_m**2 / (dist**2 + s.robust_m**2)) ** 2 * (dist < s.match_max_m)
-        if hold is None:
+        if hold is None:  # the first round's matches are on the starting surface
             reached = np.zeros(n_v, bool)
             reached[faces[tri[dist < s.match_max_m]]] = True
             hold = sp.diags((facing_floor & ~reached) / s.hold_m**2)
