@@ -16,10 +16,17 @@ from collections.abc import Callable
 from dataclasses import asdict, dataclass, replace
 from functools import cache
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from delta_core.errors import DeltaError, FitError
+
+if TYPE_CHECKING:  # the stages are imported where they run: the CLI starts without JAX
+    from delta_core.geometry.camera import StereoRig
+    from delta_core.model import DeltaModel
+    from delta_core.stages.correspondence import PinholeGrid
+    from delta_core.stages.stage2 import Stage2Frame
 
 STAGES = ("stage1", "stage2", "stage3")
 Progress = Callable[[float, str], None]
@@ -56,15 +63,19 @@ def run_stage(stage: str, recording_dir: Path, work_dir: Path, *, sex: str | Non
 def stage2_settings(full_resolution: bool | None = None):
     """Stage 2's settings: the defaults, or with ``full_resolution`` a fourth round with E_U
     at the colour camera's full resolution (None: ``CoreSettings.stage2_full_resolution``)."""
-    from delta_core.settings import CoreSettings
     from delta_core.stages.stage2 import Stage2Settings
 
-    if full_resolution is None:
-        full_resolution = CoreSettings().stage2_full_resolution
     settings = Stage2Settings()
-    if full_resolution:
+    if _full_resolution(full_resolution):
         settings = replace(settings, rounds=4, image_scales=(0, 4, 2, 1))
     return settings
+
+
+def _full_resolution(choice: bool | None) -> bool:
+    """Stage 2's full-resolution choice: ``choice``, or ``CoreSettings``' when None."""
+    from delta_core.settings import CoreSettings
+
+    return CoreSettings().stage2_full_resolution if choice is None else choice
 
 
 def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
@@ -173,14 +184,12 @@ def begin_stage2_steps(recording_dir: Path, work_dir: Path,
     steps follow) and stage 1's texture (``texture_stage1.png``); returns
     ``{"frames": T, "rounds": R}``."""
     from delta_core.io.images import write_color
-    from delta_core.settings import CoreSettings
     from delta_core.stages.stage2 import begin_stage2
 
     if not (work_dir / "stage1.json").is_file():
         raise FitError(f"stage2 needs the result of stage1 in {work_dir}")
     inputs = _stage2_inputs(recording_dir, work_dir)
-    if full_resolution is None:
-        full_resolution = CoreSettings().stage2_full_resolution
+    full_resolution = _full_resolution(full_resolution)
     s1, p = inputs.stage1, inputs.problem(stage2_settings(full_resolution))
     state, initial = begin_stage2(p, s1["theta"], s1["trans"], inputs.frames)
     write_color(work_dir / "texture_stage1.png", initial.srgb)
@@ -253,11 +262,11 @@ class _Stage2Inputs:
 
     stats: dict
     stage1: dict
-    model: object
-    frames: list
+    model: DeltaModel
+    frames: list[Stage2Frame]
     background_color: np.ndarray
-    rig: object
-    grid: object
+    rig: StereoRig
+    grid: PinholeGrid
 
     def problem(self, settings):
         from delta_core.stages.stage2 import make_stage2_problem
