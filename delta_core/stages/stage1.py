@@ -7,15 +7,17 @@ each interval one shape and three poses minimise
 
 first with the coarse model (resolution 2, 10 shape components), then from there with the fine
 one (resolution 1, 20 body + 20 head components). E_S is a Geman–McClure penalty of
-point-to-plane distances to the closest *visible* model point, with background points P_bg
-competing (:mod:`delta_core.stages.correspondence`); correspondences are recomputed between
-Levenberg–Marquardt solves. In the first interval each frame's facing (yaw) is screened on its
-own by short coarse fits from eight directions; each later interval starts from the previous
-one. An interval whose new frame loses its points or whose residual jumps (a limb caught in a
-wrong place while hidden) is fitted again from the limbs at the prior's mean pose and, if that
-does not help, from freshly screened facings; the candidate that explains the points best is
-kept. The output is the mean of the fine shape
-coefficients over intervals and, per frame, the mean of its (up to three) pose estimates.
+point-to-plane distances to the closest *visible* model point, with background points P_bg competing
+(:mod:`delta_core.stages.correspondence`), plus the same penalty from visible model vertices
+to their nearest data points and, on the head only, free space (visible head points the camera
+saw past, pulled to the silhouette: the crown returns no depth); correspondences are
+recomputed between Levenberg–Marquardt solves. In the first interval each frame's facing (yaw)
+is screened on its own by short coarse fits from eight directions; each later interval starts
+from the previous one. An interval whose new frame loses its points or whose residual jumps (a
+limb caught in a wrong place while hidden) is fitted again from the limbs at the prior's mean
+pose and, if that does not help, from freshly screened facings; the candidate that explains
+the points best is kept. The output is the mean of the fine shape coefficients over intervals
+and, per frame, the mean of its (up to three) pose estimates.
 
 Poses: ``theta (J,3)`` axis-angles of the model's joints (``theta[0]`` the body's orientation
 relative to upright-facing-the-sensor); ``trans (3,)`` in the depth camera's frame, metres:
