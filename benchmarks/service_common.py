@@ -31,7 +31,7 @@ class Gateway:
         self.log = (folder / "serve.log")
         folder.mkdir(parents=True, exist_ok=True)
         self.proc = subprocess.Popen(
-            [sys.executable, "-m", "delta_core", "serve", "--no-worker", "--port",
+            [sys.executable, "-m", "delta_cli", "serve", "--no-worker", "--port",
              str(self.port)], env=self.env, cwd=REPO, stdout=self.log.open("w"),
             stderr=subprocess.STDOUT)
         deadline = time.monotonic() + 60
@@ -44,7 +44,7 @@ class Gateway:
         raise TimeoutError(f"gateway did not start: {self.log.read_text()[-2000:]}")
 
     def key(self, scope: str) -> str:
-        out = subprocess.run([sys.executable, "-m", "delta_core", "keys", "create", "bench",
+        out = subprocess.run([sys.executable, "-m", "delta_cli", "keys", "create", "bench",
                               "--scope", scope], env=self.env, cwd=REPO, check=True,
                              capture_output=True, text=True)
         return out.stdout.split()[0]

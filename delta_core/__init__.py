@@ -2,7 +2,7 @@
 
 Numerical modules (``model``, ``stages``, ``objectives``) are pure JAX functions over
 frozen pytrees; file and network I/O lives in ``delta_core.io``; the ``delta`` command
-line is ``delta_core.cli``.
+line is ``delta_cli``.
 """
 
 from importlib.metadata import PackageNotFoundError, version

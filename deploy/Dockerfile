@@ -21,6 +21,7 @@ RUN python -m venv /venv && /venv/bin/pip install --no-cache-dir uv==0.13.14 \
 COPY pyproject.toml README.md ./
 COPY delta_core delta_core
 COPY services services
+COPY delta_cli delta_cli
 COPY clients/python clients/python
 # the service and the Python SDK (`delta serve --demo` uses it)
 RUN /venv/bin/uv pip install --python /venv/bin/python --no-cache --no-deps . ./clients/python

@@ -119,7 +119,7 @@ def delta_serve(delta_env: dict[str, str], tmp_path: Path) -> Iterator[str]:
     """A real ``delta serve`` process on a free port; yields its base URL."""
     port = free_port()
     log = (tmp_path / "serve.log").open("w")
-    proc = subprocess.Popen([sys.executable, "-m", "delta_core", "serve", "--port", str(port)],
+    proc = subprocess.Popen([sys.executable, "-m", "delta_cli", "serve", "--port", str(port)],
                             env=delta_env, stdout=log, stderr=subprocess.STDOUT)
     base = f"http://127.0.0.1:{port}"
     try:

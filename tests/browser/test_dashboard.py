@@ -76,7 +76,7 @@ def service(tmp_path_factory) -> Iterator[Service]:
     env = _env(folder)
     svc = Service(env, folder / "svc")
     svc.archive = folder / "rec.tar.zst"
-    subprocess.run([sys.executable, "-m", "delta_core", "synth", "--motion", "static8",
+    subprocess.run([sys.executable, "-m", "delta_cli", "synth", "--motion", "static8",
                     "--frames", "3", "--color-size", "480x270", str(svc.archive)], env=env,
                    check=True, timeout=300, capture_output=True)
     svc.tiny = pack_recording(write_recording(folder / "tiny"), folder / "tiny.tar")

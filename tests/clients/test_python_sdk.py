@@ -13,7 +13,7 @@ pytestmark = pytest.mark.integration
 
 
 def make_key(env, *scopes):
-    args = [sys.executable, "-m", "delta_core", "keys", "create", "sdk-test"]
+    args = [sys.executable, "-m", "delta_cli", "keys", "create", "sdk-test"]
     for s in scopes:
         args += ["--scope", s]
     out = subprocess.run(args, env=env, capture_output=True, text=True, timeout=60)

@@ -175,7 +175,7 @@ class Service:
         folder.mkdir(parents=True, exist_ok=True)
 
     def cli(self, *args: str) -> str:
-        out = subprocess.run([sys.executable, "-m", "delta_core", *args], env=self.env,
+        out = subprocess.run([sys.executable, "-m", "delta_cli", *args], env=self.env,
                              capture_output=True, text=True, timeout=60, check=True, cwd=REPO)
         return out.stdout
 
@@ -185,7 +185,7 @@ class Service:
 
     def _spawn(self, name: str, *args: str) -> subprocess.Popen:
         log = (self.folder / f"{name}.log").open("a")
-        proc = subprocess.Popen([sys.executable, "-m", "delta_core", *args], env=self.env,
+        proc = subprocess.Popen([sys.executable, "-m", "delta_cli", *args], env=self.env,
                                 stdout=log, stderr=subprocess.STDOUT, cwd=REPO,
                                 start_new_session=True)
         self.procs.append(proc)

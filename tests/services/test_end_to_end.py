@@ -30,7 +30,7 @@ SYNTH_ARGS = ("--motion", "static8", "--frames", "4", "--color-size", "480x270")
 def _recording(tmp_path: Path) -> Path:
     """A short ``delta synth`` recording, packed as a kiosk uploads it."""
     archive = tmp_path / "synth.tar.zst"
-    subprocess.run([sys.executable, "-m", "delta_core", "synth", *SYNTH_ARGS, str(archive)],
+    subprocess.run([sys.executable, "-m", "delta_cli", "synth", *SYNTH_ARGS, str(archive)],
                    check=True, timeout=600)
     return archive
 

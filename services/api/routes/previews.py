@@ -10,7 +10,6 @@ import tempfile
 from pathlib import Path
 from typing import Annotated
 
-import numpy as np
 from fastapi import APIRouter, HTTPException, Query, status
 from fastapi.responses import Response
 
@@ -32,21 +31,13 @@ def contact_sheet_jpeg(archive: Path, frames: int, workdir: Path) -> bytes:
     """The recording ``archive``'s contact sheet of ``frames`` evenly spaced frames, as JPEG."""
     from PIL import Image
 
-    from delta_core.cli.inspect import colorize_depth, contact_sheet, thumbnail
+    from delta_core.io.previews import recording_sheet
     from delta_core.io.recording import open_recording
 
     with open_recording(archive, workdir=workdir) as rec:
-        picks = np.unique(np.linspace(0, len(rec) - 1, min(frames, len(rec))).round()
-                          .astype(int))
-        depths = [rec.depth_m(int(i)) for i in picks]
-        measured = np.concatenate([d[d > 0] for d in depths])
-        near, far = ((float(measured.min()), float(measured.max())) if measured.size
-                     else (0.0, 1.0))
-        tiles = [(thumbnail(colorize_depth(d, near, far), TILE_WIDTH),
-                  thumbnail(rec.color(int(i)), TILE_WIDTH)) for d, i in zip(depths, picks,
-                                                                               strict=True)]
+        sheet = recording_sheet(rec, frames, TILE_WIDTH)
     out = io.BytesIO()
-    Image.fromarray(contact_sheet(tiles)).save(out, "JPEG", quality=85)
+    Image.fromarray(sheet).save(out, "JPEG", quality=85)
     return out.getvalue()
 
 

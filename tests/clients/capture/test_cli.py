@@ -79,7 +79,7 @@ def service(service_env, tmp_path):
 @pytest.mark.slow
 def test_replay_records_uploads_and_downloads_the_glb(service, female_model, tmp_path):
     rec = tmp_path / "synth"
-    subprocess.run([sys.executable, "-m", "delta_core", "synth", str(rec), "--motion",
+    subprocess.run([sys.executable, "-m", "delta_cli", "synth", str(rec), "--motion",
                     "static8", "--frames", "3", "--color-size", "480x270"], check=True,
                    timeout=300, capture_output=True)
     service.serve()  # its data folder links this machine's JAX cache (see service_env)

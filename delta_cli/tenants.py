@@ -78,7 +78,7 @@ def _show(t) -> str:
 
 
 def _create(args: argparse.Namespace) -> int:
-    from delta_core.cli.keys import job_db
+    from delta_cli.keys import job_db
     from services import audit
     from services.db import transaction
     from services.tenants import create_tenant
@@ -92,7 +92,7 @@ def _create(args: argparse.Namespace) -> int:
 
 
 def _list(args: argparse.Namespace) -> int:
-    from delta_core.cli.keys import job_db
+    from delta_cli.keys import job_db
     from services.db import transaction
     from services.tenants import list_tenants
 
@@ -103,7 +103,7 @@ def _list(args: argparse.Namespace) -> int:
 
 
 def _set(args: argparse.Namespace) -> int:
-    from delta_core.cli.keys import job_db
+    from delta_cli.keys import job_db
     from services import audit
     from services.db import transaction
     from services.tenants import get_tenant, update_tenant
@@ -116,7 +116,7 @@ def _set(args: argparse.Namespace) -> int:
 
 
 def _disable(args: argparse.Namespace) -> int:
-    from delta_core.cli.keys import job_db
+    from delta_cli.keys import job_db
     from services import audit
     from services.db import transaction
     from services.tenants import disable_tenant
@@ -143,7 +143,7 @@ def _storage():
 
 
 def _purge(args: argparse.Namespace) -> int:
-    from delta_core.cli.keys import job_db
+    from delta_cli.keys import job_db
     from services.db import transaction
     from services.deletion import purge_tenant
     from services.tenants import get_tenant
@@ -157,7 +157,7 @@ def _purge(args: argparse.Namespace) -> int:
 
 
 def _retention(args: argparse.Namespace) -> int:
-    from delta_core.cli.keys import job_db
+    from delta_cli.keys import job_db
     from services.db import transaction
     from services.models import utcnow
     from services.retention import apply_retention, sweep_orphans

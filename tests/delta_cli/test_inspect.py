@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from delta_core.cli import main
+from delta_cli import main
 from delta_core.io.images import read_header
 from delta_core.io.recording import RecordingWriter, pack_recording
 

@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from delta_core.cli import main
+from delta_cli import main
 from tests.delta_core.conftest import truth_work_folder
 
 

@@ -47,7 +47,7 @@ def _run(args: argparse.Namespace) -> int:
         from services.worker.celery_app import create_celery, declare_queues
 
         declare_queues(create_celery(settings))
-        helpers = [subprocess.Popen([sys.executable, "-m", "delta_core", cmd],
+        helpers = [subprocess.Popen([sys.executable, "-m", "delta_cli", cmd],
                                     preexec_fn=_die_with_parent) for cmd in ("worker", "beat")]
     print(f"delta: serving on http://{host}:{port} (storage {settings.storage_url}, "
           f"{'one embedded worker and beat' if helpers else 'no worker here'})", flush=True)
@@ -73,7 +73,7 @@ def _run(args: argparse.Namespace) -> int:
 def _demo(base: str, settings) -> None:
     import httpx
 
-    from services.demo import run_demo
+    from delta_cli.demo import run_demo
 
     for _ in range(300):  # until the gateway answers
         try:

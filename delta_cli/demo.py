@@ -30,7 +30,7 @@ def run_demo(base: str, settings: ServiceSettings, say: Callable[[str], None] = 
     with tempfile.TemporaryDirectory(prefix="delta-demo-") as tmp:
         archive = Path(tmp) / "demo.tar.zst"
         say(f"demo: making a sample recording (delta synth {' '.join(SYNTH_ARGS)})")
-        synth = subprocess.run([sys.executable, "-m", "delta_core", "synth", *SYNTH_ARGS,
+        synth = subprocess.run([sys.executable, "-m", "delta_cli", "synth", *SYNTH_ARGS,
                                 str(archive)], capture_output=True, text=True)
         if synth.returncode != 0:
             say(f"demo: failed: {synth.stderr.strip().splitlines()[-1:]}")

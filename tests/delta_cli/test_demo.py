@@ -17,7 +17,7 @@ HAS_PIPELINE = importlib.util.find_spec("delta_core.pipeline") is not None
 
 def test_demo_reports_the_outcome_of_its_job(service_env, tmp_path):
     log, port = tmp_path / "serve.log", free_port()
-    proc = subprocess.Popen([sys.executable, "-m", "delta_core", "serve", "--demo", "--port",
+    proc = subprocess.Popen([sys.executable, "-m", "delta_cli", "serve", "--demo", "--port",
                              str(port)], env=service_env, stdout=log.open("w"),
                             stderr=subprocess.STDOUT, start_new_session=True)
     try:

@@ -2,7 +2,7 @@ import json
 
 import pytest
 
-from delta_core.cli import main
+from delta_cli import main
 
 
 @pytest.mark.slow

@@ -3,13 +3,13 @@ import sys
 
 import pytest
 
-from delta_core.cli import COMMAND_MODULES, main
+from delta_cli import COMMAND_MODULES, main
 
 pytestmark = pytest.mark.unit
 
 
 def run_delta(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "delta_core", *args],
+    return subprocess.run([sys.executable, "-m", "delta_cli", *args],
                           capture_output=True, text=True, timeout=60)
 
 
@@ -42,7 +42,7 @@ def test_domain_error_is_one_line(tmp_path, monkeypatch, capsys):
 
 
 def test_bad_setting_is_one_line(tmp_path):
-    out = subprocess.run([sys.executable, "-m", "delta_core", "serve"], capture_output=True,
+    out = subprocess.run([sys.executable, "-m", "delta_cli", "serve"], capture_output=True,
                          text=True, timeout=60,
                          env={"DELTA_ENV": "production", "DELTA_DATA_DIR": str(tmp_path),
                               "PATH": "/usr/bin:/bin"})

@@ -12,7 +12,7 @@ pytestmark = pytest.mark.integration
 
 def test_serve_starts_a_worker_and_beat_that_end_with_it(delta_env, tmp_path):
     port = free_port()
-    proc = subprocess.Popen([sys.executable, "-m", "delta_core", "serve", "--port", str(port)],
+    proc = subprocess.Popen([sys.executable, "-m", "delta_cli", "serve", "--port", str(port)],
                             env=delta_env, stdout=(tmp_path / "serve.log").open("w"),
                             stderr=subprocess.STDOUT)
     try:

@@ -8,7 +8,7 @@ pytestmark = pytest.mark.integration
 
 
 def _delta(env, *args):
-    return subprocess.run([sys.executable, "-m", "delta_core", *args], env=env,
+    return subprocess.run([sys.executable, "-m", "delta_cli", *args], env=env,
                           capture_output=True, text=True, timeout=60)
 
 

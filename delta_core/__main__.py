@@ -1,5 +1,0 @@
-import sys
-
-from delta_core.cli import main
-
-sys.exit(main())
