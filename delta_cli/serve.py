@@ -44,7 +44,7 @@ def _run(args: argparse.Namespace) -> int:
     port = args.port or settings.port
     helpers = []
     if settings.embedded_worker and not args.no_worker:
-        from services.worker.celery_app import create_celery, declare_queues
+        from services.queue import create_celery, declare_queues
 
         declare_queues(create_celery(settings))
         helpers = [subprocess.Popen([sys.executable, "-m", "delta_cli", cmd],

@@ -16,7 +16,7 @@ def _run(args: argparse.Namespace) -> int:
     from pydantic import ValidationError
 
     from delta_core.errors import ConfigError
-    from services.worker.celery_app import QUEUES, create_celery
+    from services.queue import QUEUES, create_celery
     from services.worker.settings import WorkerSettings
 
     try:

@@ -2,7 +2,8 @@
 
 Every error is a JSON body ``{"detail": "..."}`` naming the problem in one line:
 ``HTTPException`` from routes and dependencies, invalid requests as 422 (with the full
-``errors`` list beside), ``RecordingError`` as 422 and other ``DeltaError`` as 400.
+``errors`` list beside), the service layer's ``NotFound``, ``Conflict`` and ``Unavailable``
+as 404, 409 and 503, ``RecordingError`` as 422 and other ``DeltaError`` as 400.
 """
 
 from __future__ import annotations
@@ -32,9 +33,12 @@ from services.api.routes import (
 )
 from services.api.settings import ApiSettings
 from services.db import init_db, make_engine, session_factory
+from services.errors import Conflict, NotFound, Unavailable
+from services.queue import create_celery
 from services.storage import open_storage
-from services.worker.celery_app import create_celery
 
+#: The HTTP status of each kind of domain error (the first that matches; others: 400).
+ERROR_STATUS = ((NotFound, 404), (Conflict, 409), (Unavailable, 503), (RecordingError, 422))
 TUS_HEADERS = ["Tus-Resumable", "Upload-Offset", "Upload-Length", "Upload-Metadata",
                "Upload-Checksum", "Location", "Tus-Version", "Tus-Extension", "Tus-Max-Size"]
 
@@ -94,7 +98,7 @@ def create_app(settings: ApiSettings | None = None) -> FastAPI:
 
     @app.exception_handler(DeltaError)
     def _delta_error(request: Request, exc: DeltaError) -> JSONResponse:
-        code = 422 if isinstance(exc, RecordingError) else 400
+        code = next((code for kind, code in ERROR_STATUS if isinstance(exc, kind)), 400)
         return JSONResponse({"detail": str(exc)}, status_code=code)
 
     @app.get("/healthz", tags=["probes"], summary="Liveness: the process answers.")

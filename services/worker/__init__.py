@@ -1,1 +1,2 @@
-"""Celery stage workers: ``services.worker.celery_app.app`` runs the fitting core on queued jobs."""
+"""Celery stage workers: the tasks (``services.worker.tasks``) that run the fitting core on
+queued jobs, and the worker's settings."""

@@ -37,7 +37,7 @@ from sqlalchemy.exc import OperationalError
 from sqlalchemy.orm import Session, sessionmaker
 
 from delta_core.errors import DeltaError
-from services import jobs
+from services import jobs, queue
 from services.db import init_db, make_engine, session_factory, transaction
 from services.models import (
     FINAL_JOB_STATES,
@@ -435,10 +435,9 @@ def _send_parts(task, job_id: str, run: str, rnd: int, n_parts: int) -> None:
 
 
 def _send_remaining(task, job_id: str, stages: list[str]) -> None:
-    from services.worker.celery_app import send_job
-
     if stages:
-        send_job(task.app, job_id, stages, retry_policy=task.app.conf.task_publish_retry_policy)
+        queue.send_job(task.app, job_id, stages,
+                       retry_policy=task.app.conf.task_publish_retry_policy)
 
 
 def _stage_task(stage: str):
@@ -484,7 +483,7 @@ export = _stage_task("export")
 @shared_task(name="delta.retention", acks_late=True)
 def retention() -> dict:
     """Delete what is past each tenant's retention now (run by Celery beat, see
-    ``services.worker.celery_app``); logs and returns what it removed."""
+    ``services.queue``); logs and returns what it removed."""
     from services.retention import apply_retention, sweep_orphans
 
     ctx = context()

@@ -186,8 +186,8 @@ def test_two_tenants_over_the_real_service(service_env, tmp_path, recording_tar,
         with sqlite3.connect(db) as conn:
             conn.execute("UPDATE scan_sessions SET created_at = datetime('now', '-2 days') "
                          "WHERE id = ?", (ids_b["session"],))
+        from services.queue import create_celery
         from services.settings import ServiceSettings
-        from services.worker.celery_app import create_celery
 
         settings = ServiceSettings(_env_file=None, data_dir=tmp_path, broker_url=redis_server.url)
         create_celery(settings).send_task("delta.retention")

@@ -14,9 +14,9 @@ from starlette.concurrency import run_in_threadpool
 
 from services import jobs
 from services.api.deps import CeleryDep, DbDep, ReadKey, UploadKey
-from services.api.routes.sessions import queue_job
 from services.api.schemas import ErrorPublic, JobList, JobPublic
 from services.models import FINAL_JOB_STATES, Job
+from services.queue import queue_job
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"],
                    responses={401: {"model": ErrorPublic}, 403: {"model": ErrorPublic},

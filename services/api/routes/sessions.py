@@ -26,7 +26,7 @@ from services.api.recordings import spool_dir, store_recording, validate_stored
 from services.api.schemas import ErrorPublic, JobPublic, SessionCreate, SessionPublic
 from services.deletion import delete_session as delete_session_data
 from services.models import Job, ScanSession
-from services.worker.celery_app import send_job
+from services.queue import queue_job
 
 router = APIRouter(prefix="/v1/sessions", tags=["sessions"],
                    responses={401: {"model": ErrorPublic}, 403: {"model": ErrorPublic},
@@ -40,16 +40,6 @@ def load_session(db, session_id: str, tenant_id: str) -> ScanSession:
     if session is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no scan session {session_id!r}")
     return session
-
-
-def queue_job(db, celery, job: Job, stages: list[str]) -> None:
-    """Send ``job``'s ``stages``; a broker that cannot be reached fails the job (retry later)."""
-    try:
-        send_job(celery, job.id, stages)
-    except Exception as exc:  # kombu raises transport-specific errors
-        jobs.fail(job, None, f"could not queue the job, broker unreachable: {exc}")
-        db.commit()
-        raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE, job.error) from None
 
 
 @router.post("", status_code=201, summary="Create a scan session.")

@@ -144,7 +144,7 @@ def in_parts(ctx, monkeypatch):
     monkeypatch.setattr(pipeline, "stage2_part", part)
     monkeypatch.setattr(pipeline, "stage2_merge", merge)
     sent_jobs = []
-    monkeypatch.setattr("services.worker.celery_app.send_job",
+    monkeypatch.setattr("services.queue.send_job",
                         lambda app, job_id, stages, retry_policy=None: sent_jobs.append(
                             (job_id, stages)))
     ctx.settings.stage2_frames_per_part = 2

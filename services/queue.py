@@ -1,19 +1,25 @@
-"""The Celery application: broker from settings, explicit queues, late acknowledgement.
+"""Queueing: the Celery application (broker from settings, explicit queues, late
+acknowledgement) and sending a job's stages to it.
 
-Tasks (``services.worker.tasks``) take ids, never arrays; they are idempotent so that
-``acks_late`` is safe: a task whose worker died is delivered again (Redis: after
-``visibility_timeout_s``). Job state lives in the job database, so no result backend is used.
+The gateway only sends; ``delta worker`` consumes with the same app. Tasks
+(``services.worker.tasks``, named by string: senders never import them) take ids, never
+arrays; they are idempotent so that ``acks_late`` is safe: a task whose worker died is
+delivered again (Redis: after ``visibility_timeout_s``). Job state lives in the job database,
+so no result backend is used.
 Celery beat (``delta beat``) sends ``delta.retention`` every ``retention_interval_s`` to the
 ``export`` queue (short tasks).
 """
 
 from __future__ import annotations
 
-from celery import Celery
+from celery import Celery, chain
 from kombu import Exchange, Queue
+from sqlalchemy.orm import Session
 
+from services import jobs
+from services.errors import Unavailable
+from services.models import Job
 from services.settings import ServiceSettings
-from services.worker.settings import WorkerSettings
 
 QUEUES = ("stage1", "stage2", "stage3", "export")
 #: The gateway gives up publishing after about a second: its caller gets a 503 instead.
@@ -22,8 +28,9 @@ GATEWAY_RETRY = {"max_retries": 2, "interval_start": 0.2, "interval_step": 0.3,
 
 
 def create_celery(settings: ServiceSettings | None = None) -> Celery:
-    """The app for ``settings``; the gateway uses it to send, ``delta worker`` to consume."""
-    settings = settings or WorkerSettings()
+    """The app for ``settings``; the gateway uses it to send, ``delta worker`` to consume (with
+    worker settings, whose ``stage_time_limit_s`` becomes the tasks' time limit)."""
+    settings = settings or ServiceSettings()
     settings.data_dir.mkdir(parents=True, exist_ok=True)
     celery = Celery("delta", broker=settings.broker_url, include=["services.worker.tasks"])
     limit = getattr(settings, "stage_time_limit_s", None)
@@ -80,7 +87,16 @@ def send_job(celery: Celery, job_id: str, stages: list[str],
              retry_policy: dict | None = None) -> None:
     """Queue ``stages`` of a job as one chain: each stage starts when the one before is done.
     Publishing gives up after ``retry_policy`` (default: the gateway's, about a second)."""
-    from celery import chain
-
     chain(*(stage_signature(celery, s, job_id) for s in stages)).apply_async(
         retry_policy=retry_policy or GATEWAY_RETRY)
+
+
+def queue_job(db: Session, celery: Celery, job: Job, stages: list[str]) -> None:
+    """Send ``job``'s ``stages``; a broker that cannot be reached fails the job (committed) and
+    raises ``Unavailable`` (retry later)."""
+    try:
+        send_job(celery, job.id, stages)
+    except Exception as exc:  # kombu raises transport-specific errors
+        jobs.fail(job, None, f"could not queue the job, broker unreachable: {exc}")
+        db.commit()
+        raise Unavailable(job.error) from None

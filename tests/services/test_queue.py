@@ -1,7 +1,7 @@
 import pytest
 
+from services.queue import QUEUES, create_celery, declare_queues, stage_signature
 from services.settings import ServiceSettings
-from services.worker.celery_app import QUEUES, create_celery, declare_queues, stage_signature
 
 pytestmark = pytest.mark.unit
 
