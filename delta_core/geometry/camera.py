@@ -2,43 +2,22 @@
 
 Conventions (``docs/recording-format.md``): x right, y down, z forward, pixel (0, 0) is the
 centre of the top-left pixel; depth is z along the optical axis, in metres. The depth camera's
-frame is the world frame; ``StereoRig`` maps it into the colour camera.
+frame is the world frame; ``StereoRig`` maps it into the colour camera. :class:`Intrinsics` is
+the recording format's (``delta_recording``).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
+from delta_recording import Intrinsics
+
+__all__ = ["Intrinsics", "StereoRig", "backproject", "backproject_pixels", "distort",
+           "pixel_rays", "project", "to_color_camera", "undistort"]
 
 #: Newton steps of :func:`undistort`; converges to float64 precision for real lenses.
 UNDISTORT_STEPS = 8
-
-
-@dataclass(frozen=True)
-class Intrinsics:
-    """Focal lengths and principal point in pixels, OpenCV distortion coefficients."""
-
-    fx: float
-    fy: float
-    cx: float
-    cy: float
-    k1: float = 0.0
-    k2: float = 0.0
-    p1: float = 0.0
-    p2: float = 0.0
-    k3: float = 0.0
-
-    @property
-    def distorted(self) -> bool:
-        """Whether any distortion coefficient is non-zero."""
-        return any((self.k1, self.k2, self.p1, self.p2, self.k3))
-
-    def downsampled(self, factor: int) -> Intrinsics:
-        """The same camera for its image averaged over ``factor``² pixel blocks (pixel
-        centres kept; distortion acts on normalised coordinates and is unchanged)."""
-        return replace(self, fx=self.fx / factor, fy=self.fy / factor,
-                       cx=(self.cx + 0.5) / factor - 0.5, cy=(self.cy + 0.5) / factor - 0.5)
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,226 @@
+"""The manifest ``recording.json`` (``docs/recording-format.md``): its schema, the path rules,
+and :func:`parse_manifest`, which checks one and names the field that breaks a rule."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import PurePosixPath
+from typing import Annotated, Any, Literal, TypeVar
+
+import numpy as np
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
+
+from delta_recording.camera import Intrinsics
+from delta_recording.errors import RecordingFormatError
+
+FORMAT = "delta-recording"
+VERSION = 1
+MANIFEST_NAME = "recording.json"
+GROUND_TRUTH_DIR = "ground_truth"
+#: Largest image side a manifest may declare, in pixels (refused before any decoding).
+MAX_IMAGE_SIDE = 16384
+
+Side = Annotated[int, Field(gt=0, le=MAX_IMAGE_SIDE)]
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+
+
+class _Open(BaseModel):
+    """Unknown keys are kept (a later version may add fields)."""
+
+    model_config = ConfigDict(extra="allow")
+
+
+class Device(_Open):
+    kind: str
+    driver: str | None = None
+    serial: str | None = None
+
+
+class Subject(_Open):
+    sex: Literal["female", "male"] | None = None
+
+
+def _check_intrinsics(intr: Intrinsics) -> Intrinsics:
+    values = [intr.fx, intr.fy, intr.cx, intr.cy, intr.k1, intr.k2, intr.p1, intr.p2, intr.k3]
+    if not all(math.isfinite(v) for v in values):
+        raise ValueError("intrinsics must be finite numbers")
+    if intr.fx <= 0 or intr.fy <= 0:
+        raise ValueError("focal lengths fx, fy must be positive")
+    return intr
+
+
+class ColorStream(_Open):
+    """Colour images: size in pixels and the colour camera's intrinsics."""
+
+    width: Side
+    height: Side
+    intrinsics: Annotated[Intrinsics, AfterValidator(_check_intrinsics)]
+
+
+class DepthStream(ColorStream):
+    """Depth images: size in pixels, metres per raw unit, the depth camera's intrinsics."""
+
+    unit_m: Annotated[float, Field(gt=0, le=1, allow_inf_nan=False)]
+
+
+class DepthToColor(_Open):
+    """``X_color = rotation @ X_depth + translation_m``; rotation (3, 3) orthonormal."""
+
+    rotation: Annotated[list[Annotated[list[Finite], Field(min_length=3, max_length=3)]],
+                        Field(min_length=3, max_length=3)]
+    translation_m: Annotated[list[Finite], Field(min_length=3, max_length=3)]
+
+    @field_validator("rotation")
+    @classmethod
+    def _orthonormal(cls, rotation: list[list[float]]) -> list[list[float]]:
+        r = np.asarray(rotation, dtype=np.float64)
+        if not np.allclose(r @ r.T, np.eye(3), atol=1e-4) or np.linalg.det(r) < 0:
+            raise ValueError("rotation must be a proper rotation matrix (orthonormal, det +1)")
+        return rotation
+
+
+def relative_path(value: str) -> str:
+    """``value`` if it is a relative POSIX path that stays inside the recording."""
+    path = PurePosixPath(value)
+    if not value or "\\" in value or "\x00" in value:
+        raise ValueError(f"path {value!r} is not a relative POSIX path")
+    if path.is_absolute() or ".." in path.parts or (len(value) > 1 and value[1] == ":"):
+        raise ValueError(f"path {value!r} leaves the recording (absolute or '..')")
+    return value
+
+
+RelativePath = Annotated[str, AfterValidator(relative_path)]
+
+
+class ImagePair(_Open):
+    """One depth and one colour image, paths relative to the recording's root."""
+
+    depth: RelativePath
+    color: RelativePath
+
+
+class FrameEntry(ImagePair):
+    """A frame: unique ``index``, time stamp ``t_ms`` in milliseconds."""
+
+    index: Annotated[int, Field(ge=0)]
+    t_ms: Finite
+
+
+class ManifestHead(_Open):
+    """Everything in ``recording.json`` except the image lists (what a writer starts from)."""
+
+    format: str
+    version: int
+    device: Device
+    subject: Subject = Field(default_factory=Subject)
+    fps: Annotated[float, Field(gt=0, allow_inf_nan=False)]
+    depth: DepthStream
+    color: ColorStream
+    depth_to_color: DepthToColor
+
+    @field_validator("subject", mode="before")
+    @classmethod
+    def _no_subject(cls, value: Any) -> Any:
+        return {} if value is None else value  # "subject": null is the same as no subject
+
+    @field_validator("format")
+    @classmethod
+    def _format(cls, value: str) -> str:
+        if value != FORMAT:
+            raise ValueError(f"format {value!r} is not {FORMAT!r}")
+        return value
+
+    @field_validator("version")
+    @classmethod
+    def _version(cls, value: int) -> int:
+        if value > VERSION:
+            raise ValueError(f"version {value} is newer than this reader knows ({VERSION})")
+        if value < 1:
+            raise ValueError(f"version {value} does not exist")
+        return value
+
+    @property
+    def depth_size(self) -> tuple[int, int]:
+        """(width, height) of the depth images."""
+        return self.depth.width, self.depth.height
+
+    @property
+    def color_size(self) -> tuple[int, int]:
+        """(width, height) of the colour images."""
+        return self.color.width, self.color.height
+
+
+class Manifest(ManifestHead):
+    """``recording.json``: the head plus >= 1 background shot and >= 1 frame in time order."""
+
+    background: Annotated[list[ImagePair], Field(min_length=1)]
+    frames: Annotated[list[FrameEntry], Field(min_length=1)]
+
+    @model_validator(mode="after")
+    def _frames(self) -> Manifest:
+        seen_index: set[int] = set()
+        seen_file: set[str] = set()
+        for pos, frame in enumerate(self.frames):
+            if frame.index in seen_index:
+                raise ValueError(f"frames[{pos}]: frame index {frame.index} is listed twice")
+            seen_index.add(frame.index)
+            if pos and frame.t_ms < self.frames[pos - 1].t_ms:
+                raise ValueError(f"frames[{pos}]: t_ms {frame.t_ms} decreases (frames must be in "
+                                 "time order)")
+        for pos, pair in enumerate([*self.background, *self.frames]):
+            for name in (pair.depth, pair.color):
+                key = PurePosixPath(name).as_posix()
+                if key in seen_file:
+                    where = f"frames[{pos - len(self.background)}]" if pos >= len(
+                        self.background) else f"background[{pos}]"
+                    raise ValueError(f"{where}: image {name!r} is listed twice")
+                seen_file.add(key)
+        return self
+
+
+M = TypeVar("M", bound=ManifestHead)
+
+
+def _error_line(err: ValidationError) -> str:
+    first = err.errors(include_url=False)[0]
+    where = ".".join(str(part) for part in first["loc"])
+    message = first["msg"].removeprefix("Value error, ")
+    more = f" (and {err.error_count() - 1} more problems)" if err.error_count() > 1 else ""
+    return f"{where}: {message}{more}" if where else f"{message}{more}"
+
+
+def parse_manifest(data: bytes | str | dict[str, Any], label: str = MANIFEST_NAME, *,
+                   model: type[M] = Manifest) -> M:  # type: ignore[assignment]
+    """Parse and check a manifest (JSON text or already decoded) as ``model`` (:class:`Manifest`,
+    a subclass, or :class:`ManifestHead` for one without image lists).
+
+    Raises :class:`RecordingFormatError` only, as ``"<label>: <field>: <rule>"``.
+    """
+    if not isinstance(data, dict):
+        try:
+            data = json.loads(data)
+        except (ValueError, RecursionError) as exc:  # JSONDecodeError, UnicodeDecodeError
+            raise RecordingFormatError(f"{label}: malformed JSON ({exc})") from None
+    if not isinstance(data, dict):
+        raise RecordingFormatError(f"{label}: the manifest must be a JSON object")
+    fmt, version = data.get("format"), data.get("version")
+    if fmt != FORMAT:  # checked first: another format's fields say nothing
+        raise RecordingFormatError(f"{label}: format {fmt!r} is not {FORMAT!r}")
+    if isinstance(version, int) and not isinstance(version, bool) and version > VERSION:
+        raise RecordingFormatError(f"{label}: version {version} is newer than this reader "
+                                   f"knows ({VERSION})")
+    try:
+        return model.model_validate(data)
+    except ValidationError as exc:
+        raise RecordingFormatError(f"{label}: {_error_line(exc)}") from None
+    except RecursionError:
+        raise RecordingFormatError(f"{label}: manifest nested too deeply") from None
