@@ -24,19 +24,17 @@ from services.models import (
     Upload,
     utcnow,
 )
-from services.storage import LocalStore, S3Store
+from services.storage import ObjectStore
 from services.tenants import job_prefix, session_prefix, tenant_prefix
 
-Store = LocalStore | S3Store
 
-
-def _delete_job_objects(store: Store, job: Job) -> int:
+def _delete_job_objects(store: ObjectStore, job: Job) -> int:
     """The job's folder, and its work folder as laid out before tenants (``jobs/<id>``)."""
     return (store.delete_prefix(job_prefix(job.tenant_id, job.id))
             + store.delete_prefix(f"jobs/{job.id}"))
 
 
-def delete_avatar(db: Session, store: Store, avatar: Avatar, key: ApiKey | None = None,
+def delete_avatar(db: Session, store: ObjectStore, avatar: Avatar, key: ApiKey | None = None,
                   reason: str = "request") -> int:
     """Remove the avatar's files with its job's whole work folder (the fitted body, exports)
     and its row; the job stays, without an avatar. Returns the objects removed."""
@@ -50,8 +48,8 @@ def delete_avatar(db: Session, store: Store, avatar: Avatar, key: ApiKey | None 
     return removed
 
 
-def delete_recording(db: Session, store: Store, session: ScanSession, key: ApiKey | None = None,
-                     reason: str = "request") -> int:
+def delete_recording(db: Session, store: ObjectStore, session: ScanSession,
+                     key: ApiKey | None = None, reason: str = "request") -> int:
     """Remove a session's raw recording; the session, its jobs and avatars stay."""
     removed = store.delete_prefix(session_prefix(session.tenant_id, session.id))
     if session.recording_key and store.delete(session.recording_key):
@@ -63,7 +61,7 @@ def delete_recording(db: Session, store: Store, session: ScanSession, key: ApiKe
     return removed
 
 
-def delete_session(db: Session, store: Store, session: ScanSession, spool: Path,
+def delete_session(db: Session, store: ObjectStore, session: ScanSession, spool: Path,
                    key: ApiKey | None = None, reason: str = "request") -> int:
     """Remove everything that came from ``session`` and its rows; ``spool`` is the gateway's
     folder of partial uploads. Returns the objects removed."""
@@ -88,7 +86,7 @@ def delete_session(db: Session, store: Store, session: ScanSession, spool: Path,
     return removed
 
 
-def purge_tenant(db: Session, store: Store, tenant: Tenant, spool: Path,
+def purge_tenant(db: Session, store: ObjectStore, tenant: Tenant, spool: Path,
                  key: ApiKey | None = None) -> int:
     """Offboarding: delete every session of ``tenant`` (as :func:`delete_session`) and every
     object under its prefix, revoke its keys and disable it. Returns the objects removed."""

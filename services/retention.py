@@ -17,8 +17,9 @@ from datetime import datetime, timedelta
 from sqlalchemy import select
 from sqlalchemy.orm import Session, sessionmaker
 
-from services.deletion import Store, delete_avatar, delete_recording
+from services.deletion import delete_avatar, delete_recording
 from services.models import FINAL_JOB_STATES, Avatar, Job, ScanSession, Tenant
+from services.storage import ObjectStore
 from services.tenants import job_prefix, session_prefix
 
 
@@ -32,7 +33,7 @@ class RetentionReport:
     objects: int = 0
 
 
-def apply_retention(db: Session, store: Store, now: datetime) -> RetentionReport:
+def apply_retention(db: Session, store: ObjectStore, now: datetime) -> RetentionReport:
     """Delete what is past its tenant's retention at ``now`` (timezone-aware UTC)."""
     recordings: list[str] = []
     avatars: list[str] = []
@@ -56,7 +57,7 @@ def apply_retention(db: Session, store: Store, now: datetime) -> RetentionReport
     return RetentionReport(recordings, avatars, objects)
 
 
-def sweep_orphans(factory: sessionmaker[Session], store: Store) -> int:
+def sweep_orphans(factory: sessionmaker[Session], store: ObjectStore) -> int:
     """Delete the folders of sessions and jobs that have no row; returns the objects removed.
 
     Rows are committed before their objects are written, and the rows are read in a database

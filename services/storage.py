@@ -5,6 +5,11 @@ Keys are ``/``-separated relative names (``tenants/<tenant>/sessions/<id>/record
 reach ``a/b/...``, never ``a/bc/...``. Writes go to a temporary name first and are renamed
 (local) or uploaded whole (S3), so a failed upload never leaves a half-written object under the
 final key. S3 objects are written with the configured server-side encryption.
+
+Beside the stores, the copying that the gateway and the workers share: an object into a file
+(``fetch_object``, ``local_copy``), a prefix into a folder and back, uploading only what
+changed (``download_prefix``, ``upload_changed``): a job's work folder lives in storage
+between stages, and a re-run overwrites the same keys instead of duplicating.
 """
 
 from __future__ import annotations
@@ -33,6 +38,11 @@ def check_key(key: str) -> str:
 
 
 class ObjectStore(Protocol):
+    """What every store does; callers name no store class (``open_storage`` picks one).
+
+    A store either has the objects as files on this machine (``local_path``) or hands out
+    URLs to them (``presign``); the other method answers None."""
+
     def put_file(self, key: str, src: BinaryIO) -> int: ...
     def open(self, key: str) -> BinaryIO: ...
     def exists(self, key: str) -> bool: ...
@@ -40,6 +50,8 @@ class ObjectStore(Protocol):
     def delete_prefix(self, prefix: str) -> int: ...
     def list(self, prefix: str) -> Iterator[str]: ...
     def check(self) -> builtins.list[str]: ...
+    def local_path(self, key: str) -> Path | None: ...
+    def presign(self, key: str, seconds: int) -> str | None: ...
 
 
 class LocalStore:
@@ -48,11 +60,16 @@ class LocalStore:
     def __init__(self, root: Path):
         self.root = root
 
-    def path(self, key: str) -> Path:
+    def local_path(self, key: str) -> Path:
+        """The object's file, read in place."""
         return self.root.joinpath(*PurePosixPath(check_key(key)).parts)
 
+    def presign(self, key: str, seconds: int) -> None:
+        """None: a local folder hands out no URLs (the gateway streams ``local_path``)."""
+        return None
+
     def put_file(self, key: str, src: BinaryIO) -> int:
-        target = self.path(key)
+        target = self.local_path(key)
         target.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=".upload-")
         try:
@@ -66,17 +83,17 @@ class LocalStore:
 
     def open(self, key: str) -> BinaryIO:
         try:
-            return self.path(key).open("rb")
+            return self.local_path(key).open("rb")
         except FileNotFoundError:
             raise StorageError(f"no object {key!r}") from None
 
     def exists(self, key: str) -> bool:
-        return self.path(key).is_file()
+        return self.local_path(key).is_file()
 
     def delete(self, key: str) -> bool:
         """Remove one object; False when there was none."""
         try:
-            self.path(key).unlink()
+            self.local_path(key).unlink()
         except FileNotFoundError:
             return False
         return True
@@ -92,7 +109,7 @@ class LocalStore:
     def delete_prefix(self, prefix: str) -> int:
         keys = list(self.list(check_key(prefix)))
         for key in keys:
-            self.path(key).unlink(missing_ok=True)
+            self.local_path(key).unlink(missing_ok=True)
         folder = self.root / prefix
         for sub in sorted((p for p in folder.rglob("*") if p.is_dir()), reverse=True):
             _remove_if_empty(sub)
@@ -180,7 +197,12 @@ class S3Store:
                                    f"deleted: {first.get('Key')}: {first.get('Message')}")
         return len(keys)
 
+    def local_path(self, key: str) -> None:
+        """None: objects are not files here (``fetch_object`` copies one)."""
+        return None
+
     def presign(self, key: str, seconds: int) -> str:
+        """A URL that downloads the object, valid for ``seconds``."""
         return self.client.generate_presigned_url(
             "get_object", Params={"Bucket": self.bucket, "Key": self._k(key)}, ExpiresIn=seconds)
 
@@ -192,7 +214,7 @@ class S3Store:
         return []
 
 
-def open_storage(settings: ServiceSettings) -> LocalStore | S3Store:
+def open_storage(settings: ServiceSettings) -> ObjectStore:
     """The store that ``settings.storage_url`` names."""
     url = urlparse(settings.storage_url)
     if url.scheme == "file":
@@ -207,3 +229,46 @@ def open_storage(settings: ServiceSettings) -> LocalStore | S3Store:
     return S3Store(url.netloc, url.path, client,
                    encryption=None if settings.s3_sse == "none" else settings.s3_sse,
                    kms_key_id=settings.s3_sse_kms_key_id)
+
+
+Snapshot = dict[str, tuple[int, int]]  # relative path -> (size in bytes, mtime in ns)
+
+
+def fetch_object(store: ObjectStore, key: str, dest: Path) -> Path:
+    """Stream object ``key`` into file ``dest`` (its folder is made); returns ``dest``."""
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    with store.open(key) as src, dest.open("wb") as dst:
+        shutil.copyfileobj(src, dst, 1 << 20)
+    return dest
+
+
+def local_copy(store: ObjectStore, key: str, folder: Path) -> Path:
+    """Object ``key`` as a file: in place where the store has files, else fetched into
+    ``folder``."""
+    return store.local_path(key) or fetch_object(store, key, folder / PurePosixPath(key).name)
+
+
+def download_prefix(store: ObjectStore, prefix: str, dest: Path) -> Snapshot:
+    """Copy every object under ``prefix`` into ``dest``; returns what is there afterwards."""
+    dest.mkdir(parents=True, exist_ok=True)
+    for key in store.list(prefix):
+        fetch_object(store, key, dest / key[len(prefix) + 1:])
+    return snapshot(dest)
+
+
+def snapshot(folder: Path) -> Snapshot:
+    """Every file under ``folder`` with its size and modification time."""
+    return {p.relative_to(folder).as_posix(): (p.stat().st_size, p.stat().st_mtime_ns)
+            for p in folder.rglob("*") if p.is_file()}
+
+
+def upload_changed(store: ObjectStore, prefix: str, folder: Path,
+                   before: Snapshot) -> list[str]:
+    """Upload files of ``folder`` that are new or changed since ``before``; returns their keys."""
+    keys = []
+    for rel, sig in sorted(snapshot(folder).items()):
+        if before.get(rel) != sig:
+            with (folder / rel).open("rb") as src:
+                store.put_file(f"{prefix}/{rel}", src)
+            keys.append(f"{prefix}/{rel}")
+    return keys

@@ -40,7 +40,7 @@ def job_prefix(tenant_id: str, job_id: str) -> str:
 
 
 def job_work_prefix(tenant_id: str, job_id: str) -> str:
-    """A job's work folder between stages (``services.worker.workdir``)."""
+    """A job's work folder between stages (``services.storage.download_prefix``)."""
     return f"{job_prefix(tenant_id, job_id)}/work"
 
 

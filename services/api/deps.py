@@ -19,7 +19,7 @@ from starlette.concurrency import run_in_threadpool
 from services.api.settings import ApiSettings
 from services.keys import has_scope, verify_key
 from services.models import ApiKey
-from services.storage import LocalStore, S3Store
+from services.storage import ObjectStore
 
 
 def get_settings(request: Request) -> ApiSettings:
@@ -35,7 +35,7 @@ async def get_db(request: Request) -> AsyncIterator[Session]:
         db.close()
 
 
-def get_storage(request: Request) -> LocalStore | S3Store:
+def get_storage(request: Request) -> ObjectStore:
     return request.app.state.storage
 
 
@@ -45,7 +45,7 @@ def get_celery(request: Request) -> Celery:
 
 SettingsDep = Annotated[ApiSettings, Depends(get_settings)]
 DbDep = Annotated[Session, Depends(get_db, scope="function")]
-StorageDep = Annotated[LocalStore | S3Store, Depends(get_storage)]
+StorageDep = Annotated[ObjectStore, Depends(get_storage)]
 CeleryDep = Annotated[Celery, Depends(get_celery)]
 
 

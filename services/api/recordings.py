@@ -12,9 +12,8 @@ from pathlib import Path
 from delta_core.errors import RecordingError
 from services.models import ScanSession
 from services.settings import ServiceSettings
-from services.storage import LocalStore, S3Store
+from services.storage import ObjectStore, local_copy
 from services.tenants import session_prefix
-from services.worker.workdir import fetch_object
 
 _MAGIC = ((b"PK\x03\x04", ".zip"), (b"\x28\xb5\x2f\xfd", ".tar.zst"))
 
@@ -38,7 +37,7 @@ def spool_dir(settings: ServiceSettings) -> Path:
     return path
 
 
-def store_recording(store: LocalStore | S3Store, session: ScanSession, src: Path) -> None:
+def store_recording(store: ObjectStore, session: ScanSession, src: Path) -> None:
     """Put the complete file ``src`` in storage as ``session``'s recording, replacing the old."""
     key = f"{session_prefix(session.tenant_id, session.id)}/recording{archive_suffix(src)}"
     with src.open("rb") as f:
@@ -49,15 +48,12 @@ def store_recording(store: LocalStore | S3Store, session: ScanSession, src: Path
         store.delete(old)
 
 
-def validate_stored(store: LocalStore | S3Store, key: str) -> int:
+def validate_stored(store: ObjectStore, key: str) -> int:
     """Open and check the stored recording ``key``; returns its frame count."""
     from delta_core.io.recording import open_recording, validate_recording
 
     with tempfile.TemporaryDirectory(prefix="delta-validate-") as tmp:
-        if isinstance(store, LocalStore):
-            archive = store.path(key)
-        else:
-            archive = fetch_object(store, key, Path(tmp) / Path(key).name)
+        archive = local_copy(store, key, Path(tmp))
         with open_recording(archive, workdir=Path(tmp)) as rec:
             validate_recording(rec)
             return len(rec)

@@ -48,10 +48,15 @@ from services.models import (
     StagePart,
     utcnow,
 )
-from services.storage import LocalStore, S3Store, open_storage
+from services.storage import (
+    ObjectStore,
+    download_prefix,
+    fetch_object,
+    open_storage,
+    upload_changed,
+)
 from services.tenants import job_work_prefix
 from services.worker.settings import WorkerSettings
-from services.worker.workdir import download_prefix, fetch_object, upload_changed
 
 log = logging.getLogger(__name__)
 T = TypeVar("T")
@@ -72,7 +77,7 @@ class JobCancelled(Exception):
 class WorkerContext:
     settings: WorkerSettings
     db: sessionmaker[Session]
-    store: LocalStore | S3Store
+    store: ObjectStore
 
 
 @cache

@@ -25,8 +25,7 @@ from services.api.deps import AdminKey, DbDep, DownloadKey, SettingsDep, Storage
 from services.api.schemas import AvatarPublic, ErrorPublic
 from services.deletion import delete_avatar as delete_avatar_data
 from services.models import ApiKey, Avatar, Tenant
-from services.storage import LocalStore
-from services.worker.workdir import download_prefix
+from services.storage import ObjectStore, download_prefix
 
 router = APIRouter(prefix="/v1/avatars", tags=["avatars"],
                    responses={401: {"model": ErrorPublic}, 403: {"model": ErrorPublic},
@@ -82,7 +81,7 @@ def _public(avatar: Avatar) -> AvatarPublic:
                                    "poses": f"/v1/avatars/{avatar.id}/poses"})
 
 
-def _export(store, avatar: Avatar, fmt: str, kwargs: dict[str, Any], key: str) -> None:
+def _export(store: ObjectStore, avatar: Avatar, fmt: str, kwargs: dict[str, Any], key: str) -> None:
     from delta_core import pipeline
 
     with tempfile.TemporaryDirectory(prefix="delta-export-") as tmp:
@@ -117,11 +116,13 @@ def _audited(db, caller: ApiKey, avatar: Avatar, what: str, **options: Any) -> N
     db.commit()
 
 
-def _send(store, key: str, media_type: str, filename: str, settings) -> Response:
-    """Stream ``key`` from a local store; redirect to a short-lived presigned URL on S3."""
-    if isinstance(store, LocalStore):
-        return FileResponse(store.path(key), media_type=media_type, filename=filename)
-    return RedirectResponse(store.presign(key, settings.download_ttl_s), status_code=307)
+def _send(store: ObjectStore, key: str, media_type: str, filename: str, settings) -> Response:
+    """Redirect to a short-lived presigned URL where the store makes them (S3); else stream
+    the file (a local folder)."""
+    url = store.presign(key, settings.download_ttl_s)
+    if url is not None:
+        return RedirectResponse(url, status_code=307)
+    return FileResponse(store.local_path(key), media_type=media_type, filename=filename)
 
 
 def _format_route(suffix: str):

@@ -16,8 +16,7 @@ from fastapi.responses import Response
 from services.api.deps import DbDep, ReadKey, StorageDep
 from services.api.routes.sessions import load_session
 from services.api.schemas import ErrorPublic
-from services.storage import LocalStore, S3Store
-from services.worker.workdir import fetch_object
+from services.storage import ObjectStore, local_copy
 
 router = APIRouter(prefix="/v1/sessions", tags=["sessions"],
                    responses={401: {"model": ErrorPublic}, 403: {"model": ErrorPublic},
@@ -41,16 +40,13 @@ def contact_sheet_jpeg(archive: Path, frames: int, workdir: Path) -> bytes:
     return out.getvalue()
 
 
-def _preview(store: LocalStore | S3Store, recording_key: str, size: int, frames: int) -> bytes:
+def _preview(store: ObjectStore, recording_key: str, size: int, frames: int) -> bytes:
     key = f"{recording_key}.preview-{size}-{frames}.jpg"  # a new upload gets a new sheet
     if store.exists(key):
         with store.open(key) as f:
             return f.read()
     with tempfile.TemporaryDirectory(prefix="delta-preview-") as tmp:
-        if isinstance(store, LocalStore):
-            archive = store.path(recording_key)
-        else:
-            archive = fetch_object(store, recording_key, Path(tmp) / Path(recording_key).name)
+        archive = local_copy(store, recording_key, Path(tmp))
         jpeg = contact_sheet_jpeg(archive, frames, Path(tmp))
     store.put_file(key, io.BytesIO(jpeg))
     return jpeg
