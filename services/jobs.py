@@ -12,9 +12,22 @@ import secrets
 from datetime import datetime
 from typing import Any
 
+from sqlalchemy import select
+from sqlalchemy.orm import Session
+
+from services.errors import NotFound
 from services.models import FINAL_JOB_STATES, Job, utcnow
 
 PIPELINE = ("stage1", "stage2", "stage3", "export")
+
+
+def load_job(db: Session, job_id: str, tenant_id: str) -> Job:
+    """The job of ``tenant_id``; ``NotFound`` when missing or another tenant's (the same
+    answer)."""
+    job = db.scalar(select(Job).where(Job.id == job_id, Job.tenant_id == tenant_id))
+    if job is None:
+        raise NotFound(f"no job {job_id!r}")
+    return job
 
 
 def plan_until(last_stage: str) -> list[str]:

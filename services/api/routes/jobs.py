@@ -15,6 +15,7 @@ from starlette.concurrency import run_in_threadpool
 from services import jobs
 from services.api.deps import CeleryDep, DbDep, ReadKey, UploadKey
 from services.api.schemas import ErrorPublic, JobList, JobPublic
+from services.errors import NotFound
 from services.models import FINAL_JOB_STATES, Job
 from services.queue import queue_job
 
@@ -26,14 +27,6 @@ EVENT_POLL_S = 0.5
 EVENT_KEEPALIVE_S = 15.0
 
 JobState = Literal["queued", "running", "succeeded", "failed", "cancelled"]
-
-
-def load_job(db, job_id: str, tenant_id: str) -> Job:
-    """The job of ``tenant_id``; 404 when missing or another tenant's (the same answer)."""
-    job = db.scalar(select(Job).where(Job.id == job_id, Job.tenant_id == tenant_id))
-    if job is None:
-        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no job {job_id!r}")
-    return job
 
 
 @router.get("", summary="Jobs, newest first, filtered and paginated.")
@@ -57,7 +50,7 @@ def list_jobs(db: DbDep, key: ReadKey,
 
 def _job_public(factory, job_id: str, tenant_id: str) -> JobPublic:
     with factory() as db:
-        return JobPublic.of(load_job(db, job_id, tenant_id))
+        return JobPublic.of(jobs.load_job(db, job_id, tenant_id))
 
 
 @router.get("/{job_id}", summary="A job: state, current stage, per-stage progress and timings.")
@@ -69,7 +62,7 @@ async def get_job(job_id: str, request: Request, key: ReadKey) -> JobPublic:
 @router.post("/{job_id}/cancel", summary="Cancel a queued or running job.",
              responses={409: {"model": ErrorPublic}})
 def cancel_job(job_id: str, db: DbDep, key: UploadKey) -> JobPublic:
-    job = load_job(db, job_id, key.tenant_id)
+    job = jobs.load_job(db, job_id, key.tenant_id)
     if not jobs.cancel(job):
         raise HTTPException(status.HTTP_409_CONFLICT, f"the job is already {job.state}")
     db.commit()
@@ -79,7 +72,7 @@ def cancel_job(job_id: str, db: DbDep, key: UploadKey) -> JobPublic:
 @router.post("/{job_id}/retry", status_code=202, summary="Run a failed or cancelled job again "
              "from its first unfinished stage.", responses={409: {"model": ErrorPublic}})
 def retry_job(job_id: str, db: DbDep, celery: CeleryDep, key: UploadKey) -> JobPublic:
-    job = load_job(db, job_id, key.tenant_id)
+    job = jobs.load_job(db, job_id, key.tenant_id)
     if not jobs.reset_for_retry(job):
         raise HTTPException(status.HTTP_409_CONFLICT,
                             f"only failed or cancelled jobs can be retried (this one is "
@@ -95,7 +88,7 @@ def retry_job(job_id: str, db: DbDep, celery: CeleryDep, key: UploadKey) -> JobP
             response_class=StreamingResponse,
             responses={200: {"content": {"text/event-stream": {}}}})
 def job_events(job_id: str, request: Request, db: DbDep, key: ReadKey) -> StreamingResponse:
-    load_job(db, job_id, key.tenant_id)
+    jobs.load_job(db, job_id, key.tenant_id)
 
     async def stream() -> AsyncIterator[str]:
         last, quiet_s = None, 0.0
@@ -103,7 +96,7 @@ def job_events(job_id: str, request: Request, db: DbDep, key: ReadKey) -> Stream
             try:
                 job = await run_in_threadpool(_job_public, request.app.state.db, job_id,
                                               key.tenant_id)
-            except HTTPException:  # deleted meanwhile
+            except NotFound:  # deleted meanwhile
                 return
             body = job.model_dump_json()
             if body != last:

@@ -14,8 +14,8 @@ from fastapi import APIRouter, HTTPException, Query, status
 from fastapi.responses import Response
 
 from services.api.deps import DbDep, ReadKey, StorageDep
-from services.api.routes.sessions import load_session
 from services.api.schemas import ErrorPublic
+from services.sessions import load_session
 from services.storage import ObjectStore, local_copy
 
 router = APIRouter(prefix="/v1/sessions", tags=["sessions"],

@@ -5,10 +5,8 @@ from __future__ import annotations
 
 import tempfile
 from pathlib import Path
-from typing import cast
 
 from fastapi import APIRouter, HTTPException, Request, Response, status
-from sqlalchemy import CursorResult, select, update
 from starlette.concurrency import run_in_threadpool
 from starlette.requests import ClientDisconnect
 
@@ -22,24 +20,21 @@ from services.api.deps import (
     StorageDep,
     UploadKey,
 )
-from services.api.recordings import spool_dir, store_recording, validate_stored
 from services.api.schemas import ErrorPublic, JobPublic, SessionCreate, SessionPublic
 from services.deletion import delete_session as delete_session_data
-from services.models import Job, ScanSession
+from services.models import ScanSession
 from services.queue import queue_job
+from services.sessions import (
+    check_open,
+    finalise_session,
+    load_session,
+    spool_dir,
+    store_recording,
+)
 
 router = APIRouter(prefix="/v1/sessions", tags=["sessions"],
                    responses={401: {"model": ErrorPublic}, 403: {"model": ErrorPublic},
                               404: {"model": ErrorPublic}, 429: {"model": ErrorPublic}})
-
-
-def load_session(db, session_id: str, tenant_id: str) -> ScanSession:
-    """The session of ``tenant_id``; 404 when missing or another tenant's (the same answer)."""
-    session = db.scalar(select(ScanSession).where(ScanSession.id == session_id,
-                                                  ScanSession.tenant_id == tenant_id))
-    if session is None:
-        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no scan session {session_id!r}")
-    return session
 
 
 @router.post("", status_code=201, summary="Create a scan session.")
@@ -80,9 +75,7 @@ def delete_session(session_id: str, db: DbDep, store: StorageDep, settings: Sett
 async def put_recording(session_id: str, request: Request, db: DbDep, store: StorageDep,
                         settings: SettingsDep, key: UploadKey) -> SessionPublic:
     session = load_session(db, session_id, key.tenant_id)
-    if session.state == "finalised":
-        raise HTTPException(status.HTTP_409_CONFLICT, "the session is finalised; its recording "
-                            "can no longer change")
+    check_open(session)
     limit = settings.max_upload_mb << 20
     declared = request.headers.get("content-length")
     if declared is not None and int(declared) > limit:
@@ -122,24 +115,7 @@ async def put_recording(session_id: str, request: Request, db: DbDep, store: Sto
 def finalise(session_id: str, db: DbDep, store: StorageDep, celery: CeleryDep,
              settings: SettingsDep, key: UploadKey) -> JobPublic:
     session = load_session(db, session_id, key.tenant_id)
-    if session.state == "finalised":
-        job_id = db.scalar(select(Job.id).where(Job.session_id == session.id))
-        raise HTTPException(status.HTTP_409_CONFLICT, f"the session is already finalised "
-                            f"(job {job_id})")
-    if session.state != "uploaded" or not session.recording_key:
-        raise HTTPException(status.HTTP_409_CONFLICT, "no complete recording uploaded yet")
-    validate_stored(store, session.recording_key)
-    claimed = cast(CursorResult, db.execute(update(ScanSession).where(
-        ScanSession.id == session.id, ScanSession.state == "uploaded",
-        ScanSession.recording_key == session.recording_key).values(state="finalised")))
-    if claimed.rowcount != 1:  # finalised or re-uploaded by a concurrent request meanwhile
-        db.rollback()
-        raise HTTPException(status.HTTP_409_CONFLICT, "the session changed while its recording "
-                            "was validated; try again")
-    job = Job(session_id=session.id, tenant_id=session.tenant_id, stages={},
-              plan=jobs.plan_until(settings.until_stage))
-    db.add(job)
-    db.flush()
+    job = finalise_session(db, store, session, jobs.plan_until(settings.until_stage))
     audit.record(db, key.tenant_id, key, "job.create", "job", job.id, session_id=session.id)
     db.commit()
     queue_job(db, celery, job, job.plan)

@@ -7,7 +7,6 @@ from fastapi import APIRouter, HTTPException, status
 
 from services import audit
 from services.api.deps import AdminKey, DbDep, OperatorKey, SettingsDep, StorageDep
-from services.api.recordings import spool_dir
 from services.api.schemas import (
     ErrorPublic,
     PurgePublic,
@@ -17,6 +16,7 @@ from services.api.schemas import (
 )
 from services.deletion import purge_tenant
 from services.models import Tenant
+from services.sessions import spool_dir
 from services.tenants import create_tenant, disable_tenant, list_tenants, update_tenant
 
 router = APIRouter(tags=["tenants"],

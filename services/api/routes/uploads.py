@@ -28,10 +28,9 @@ from starlette.requests import ClientDisconnect
 from delta_core.errors import RecordingError
 from services import audit
 from services.api.deps import DbDep, SettingsDep, StorageDep, UploadKey
-from services.api.recordings import spool_dir, store_recording
-from services.api.routes.sessions import load_session
 from services.api.schemas import ErrorPublic
 from services.models import ApiKey, Upload, utcnow
+from services.sessions import check_open, load_session, spool_dir, store_recording
 
 TUS_VERSION = "1.0.0"
 EXTENSIONS = "creation,termination,checksum,expiration"
@@ -132,9 +131,7 @@ def create_upload(request: Request, db: DbDep, settings: SettingsDep, key: Uploa
         raise HTTPException(status.HTTP_400_BAD_REQUEST,
                             "Upload-Metadata must name the scan session (session_id)")
     session = load_session(db, meta["session_id"], key.tenant_id)
-    if session.state == "finalised":
-        raise HTTPException(status.HTTP_409_CONFLICT, "the session is finalised; its recording "
-                            "can no longer change")
+    check_open(session)
     _purge_expired(db, settings)
     upload = Upload(session_id=session.id, tenant_id=session.tenant_id, length=length, offset=0,
                     meta=meta, created_at=utcnow())

@@ -1,0 +1,104 @@
+"""Scan sessions: one tenant's sessions, a session's recording archive in storage (stored
+whole or not at all, then validated) and finalising it into a job.
+
+The archive kind is recognised from its first bytes (not its name) and kept as the key's
+suffix: ``tenants/<tenant>/sessions/<id>/recording.tar|.tar.zst|.zip``. A finalised session's
+recording no longer changes.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+from typing import cast
+
+from sqlalchemy import CursorResult, select, update
+from sqlalchemy.orm import Session
+
+from delta_core.errors import RecordingError
+from services.errors import Conflict, NotFound
+from services.models import Job, ScanSession
+from services.settings import ServiceSettings
+from services.storage import ObjectStore, local_copy
+from services.tenants import session_prefix
+
+_MAGIC = ((b"PK\x03\x04", ".zip"), (b"\x28\xb5\x2f\xfd", ".tar.zst"))
+
+
+def load_session(db: Session, session_id: str, tenant_id: str) -> ScanSession:
+    """The session of ``tenant_id``; ``NotFound`` when missing or another tenant's (the same
+    answer)."""
+    session = db.scalar(select(ScanSession).where(ScanSession.id == session_id,
+                                                  ScanSession.tenant_id == tenant_id))
+    if session is None:
+        raise NotFound(f"no scan session {session_id!r}")
+    return session
+
+
+def check_open(session: ScanSession) -> None:
+    """``Conflict`` when ``session`` is finalised: its recording can no longer change."""
+    if session.state == "finalised":
+        raise Conflict("the session is finalised; its recording can no longer change")
+
+
+def archive_suffix(path: Path) -> str:
+    """``.zip``, ``.tar.zst`` or ``.tar`` from the file's first bytes; RecordingError else."""
+    with path.open("rb") as f:
+        head = f.read(512)
+    for magic, suffix in _MAGIC:
+        if head.startswith(magic):
+            return suffix
+    if head[257:262] == b"ustar":
+        return ".tar"
+    raise RecordingError("the upload is not a recording archive (.tar, .tar.zst or .zip)")
+
+
+def spool_dir(settings: ServiceSettings) -> Path:
+    """The gateway's folder for bytes still arriving (partial uploads)."""
+    path = settings.data_dir / "uploads"
+    path.mkdir(parents=True, exist_ok=True)
+    return path
+
+
+def store_recording(store: ObjectStore, session: ScanSession, src: Path) -> None:
+    """Put the complete file ``src`` in storage as ``session``'s recording, replacing the old."""
+    key = f"{session_prefix(session.tenant_id, session.id)}/recording{archive_suffix(src)}"
+    with src.open("rb") as f:
+        size = store.put_file(key, f)
+    old = session.recording_key
+    session.recording_key, session.recording_bytes, session.state = key, size, "uploaded"
+    if old and old != key:
+        store.delete(old)
+
+
+def validate_stored(store: ObjectStore, key: str) -> int:
+    """Open and check the stored recording ``key``; returns its frame count."""
+    from delta_core.io.recording import open_recording, validate_recording
+
+    with tempfile.TemporaryDirectory(prefix="delta-validate-") as tmp:
+        archive = local_copy(store, key, Path(tmp))
+        with open_recording(archive, workdir=Path(tmp)) as rec:
+            validate_recording(rec)
+            return len(rec)
+
+
+def finalise_session(db: Session, store: ObjectStore, session: ScanSession, plan: list[str]) -> Job:
+    """Validate the session's stored recording, mark the session finalised and add its job
+    (running ``plan``, not yet queued); ``Conflict`` when it is finalised already, has no
+    complete recording, or changed meanwhile (a concurrent request)."""
+    if session.state == "finalised":
+        job_id = db.scalar(select(Job.id).where(Job.session_id == session.id))
+        raise Conflict(f"the session is already finalised (job {job_id})")
+    if session.state != "uploaded" or not session.recording_key:
+        raise Conflict("no complete recording uploaded yet")
+    validate_stored(store, session.recording_key)
+    claimed = cast(CursorResult, db.execute(update(ScanSession).where(
+        ScanSession.id == session.id, ScanSession.state == "uploaded",
+        ScanSession.recording_key == session.recording_key).values(state="finalised")))
+    if claimed.rowcount != 1:  # finalised or re-uploaded by a concurrent request meanwhile
+        db.rollback()
+        raise Conflict("the session changed while its recording was validated; try again")
+    job = Job(session_id=session.id, tenant_id=session.tenant_id, stages={}, plan=plan)
+    db.add(job)
+    db.flush()
+    return job
