@@ -1,4 +1,5 @@
 """The kiosk capture uploader of Delta: device backends (OpenNI2, libfreenect2, replay), the
-guided capture, the recording writer, and a local queue sent resumably to the service."""
+guided capture (written by ``delta_recording``'s writer), and a local queue sent resumably to
+the service."""
 
 __version__ = "0.1.0"

@@ -1,10 +1,10 @@
 """Frame conversion from what depth sensors deliver to what a recording holds.
 
 Depth images are kept as raw 16-bit units with their size in metres (``unit_m``): OpenNI2
-delivers 1 mm or 100 µm units, libfreenect2 float millimetres. Camera intrinsics are OpenCV's
-pinhole model in pixels. Time stamps are milliseconds since the first frame of a capture.
-Depth and colour arrive as separate streams; :class:`Pairer` matches each depth frame with
-the colour frame nearest in time.
+delivers 1 mm or 100 µm units, libfreenect2 float millimetres. Camera intrinsics are the
+format's (``delta_recording.Intrinsics``). Time stamps are milliseconds since the first frame
+of a capture. Depth and colour arrive as separate streams; :class:`Pairer` matches each depth
+frame with the colour frame nearest in time.
 """
 
 from __future__ import annotations
@@ -15,28 +15,10 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from delta_recording import Intrinsics, quantise_depth
 
 #: OpenNI2 depth pixel formats (``OniPixelFormat`` values) -> metres per raw unit.
 OPENNI_DEPTH_UNITS_M = {100: 0.001, 101: 0.0001}
-
-
-@dataclass(frozen=True)
-class Intrinsics:
-    """A pinhole camera: focal lengths and principal point in pixels, OpenCV distortion."""
-
-    fx: float
-    fy: float
-    cx: float
-    cy: float
-    k1: float = 0.0
-    k2: float = 0.0
-    p1: float = 0.0
-    p2: float = 0.0
-    k3: float = 0.0
-
-    def as_dict(self) -> dict[str, float]:
-        return {k: float(getattr(self, k)) for k in ("fx", "fy", "cx", "cy", "k1", "k2",
-                                                     "p1", "p2", "k3")}
 
 
 def intrinsics_from_fov(width: int, height: int, hfov_rad: float,
@@ -71,11 +53,7 @@ def openni_rgb(buffer: Any, width: int, height: int, stride: int) -> np.ndarray:
 def millimetres_to_raw(depth_mm: np.ndarray, unit_m: float = 0.001) -> np.ndarray:
     """Float depth in millimetres (libfreenect2; 0, NaN, inf: none) -> raw uint16 units of
     ``unit_m``; values beyond the 16-bit range become 0 (none)."""
-    with np.errstate(invalid="ignore"):
-        raw = np.rint(np.nan_to_num(np.asarray(depth_mm, np.float64), nan=0.0, posinf=0.0,
-                                    neginf=0.0) * (0.001 / unit_m))
-    raw[(raw < 0) | (raw > np.iinfo(np.uint16).max)] = 0
-    return raw.astype(np.uint16)
+    return quantise_depth(np.asarray(depth_mm, np.float64) * 0.001, unit_m)
 
 
 def bgrx_to_rgb(image: np.ndarray) -> np.ndarray:

@@ -8,10 +8,11 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+from delta_recording import RecordingWriter
+
 from delta_capture import protocol
 from delta_capture.devices import Device
 from delta_capture.errors import DeviceError
-from delta_capture.recording import RecordingWriter
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ from dataclasses import asdict, dataclass, replace
 from datetime import UTC, datetime
 from pathlib import Path
 
-from delta_capture.recording import pack_tar
+from delta_recording import pack_tar
 
 ARCHIVE, ENTRY, JOURNAL = "recording.tar", "entry.json", "upload.json"
 

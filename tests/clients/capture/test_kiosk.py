@@ -69,3 +69,8 @@ def test_replay_names_what_is_wrong(tmp_path):
     (tmp_path / "empty").mkdir()
     with pytest.raises(DeviceError, match="no recording.json"):
         open_device("replay", str(tmp_path / "empty"))
+    (tmp_path / "other").mkdir()
+    (tmp_path / "other" / "recording.json").write_text('{"format": "x"}')
+    with pytest.raises(DeviceError, match=r"cannot replay .*other: recording\.json: format "
+                                          r"'x' is not 'delta-recording'"):
+        open_device("replay", str(tmp_path / "other"))

@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from typing import Any, Protocol
 
 import numpy as np
-
-from delta_capture.frames import Intrinsics
+from delta_recording import Intrinsics
 
 IDENTITY = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
 
@@ -48,9 +47,9 @@ class DeviceInfo:
             "subject": {"sex": sex} if sex else {},
             "fps": self.fps,
             "depth": {"width": c.depth_size[0], "height": c.depth_size[1],
-                      "unit_m": c.depth_unit_m, "intrinsics": c.depth.as_dict()},
+                      "unit_m": c.depth_unit_m, "intrinsics": asdict(c.depth)},
             "color": {"width": c.color_size[0], "height": c.color_size[1],
-                      "intrinsics": c.color.as_dict()},
+                      "intrinsics": asdict(c.color)},
             "depth_to_color": {"rotation": [list(r) for r in c.rotation],
                                "translation_m": list(c.translation_m)}}
 

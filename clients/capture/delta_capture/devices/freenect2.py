@@ -12,10 +12,11 @@ from collections.abc import Iterator
 from typing import Any
 
 import numpy as np
+from delta_recording import Intrinsics
 
 from delta_capture.devices.base import Calibration, DeviceInfo, Frame
 from delta_capture.errors import DeviceError
-from delta_capture.frames import Clock, Intrinsics, bgrx_to_rgb, millimetres_to_raw
+from delta_capture.frames import Clock, bgrx_to_rgb, millimetres_to_raw
 
 DEPTH_SIZE = (512, 424)
 INSTALL_HINT = ("the libfreenect2 backend needs pylibfreenect2: build and install libfreenect2 "

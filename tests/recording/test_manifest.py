@@ -1,0 +1,148 @@
+"""The manifest schema: what it accepts and keeps, and refusals that name the field and rule.
+(Arbitrary and mutated inputs: tests/delta_core/io/test_recording_manifest.py.)"""
+
+import copy
+import json
+
+import pytest
+from delta_recording import (
+    Intrinsics,
+    Manifest,
+    ManifestHead,
+    RecordingFormatError,
+    parse_manifest,
+    relative_path,
+)
+
+pytestmark = pytest.mark.unit
+
+VALID = {
+    "format": "delta-recording", "version": 1,
+    "device": {"kind": "kinect-v2", "driver": "libfreenect2 0.2.1", "serial": "0123"},
+    "subject": {"sex": "female"}, "fps": 30.0,
+    "depth": {"width": 512, "height": 424, "unit_m": 0.001,
+              "intrinsics": {"fx": 365.5, "fy": 365.5, "cx": 255.5, "cy": 211.5,
+                             "k1": 0.09, "k2": -0.27, "p1": 0, "p2": 0, "k3": 0.09}},
+    "color": {"width": 1920, "height": 1080,
+              "intrinsics": {"fx": 1060.0, "fy": 1060.0, "cx": 959.5, "cy": 539.5}},
+    "depth_to_color": {"rotation": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
+                       "translation_m": [0.052, 0, 0]},
+    "background": [{"depth": "background/depth.png", "color": "background/color.jpg"}],
+    "frames": [{"index": 0, "t_ms": 0.0, "depth": "frames/000000_depth.png",
+                "color": "frames/000000_color.jpg"},
+               {"index": 1, "t_ms": 33.3, "depth": "frames/000001_depth.png",
+                "color": "frames/000001_color.jpg", "exposure_us": 12}],
+    "future_field": [1, 2],
+}
+
+
+def changed(path: str, value):
+    """VALID with the field at the dotted ``path`` set to ``value`` (``...``: removed)."""
+    data = copy.deepcopy(VALID)
+    *parents, last = [int(p) if p.isdigit() else p for p in path.split(".")]
+    target = data
+    for key in parents:
+        target = target[key]
+    if value is ...:
+        del target[last]
+    else:
+        target[last] = value
+    return data
+
+
+def test_a_valid_manifest_parses_with_its_cameras_and_unknown_keys():
+    m = parse_manifest(json.dumps(VALID))
+    assert isinstance(m, Manifest) and m.depth_size == (512, 424) and m.color_size == (1920, 1080)
+    assert m.depth.intrinsics == Intrinsics(365.5, 365.5, 255.5, 211.5, k1=0.09, k2=-0.27,
+                                            k3=0.09)
+    assert m.depth.intrinsics.distorted and not m.color.intrinsics.distorted
+    assert m.model_extra["future_field"] == [1, 2]
+    assert m.frames[1].model_extra["exposure_us"] == 12
+    assert parse_manifest(m.model_dump_json()) == m
+
+
+def test_subject_may_be_absent_or_null():
+    assert parse_manifest(changed("subject", ...)).subject.sex is None
+    assert parse_manifest(changed("subject", None)).subject.sex is None
+
+
+def test_a_head_is_a_manifest_without_image_lists():
+    head = {k: v for k, v in VALID.items() if k not in ("background", "frames")}
+    parsed = parse_manifest(head, "head", model=ManifestHead)
+    assert type(parsed) is ManifestHead and parsed.fps == 30.0
+    with pytest.raises(RecordingFormatError, match=r"^recording\.json: background: Field "
+                                                   "required"):
+        parse_manifest(head)
+
+
+REFUSALS = [
+    ("format", "tum-rgbd", r"format 'tum-rgbd' is not 'delta-recording'"),
+    ("format", ..., r"format None is not 'delta-recording'"),
+    ("version", 2, r"version 2 is newer than this reader knows \(1\)"),
+    ("version", 0, r"version: version 0 does not exist"),
+    ("device", ..., r"device: Field required"),
+    ("device.kind", ..., r"device\.kind: Field required"),
+    ("subject.sex", "other", r"subject\.sex: Input should be 'female' or 'male'"),
+    ("fps", 0, r"fps: Input should be greater than 0"),
+    ("depth.width", 0, r"depth\.width: Input should be greater than 0"),
+    ("color.height", 20000, r"color\.height: Input should be less than or equal to 16384"),
+    ("depth.unit_m", 2.0, r"depth\.unit_m: Input should be less than or equal to 1"),
+    ("depth.intrinsics.fx", -1, r"depth\.intrinsics: focal lengths fx, fy must be positive"),
+    ("color.intrinsics.k1", float("nan"), r"color\.intrinsics: intrinsics must be finite"),
+    ("color.intrinsics.cy", ..., r"color\.intrinsics\.cy: Field required"),
+    ("depth_to_color.rotation", [[2, 0, 0], [0, 1, 0], [0, 0, 1]],
+     r"depth_to_color\.rotation: rotation must be a proper rotation matrix"),
+    ("depth_to_color.rotation", [[-1, 0, 0], [0, 1, 0], [0, 0, 1]],
+     r"depth_to_color\.rotation: rotation must be a proper rotation matrix"),
+    ("depth_to_color.translation_m", [0, 0], r"depth_to_color\.translation_m: List should "
+                                             r"have at least 3 items"),
+    ("background", [], r"background: List should have at least 1 item"),
+    ("frames", [], r"frames: List should have at least 1 item"),
+    ("frames.1.index", 0, r"frames\[1\]: frame index 0 is listed twice"),
+    ("frames.1.index", -1, r"frames\.1\.index: Input should be greater than or equal to 0"),
+    ("frames.1.t_ms", -1.0, r"frames\[1\]: t_ms -1\.0 decreases"),
+    ("frames.1.t_ms", float("inf"), r"frames\.1\.t_ms: Input should be a finite number"),
+    ("frames.1.color", "frames/000000_color.jpg",
+     r"frames\[1\]: image 'frames/000000_color\.jpg' is listed twice"),
+    ("frames.0.depth", "background/depth.png",
+     r"frames\[0\]: image 'background/depth\.png' is listed twice"),
+    ("frames.0.depth", "../d.png", r"frames\.0\.depth: path '\.\./d\.png' leaves the recording"),
+    ("frames.0.color", "/etc/passwd", r"frames\.0\.color: path '/etc/passwd' leaves"),
+    ("background.0.depth", "C:bg.png", r"background\.0\.depth: path 'C:bg\.png' leaves"),
+    ("background.0.color", "bg\\c.jpg", r"background\.0\.color: path 'bg\\\\c\.jpg' is not a "
+                                        "relative POSIX path"),
+]
+
+
+@pytest.mark.parametrize(("path", "value", "message"), REFUSALS,
+                         ids=[f"{p}={v!r}"[:40] for p, v, _ in REFUSALS])
+def test_refusals_name_the_field_and_the_rule(path, value, message):
+    with pytest.raises(RecordingFormatError, match=r"^recording\.json: .*" + message) as exc:
+        parse_manifest(json.dumps(changed(path, value)))
+    assert "\n" not in str(exc.value)
+
+
+def test_several_problems_are_counted_in_one_line():
+    data = changed("fps", -1)
+    data["depth"]["width"] = 0
+    with pytest.raises(RecordingFormatError, match=r"\(and 1 more problems\)$"):
+        parse_manifest(data)
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    (b"\xff\xfe", "malformed JSON"), ("[1, 2]", "the manifest must be a JSON object"),
+    ("{", "malformed JSON")])
+def test_what_is_not_a_json_object_is_refused(text, message):
+    with pytest.raises(RecordingFormatError, match=f"^upload/recording.json: {message}"):
+        parse_manifest(text, "upload/recording.json")
+
+
+def test_format_errors_are_value_errors():
+    assert issubclass(RecordingFormatError, ValueError)
+
+
+def test_relative_path_rules():
+    assert relative_path("ground_truth/scan.ply") == "ground_truth/scan.ply"
+    for bad in ("", "/abs", "a/../b", "a\\b", "a\x00b", "D:x"):
+        with pytest.raises(ValueError, match="path"):
+            relative_path(bad)
