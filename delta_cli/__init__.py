@@ -22,6 +22,7 @@ from delta_core.errors import DeltaError
 COMMAND_MODULES: tuple[str, ...] = (
     "setup",
     "assets",
+    "db",
     "serve",
     "worker",
     "beat",

@@ -1,5 +1,8 @@
 """``delta serve``: run the gateway with uvicorn, and (embedded default) one stage worker.
 
+Before serving, the job database's schema is upgraded to the head revision (``delta db
+upgrade``; nothing to do when a deployment's one-shot step did it already).
+
 With ``DELTA_EMBEDDED_WORKER`` on (the default) a ``delta worker`` process and the scheduler
 of periodic tasks (``delta beat``: retention) start beside the gateway and stop with it, so one
 command runs the whole service on one machine.
@@ -35,11 +38,17 @@ def _run(args: argparse.Namespace) -> int:
     from delta_core.errors import ConfigError
     from services.api.app import create_app
     from services.api.settings import ApiSettings
+    from services.db import make_engine, upgrade
 
     try:
         settings = ApiSettings()
     except ValidationError as exc:
         raise ConfigError(exc.errors()[0]["msg"]) from None
+    engine = make_engine(settings.database_url)  # the start-up step: the schema to the head
+    try:
+        upgrade(engine)
+    finally:
+        engine.dispose()
     host = args.host or settings.host
     port = args.port or settings.port
     helpers = []

@@ -1,68 +1,64 @@
 """The job database on a real PostgreSQL (what docker-compose.yml and deploy/k8s run), through
-the psycopg driver the images carry: tables made at start, twice, requests served."""
+the psycopg driver the images carry: the schema upgraded once before the services start, then
+requests served; a gateway or worker started before that refuses, saying what to run. (The
+revisions themselves, on SQLite and on PostgreSQL: tests/services/test_db.py.)"""
 
 from __future__ import annotations
 
 import os
-import shutil
 import subprocess
-import tempfile
-from collections.abc import Iterator
-from pathlib import Path
+import sys
 
 import pytest
 
-from tests.conftest import free_port
+from services.db import SchemaError, head_revision, init_db, make_engine
 from tests.services.api.conftest import make_gateway
 
 pytestmark = pytest.mark.integration
 
-#: The newest PostgreSQL server Debian's ``postgresql`` package installed, if any.
-PG_BIN = max(Path("/usr/lib/postgresql").glob("*/bin"), default=Path("/absent"),
-             key=lambda p: int(p.parent.name) if p.parent.name.isdigit() else 0)
+
+def _delta(*args: str, database_url: str, tmp_path) -> subprocess.CompletedProcess[str]:
+    env = {**os.environ, "DELTA_DATA_DIR": str(tmp_path), "DELTA_DATABASE_URL": database_url}
+    return subprocess.run([sys.executable, "-m", "delta_cli", *args], env=env,
+                          capture_output=True, text=True, timeout=120)
 
 
-def _as_postgres(*cmd: str) -> list[str]:
-    """Run as the ``postgres`` system user when root (PostgreSQL refuses to run as root)."""
-    if os.geteuid() != 0:
-        return list(cmd)
-    # util-linux's runuser is in /usr/sbin, which a minimal PATH may lack
-    runuser = shutil.which("runuser") or shutil.which("runuser", path="/usr/sbin:/sbin")
-    return [runuser or "runuser", "-u", "postgres", "--", *cmd]
-
-
-@pytest.fixture()
-def postgres_url() -> Iterator[str]:
-    """A throw-away PostgreSQL cluster on a free loopback port; yields its SQLAlchemy URL."""
-    if not (PG_BIN / "initdb").exists():
-        pytest.skip("PostgreSQL is not installed (deploy/setup.sh test installs it)")
-    folder = Path(tempfile.mkdtemp(prefix="delta-pg-"))  # not under pytest's 0700 folders
-    data, port = folder / "data", free_port()
-    if os.geteuid() == 0:
-        shutil.chown(folder, "postgres")
-    try:
-        subprocess.run(_as_postgres(str(PG_BIN / "initdb"), "-D", str(data), "-U", "delta",
-                                    "--auth=trust", "-E", "UTF8"),
-                       check=True, capture_output=True, timeout=120)
-        subprocess.run(_as_postgres(str(PG_BIN / "pg_ctl"), "-D", str(data), "-w", "-t", "60",
-                                    "-l", str(folder / "log"), "-o",
-                                    f"-p {port} -k {folder} -c listen_addresses=127.0.0.1",
-                                    "start"), check=True, capture_output=True, timeout=90)
-        yield f"postgresql+psycopg://delta@127.0.0.1:{port}/postgres"
-    finally:
-        subprocess.run(_as_postgres(str(PG_BIN / "pg_ctl"), "-D", str(data), "-m", "immediate",
-                                    "stop"), capture_output=True, timeout=60)
-        shutil.rmtree(folder, ignore_errors=True)
-
-
-def test_gateway_runs_on_postgresql(postgres_url, tmp_path):
+def test_gateway_runs_on_postgresql_after_delta_db_upgrade(postgres_url, tmp_path):
+    done = _delta("db", "upgrade", database_url=postgres_url, tmp_path=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert f"upgraded from none to {head_revision()}" in done.stdout
+    again = _delta("db", "upgrade", database_url=postgres_url, tmp_path=tmp_path)
+    assert again.returncode == 0 and "nothing to do" in again.stdout
     gateway = make_gateway(tmp_path, database_url=postgres_url)
     assert gateway.client.get("/readyz").json() == {"status": "ok", "problems": []}
     made = gateway.client.post("/v1/sessions", json={"subject_sex": "female", "label": "pg"},
                                headers=gateway.h("upload"))
     assert made.status_code == 201, made.text
     # a second gateway on the same database (a restart, another replica) finds its tables
-    again = make_gateway(tmp_path / "second", database_url=postgres_url)
-    read = again.client.get(f"/v1/sessions/{made.json()['id']}", headers=gateway.h("read"))
+    second = make_gateway(tmp_path / "second", database_url=postgres_url)
+    read = second.client.get(f"/v1/sessions/{made.json()['id']}", headers=gateway.h("read"))
     assert read.status_code == 200, read.text
     assert read.json()["label"] == "pg"
+
+
+def test_before_the_upgrade_a_worker_and_a_gateway_refuse_saying_what_to_run(
+        postgres_url, tmp_path, monkeypatch):
+    from services.worker.settings import WorkerSettings
+
+    expected = (f"database schema is at no revision (empty), expected {head_revision()}: "
+                "run `delta db upgrade`")
+    monkeypatch.setenv("DELTA_DATABASE_URL", postgres_url)
+    worker = make_engine(WorkerSettings(_env_file=None).database_url)
+    with pytest.raises(SchemaError) as refused:
+        init_db(worker)  # what a worker does before its first task
+    worker.dispose()
+    assert str(refused.value) == expected
+    with pytest.raises(SchemaError, match="run `delta db upgrade`"):
+        make_gateway(tmp_path, database_url=postgres_url)
+    listed = _delta("keys", "list", database_url=postgres_url, tmp_path=tmp_path)
+    assert listed.returncode == 1 and listed.stderr == f"delta: error: {expected}\n"
+    engine = make_engine(postgres_url)
+    with engine.connect() as conn:  # only checked: no table was made
+        assert conn.exec_driver_sql("SELECT count(*) FROM information_schema.tables WHERE "
+                                    "table_schema = 'public'").scalar() == 0
+    engine.dispose()
