@@ -1,6 +1,6 @@
 # Delta on one host: gateway (API and dashboard), CPU worker, beat (periodic retention), Redis
-# broker, SeaweedFS object storage (S3 API), PostgreSQL job database; a GPU worker with
-# `--profile gpu`.
+# broker, SeaweedFS object storage (S3 API), PostgreSQL job database (its schema upgraded by
+# the one-shot migrate first); a GPU worker with `--profile gpu`.
 #
 #   cp .env.example .env    # then set DELTA_SECRET_KEY, DELTA_S3_ACCESS_KEY,
 #                           # DELTA_S3_SECRET_KEY and POSTGRES_PASSWORD there
@@ -32,10 +32,11 @@ x-delta: &delta
     redis: {condition: service_healthy}
     postgres: {condition: service_healthy}
     s3-bucket: {condition: service_completed_successfully}
+    migrate: {condition: service_completed_successfully}
 
 # A worker is live when its Celery node answers a ping through the broker.
 x-worker-healthcheck: &worker-healthcheck
-  test: ["CMD", "python", "-c", "import socket, sys; from services.worker.celery_app import create_celery; sys.exit(not create_celery().control.ping(destination=['celery@' + socket.gethostname()], timeout=5))"]
+  test: ["CMD", "python", "-c", "import socket, sys; from services.queue import create_celery; sys.exit(not create_celery().control.ping(destination=['celery@' + socket.gethostname()], timeout=5))"]
   interval: 60s
   timeout: 30s
   start_period: 60s
@@ -99,6 +100,15 @@ services:
   beat:
     <<: *delta
     command: ["delta", "beat"]
+
+  # one-shot: the job database's schema to the head revision (Alembic revisions, delta db
+  # upgrade) before the services above start; the workers only check it
+  migrate:
+    <<: *delta
+    command: ["delta", "db", "upgrade"]
+    restart: "no"
+    depends_on:
+      postgres: {condition: service_healthy}
 
   redis:
     image: redis:7.4.2-alpine

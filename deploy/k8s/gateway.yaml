@@ -2,6 +2,10 @@
 # Probes: /healthz (the process answers) for liveness, /readyz (database, broker and bucket
 # reachable) for readiness. Partial tus uploads are spooled to /data/uploads, a volume all
 # replicas share (ReadWriteMany), so that an upload may resume on any replica.
+# Before a gateway pod starts, its init container upgrades the job database's schema to the
+# head revision (delta db upgrade: replicas starting together wait on one lock, and the others
+# find nothing to do), so a rollout of a new image migrates before the new code serves; the
+# workers only check the schema.
 apiVersion: apps/v1
 kind: Deployment
 metadata:
@@ -25,6 +29,21 @@ spec:
         runAsGroup: 10001
         fsGroup: 10001
         seccompProfile: {type: RuntimeDefault}
+      initContainers:
+        - name: migrate
+          image: delta:cpu
+          imagePullPolicy: IfNotPresent
+          command: ["delta", "db", "upgrade"]
+          envFrom:
+            - configMapRef: {name: delta-config}
+            - secretRef: {name: delta-secrets}
+          resources:
+            requests: {cpu: 100m, memory: 256Mi}
+            limits: {memory: 512Mi}
+          securityContext:
+            allowPrivilegeEscalation: false
+            readOnlyRootFilesystem: true
+            capabilities: {drop: [ALL]}
       containers:
         - name: gateway
           image: delta:cpu

@@ -1,4 +1,4 @@
-# Stage workers: one Deployment per Celery queue (services/worker/celery_app.py), each scaled
+# Stage workers: one Deployment per Celery queue (services/queue.py), each scaled
 # by KEDA on its queue's Redis list length (autoscaling.yaml). The fitting stages run on GPU
 # nodes (JAX with CUDA, image delta:gpu, one GPU per pod); the export runs on CPU nodes.
 # Stopping a worker is a warm shutdown: it finishes its running stage first, so the grace
@@ -41,7 +41,7 @@ spec:
             - {name: DELTA_QUEUES, value: '["stage1"]'}
           livenessProbe:
             exec:
-              command: ["python", "-c", "import socket, sys; from services.worker.celery_app import create_celery; sys.exit(not create_celery().control.ping(destination=['celery@' + socket.gethostname()], timeout=5))"]
+              command: ["python", "-c", "import socket, sys; from services.queue import create_celery; sys.exit(not create_celery().control.ping(destination=['celery@' + socket.gethostname()], timeout=5))"]
             initialDelaySeconds: 60
             periodSeconds: 60
             timeoutSeconds: 30
@@ -99,7 +99,7 @@ spec:
             - {name: DELTA_QUEUES, value: '["stage2"]'}
           livenessProbe:
             exec:
-              command: ["python", "-c", "import socket, sys; from services.worker.celery_app import create_celery; sys.exit(not create_celery().control.ping(destination=['celery@' + socket.gethostname()], timeout=5))"]
+              command: ["python", "-c", "import socket, sys; from services.queue import create_celery; sys.exit(not create_celery().control.ping(destination=['celery@' + socket.gethostname()], timeout=5))"]
             initialDelaySeconds: 60
             periodSeconds: 60
             timeoutSeconds: 30
@@ -157,7 +157,7 @@ spec:
             - {name: DELTA_QUEUES, value: '["stage3"]'}
           livenessProbe:
             exec:
-              command: ["python", "-c", "import socket, sys; from services.worker.celery_app import create_celery; sys.exit(not create_celery().control.ping(destination=['celery@' + socket.gethostname()], timeout=5))"]
+              command: ["python", "-c", "import socket, sys; from services.queue import create_celery; sys.exit(not create_celery().control.ping(destination=['celery@' + socket.gethostname()], timeout=5))"]
             initialDelaySeconds: 60
             periodSeconds: 60
             timeoutSeconds: 30
@@ -212,7 +212,7 @@ spec:
             - {name: DELTA_QUEUES, value: '["export"]'}
           livenessProbe:
             exec:
-              command: ["python", "-c", "import socket, sys; from services.worker.celery_app import create_celery; sys.exit(not create_celery().control.ping(destination=['celery@' + socket.gethostname()], timeout=5))"]
+              command: ["python", "-c", "import socket, sys; from services.queue import create_celery; sys.exit(not create_celery().control.ping(destination=['celery@' + socket.gethostname()], timeout=5))"]
             initialDelaySeconds: 60
             periodSeconds: 60
             timeoutSeconds: 30

@@ -81,11 +81,13 @@ def k8s() -> list[tuple[str, dict]]:
 
 
 def settings_class(command: list[str]):
-    """The settings class of the process ``command`` starts (``delta serve|worker|beat``)."""
+    """The settings class of the process ``command`` starts (``delta serve|worker|beat|db``)."""
     from services.api.settings import ApiSettings
+    from services.settings import ServiceSettings
     from services.worker.settings import WorkerSettings
 
-    return {"serve": ApiSettings, "worker": WorkerSettings, "beat": WorkerSettings}[command[1]]
+    return {"serve": ApiSettings, "worker": WorkerSettings, "beat": WorkerSettings,
+            "db": ServiceSettings}[command[1]]
 
 
 def env_file_values(path: Path) -> dict[str, str]:

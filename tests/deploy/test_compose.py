@@ -10,7 +10,7 @@ import subprocess
 import pytest
 import yaml
 
-from services.worker.celery_app import QUEUES
+from services.queue import QUEUES
 from tests.deploy.conftest import (
     BIN,
     COMPOSE_SECRETS,
@@ -23,7 +23,7 @@ from tests.deploy.conftest import (
 
 pytestmark = pytest.mark.unit
 
-DELTA_SERVICES = ("gateway", "worker", "worker-gpu", "beat")
+DELTA_SERVICES = ("gateway", "worker", "worker-gpu", "beat", "migrate")
 
 
 def test_compose_config_accepts_the_file_with_and_without_the_gpu_profile(tmp_path):
@@ -32,7 +32,7 @@ def test_compose_config_accepts_the_file_with_and_without_the_gpu_profile(tmp_pa
         assert out.returncode == 0, out.stderr
     names = compose("config", "--services", env_file=COMPOSE_SECRETS, tmp=tmp_path)
     assert set(names.stdout.split()) == {"gateway", "worker", "beat", "redis", "seaweedfs",
-                                         "s3-bucket", "postgres"}
+                                         "s3-bucket", "postgres", "migrate"}
 
 
 @pytest.mark.parametrize("missing", sorted(COMPOSE_SECRETS))
@@ -96,6 +96,21 @@ def test_gpu_worker_is_a_profile_on_the_nvidia_runtime_with_the_cuda_image(compo
     assert gpu["image"] != compose_config["services"]["worker"]["image"]
 
 
+def test_the_schema_is_upgraded_once_before_the_services_that_use_the_database_start(
+        compose_config):
+    services = compose_config["services"]
+    migrate = services["migrate"]
+    assert migrate["command"] == ["delta", "db", "upgrade"]
+    assert migrate["restart"] == "no"  # one-shot: done when it exits 0
+    assert migrate["depends_on"]["postgres"]["condition"] == "service_healthy"
+    assert migrate["environment"]["DELTA_DATABASE_URL"] == \
+        services["gateway"]["environment"]["DELTA_DATABASE_URL"]
+    for name in DELTA_SERVICES:
+        if name != "migrate":
+            assert services[name]["depends_on"]["migrate"]["condition"] == \
+                "service_completed_successfully", name
+
+
 def test_gateway_health_check_asks_both_probes_on_its_port(compose_config, probe_status):
     gateway = compose_config["services"]["gateway"]
     check = " ".join(gateway["healthcheck"]["test"])
@@ -108,7 +123,7 @@ def test_gateway_health_check_asks_both_probes_on_its_port(compose_config, probe
 
 def test_long_running_services_have_health_checks_and_only_named_volumes(compose_config):
     for name, service in compose_config["services"].items():
-        if name not in ("s3-bucket", "beat"):  # a one-shot job; beat has no endpoint
+        if name not in ("s3-bucket", "migrate", "beat"):  # one-shot jobs; beat: no endpoint
             assert "healthcheck" in service, f"{name} has no health check"
         for volume in service.get("volumes", []):
             assert volume["type"] == "volume", f"{name} mounts a {volume['type']}"

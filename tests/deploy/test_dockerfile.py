@@ -75,12 +75,15 @@ def test_image_locks_pin_what_the_tests_run_and_the_gpu_lock_has_jax_cuda():
 
 def test_the_installed_package_carries_every_data_file_the_code_reads():
     """The image installs the wheel, not the source tree: package-data must cover the
-    dashboard build and the core's data files."""
+    dashboard build, the core's data files and the database migrations (a folder of scripts
+    Alembic reads, not a package: its .py files too)."""
     patterns = tomllib.loads((REPO / "pyproject.toml").read_text())["tool"]["setuptools"][
         "package-data"]
-    for package, folder in (("services", "api/dashboard"), ("delta_core", "data")):
+    for package, folder, sources in (("services", "api/dashboard", False),
+                                     ("delta_core", "data", False),
+                                     ("services", "migrations", True)):
         root = REPO / package
-        wanted = {p for p in (root / folder).rglob("*") if p.is_file() and p.suffix != ".py"
-                  and "__pycache__" not in p.parts}
+        wanted = {p for p in (root / folder).rglob("*") if p.is_file()
+                  and (sources or p.suffix != ".py") and "__pycache__" not in p.parts}
         covered = {p for pattern in patterns[package] for p in root.glob(pattern)}
         assert wanted and wanted <= covered, sorted(map(str, wanted - covered))

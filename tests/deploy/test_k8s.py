@@ -10,7 +10,7 @@ import kubernetes_validate
 import pytest
 import yaml
 
-from services.worker.celery_app import QUEUES
+from services.queue import QUEUES
 from tests.deploy.conftest import (
     K8S,
     compose,
@@ -116,6 +116,29 @@ def test_one_config_map_per_settings_class_and_each_pod_s_settings_load(k8s, mon
         # the image's data folder, except for beat, which keeps only its schedule
         assert str(settings.data_dir) == ("/var/lib/delta-beat" if name == "delta-beat"
                                           else "/data")
+
+
+def test_the_gateway_upgrades_the_schema_in_an_init_container_before_it_serves(
+        k8s, monkeypatch):
+    from services.settings import ServiceSettings
+
+    deployments = _of(k8s, "Deployment")
+    gateway = deployments["delta-gateway"]["spec"]["template"]["spec"]
+    (migrate,) = gateway["initContainers"]
+    assert migrate["command"] == ["delta", "db", "upgrade"]
+    assert migrate["image"] == _container(deployments["delta-gateway"])["image"]
+    assert settings_class(migrate["command"]) is ServiceSettings
+    refs = [next(iter(r.values()))["name"] for r in migrate["envFrom"]]
+    assert refs == ["delta-config", "delta-secrets"]
+    url = "postgresql+psycopg://delta:pw@db:5432/delta"
+    env = {**_of(k8s, "ConfigMap")["delta-config"]["data"],
+           **env_file_values(K8S / "secrets.env.example"),
+           "DELTA_SECRET_KEY": "k8s-test-secret", "DELTA_DATABASE_URL": url}
+    settings = load_settings(ServiceSettings, env, monkeypatch)
+    assert settings.env == "production" and settings.database_url == url
+    for name, deployment in deployments.items():  # the others only check the schema
+        if name != "delta-gateway":
+            assert "initContainers" not in deployment["spec"]["template"]["spec"], name
 
 
 def test_one_worker_deployment_scaled_object_and_budget_per_queue(k8s):
