@@ -22,9 +22,12 @@ COPY pyproject.toml README.md ./
 COPY delta_core delta_core
 COPY services services
 COPY delta_cli delta_cli
+COPY recording recording
 COPY clients/python clients/python
-# the service and the Python SDK (`delta serve --demo` uses it)
-RUN /venv/bin/uv pip install --python /venv/bin/python --no-cache --no-deps . ./clients/python
+# the service, the recording format it reads (delta-recording) and the Python SDK
+# (`delta serve --demo` uses it)
+RUN /venv/bin/uv pip install --python /venv/bin/python --no-cache --no-deps . ./recording \
+    ./clients/python
 # the body-model assets (fetched and verified by sha256) and the built model files
 ENV DELTA_DATA_DIR=/data
 # (the JAX cache is made anew per machine; the spool and cache folders exist for volumes)

@@ -43,11 +43,11 @@ fi
 .venv/bin/python -m pip install -q --disable-pip-version-check uv==0.13.14
 # trust the platform's certificate store, as pip does (TLS-inspecting proxies, private CAs)
 export UV_SYSTEM_CERTS="${UV_SYSTEM_CERTS:-1}"
-lock_sum=$(sha256sum requirements.lock pyproject.toml clients/python/pyproject.toml clients/capture/pyproject.toml | sha256sum | cut -c1-16)
+lock_sum=$(sha256sum requirements.lock pyproject.toml recording/pyproject.toml clients/python/pyproject.toml clients/capture/pyproject.toml | sha256sum | cut -c1-16)
 if [ "$(cat .venv/.delta-lock 2>/dev/null)" != "$lock_sum" ]; then
   say "installing locked Python packages (requirements.lock)"
   .venv/bin/uv pip sync -q --python .venv/bin/python requirements.lock
-  .venv/bin/uv pip install -q --python .venv/bin/python --no-deps -e . -e clients/python -e clients/capture
+  .venv/bin/uv pip install -q --python .venv/bin/python --no-deps -e . -e recording -e clients/python -e clients/capture
   echo "$lock_sum" > .venv/.delta-lock
 fi
 

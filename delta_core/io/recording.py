@@ -95,7 +95,7 @@ class Manifest(delta_recording.Manifest):
 def parse_manifest(data: bytes | str | dict[str, Any], label: str = MANIFEST_NAME) -> Manifest:
     """Parse and check a manifest (JSON text or already decoded); raises ``RecordingError`` only."""
     with _core_errors():
-        return delta_recording.parse_manifest(data, label, model=Manifest)
+        return Manifest.parse(data, label)
 
 
 class RecordingWriter(delta_recording.RecordingWriter):

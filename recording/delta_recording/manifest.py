@@ -1,12 +1,13 @@
 """The manifest ``recording.json`` (``docs/recording-format.md``): its schema, the path rules,
-and :func:`parse_manifest`, which checks one and names the field that breaks a rule."""
+and parsing (:func:`parse_manifest`, :meth:`ManifestHead.parse`), which names the field that
+breaks a rule."""
 
 from __future__ import annotations
 
 import json
 import math
 from pathlib import PurePosixPath
-from typing import Annotated, Any, Literal, TypeVar
+from typing import Annotated, Any, Literal, Self
 
 import numpy as np
 from pydantic import (
@@ -115,6 +116,14 @@ class FrameEntry(ImagePair):
     t_ms: Finite
 
 
+def _error_line(err: ValidationError) -> str:
+    first = err.errors(include_url=False)[0]
+    where = ".".join(str(part) for part in first["loc"])
+    message = first["msg"].removeprefix("Value error, ")
+    more = f" (and {err.error_count() - 1} more problems)" if err.error_count() > 1 else ""
+    return f"{where}: {message}{more}" if where else f"{message}{more}"
+
+
 class ManifestHead(_Open):
     """Everything in ``recording.json`` except the image lists (what a writer starts from)."""
 
@@ -147,6 +156,33 @@ class ManifestHead(_Open):
         if value < 1:
             raise ValueError(f"version {value} does not exist")
         return value
+
+    @classmethod
+    def parse(cls, data: bytes | str | dict[str, Any], label: str = MANIFEST_NAME) -> Self:
+        """Parse and check JSON text or an already decoded manifest (a subclass parses as
+        itself; ``ManifestHead`` takes one without image lists).
+
+        Raises :class:`RecordingFormatError` only, as ``"<label>: <field>: <rule>"``.
+        """
+        if not isinstance(data, dict):
+            try:
+                data = json.loads(data)
+            except (ValueError, RecursionError) as exc:  # JSONDecodeError, UnicodeDecodeError
+                raise RecordingFormatError(f"{label}: malformed JSON ({exc})") from None
+        if not isinstance(data, dict):
+            raise RecordingFormatError(f"{label}: the manifest must be a JSON object")
+        fmt, version = data.get("format"), data.get("version")
+        if fmt != FORMAT:  # checked first: another format's fields say nothing
+            raise RecordingFormatError(f"{label}: format {fmt!r} is not {FORMAT!r}")
+        if isinstance(version, int) and not isinstance(version, bool) and version > VERSION:
+            raise RecordingFormatError(f"{label}: version {version} is newer than this reader "
+                                       f"knows ({VERSION})")
+        try:
+            return cls.model_validate(data)
+        except ValidationError as exc:
+            raise RecordingFormatError(f"{label}: {_error_line(exc)}") from None
+        except RecursionError:
+            raise RecordingFormatError(f"{label}: manifest nested too deeply") from None
 
     @property
     def depth_size(self) -> tuple[int, int]:
@@ -187,40 +223,6 @@ class Manifest(ManifestHead):
         return self
 
 
-M = TypeVar("M", bound=ManifestHead)
-
-
-def _error_line(err: ValidationError) -> str:
-    first = err.errors(include_url=False)[0]
-    where = ".".join(str(part) for part in first["loc"])
-    message = first["msg"].removeprefix("Value error, ")
-    more = f" (and {err.error_count() - 1} more problems)" if err.error_count() > 1 else ""
-    return f"{where}: {message}{more}" if where else f"{message}{more}"
-
-
-def parse_manifest(data: bytes | str | dict[str, Any], label: str = MANIFEST_NAME, *,
-                   model: type[M] = Manifest) -> M:  # type: ignore[assignment]
-    """Parse and check a manifest (JSON text or already decoded) as ``model`` (:class:`Manifest`,
-    a subclass, or :class:`ManifestHead` for one without image lists).
-
-    Raises :class:`RecordingFormatError` only, as ``"<label>: <field>: <rule>"``.
-    """
-    if not isinstance(data, dict):
-        try:
-            data = json.loads(data)
-        except (ValueError, RecursionError) as exc:  # JSONDecodeError, UnicodeDecodeError
-            raise RecordingFormatError(f"{label}: malformed JSON ({exc})") from None
-    if not isinstance(data, dict):
-        raise RecordingFormatError(f"{label}: the manifest must be a JSON object")
-    fmt, version = data.get("format"), data.get("version")
-    if fmt != FORMAT:  # checked first: another format's fields say nothing
-        raise RecordingFormatError(f"{label}: format {fmt!r} is not {FORMAT!r}")
-    if isinstance(version, int) and not isinstance(version, bool) and version > VERSION:
-        raise RecordingFormatError(f"{label}: version {version} is newer than this reader "
-                                   f"knows ({VERSION})")
-    try:
-        return model.model_validate(data)
-    except ValidationError as exc:
-        raise RecordingFormatError(f"{label}: {_error_line(exc)}") from None
-    except RecursionError:
-        raise RecordingFormatError(f"{label}: manifest nested too deeply") from None
+def parse_manifest(data: bytes | str | dict[str, Any], label: str = MANIFEST_NAME) -> Manifest:
+    """Parse and check a manifest (JSON text or already decoded): :meth:`Manifest.parse`."""
+    return Manifest.parse(data, label)

@@ -50,8 +50,8 @@ class RecordingWriter:
             fields = dict(head)
             if fields.pop("background", None) or fields.pop("frames", None):
                 raise ValueError("the head must not list background or frames")
-        self.head = parse_manifest({"format": FORMAT, "version": VERSION, **fields},
-                                   "manifest", model=ManifestHead)
+        self.head = ManifestHead.parse({"format": FORMAT, "version": VERSION, **fields},
+                                       "manifest")
         if color_suffix not in (".jpg", ".png"):
             raise ValueError(f"color_suffix must be .jpg or .png, not {color_suffix!r}")
         self.root = Path(root)
@@ -120,10 +120,11 @@ class RecordingWriter:
         if not math.isfinite(t_ms) or (self._frames and t_ms < self._frames[-1]["t_ms"]):
             raise ValueError(f"t_ms {t_ms} must be finite and non-decreasing")
         index = len(self._frames)
-        entry = {"index": index, "t_ms": float(t_ms), "depth": f"frames/{index:06d}_depth.png",
-                 "color": f"frames/{index:06d}_color{self._suffix}"}
-        self._write_pair(entry["depth"], entry["color"], depth, color)
-        self._frames.append(entry)
+        depth_name = f"frames/{index:06d}_depth.png"
+        color_name = f"frames/{index:06d}_color{self._suffix}"
+        self._write_pair(depth_name, color_name, depth, color)
+        self._frames.append({"index": index, "t_ms": float(t_ms), "depth": depth_name,
+                             "color": color_name})
         return index
 
     def ground_truth_path(self, name: str) -> Path:

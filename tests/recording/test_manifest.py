@@ -61,6 +61,16 @@ def test_a_valid_manifest_parses_with_its_cameras_and_unknown_keys():
     assert parse_manifest(m.model_dump_json()) == m
 
 
+def test_a_subclass_parses_as_itself():
+    class WithRig(Manifest):
+        @property
+        def cameras(self):
+            return self.depth.intrinsics, self.color.intrinsics
+
+    parsed = WithRig.parse(VALID)
+    assert type(parsed) is WithRig and parsed.cameras[1].fx == 1060.0
+
+
 def test_subject_may_be_absent_or_null():
     assert parse_manifest(changed("subject", ...)).subject.sex is None
     assert parse_manifest(changed("subject", None)).subject.sex is None
@@ -68,8 +78,10 @@ def test_subject_may_be_absent_or_null():
 
 def test_a_head_is_a_manifest_without_image_lists():
     head = {k: v for k, v in VALID.items() if k not in ("background", "frames")}
-    parsed = parse_manifest(head, "head", model=ManifestHead)
+    parsed = ManifestHead.parse(head, "head")
     assert type(parsed) is ManifestHead and parsed.fps == 30.0
+    with pytest.raises(RecordingFormatError, match=r"^head: fps: Field required"):
+        ManifestHead.parse({k: v for k, v in head.items() if k != "fps"}, "head")
     with pytest.raises(RecordingFormatError, match=r"^recording\.json: background: Field "
                                                    "required"):
         parse_manifest(head)
