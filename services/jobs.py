@@ -1,22 +1,38 @@
-"""Job state transitions, shared by the gateway (cancel, retry) and the workers (stages).
+"""Job bookkeeping: every write of a job, its stage parts and its avatar, shared by the gateway
+(load, cancel, retry) and the workers (claim, progress, finish, fail, parts).
 
 A job runs its ``plan`` in order: the reconstruction stages up to a chosen one, then
 ``export`` (``PIPELINE`` in full); each name is also the Celery queue of its task. Per-stage
 records live in ``Job.stages`` (see ``services.models``); the column is reassigned, never
-mutated in place, so that SQLAlchemy sees the change.
+mutated in place, so that SQLAlchemy sees the change. Functions taking a job change that row;
+those taking a database session and a job id read and write in the caller's transaction.
+
+A stage runs in parts (stage 2 with ``stage2_frames_per_part``): per round, one step per run
+of frames, then one over all frames (``MERGE_PART``); each finished step is one ``StagePart``
+row, so a step delivered twice is recorded once.
 """
 
 from __future__ import annotations
 
 import secrets
+from dataclasses import dataclass
 from datetime import datetime
-from typing import Any
+from typing import Any, Literal
 
-from sqlalchemy import select
+from sqlalchemy import delete, select, update
 from sqlalchemy.orm import Session
 
 from services.errors import NotFound
-from services.models import FINAL_JOB_STATES, Job, utcnow
+from services.models import (
+    FINAL_JOB_STATES,
+    MERGE_PART,
+    Avatar,
+    Job,
+    ScanSession,
+    StagePart,
+    utcnow,
+)
+from services.tenants import job_work_prefix
 
 PIPELINE = ("stage1", "stage2", "stage3", "export")
 
@@ -82,7 +98,7 @@ def report_progress(job: Job, stage: str, fraction: float, message: str) -> None
 
 def start_parts(job: Job, stage: str, split: list[list[int]], rounds: int) -> str:
     """``stage`` now runs in parts: per round, one step per run of frames in ``split``, then
-    one over all frames (see ``services.worker.tasks``). Returns the run's token, which tells
+    one over all frames (see ``begin_parts``). Returns the run's token, which tells
     this run's steps from leftovers of an earlier one."""
     run = secrets.token_hex(6)
     _set_stage(job, stage, split=split, rounds=rounds, run=run)
@@ -129,3 +145,195 @@ def reset_for_retry(job: Job) -> bool:
     job.state, job.error, job.finished_at, job.current_stage = "queued", None, None, None
     job.attempts += 1
     return True
+
+
+# --- the workers' side: a session and a job id, in the caller's transaction ----------------
+
+
+@dataclass(frozen=True)
+class Claim:
+    """What a worker sent a stage may do: ``run`` it, with the job's work folder, recording
+    and subject's sex; or not: ``done`` already (a message delivered twice), ``busy`` (another
+    live worker runs it), ``stop`` (the job is final or gone, or failed now: its recording was
+    deleted)."""
+
+    outcome: Literal["run", "done", "busy", "stop"]
+    work_prefix: str = ""
+    recording_key: str | None = None
+    sex: str | None = None
+
+
+def live_job(db: Session, job_id: str) -> Job | None:
+    """The job, or None when it is gone or final."""
+    job = db.get(Job, job_id)
+    return None if job is None or job.state in FINAL_JOB_STATES else job
+
+
+def claim_stage(db: Session, job_id: str, stage: str, stale_s: float) -> Claim:
+    """Mark ``stage`` running when it may run (see ``Claim``); a worker silent for ``stale_s``
+    seconds is dead, and its stage runs again."""
+    job = live_job(db, job_id)
+    if job is None:
+        return Claim("stop")
+    if stage_done(job, stage):
+        return Claim("done")
+    if stage_alive(job, stage, stale_s):
+        return Claim("busy")
+    session = db.get(ScanSession, job.session_id)
+    if stage == "export" or session.recording_key:
+        start_stage(job, stage)
+        return Claim("run", job_work_prefix(job.tenant_id, job.id), session.recording_key,
+                     session.subject_sex)
+    fail(job, stage, f"{stage}: the session's recording was deleted (retention or request); "
+         "upload it again in a new session")
+    return Claim("stop")
+
+
+def record_progress(db: Session, job_id: str, stage: str, fraction: float,
+                    message: str = "") -> bool:
+    """``report_progress``; False, writing nothing, when the job is gone or cancelled (its
+    worker stops)."""
+    job = db.get(Job, job_id)
+    if job is None or job.state == "cancelled":
+        return False
+    report_progress(job, stage, fraction, message)
+    return True
+
+
+def record_heartbeat(db: Session, job_id: str, stage: str) -> None:
+    """``heartbeat`` while the job is at ``stage``."""
+    job = db.get(Job, job_id)
+    if job is not None and job.current_stage == stage:
+        heartbeat(job, stage)
+
+
+def complete_stage(db: Session, job_id: str, stage: str, seconds: float,
+                   stats: dict[str, Any]) -> bool:
+    """``finish_stage``, and after the export the job's avatar (``save_avatar``); False,
+    writing nothing, when the job is gone or cancelled."""
+    job = db.get(Job, job_id)
+    if job is None or job.state == "cancelled":
+        return False
+    finish_stage(job, stage, seconds, stats)
+    if stage == "export":
+        save_avatar(db, job)
+    return True
+
+
+def save_avatar(db: Session, job: Job) -> Avatar:
+    """The avatar of an exported ``job`` (made once, updated by a re-run): its GLB in the work
+    folder, every stage's statistics and the first measurements among them."""
+    avatar = db.scalar(select(Avatar).where(Avatar.job_id == job.id))
+    if avatar is None:
+        avatar = Avatar(job_id=job.id, session_id=job.session_id, tenant_id=job.tenant_id)
+        db.add(avatar)
+    prefix = job_work_prefix(job.tenant_id, job.id)
+    avatar.glb_key = f"{prefix}/avatar/avatar.glb"
+    avatar.work_prefix = prefix
+    all_stats = {s: r.get("stats", {}) for s, r in job.stages.items()}
+    avatar.stats = all_stats
+    avatar.measurements = next((st["measurements"] for st in all_stats.values()
+                                if isinstance(st.get("measurements"), dict)), {})
+    db.flush()
+    job.avatar_id = avatar.id
+    return avatar
+
+
+def fail_job(db: Session, job_id: str, stage: str | None, message: str) -> None:
+    """``fail`` a job that is there and not final."""
+    job = live_job(db, job_id)
+    if job is not None:
+        fail(job, stage, message)
+
+
+def remaining_of(db: Session, job_id: str) -> list[str]:
+    """``remaining_stages`` of the job; none when it is gone."""
+    job = db.get(Job, job_id)
+    return remaining_stages(job) if job is not None else []
+
+
+def begin_parts(db: Session, job_id: str, stage: str, split: list[list[int]], rounds: int,
+                worker: str, seconds: float) -> str | None:
+    """``stage`` runs in parts now (``start_parts``): an earlier run's steps are dropped and
+    the preparation is recorded (round -1, by ``worker`` in ``seconds``). Returns the run's
+    token; None, writing nothing, when the job is gone or final."""
+    job = live_job(db, job_id)
+    if job is None:
+        return None
+    db.execute(delete(StagePart).where(StagePart.job_id == job_id, StagePart.stage == stage))
+    run = start_parts(job, stage, split, rounds)
+    report_progress(job, stage, 0.0, f"round 1: {len(split)} parts queued")
+    db.add(StagePart(job_id=job_id, stage=stage, round=-1, part=MERGE_PART, worker=worker,
+                     seconds=seconds))
+    return run
+
+
+@dataclass(frozen=True)
+class Parts:
+    """A stage running in parts: its record (``split``, ``rounds``, ``started_at``, see
+    ``parts_of``), the job's work folder and its recording."""
+
+    record: dict[str, Any]
+    work_prefix: str
+    recording_key: str
+
+
+def running_parts(db: Session, job_id: str, stage: str, run: str) -> Parts | None:
+    """The parts of ``stage`` running as ``run``; None for a step of a job that is gone,
+    final, or left over from another run, or (failing the job) whose recording was
+    deleted."""
+    job = db.get(Job, job_id)
+    record = parts_of(job, stage, run) if job is not None else None
+    if job is None or record is None:
+        return None
+    session = db.get(ScanSession, job.session_id)
+    if not session.recording_key:
+        fail(job, stage, f"{stage}: the session's recording was deleted")
+        return None
+    return Parts(record, job_work_prefix(job.tenant_id, job_id), session.recording_key)
+
+
+def step_done(db: Session, job_id: str, stage: str, rnd: int, part: int) -> bool:
+    """Step ``part`` of round ``rnd`` is recorded."""
+    return db.get(StagePart, (job_id, stage, rnd, part)) is not None
+
+
+def record_step(db: Session, job_id: str, stage: str, rnd: int, part: int, worker: str,
+                seconds: float, record: dict[str, Any]) -> bool:
+    """Record a finished step (once) and the stage's progress; True when every per-frame
+    part of round ``rnd`` is recorded.
+
+    The job's row is locked after the insert, so of two parts finishing at once the second
+    to commit sees both (PostgreSQL: row lock; SQLite: one writer at a time)."""
+    if not step_done(db, job_id, stage, rnd, part):
+        db.add(StagePart(job_id=job_id, stage=stage, round=rnd, part=part, worker=worker,
+                         seconds=seconds))
+        db.flush()
+    db.execute(update(Job).where(Job.id == job_id).values(updated_at=utcnow()))
+    job = db.get(Job, job_id, populate_existing=True)
+    rows = db.execute(select(StagePart.round, StagePart.part).where(
+        StagePart.job_id == job_id, StagePart.stage == stage)).all()
+    n_parts = len(record["split"])
+    in_round = sum(1 for r, k in rows if r == rnd and k != MERGE_PART)
+    steps = record["rounds"] * (n_parts + 1) + 1
+    if job is not None and job.state == "running":
+        what = "merged" if part == MERGE_PART else f"{in_round}/{n_parts} parts done"
+        report_progress(job, stage, len(rows) / steps, f"round {rnd + 1}: {what}")
+    return part != MERGE_PART and in_round == n_parts
+
+
+def complete_parts(db: Session, job_id: str, stage: str, record: dict[str, Any],
+                   stats: dict[str, Any], frames_per_part: int) -> bool:
+    """``complete_stage`` for a stage run in parts: its wall time since it started, and in
+    ``stats["parts"]`` every step, who ran it and for how long."""
+    steps = db.scalars(select(StagePart).where(StagePart.job_id == job_id,
+                                               StagePart.stage == stage)
+                       .order_by(StagePart.round, StagePart.part)).all()
+    wall_s = (utcnow() - datetime.fromisoformat(record["started_at"])).total_seconds()
+    stats["parts"] = {
+        "frames_per_part": frames_per_part, "split": record["split"],
+        "worker_seconds": round(sum(s.seconds for s in steps), 3),
+        "workers": sorted({s.worker for s in steps}),
+        "steps": [{"round": s.round, "part": s.part, "worker": s.worker,
+                   "seconds": round(s.seconds, 3)} for s in steps]}
+    return complete_stage(db, job_id, stage, wall_s, stats)

@@ -58,3 +58,105 @@ def test_cancel_marks_the_running_stage():
     assert job.state == "cancelled" and job.stages["stage1"]["state"] == "cancelled"
     assert not jobs.cancel(job)
     assert jobs.reset_for_retry(job) and jobs.remaining_stages(job)[0] == "stage1"
+
+
+# --- the workers' bookkeeping, on a real database ------------------------------------------
+
+
+@pytest.fixture()
+def db(tmp_path):
+    """A session factory over a fresh SQLite database with job j1 of session s1 (recorded)."""
+    from services.db import init_db, make_engine, session_factory, transaction
+    from services.models import ScanSession, Tenant
+
+    engine = make_engine(f"sqlite:///{tmp_path / 'jobs.sqlite'}")
+    init_db(engine)
+    factory = session_factory(engine)
+    with transaction(factory) as s:
+        s.add(Tenant(id="t1", name="t1"))
+        s.flush()
+        s.add(ScanSession(id="s1", state="finalised", recording_key="r.tar", tenant_id="t1",
+                          subject_sex="female"))
+        s.flush()
+        s.add(Job(id="j1", session_id="s1", state="queued", stages={}, tenant_id="t1"))
+    return factory
+
+
+def _in(factory, fn, *args):
+    from services.db import transaction
+
+    with transaction(factory) as s:
+        return fn(s, *args)
+
+
+def _row(factory, kind, key):
+    with factory() as s:
+        return s.get(kind, key)
+
+
+def test_a_stage_is_claimed_once_while_its_worker_lives(db):
+    claim = _in(db, jobs.claim_stage, "j1", "stage1", 20.0)
+    assert claim == jobs.Claim("run", "tenants/t1/jobs/j1/work", "r.tar", "female")
+    assert _row(db, Job, "j1").stages["stage1"]["state"] == "running"
+    assert _in(db, jobs.claim_stage, "j1", "stage1", 20.0).outcome == "busy"
+    assert _in(db, jobs.claim_stage, "j1", "stage1", 0.0).outcome == "run"  # its worker died
+    assert _in(db, jobs.complete_stage, "j1", "stage1", 1.0, {})
+    assert _in(db, jobs.claim_stage, "j1", "stage1", 20.0).outcome == "done"
+    _in(db, lambda s: jobs.cancel(s.get(Job, "j1")))
+    assert _in(db, jobs.claim_stage, "j1", "stage2", 20.0).outcome == "stop"
+    assert not _in(db, jobs.record_progress, "j1", "stage2", 0.5, "half")
+    assert not _in(db, jobs.complete_stage, "j1", "stage2", 1.0, {})
+    _in(db, jobs.fail_job, "j1", "stage2", "too late")
+    job = _row(db, Job, "j1")
+    assert job.state == "cancelled" and job.error is None and "stage2" not in job.stages
+
+
+def test_a_job_whose_recording_was_deleted_fails_when_claimed(db):
+    from services.models import ScanSession
+
+    _in(db, lambda s: setattr(s.get(ScanSession, "s1"), "recording_key", None))
+    assert _in(db, jobs.claim_stage, "j1", "stage1", 20.0).outcome == "stop"
+    job = _row(db, Job, "j1")
+    assert job.state == "failed" and "recording was deleted" in job.error
+    assert _in(db, jobs.claim_stage, "j1", "export", 20.0).outcome == "stop"  # final now
+
+
+def test_the_export_saves_one_avatar_with_the_measurements(db):
+    from services.models import Avatar
+
+    _in(db, jobs.claim_stage, "j1", "stage1", 20.0)
+    _in(db, jobs.complete_stage, "j1", "stage1", 1.0, {"frames": 2})
+    for _ in range(2):  # a re-run updates the avatar
+        _in(db, jobs.claim_stage, "j1", "export", 0.0)
+        _in(db, jobs.complete_stage, "j1", "export", 1.0, {"measurements": {"height_m": 1.7}})
+    with db() as s:
+        (avatar,) = s.query(Avatar).all()
+        job = s.get(Job, "j1")
+    assert job.state == "succeeded" and job.avatar_id == avatar.id
+    assert avatar.glb_key == "tenants/t1/jobs/j1/work/avatar/avatar.glb"
+    assert avatar.measurements == {"height_m": 1.7} and avatar.stats["stage1"] == {"frames": 2}
+
+
+def test_parts_are_recorded_once_and_complete_their_round(db):
+    from services.models import MERGE_PART, StagePart
+
+    _in(db, jobs.claim_stage, "j1", "stage2", 20.0)
+    _in(db, jobs.begin_parts, "j1", "stage2", [[0], [1]], 1, "old", 1.0)
+    run = _in(db, jobs.begin_parts, "j1", "stage2", [[0, 1], [2]], 1, "w", 2.0)
+    assert _in(db, jobs.running_parts, "j1", "stage2", "another run") is None
+    parts = _in(db, jobs.running_parts, "j1", "stage2", run)
+    assert parts.record["split"] == [[0, 1], [2]] and parts.recording_key == "r.tar"
+    assert not _in(db, jobs.record_step, "j1", "stage2", 0, 1, "w", 1.0, parts.record)
+    assert _in(db, jobs.record_step, "j1", "stage2", 0, 0, "w", 1.0, parts.record)
+    assert _in(db, jobs.record_step, "j1", "stage2", 0, 0, "w", 9.0, parts.record)  # again
+    assert _in(db, jobs.step_done, "j1", "stage2", 0, 0)
+    assert not _in(db, jobs.step_done, "j1", "stage2", 0, MERGE_PART)
+    _in(db, jobs.record_step, "j1", "stage2", 0, MERGE_PART, "w", 1.0, parts.record)
+    assert _row(db, Job, "j1").stages["stage2"]["progress"] == 1.0
+    assert _in(db, jobs.complete_parts, "j1", "stage2", parts.record, {}, 2)
+    stats = _row(db, Job, "j1").stages["stage2"]["stats"]["parts"]
+    assert [(s["round"], s["part"]) for s in stats["steps"]] == [(-1, -1), (0, -1), (0, 0),
+                                                                 (0, 1)]
+    assert stats["worker_seconds"] == 5.0 and stats["workers"] == ["w"]  # the old run's gone
+    assert _row(db, StagePart, ("j1", "stage2", 0, 0)).seconds == 1.0
+    assert _in(db, jobs.remaining_of, "j1") == ["stage1", "stage3", "export"]

@@ -8,7 +8,7 @@ from celery.exceptions import Ignore
 from services import jobs
 from services.db import transaction
 from services.models import Job, ScanSession, Tenant
-from services.worker import tasks
+from services.worker import runner, tasks
 
 pytestmark = pytest.mark.unit
 TASK = SimpleNamespace(request=SimpleNamespace(retries=0))
@@ -19,8 +19,8 @@ def ctx(tmp_path, monkeypatch, recording_tar):
     monkeypatch.setenv("DELTA_DATA_DIR", str(tmp_path / "data"))
     monkeypatch.setenv("DELTA_ENV", "test")
     monkeypatch.setenv("DELTA_SECRET_KEY", "test-secret")
-    tasks.context.cache_clear()
-    ctx = tasks.context()
+    runner.context.cache_clear()
+    ctx = runner.context()
     with recording_tar.open("rb") as f:
         ctx.store.put_file("sessions/s1/recording.tar", f)
     with transaction(ctx.db) as db:
@@ -31,7 +31,7 @@ def ctx(tmp_path, monkeypatch, recording_tar):
         db.flush()
         db.add(Job(id="j1", session_id="s1", state="queued", stages={}, tenant_id="t1"))
     yield ctx
-    tasks.context.cache_clear()
+    runner.context.cache_clear()
 
 
 def _job(ctx) -> Job:
@@ -70,6 +70,17 @@ def test_missing_pipeline_fails_the_job_with_a_clear_message(ctx, monkeypatch):
     job = _job(ctx)
     assert job.state == "failed" and job.stages["stage1"]["state"] == "failed"
     assert "pipeline is not available" in job.error
+
+
+def test_an_import_error_inside_the_pipeline_fails_the_job_as_a_bug(ctx, monkeypatch):
+    def import_module(name):  # the pipeline is there, a module it imports is not
+        raise ModuleNotFoundError("No module named 'jax'", name="jax")
+
+    monkeypatch.setattr(runner, "import_module", import_module)
+    with pytest.raises(ModuleNotFoundError):
+        tasks.run_stage_task(TASK, "j1", "stage1")
+    job = _job(ctx)
+    assert job.state == "failed" and "internal error: ModuleNotFoundError" in job.error
 
 
 def test_retention_task_deletes_what_is_due_now(ctx):

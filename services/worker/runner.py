@@ -1,0 +1,203 @@
+"""What a worker does for one step of a job, Celery aside: a temporary copy of the job's work
+folder and its recording, the pipeline call (a stage, or stage 2's preparation, part or
+merge), its progress and a heartbeat while it runs. The bookkeeping is ``services.jobs``.
+
+The work folder lives in storage between steps (``jobs/<job_id>/work/`` of its tenant): it is
+downloaded before a step and what the step wrote or changed is uploaded after it, under the
+same keys, so a re-run overwrites instead of duplicating.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import tempfile
+import threading
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
+from functools import cache
+from importlib import import_module
+from pathlib import Path
+from types import ModuleType
+
+from sqlalchemy.exc import OperationalError
+from sqlalchemy.orm import Session, sessionmaker
+
+from services import jobs
+from services.db import init_db, make_engine, session_factory, transaction
+from services.storage import (
+    ObjectStore,
+    download_prefix,
+    fetch_object,
+    open_storage,
+    upload_changed,
+)
+from services.worker.settings import WorkerSettings
+
+log = logging.getLogger(__name__)
+#: The fitting core: heavy, imported in the worker only, on first use.
+PIPELINE = "delta_core.pipeline"
+PROGRESS_EVERY_S = 0.5
+#: A running stage's worker writes a heartbeat this often; one silent for STALE_S is dead.
+HEARTBEAT_S = 5.0
+STALE_S = 20.0
+
+
+class JobCancelled(Exception):
+    """The job was cancelled (or deleted) while its stage ran."""
+
+
+class PipelineMissing(Exception):
+    """This worker has no reconstruction pipeline (``delta_core.pipeline`` is not there)."""
+
+
+@dataclass(frozen=True)
+class WorkerContext:
+    settings: WorkerSettings
+    db: sessionmaker[Session]
+    store: ObjectStore
+
+
+@cache
+def context() -> WorkerContext:
+    """This worker process's settings, database and storage (made on first use)."""
+    settings = WorkerSettings()
+    engine = make_engine(settings.database_url)
+    init_db(engine)
+    return WorkerContext(settings, session_factory(engine), open_storage(settings))
+
+
+def load_pipeline() -> ModuleType:
+    """The pipeline module, its compilation cache on; ``PipelineMissing`` when the module is
+    not there. Any other import error (a module it imports) is a bug and propagates."""
+    try:
+        module = import_module(PIPELINE)
+    except ModuleNotFoundError as exc:
+        if exc.name != PIPELINE:
+            raise
+        raise PipelineMissing(str(exc)) from None
+    from delta_core.io.jax_cache import enable_compilation_cache
+    from delta_core.settings import CoreSettings
+
+    enable_compilation_cache(CoreSettings().jax_cache_dir)  # compiled solvers outlive the process
+    return module
+
+
+def progress_reporter(ctx: WorkerContext, job_id: str, stage: str
+                      ) -> Callable[[float, str], None]:
+    """A ``progress(fraction, message)`` callback recording at most every
+    ``PROGRESS_EVERY_S``; raises ``JobCancelled`` once the job is cancelled or gone."""
+    last = [0.0]
+
+    def report(fraction: float, message: str = "") -> None:
+        now = time.monotonic()
+        if now - last[0] < PROGRESS_EVERY_S and fraction < 1.0:
+            return
+        last[0] = now
+        with transaction(ctx.db) as db:
+            if not jobs.record_progress(db, job_id, stage, fraction, message):
+                raise JobCancelled(job_id)
+
+    return report
+
+
+@contextmanager
+def heartbeat(ctx: WorkerContext, job_id: str, stage: str) -> Iterator[None]:
+    """Beat every ``HEARTBEAT_S`` while the block runs, from a thread: the stage itself may
+    report no progress for a long while."""
+    stop = threading.Event()
+
+    def beat() -> None:
+        while not stop.wait(HEARTBEAT_S):
+            try:
+                with transaction(ctx.db) as db:
+                    jobs.record_heartbeat(db, job_id, stage)
+            except OperationalError as exc:  # a locked or unreachable database: next beat
+                log.warning("heartbeat of job %s failed: %s", job_id, exc)
+
+    thread = threading.Thread(target=beat, name=f"heartbeat-{job_id}", daemon=True)
+    thread.start()
+    try:
+        yield
+    finally:
+        stop.set()
+        thread.join()
+
+
+@contextmanager
+def workspace(ctx: WorkerContext, job_id: str, step: str, prefix: str,
+              recording_key: str | None) -> Iterator[tuple[Path, Path | None]]:
+    """A temporary copy of the job's work folder and its opened recording (None without a
+    key); what the block writes or changes there is uploaded after it."""
+    from delta_core.io.recording import open_recording
+
+    with tempfile.TemporaryDirectory(prefix=f"delta-{job_id}-{step}-") as tmp:
+        work = Path(tmp) / "work"
+        before = download_prefix(ctx.store, prefix, work)
+        if recording_key is None:
+            yield work, None
+        else:
+            archive = fetch_object(ctx.store, recording_key, Path(tmp) / "recording.archive")
+            with open_recording(archive, workdir=Path(tmp)) as rec:
+                yield work, rec.root
+        upload_changed(ctx.store, prefix, work, before)
+
+
+def run_stage(ctx: WorkerContext, job_id: str, stage: str, claim: jobs.Claim) -> dict:
+    """Run ``stage`` of the claimed job whole; returns its statistics."""
+    core = load_pipeline()
+    report = progress_reporter(ctx, job_id, stage)
+    recording_key = None if stage == "export" else claim.recording_key
+    with workspace(ctx, job_id, stage, claim.work_prefix, recording_key) as (work, recording):
+        if stage == "export":  # avatar/{avatar.glb, avatar.json, poses.json}
+            paths = core.write_outputs(work, work / "avatar")
+            doc = json.loads(paths["json"].read_text())
+            return {"glb_bytes": paths["glb"].stat().st_size,
+                    "measurements": doc.get("measurements_m", {})}
+        return core.run_stage(stage, recording, work, sex=claim.sex, progress=report)
+
+
+# --- stage 2 in parts ---------------------------------------------------------------------
+
+
+def begin_stage2(ctx: WorkerContext, job_id: str, prefix: str, recording_key: str
+                 ) -> tuple[list[list[int]], int]:
+    """Prepare stage 2's round 0 (an earlier run's steps removed); returns the split of its
+    frames into parts of ``stage2_frames_per_part`` and the number of rounds."""
+    core = load_pipeline()
+    drop_steps(ctx, prefix)
+    with workspace(ctx, job_id, "stage2-begin", prefix, recording_key) as (work, rec):
+        info = core.begin_stage2_steps(rec, work)
+    return core.stage2_split(info["frames"], ctx.settings.stage2_frames_per_part), info["rounds"]
+
+
+def run_stage2_part(ctx: WorkerContext, job_id: str, parts: jobs.Parts, rnd: int,
+                    part: int) -> None:
+    """Round ``rnd``'s alignments and poses of the frames of ``part``."""
+    core = load_pipeline()
+    with workspace(ctx, job_id, f"stage2-{rnd}-{part}", parts.work_prefix,
+                   parts.recording_key) as (work, rec):
+        core.stage2_part(rec, work, rnd, part, parts.record["split"][part])
+
+
+def run_stage2_merge(ctx: WorkerContext, job_id: str, parts: jobs.Parts, rnd: int
+                     ) -> dict | None:
+    """Round ``rnd``'s step over all frames; the stage's statistics after the last round."""
+    core = load_pipeline()
+    with workspace(ctx, job_id, f"stage2-{rnd}-merge", parts.work_prefix,
+                   parts.recording_key) as (work, rec):
+        return core.stage2_merge(rec, work, rnd, len(parts.record["split"]))
+
+
+def drop_round(ctx: WorkerContext, prefix: str, rnd: int, n_parts: int) -> None:
+    """Remove round ``rnd``'s state and parts, merged into the next round's state."""
+    for key in [f"{prefix}/stage2/state_{rnd}.npz",
+                *(f"{prefix}/stage2/part_{rnd}_{k}.npz" for k in range(n_parts))]:
+        ctx.store.delete(key)
+
+
+def drop_steps(ctx: WorkerContext, prefix: str) -> None:
+    """Remove what stage 2's steps keep between them (before a run, and once it is done)."""
+    ctx.store.delete_prefix(f"{prefix}/stage2")
