@@ -19,6 +19,7 @@ def _size(text: str) -> tuple[int, int]:
 
 def register(sub: argparse._SubParsersAction) -> None:
     from delta_core.synth.motion import MOTIONS
+    from delta_core.synth.scene import BACKGROUNDS, DEPTH_CAMERAS
 
     p = sub.add_parser("synth", help="write a synthetic RGB-D recording with ground truth")
     p.add_argument("out", type=Path, help="output folder (must not exist or be empty), or an "
@@ -34,6 +35,28 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="colour image size (the Kinect v2 camera scaled; default 1920x1080)")
     p.add_argument("--clean", action="store_true",
                    help="no sensor noise and no personal detail beyond the model's shape space")
+    scenes = p.add_argument_group(
+        "test scenes for finding the person (the recording format needs a background shot "
+        "and colour in every frame, so there is no --background none or --no-color)")
+    scenes.add_argument("--background", choices=BACKGROUNDS, default="clean",
+                        help="clean: the empty room; empty: all zeros; stale: the room from "
+                             "another camera pose; occupied: the subject stands in it "
+                             "(default clean)")
+    scenes.add_argument("--people", type=int, default=1, metavar="N",
+                        help="people in the room, the subject included (1-4, default 1)")
+    scenes.add_argument("--ambiguous", action="store_true",
+                        help="with --people 2: both equally far left and right of the view's "
+                             "centre")
+    scenes.add_argument("--held-object", action="store_true",
+                        help="the subject holds a box in front of the body")
+    scenes.add_argument("--cut-off", action="store_true",
+                        help="the sensor closer and pitched down: the head out of view")
+    scenes.add_argument("--intrinsics", choices=tuple(DEPTH_CAMERAS), default="kinect-v2",
+                        help="depth camera: kinect-v2, or nonsquare (fx/fy = 1.47, pixels no "
+                             "depth sensor has)")
+    scenes.add_argument("--scale", type=float, default=1.0,
+                        help="the subject's size (0.5-1.3; 0.7: child-sized, outside the "
+                             "body model's adult range)")
     p.set_defaults(func=_run)
 
 
@@ -44,7 +67,10 @@ def _run(args: argparse.Namespace) -> int:
     from delta_core.synth.generate import SynthSpec, generate
 
     spec = SynthSpec(motion=args.motion, frames=args.frames, sex=args.sex, seed=args.seed,
-                     color_size=args.color_size, clean=args.clean)
+                     color_size=args.color_size, clean=args.clean, background=args.background,
+                     people=args.people, ambiguous=args.ambiguous,
+                     held_object=args.held_object, cut_off=args.cut_off,
+                     intrinsics=args.intrinsics, scale=args.scale)
     spec.check()
     t0 = time.monotonic()
     model = load_model(args.sex)

@@ -18,6 +18,7 @@ from delta_core.geometry.background import (
     at_background,
     background_model,
     foreground_mask,
+    no_background_model,
 )
 from delta_core.geometry.camera import StereoRig
 from delta_core.geometry.color import sample_colors
@@ -75,23 +76,35 @@ def _near_background(model: BackgroundModel, lo: np.ndarray, hi: np.ndarray,
 
 
 def frame_cloud(depth_m: np.ndarray, color: np.ndarray | None,
-                background_depth_m: np.ndarray | BackgroundModel, manifest: HasRig | StereoRig,
-                *, tolerance_m: float = 0.05, max_points: int | None = None,
-                seed: int = 0, with_free_space: bool = False) -> FrameCloud:
+                background_depth_m: np.ndarray | BackgroundModel | None,
+                manifest: HasRig | StereoRig, *, tolerance_m: float = 0.05,
+                max_points: int | None = None, seed: int = 0, with_free_space: bool = False,
+                mask: np.ndarray | None = None) -> FrameCloud:
     """Segment one depth frame (H, W) metres against the background and build its clouds.
 
     ``color`` (Hc, Wc, 3) uint8 or ``None`` (no colours). ``background_depth_m`` is the
     background depth (H, W) metres or, to save its set-up on every frame, its
-    :func:`~delta_core.geometry.background.background_model`. ``manifest`` gives the cameras
-    (a ``Manifest`` or a ``StereoRig``). ``max_points`` caps each cloud by uniform random
-    subsampling (deterministic per ``seed``). ``with_free_space``: also record the pixels seen
-    past the person in the box around them (:mod:`delta_core.geometry.free_space`).
+    :func:`~delta_core.geometry.background.background_model`; ``None`` when there is no usable
+    shot (no background points, no free space). ``manifest`` gives the cameras (a ``Manifest``
+    or a ``StereoRig``). ``max_points`` caps each cloud by uniform random subsampling
+    (deterministic per ``seed``). ``with_free_space``: also record the pixels seen past the
+    person in the box around them (:mod:`delta_core.geometry.free_space`). ``mask`` (H, W)
+    bool: the person's pixels when already known (such as
+    :func:`~delta_core.geometry.person.find_subject`'s), instead of background subtraction;
+    required without a background.
     """
     rig = manifest if isinstance(manifest, StereoRig) else manifest.rig
-    model = (background_depth_m if isinstance(background_depth_m, BackgroundModel)
-             else background_model(background_depth_m, rig.depth))
     depth_m = np.asarray(depth_m, dtype=np.float32)
-    mask = foreground_mask(depth_m, model, tolerance_m)
+    if background_depth_m is None and mask is None:
+        raise ValueError("frame_cloud needs a background or a mask")
+    if isinstance(background_depth_m, BackgroundModel):
+        model = background_depth_m
+    elif background_depth_m is None:
+        model = no_background_model(depth_m.shape[1], depth_m.shape[0], rig.depth)
+    else:
+        model = background_model(background_depth_m, rig.depth)
+    mask = (foreground_mask(depth_m, model, tolerance_m) if mask is None
+            else np.asarray(mask, dtype=bool) & (depth_m > 0))
     rows, cols = np.nonzero(mask.any(axis=1))[0], np.nonzero(mask.any(axis=0))[0]
     if len(rows) == 0:
         empty = np.zeros((0, 3), dtype=np.float32)

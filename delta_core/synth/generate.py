@@ -6,14 +6,23 @@ same files. Images go through :class:`~delta_core.io.recording.RecordingWriter`;
 truth follows ``docs/recording-format.md`` and the shared fixtures' conventions:
 ``scan.ply`` (true A-pose surface, model frame, metres, with vertex colours), ``scan_skin.npz``
 (4 skinning weights per scan vertex), ``frames.json`` (per frame the joints in depth-camera
-coordinates and per-bone 3x4 skin matrices), ``texture.png`` (the true albedo, sRGB) and
-``subject.json`` (the true shape coefficients and the per-frame model pose).
+coordinates and per-bone 3x4 skin matrices), ``texture.png`` (the true albedo, sRGB),
+``subject.json`` (the true shape coefficients, stature and the per-frame model pose) and
+``labels.npz`` (``labels`` (F, H, W) uint8: what each depth pixel sees, by the majority of its
+sub-sample rays: :data:`ROOM`, :data:`SUBJECT`, ``SUBJECT + k`` the k-th other person,
+:data:`OBJECT` the held box).
+
+Test scenes for finding the person: a background shot that is empty, stale (the room from
+another camera pose) or occupied (the subject stands in it), other people in the room, a box
+held in front of the body, the head out of view, non-square depth pixels and a scaled-down
+(child-sized) body. The recording format needs a background shot and a colour image in every
+frame, so "no background shot" and "no colour" are not recordings it can hold.
 """
 
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -24,17 +33,27 @@ from delta_core.geometry.camera import Intrinsics
 from delta_core.geometry.color import to_srgb8
 from delta_core.geometry.uv_atlas import sample_uv
 from delta_core.synth import render, scene, sensor, subject, texture
-from delta_core.synth.motion import MOTIONS
+from delta_core.synth.motion import MOTIONS, standing
 from delta_core.synth.posing import pose_frame
 
 DEPTH_SIZE = (512, 424)
-DEPTH_INTRINSICS = Intrinsics(fx=365.5, fy=365.5, cx=255.5, cy=211.5)
+DEPTH_INTRINSICS = scene.DEPTH_CAMERAS["kinect-v2"]
 COLOR_SIZE = (1920, 1080)
 COLOR_INTRINSICS = Intrinsics(fx=1060.0, fy=1060.0, cx=959.5, cy=539.5)
 #: ``X_color = X_depth + DEPTH_TO_COLOR_M`` (Kinect v2: colour camera 5.2 cm beside the depth one).
 DEPTH_TO_COLOR_M = np.array([0.052, 0.0, 0.0])
 #: Sub-sample rays per depth pixel side in noisy mode (mixed pixels need more than one).
 SUPERSAMPLE = 2
+#: ``labels.npz`` codes.
+ROOM, SUBJECT, OBJECT = 0, 1, 255
+#: Colour of the held box (linear albedo, cardboard).
+BOX_ALBEDO = (0.45, 0.32, 0.18)
+#: ``cut_off``: the sensor this close to the subject, pitched this far down: the head is out
+#: of view.
+CUT_OFF_DISTANCE_M = 1.6
+CUT_OFF_PITCH_DEG = 12.0
+#: ``ambiguous``: the sensor moved this far right, the other person as far right of it.
+AMBIGUOUS_SHIFT_M = 0.6
 JOINT_DEFINITION = "head of each cmu_mb bone (rotation centre), depth-camera frame, metres"
 SKIN_MATRICES_DEFINITION = (
     "per bone 3x4 [R|t] mapping scan.ply bind-pose points to depth-camera points; "
@@ -47,7 +66,15 @@ class SynthError(DeltaError):
 
 @dataclass(frozen=True)
 class SynthSpec:
-    """What to generate. ``color_size`` (width, height) scales the Kinect v2 colour camera."""
+    """What to generate. ``color_size`` (width, height) scales the Kinect v2 colour camera.
+
+    Scenes for finding the person: ``background`` one of
+    :data:`~delta_core.synth.scene.BACKGROUNDS`; ``people`` in the room (1-4; the others at
+    :data:`~delta_core.synth.scene.OTHER_SPOTS`); ``ambiguous``: two people equally far left
+    and right of the view's centre; ``held_object``: a box in front of the body; ``cut_off``:
+    the head out of view; ``intrinsics`` a key of :data:`~delta_core.synth.scene.DEPTH_CAMERAS`;
+    ``scale`` the subject's size (below 1: child-sized, outside the shape space).
+    """
 
     motion: str = "turn-walk"
     frames: int = 30
@@ -58,6 +85,34 @@ class SynthSpec:
     texture_size: int = 1024
     placement: scene.SensorPlacement = field(default_factory=scene.SensorPlacement)
     noise: sensor.ToFNoise = field(default_factory=sensor.ToFNoise)
+    background: str = "clean"
+    people: int = 1
+    ambiguous: bool = False
+    held_object: bool = False
+    cut_off: bool = False
+    intrinsics: str = "kinect-v2"
+    scale: float = 1.0
+
+    @property
+    def depth_intrinsics(self) -> Intrinsics:
+        return scene.DEPTH_CAMERAS[self.intrinsics]
+
+    @property
+    def camera_placement(self) -> scene.SensorPlacement:
+        """``placement`` moved for ``cut_off`` and ``ambiguous``."""
+        placement = self.placement
+        if self.cut_off:
+            placement = replace(placement, distance_m=CUT_OFF_DISTANCE_M,
+                                pitch_deg=CUT_OFF_PITCH_DEG)
+        if self.ambiguous:
+            placement = replace(placement, lateral_m=placement.lateral_m + AMBIGUOUS_SHIFT_M)
+        return placement
+
+    def other_spots(self) -> tuple[tuple[float, float], ...]:
+        """Room (x, z) of each other person."""
+        if self.ambiguous:
+            return ((2 * self.camera_placement.lateral_m, 0.0),)
+        return scene.OTHER_SPOTS[:self.people - 1]
 
     def check(self) -> None:
         """Raise :class:`SynthError` for a request that cannot be generated."""
@@ -72,6 +127,19 @@ class SynthSpec:
         w, h = self.color_size
         if not (16 <= w <= 8192 and 16 <= h <= 8192):
             raise SynthError(f"colour size {w}x{h} is outside 16..8192 pixels per side")
+        if self.background not in scene.BACKGROUNDS:
+            raise SynthError(f"--background must be one of {', '.join(scene.BACKGROUNDS)}, not "
+                             f"{self.background!r}")
+        if not 1 <= self.people <= len(scene.OTHER_SPOTS) + 1:
+            raise SynthError(f"--people must be 1 to {len(scene.OTHER_SPOTS) + 1}, not "
+                             f"{self.people}")
+        if self.ambiguous and self.people != 2:
+            raise SynthError("--ambiguous places two people: give --people 2")
+        if self.intrinsics not in scene.DEPTH_CAMERAS:
+            raise SynthError(f"--intrinsics must be one of {', '.join(scene.DEPTH_CAMERAS)}, not "
+                             f"{self.intrinsics!r}")
+        if not 0.5 <= self.scale <= 1.3:
+            raise SynthError(f"--scale must be 0.5 to 1.3, not {self.scale}")
 
 
 def color_intrinsics(size: tuple[int, int]) -> Intrinsics:
@@ -98,12 +166,15 @@ def manifest_head(spec: SynthSpec) -> dict:
         "subject": {"sex": spec.sex},
         "fps": 30.0,
         "depth": {"width": DEPTH_SIZE[0], "height": DEPTH_SIZE[1], "unit_m": spec.noise.unit_m,
-                  "intrinsics": _intrinsics_dict(DEPTH_INTRINSICS)},
+                  "intrinsics": _intrinsics_dict(spec.depth_intrinsics)},
         "color": {"width": spec.color_size[0], "height": spec.color_size[1],
                   "intrinsics": _intrinsics_dict(color_intrinsics(spec.color_size))},
         "depth_to_color": {"rotation": np.eye(3).tolist(),
                            "translation_m": DEPTH_TO_COLOR_M.tolist()},
-        "synth": {"motion": spec.motion, "seed": spec.seed, "clean": spec.clean},
+        "synth": {"motion": spec.motion, "seed": spec.seed, "clean": spec.clean,
+                  "background": spec.background, "people": spec.people,
+                  "ambiguous": spec.ambiguous, "held_object": spec.held_object,
+                  "cut_off": spec.cut_off, "intrinsics": spec.intrinsics, "scale": spec.scale},
     }
 
 
@@ -127,8 +198,9 @@ class Body:
 
 
 def make_body(model, spec: SynthSpec, rng_subject: np.random.Generator,
-              rng_texture: np.random.Generator) -> Body:
-    """Draw a subject of ``model`` (a ``DeltaModel``) and paint its texture."""
+              rng_texture: np.random.Generator, scale: float = 1.0) -> Body:
+    """Draw a subject of ``model`` (a ``DeltaModel``), ``scale`` times its size, and paint its
+    texture."""
     import jax.numpy as jnp
 
     from delta_core.model import rest_joints, rest_vertices
@@ -143,8 +215,8 @@ def make_body(model, spec: SynthSpec, rng_subject: np.random.Generator,
     rest_j = rest_vertices(fine, jnp.asarray(drawn.beta, dtype=fine.template.dtype),
                            jnp.asarray(drawn.beta_head, dtype=fine.template.dtype),
                            jnp.asarray(drawn.offsets, dtype=fine.template.dtype))
-    rest = np.asarray(rest_j, dtype=np.float64)
-    joints = np.asarray(rest_joints(fine, rest_j), dtype=np.float64)
+    rest = scale * np.asarray(rest_j, dtype=np.float64)
+    joints = scale * np.asarray(rest_joints(fine, rest_j), dtype=np.float64)
     uvs, uv_faces = np.asarray(model.uvs, dtype=np.float64), np.asarray(model.uv_faces)
     rest_normals = render.vertex_normals(rest, faces)
     texels = texture.texel_surface(uvs, uv_faces, rest, rest_normals, faces, weights,
@@ -190,68 +262,97 @@ class Studio:
     light: np.ndarray
 
 
-def make_studio(spec: SynthSpec) -> Studio:
-    """Place the room and precompute the rays of both cameras."""
+def make_studio(spec: SynthSpec, placement: scene.SensorPlacement | None = None) -> Studio:
+    """Place the room and precompute the rays of both cameras (at ``placement``, by default
+    the spec's)."""
+    placement = placement or spec.camera_placement
     surfaces = scene.room_surfaces()
-    cam = spec.placement.camera_from_room()
+    cam = placement.camera_from_room()
     meshes = tuple(render.TriMesh(cam.apply(s.mesh.vertices), s.mesh.faces) for s in surfaces)
-    depth_rays = render.pixel_grid_rays(DEPTH_INTRINSICS, *DEPTH_SIZE,
+    depth_rays = render.pixel_grid_rays(spec.depth_intrinsics, *DEPTH_SIZE,
                                         1 if spec.clean else SUPERSAMPLE)
     # colour rays: through the colour camera (X_color = X_depth + t), expressed in depth frame
     color_rays = render.pixel_grid_rays(color_intrinsics(spec.color_size), *spec.color_size)
     return Studio(surfaces, meshes, cam, _view(np.zeros(3), depth_rays.reshape(-1, 3), cam),
                   depth_rays.shape[:3], _view(-DEPTH_TO_COLOR_M, color_rays.reshape(-1, 3), cam),
-                  cam.apply(spec.placement.light_room))
+                  cam.apply(placement.light_room))
 
 
-def _albedo(hits: render.Hits, view: View, studio: Studio, body: Body | None) -> np.ndarray:
+@dataclass(frozen=True)
+class Actor:
+    """Something in the room besides the room: ``mesh`` in the depth-camera frame, its code in
+    ``labels.npz``, and a ``body``'s texture or a plain linear ``albedo`` (3,)."""
+
+    mesh: render.TriMesh
+    label: int
+    body: Body | None = None
+    albedo: tuple[float, float, float] = BOX_ALBEDO
+
+
+def _albedo(hits: render.Hits, view: View, studio: Studio,
+            actors: tuple[Actor, ...]) -> np.ndarray:
     """Linear albedo (N,3) float32 at each hit of ``view``'s rays (0 where nothing was hit)."""
     albedo = np.zeros((len(hits.z), 3), dtype=np.float32)
     for i, surface in enumerate(studio.surfaces):
         on = np.flatnonzero(hits.mesh == i)
         points = view.room_origin + view.room_rays[on] * hits.z[on, None]
         albedo[on] = scene.room_albedo(surface.name, points)
-    if body is not None:
-        on = np.flatnonzero(hits.mesh == len(studio.surfaces))
-        uv = render.interpolate(body.uvs, body.uv_faces, hits.triangle[on], hits.bary[on])
-        albedo[on] = sample_uv(body.albedo, uv)
+    for i, actor in enumerate(actors, start=len(studio.surfaces)):
+        on = np.flatnonzero(hits.mesh == i)
+        if actor.body is None:
+            albedo[on] = actor.albedo
+        else:
+            body = actor.body
+            uv = render.interpolate(body.uvs, body.uv_faces, hits.triangle[on], hits.bary[on])
+            albedo[on] = sample_uv(body.albedo, uv)
     return albedo
 
 
-def render_frame(studio: Studio, spec: SynthSpec, rng: np.random.Generator, body: Body | None,
-                 vertices_cam: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
-    """Depth (H,W) float32 metres and colour (Hc,Wc,3) uint8 of the room with ``body`` at
-    ``vertices_cam (V,3)`` (depth-camera frame), or of the empty room."""
-    meshes = list(studio.room_meshes)
-    if body is not None and vertices_cam is not None:
-        meshes.append(render.TriMesh(vertices_cam, body.faces))
+def _labels(mesh: np.ndarray, studio: Studio, actors: tuple[Actor, ...]) -> np.ndarray:
+    """Per depth pixel (H,W) uint8 the label hit by at least half of its sub-sample rays
+    (``mesh`` (H,W,S) the hit mesh index of each)."""
+    labels = np.full(studio.depth_shape[:2], ROOM, dtype=np.uint8)
+    for i, actor in enumerate(actors, start=len(studio.surfaces)):
+        labels[2 * (mesh == i).sum(axis=2) >= mesh.shape[2]] = actor.label
+    return labels
+
+
+def render_frame(studio: Studio, spec: SynthSpec, rng: np.random.Generator,
+                 actors: tuple[Actor, ...] = ()) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Depth (H,W) float32 metres, colour (Hc,Wc,3) uint8 and labels (H,W) uint8 of the room
+    with ``actors``."""
+    meshes = [*studio.room_meshes, *(a.mesh for a in actors)]
     h, w, s = studio.depth_shape
     hits = render.cast(meshes, studio.depth.origin, studio.depth.rays)
+    labels = _labels(hits.mesh.reshape(h, w, s), studio, actors)
     if spec.clean:
         depth = sensor.ideal_depth(hits.z.reshape(h, w), spec.noise)
     else:
-        reflectance = 0.3 + 0.7 * _albedo(hits, studio.depth, studio, body).mean(axis=1)
+        reflectance = 0.3 + 0.7 * _albedo(hits, studio.depth, studio, actors).mean(axis=1)
         incidence = np.arccos(np.clip(hits.cos_incidence, 0.0, 1.0))
         depth = sensor.measure_depth(hits.z.reshape(h, w, s), incidence.reshape(h, w, s),
                                      reflectance.reshape(h, w, s), rng, spec.noise)
     hits = render.cast(meshes, studio.color.origin, studio.color.rays)
     normal = hits.normal
-    if body is not None and vertices_cam is not None:
-        on = hits.mesh == len(studio.surfaces)
-        smooth = render.vertex_normals(vertices_cam, body.faces)
-        n = render.interpolate(smooth, body.faces, hits.triangle[on], hits.bary[on])
+    for i, actor in enumerate(actors, start=len(studio.surfaces)):
+        if actor.body is None:
+            continue
+        on = hits.mesh == i
+        vertices, faces = actor.mesh.vertices, actor.mesh.faces
+        smooth = render.vertex_normals(vertices, faces)
+        n = render.interpolate(smooth, faces, hits.triangle[on], hits.bary[on])
         n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
         facing = np.einsum("ij,ij->i", n, studio.color.rays[on]) > 0
         normal = normal.copy()
         normal[on] = np.where(facing[:, None], -n, n)
-    linear = render.lambert(_albedo(hits, studio.color, studio, body), normal, hits.points,
+    linear = render.lambert(_albedo(hits, studio.color, studio, actors), normal, hits.points,
                             studio.light)
     color = to_srgb8(linear)
     if not spec.clean:
         noisy = color + 1.5 * rng.standard_normal(color.shape, dtype=np.float32)
         color = np.clip(np.round(noisy), 0, 255).astype(np.uint8)
     cw, ch = spec.color_size
-    return depth, color.reshape(ch, cw, 3)
+    return depth, color.reshape(ch, cw, 3), labels
 
 
 def _top4(weights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -274,8 +375,15 @@ def _rounded(a: np.ndarray, decimals: int = 6) -> list:
     return np.round(np.asarray(a, dtype=np.float64), decimals).tolist()
 
 
-def write_ground_truth(writer, model, body: Body, frames: list[dict], cam: scene.Rigid) -> None:
-    """``ground_truth/`` files of the recording being written by ``writer``."""
+def stature_m(body: Body) -> float:
+    """Height (metres) of a body's rest surface, the A-pose standing on the floor."""
+    return float(np.ptp(body.rest[:, 1]))
+
+
+def write_ground_truth(writer, model, body: Body, frames: list[dict], cam: scene.Rigid,
+                       labels: np.ndarray, others: list[dict], scale: float) -> None:
+    """``ground_truth/`` files of the recording being written by ``writer``: ``labels``
+    (F,H,W) uint8 per frame, ``others`` a description of each other person."""
     import trimesh
 
     from delta_core.io import images
@@ -287,6 +395,8 @@ def write_ground_truth(writer, model, body: Body, frames: list[dict], cam: scene
     joints, weights = _top4(body.skin_weights)
     with writer.ground_truth_path("scan_skin.npz").open("wb") as f:
         np.savez(f, joints=joints, weights=weights, joint_names=np.array(model.joint_names))
+    with writer.ground_truth_path("labels.npz").open("wb") as f:
+        np.savez_compressed(f, labels=labels)
     images.write_color(writer.ground_truth_path("texture.png"), to_srgb8(body.albedo))
     poses = [{"index": f["index"], "theta": f.pop("theta"), "trans": f.pop("trans")}
              for f in frames]
@@ -297,13 +407,47 @@ def write_ground_truth(writer, model, body: Body, frames: list[dict], cam: scene
     truth = {"sex": model.sex, "beta": _rounded(body.subject.beta, 9),
              "beta_head": _rounded(body.subject.beta_head, 9),
              "detail_rms_mm": float(np.sqrt((body.subject.offsets ** 2).sum(1).mean()) * 1e3),
+             "stature_m": round(stature_m(body), 6),
+             "scale": scale,
              "camera_from_model": {"rotation": _rounded(cam.rotation, 12),
                                    "translation_m": _rounded(cam.translation, 12)},
              "pose_definition": "per frame theta (J,3) axis-angle and trans (3,) of "
                                 "delta_core.model.pose_vertices in the model frame; depth-camera "
-                                "points = camera_from_model applied to the posed vertices",
+                                "points = camera_from_model applied to the posed vertices "
+                                "(scale != 1: the model's body scaled about the model origin)",
+             "others": others,
              "frames": poses}
     writer.ground_truth_path("subject.json").write_text(json.dumps(truth))
+
+
+def _other_people(model, spec: SynthSpec, seeds: np.random.SeedSequence,
+                  cam: scene.Rigid) -> tuple[tuple[Actor, ...], list[dict]]:
+    """The other people standing at their spots, arms lowered, facing the sensor (bodies
+    drawn from ``seeds``), and their ground-truth descriptions."""
+    spots = spec.other_spots()
+    actors, truth = [], []
+    for k, ((x, z), seed) in enumerate(zip(spots, seeds.spawn(len(spots)), strict=True)):
+        rng_subject, rng_texture = (np.random.default_rng(s) for s in seed.spawn(2))
+        other = make_body(model, spec, rng_subject, rng_texture)
+        frame = pose_frame(model.fine.parents, other.rest, other.rest_joints, other.skin_weights,
+                           standing(model.joint_names), np.array([x, 0.0, z]))
+        label = SUBJECT + 1 + k
+        actors.append(Actor(render.TriMesh(cam.apply(frame.vertices), other.faces), label,
+                            other))
+        truth.append({"label": label, "spot_m": [x, z], "stature_m": round(stature_m(other), 6)})
+    return tuple(actors), truth
+
+
+def _background(spec: SynthSpec, studio: Studio, rng: np.random.Generator,
+                occupants: tuple[Actor, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """Depth and colour of the background shot ``spec.background`` asks for (``occupants``:
+    the first frame's actors, for an occupied shot)."""
+    if spec.background == "empty":
+        w, h = spec.color_size
+        return np.zeros(studio.depth_shape[:2], np.float32), np.zeros((h, w, 3), np.uint8)
+    if spec.background == "stale":
+        return render_frame(make_studio(spec, scene.STALE_PLACEMENT), spec, rng)[:2]
+    return render_frame(studio, spec, rng, occupants if spec.background == "occupied" else ())[:2]
 
 
 def generate(out: Path, spec: SynthSpec, model, progress=None) -> Path:
@@ -312,26 +456,42 @@ def generate(out: Path, spec: SynthSpec, model, progress=None) -> Path:
     ``model`` is the ``DeltaModel`` of ``spec.sex``; ``progress(done, total)`` is called after
     each frame when given.
     """
+    from scipy.spatial.transform import Rotation
+
     from delta_core.io.recording import RecordingWriter
 
     spec.check()
-    streams = np.random.SeedSequence(spec.seed).spawn(5)
+    streams = np.random.SeedSequence(spec.seed).spawn(6)
     rng_subject, rng_texture, rng_motion, rng_background = (
         np.random.default_rng(s) for s in streams[:4])
     frame_rngs = [np.random.default_rng(s) for s in streams[4].spawn(spec.frames)]
-    body = make_body(model, spec, rng_subject, rng_texture)
+    body = make_body(model, spec, rng_subject, rng_texture, spec.scale)
     motion = MOTIONS[spec.motion](spec.frames, model.joint_names, rng_motion)
     studio = make_studio(spec)
     cam = studio.camera_from_room
+    others, others_truth = _other_people(model, spec, streams[5], cam)
+    posed = [pose_frame(model.fine.parents, body.rest, body.rest_joints, body.skin_weights,
+                        theta, trans) for theta, trans in zip(motion.theta, motion.trans,
+                                                               strict=True)]
+
+    def actors(i: int) -> tuple[Actor, ...]:
+        subject = Actor(render.TriMesh(cam.apply(posed[i].vertices), body.faces), SUBJECT, body)
+        if not spec.held_object:
+            return (subject, *others)
+        facing = Rotation.from_rotvec(motion.theta[i, 0]).apply([0.0, 0.0, 1.0])
+        box = scene.held_box(posed[i].joints[0], facing)
+        return (subject, *others, Actor(render.TriMesh(cam.apply(box.vertices), box.faces),
+                                        OBJECT))
+
     truth: list[dict] = []
+    labels = []
     with RecordingWriter(Path(out), manifest_head(spec)) as writer:
-        writer.add_background(*render_frame(studio, spec, rng_background, None, None))
-        for i, (t_ms, theta, trans, rng) in enumerate(
-                zip(motion.t_ms, motion.theta, motion.trans, frame_rngs, strict=True)):
-            frame = pose_frame(model.fine.parents, body.rest, body.rest_joints,
-                               body.skin_weights, theta, trans)
-            depth, color = render_frame(studio, spec, rng, body, cam.apply(frame.vertices))
+        writer.add_background(*_background(spec, studio, rng_background, actors(0)))
+        for i, (t_ms, theta, frame, rng) in enumerate(
+                zip(motion.t_ms, motion.theta, posed, frame_rngs, strict=True)):
+            depth, color, frame_labels = render_frame(studio, spec, rng, actors(i))
             index = writer.add_frame(float(t_ms), depth, color)
+            labels.append(frame_labels)
             skin = np.concatenate([np.einsum("ab,jbc->jac", cam.rotation, frame.skin[:, :, :3]),
                                    (cam.apply(frame.skin[:, :, 3]))[:, :, None]], axis=2)
             truth.append({"index": index, "t_ms": float(t_ms),
@@ -340,5 +500,6 @@ def generate(out: Path, spec: SynthSpec, model, progress=None) -> Path:
                           "trans": _rounded(frame.trans, 9)})
             if progress is not None:
                 progress(i + 1, spec.frames)
-        write_ground_truth(writer, model, body, truth, cam)
+        write_ground_truth(writer, model, body, truth, cam, np.stack(labels), others_truth,
+                           spec.scale)
     return Path(out)

@@ -62,6 +62,14 @@ def _arms_down(pose: _Pose, amount: float) -> None:
     pose.add("RightArm", 2, amount)
 
 
+def standing(joint_names: tuple[str, ...], arms_down: float = 0.5) -> np.ndarray:
+    """One pose (J,3): the A-pose with the arms lowered by ``arms_down`` radians (how the
+    other people in a room stand)."""
+    pose = _Pose(1, joint_names)
+    _arms_down(pose, arms_down)
+    return pose.theta[0]
+
+
 def turn_walk(n: int, joint_names: tuple[str, ...], rng: np.random.Generator) -> Motion:
     """Turn 360 degrees in place (first 60 % of the time), walk 0.8 m towards the sensor
     (to 85 %), then bow so the face comes closer (the paper's Seq. 1 protocol)."""

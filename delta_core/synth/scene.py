@@ -4,7 +4,8 @@ Room frame: metres, +Y up, floor at y = 0, the subject's spot at the origin faci
 the model frame of the body. The sensor stands on the +Z side looking back at the subject
 (along -Z, slightly down); its depth camera frame is OpenCV's (x right, y down, z forward).
 The room is a floor, a back wall behind the subject with a checkerboard poster, a side wall on
-the left and a cabinet in front of it, each with a procedural albedo.
+the left and a cabinet in front of it, each with a procedural albedo. Other people stand at
+``OTHER_SPOTS``; the subject may hold a box (:func:`held_box`).
 """
 
 from __future__ import annotations
@@ -14,7 +15,16 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
+from delta_core.geometry.camera import Intrinsics
 from delta_core.synth.render import TriMesh
+
+#: Depth cameras by name: the Kinect v2's, and one with pixels 1.47 times as tall as wide (no
+#: depth sensor has them).
+DEPTH_CAMERAS = {"kinect-v2": Intrinsics(fx=365.5, fy=365.5, cx=255.5, cy=211.5),
+                 "nonsquare": Intrinsics(fx=365.5, fy=365.5 / 1.47, cx=255.5, cy=211.5)}
+#: Background shots: the empty room, all zeros, the room from another camera pose
+#: (``STALE_PLACEMENT``), the room with the subject in it.
+BACKGROUNDS = ("clean", "empty", "stale", "occupied")
 
 
 @dataclass(frozen=True)
@@ -35,11 +45,13 @@ class Rigid:
 @dataclass(frozen=True)
 class SensorPlacement:
     """The depth camera in the room: ``height_m`` above the floor, ``distance_m`` from the
-    subject's spot along +Z, looking towards it pitched down by ``pitch_deg``."""
+    subject's spot along +Z and ``lateral_m`` along +X, looking along -Z pitched down by
+    ``pitch_deg``."""
 
     height_m: float = 1.0
     distance_m: float = 2.2
     pitch_deg: float = 4.0
+    lateral_m: float = 0.0
 
     def camera_from_room(self) -> Rigid:
         """Room frame -> depth-camera frame."""
@@ -47,13 +59,24 @@ class SensorPlacement:
         rows = np.array([[1.0, 0.0, 0.0],
                          [0.0, -np.cos(p), np.sin(p)],
                          [0.0, -np.sin(p), -np.cos(p)]])
-        centre = np.array([0.0, self.height_m, self.distance_m])
+        centre = np.array([self.lateral_m, self.height_m, self.distance_m])
         return Rigid(rows, -rows @ centre)
 
     @property
     def light_room(self) -> np.ndarray:
         """A point light above and to the right of the sensor, room frame (3,)."""
-        return np.array([0.6, self.height_m + 1.2, self.distance_m + 0.3])
+        return np.array([self.lateral_m + 0.6, self.height_m + 1.2, self.distance_m + 0.3])
+
+
+#: The camera of a stale background shot: moved and tilted (another session, a bumped tripod).
+STALE_PLACEMENT = SensorPlacement(height_m=1.25, distance_m=2.7, pitch_deg=9.0, lateral_m=-0.4)
+#: Where other people stand (room frame x, z metres), in order, facing the sensor.
+OTHER_SPOTS = ((1.3, -0.55), (-1.0, -0.1), (0.6, -0.8))
+#: The held box: size (width, height, depth) metres, its centre ahead of the subject's root
+#: joint and above it (metres).
+BOX_SIZE_M = (0.35, 0.25, 0.2)
+BOX_AHEAD_M = 0.5
+BOX_RAISE_M = 0.3
 
 
 @dataclass(frozen=True)
@@ -77,6 +100,19 @@ def _box(lo: np.ndarray, hi: np.ndarray) -> TriMesh:
     faces = np.array([[0, 2, 1], [0, 3, 2], [4, 5, 6], [4, 6, 7], [0, 1, 5], [0, 5, 4],
                       [3, 7, 6], [3, 6, 2], [0, 4, 7], [0, 7, 3], [1, 2, 6], [1, 6, 5]])
     return TriMesh(np.stack([x, y, z], axis=1), faces)
+
+
+def held_box(root_joint: np.ndarray, facing: np.ndarray) -> TriMesh:
+    """The box the subject holds (room frame): ``BOX_AHEAD_M`` ahead of ``root_joint`` (3,)
+    along the horizontal ``facing`` (3,) direction, ``BOX_RAISE_M`` above it, turned with it."""
+    forward = np.array([facing[0], 0.0, facing[2]])
+    forward /= np.linalg.norm(forward)
+    side = np.cross([0.0, 1.0, 0.0], forward)
+    half = np.asarray(BOX_SIZE_M) / 2
+    unit = _box(-half, half)
+    axes = np.stack([side, [0.0, 1.0, 0.0], forward], axis=1)
+    centre = np.asarray(root_joint) + BOX_AHEAD_M * forward + [0.0, BOX_RAISE_M, 0.0]
+    return TriMesh(unit.vertices @ axes.T + centre, unit.faces)
 
 
 @dataclass(frozen=True)
