@@ -7,6 +7,11 @@ site_description: Detailed, textured, rigged 3D avatars from a short RGB-D recor
 docs_dir: docs
 strict: true
 use_directory_urls: false
+# docs/hooks.py: Sphinx roles in docstrings shown as plain code (not a page of the site)
+hooks:
+  - docs/hooks.py
+exclude_docs: |
+  hooks.py
 
 theme:
   name: material
@@ -76,6 +81,7 @@ nav:
       - Avatars and formats: avatars.md
   - Operations:
       - Deployment: operations/deployment.md
+      - Configuration: reference/settings.md
       - Sizing and scaling: operations/sizing.md
       - Backups and upgrades: operations/maintenance.md
       - Monitoring: operations/monitoring.md
@@ -92,7 +98,6 @@ nav:
   - Development: development.md
   - Reference:
       - Command line: reference/cli.md
-      - Configuration: reference/settings.md
       - HTTP API: reference/http.md
       - "Python: the core": reference/python-core.md
       - "Python: the SDK": reference/python-sdk.md
