@@ -99,12 +99,12 @@ def parse_manifest(data: bytes | str | dict[str, Any], label: str = MANIFEST_NAM
 
 
 class RecordingWriter(delta_recording.RecordingWriter):
-    """``delta_recording``'s writer, raising ``RecordingError`` where the format is broken."""
+    """``delta_recording``'s writer (same options), raising ``RecordingError`` where the format
+    is broken."""
 
-    def __init__(self, root: Path, head: dict[str, Any] | BaseModel, *,
-                 color_suffix: str = ".jpg"):
+    def __init__(self, root: Path, head: dict[str, Any] | BaseModel, **options: Any):
         with _core_errors():
-            super().__init__(root, head, color_suffix=color_suffix)
+            super().__init__(root, head, **options)
 
     def close(self) -> Path:
         with _core_errors():

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-#: JPEG quality of written colour images.
+#: JPEG quality of written colour images, unless a writer asks for another.
 JPEG_QUALITY = 95
 #: zlib level of written PNGs: fast, for a writer that keeps up with a sensor.
 PNG_COMPRESS_LEVEL = 1
@@ -29,12 +29,12 @@ def write_depth(path: Path, raw: np.ndarray) -> None:
     Image.fromarray(raw).save(path, format="PNG", compress_level=PNG_COMPRESS_LEVEL)
 
 
-def write_color(path: Path, rgb: np.ndarray) -> None:
+def write_color(path: Path, rgb: np.ndarray, jpeg_quality: int = JPEG_QUALITY) -> None:
     """(H, W, 3) uint8 sRGB -> JPEG (``.jpg``, ``.jpeg``) or PNG, by the suffix of ``path``."""
     if rgb.dtype != np.uint8 or rgb.ndim != 3 or rgb.shape[2] != 3:
         raise ValueError(f"colour must be (H, W, 3) uint8, got {rgb.shape} {rgb.dtype}")
     image = Image.fromarray(rgb)
     if Path(path).suffix.lower() in (".jpg", ".jpeg"):
-        image.save(path, format="JPEG", quality=JPEG_QUALITY)
+        image.save(path, format="JPEG", quality=jpeg_quality)
     else:
         image.save(path, format="PNG", compress_level=PNG_COMPRESS_LEVEL)

@@ -37,13 +37,13 @@ class RecordingWriter:
     ``version`` may be left out; image lists absent or empty) or another recording's
     manifest. Depth images come as (H, W) uint16 raw units of ``depth.unit_m``, as sensors
     deliver them, or as floating-point metres, quantised (NaN, <= 0: none); colour as
-    (Hc, Wc, 3) uint8 sRGB, saved as JPEG (``color_suffix=".jpg"``) or PNG (``".png"``). Arrays
-    are copied, so a caller may reuse its buffers. As a context manager, the manifest is
-    written only when the block succeeds.
+    (Hc, Wc, 3) uint8 sRGB, saved as JPEG (``color_suffix=".jpg"``, of ``jpeg_quality``) or
+    PNG (``".png"``). Arrays are copied, so a caller may reuse its buffers. As a context
+    manager, the manifest is written only when the block succeeds.
     """
 
     def __init__(self, root: Path, head: dict[str, Any] | BaseModel, *,
-                 color_suffix: str = ".jpg"):
+                 color_suffix: str = ".jpg", jpeg_quality: int = images.JPEG_QUALITY):
         if isinstance(head, BaseModel):  # e.g. another recording's manifest
             fields = head.model_dump(exclude={"background", "frames"})
         else:
@@ -60,6 +60,7 @@ class RecordingWriter:
         (self.root / "background").mkdir(parents=True, exist_ok=True)
         (self.root / "frames").mkdir(exist_ok=True)
         self._suffix = color_suffix
+        self._jpeg_quality = jpeg_quality
         self._background: list[dict[str, str]] = []
         self._frames: list[dict[str, Any]] = []
         self._pool = ThreadPoolExecutor(WORKERS, thread_name_prefix="delta-recording-encode")
@@ -104,7 +105,8 @@ class RecordingWriter:
         raw, rgb = self._raw_depth(depth), self._rgb(color)
         self._wait(IN_FLIGHT - 2)
         self._pending.append(self._pool.submit(images.write_depth, self.root / depth_name, raw))
-        self._pending.append(self._pool.submit(images.write_color, self.root / color_name, rgb))
+        self._pending.append(self._pool.submit(images.write_color, self.root / color_name, rgb,
+                                               self._jpeg_quality))
 
     def add_background(self, depth: np.ndarray, color: np.ndarray) -> None:
         """Add a shot of the empty scene (several make a per-pixel median)."""

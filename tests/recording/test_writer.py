@@ -174,3 +174,16 @@ def test_copies_the_head_of_another_recording(tmp_path, head):
     with open_recording(tmp_path / "copy") as copy:
         assert copy.manifest.model_extra["future_field"] == {"kept": True}
         assert copy.manifest.depth == rec.manifest.depth
+
+
+def test_jpeg_quality_is_the_writers_choice(tmp_path, head):
+    yy, xx = np.mgrid[0:HC, 0:WC]
+    color = np.stack([xx * 5, yy * 7, (xx + yy) * 3], -1).astype(np.uint8)
+    depth = np.full((H, W), 1000, np.uint16)
+    sizes = {}
+    for quality in (60, 95):
+        with RecordingWriter(tmp_path / f"q{quality}", head, jpeg_quality=quality) as w:
+            w.add_background(depth, color)
+            w.add_frame(0.0, depth, color)
+        sizes[quality] = (tmp_path / f"q{quality}" / "frames" / "000000_color.jpg").stat().st_size
+    assert sizes[60] < sizes[95]

@@ -14,6 +14,10 @@ from delta_capture import protocol
 from delta_capture.devices import Device
 from delta_capture.errors import DeviceError
 
+#: JPEG quality of the kiosk's colour images: smaller uploads than the format's default 95
+#: (a Kinect v2 frame is 0.47 MB at 92, 0.68 MB at 95).
+JPEG_QUALITY = 92
+
 
 @dataclass(frozen=True)
 class CaptureSettings:
@@ -48,7 +52,8 @@ def capture(device: Device, out: Path, settings: CaptureSettings,
     sleep(settings.step_out_s)
     head = device.info.manifest_head(settings.sex)
     frames = 0
-    with RecordingWriter(out, head, color_suffix=settings.color_suffix) as writer:
+    with RecordingWriter(out, head, color_suffix=settings.color_suffix,
+                         jpeg_quality=JPEG_QUALITY) as writer:
         bg = device.background()
         writer.add_background(bg.depth, bg.color)
         say("background recorded; step in front of the sensor")
