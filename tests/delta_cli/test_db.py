@@ -1,4 +1,5 @@
 import os
+import shutil
 import subprocess
 import sys
 
@@ -43,3 +44,26 @@ def test_db_upgrade_errors_are_one_line(tmp_path):
     assert out.returncode == 1 and out.stderr.count("\n") == 1
     assert out.stderr.startswith("delta: error: cannot upgrade the database: ")
     assert "nosuch" in out.stderr
+
+
+def test_db_revision_autogenerates_nothing_while_the_models_match_the_revisions(
+        tmp_path, monkeypatch):
+    import services.db
+    from delta_cli import main
+
+    migrations = tmp_path / "migrations"  # a copy: the new revision is written there
+    shutil.copytree(services.db.MIGRATIONS, migrations,
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    monkeypatch.setattr(services.db, "MIGRATIONS", migrations)
+    monkeypatch.setenv("DELTA_DATA_DIR", str(tmp_path))
+    monkeypatch.delenv("DELTA_DATABASE_URL", raising=False)
+    services.db._scripts.cache_clear()
+    try:
+        assert main(["db", "upgrade"]) == 0
+        assert main(["db", "revision", "-m", "nothing new", "--autogenerate"]) == 0
+    finally:
+        services.db._scripts.cache_clear()
+    (made,) = (migrations / "versions").glob("0002_*.py")
+    text = made.read_text()
+    assert made.name == "0002_nothing_new.py" and "down_revision: str | None = '0001'" in text
+    assert "op." not in text, text  # no schema change the revisions lack

@@ -6,6 +6,7 @@ upgrades it (SQLite) or refuses, naming its revision."""
 from __future__ import annotations
 
 from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
 from datetime import UTC, datetime
 
 import pytest
@@ -219,3 +220,17 @@ def test_sqlite_enforces_foreign_keys_again_after_an_upgrade(tmp_path):
         conn.execute(sa.insert(ApiKey).values(id="k1", tenant_id="nobody", name="n",
                                               scopes="", key_hash="h", created_at=T0))
     engine.dispose()
+
+
+def test_processes_starting_together_migrate_once(engine):
+    """Replicas (or the gateway and its embedded worker) upgrading at the same moment: one
+    migrates, the others wait on its lock and then find nothing to do."""
+    engines = [make_engine(engine.url.render_as_string(hide_password=False))
+               for _ in range(3)]
+    with ThreadPoolExecutor(len(engines)) as pool:
+        results = sorted(pool.map(upgrade, engines), key=lambda r: r[0] or "")
+    for other in engines:
+        other.dispose()
+    head = head_revision()
+    assert results == [(None, head), (head, head), (head, head)]
+    assert differences(engine) == []
