@@ -83,11 +83,9 @@ def init_db(engine: Engine) -> None:
         current = MigrationContext.configure(conn).get_current_revision()
         if current == head_revision():
             return
-        problem = _schema_problem(conn, current)
-    if engine.dialect.name == "sqlite" and _known(current):
-        upgrade(engine)
-    else:
-        raise SchemaError(problem)
+        if engine.dialect.name != "sqlite" or not _known(current):
+            raise SchemaError(_schema_problem(conn, current))
+    upgrade(engine)
 
 
 def upgrade(engine: Engine, revision: str = "head") -> tuple[str | None, str | None]:
