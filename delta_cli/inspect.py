@@ -1,8 +1,12 @@
 """``delta inspect RECORDING [--sheet PNG]``: summary of a recording and a contact sheet.
 
 The summary gives the frame count, duration, image sizes and, per frame, the measured depth
-range and the foreground fraction (after background subtraction). The contact sheet shows
-evenly spaced frames as colour-mapped depth beside the colour image.
+range and the share of the image the service takes for the person. Then what the service will
+think of the recording: whether the background shot is usable (and why not), how the person
+was found, how many people are in view, whether the subject is cut off by the image edges,
+their stature, the depth camera's intrinsics, and whether the service would refuse the
+recording. The contact sheet shows evenly spaced frames as colour-mapped depth beside the
+colour image.
 """
 
 from __future__ import annotations
@@ -24,7 +28,10 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from delta_core.geometry.background import background_model, foreground_mask
+    import numpy as np
+
+    from delta_core.geometry.person import find_subject
+    from delta_core.geometry.sensor_checks import check_intrinsics
     from delta_core.io.images import write_color
     from delta_core.io.previews import recording_sheet
     from delta_core.io.recording import open_recording, validate_recording
@@ -42,18 +49,47 @@ def _run(args: argparse.Namespace) -> int:
               f"{'yes' if rec.ground_truth_dir() else 'no'}")
         print(f"depth:     {m.depth.width}x{m.depth.height}, {m.depth.unit_m * 1000:g} mm units; "
               f"colour {m.color.width}x{m.color.height}")
-        model = background_model(rec.background_depth_m(), m.depth.intrinsics)
+        intr = m.depth.intrinsics
+        frames = np.stack([depth for _, depth, _ in rec.frames(color=False)])
+        found = find_subject(frames, rec.background_depth_m(), intr)
         print(f"{'frame':>6} {'t_ms':>10} {'measured':>9} {'depth range (m)':>16} "
               f"{'foreground':>11}")
-        for i, entry in enumerate(m.frames):
-            depth = rec.depth_m(i)
+        for entry, depth, mask in zip(m.frames, frames, found.masks, strict=True):
             valid = depth[depth > 0]
             near, far = (float(valid.min()), float(valid.max())) if valid.size else (0.0, 0.0)
-            fg = foreground_mask(depth, model).mean()
             print(f"{entry.index:>6} {entry.t_ms:>10.1f} {valid.size / depth.size:>8.1%} "
-                  f"{near:>7.3f}-{far:<8.3f} {fg:>10.1%}")
+                  f"{near:>7.3f}-{far:<8.3f} {mask.mean():>10.1%}")
+        for line in _verdict(found, check_intrinsics(m.depth.width, m.depth.height, intr.fx,
+                                                     intr.fy, intr.cx, intr.cy)):
+            print(line)
         if args.sheet is not None:
             args.sheet.parent.mkdir(parents=True, exist_ok=True)
             write_color(args.sheet, recording_sheet(rec, args.sheet_frames))
             print(f"contact sheet: {args.sheet} ({min(args.sheet_frames, len(rec))} frames)")
     return 0
+
+
+def _verdict(found, sensor) -> list[str]:
+    """What the service will think: lines on the background shot, the people, the subject's
+    view and stature, the intrinsics and the outcome (``found`` a ``SubjectMasks``,
+    ``sensor`` a ``SensorCheck``)."""
+    from delta_core.geometry.person import STATURE_RANGE_M
+
+    bg = found.background
+    lines = [f"background: {'usable' if bg.usable else 'not usable'}: {bg.reason}",
+             f"person:    found by {found.method}; {found.people} "
+             f"{'person' if found.people == 1 else 'people'} in view"
+             + ("; ambiguous which one is the subject" if found.ambiguous else "")]
+    cut = ", ".join(found.cut_off)
+    lines.append(f"view:      {'cut off at the ' + cut + ' edge' if cut else 'in view'}")
+    lo, hi = STATURE_RANGE_M
+    lines.append(f"stature:   {found.stature_estimate_m:.2f} m (supported {lo:.2f}-{hi:.2f} m)"
+                 if found.stature_estimate_m is not None else "stature:   not measured")
+    lines.append(f"sensor:    {'plausible' if sensor.ok else 'not plausible'} intrinsics "
+                 f"({sensor.fov_deg:.0f} degree horizontal field of view)")
+    lines += [f"note:      {text}" for text in (*found.warnings, *sensor.warnings)]
+    refusals = [r for r in (found.refusal, *sensor.refusals) if r]
+    lines += [f"refuse:    {text}" for text in refusals]
+    lines.append("verdict:   the service would refuse this recording" if refusals
+                 else "verdict:   the service would fit this recording")
+    return lines

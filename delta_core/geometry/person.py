@@ -47,9 +47,11 @@ PLANE_ROUNDS = 10
 MAX_PLANES = 6
 PLANE_STRIDE = 2
 #: A room plane holds at least this share of the points and spans this many metres both ways
-#: (its inliers' 2nd-98th percentile extent); a body's front is never that large and flat.
+#: (its inliers' 2nd-98th percentile extent; a body's front is never that large and flat), and
+#: at most this share of the points lies beyond it (nothing is seen through a wall or floor).
 MIN_PLANE_SHARE = 0.03
 MIN_PLANE_EXTENT_M = 1.0
+MAX_BEYOND_SHARE = 0.05
 #: The floor's normal is within this angle of the camera's up (-y), the camera this high above.
 FLOOR_TILT_DEG = 35.0
 FLOOR_MIN_HEIGHT_M = 0.3
@@ -168,8 +170,8 @@ def scene_planes(depth_m: np.ndarray, rays: np.ndarray, seed: int = 0) -> tuple[
     """The room's large planes in a depth image (H, W) metres (``rays`` (H, W, 3), z = 1),
     largest first: RANSAC on every ``PLANE_STRIDE``-th pixel's point (deterministic per
     ``seed``), refined by least squares on the largest connected piece of its inliers in the
-    image, kept when that piece is large (a slab through several people standing side by
-    side is not one piece)."""
+    image, kept when that piece is large and little is seen beyond the plane (a slab
+    through several people standing side by side in front of a wall is no room plane)."""
     from scipy.ndimage import label
 
     rng = np.random.default_rng(seed)
@@ -202,9 +204,11 @@ def scene_planes(depth_m: np.ndarray, rays: np.ndarray, seed: int = 0) -> tuple[
             piece = pieces == 1 + np.argmax(np.bincount(pieces.ravel())[1:])
             normal, offset = _refine(points[piece])
         remaining &= ~inliers
-        if (count and piece.sum() >= least
+        sign = 1.0 if offset >= 0 else -1.0
+        beyond = np.mean(sign * (points[depth > 0] @ normal + offset)
+                         < -tolerance[depth > 0])
+        if (count and piece.sum() >= least and beyond <= MAX_BEYOND_SHARE
                 and _extent_m(points[piece], normal) >= MIN_PLANE_EXTENT_M):
-            sign = 1.0 if offset >= 0 else -1.0
             planes.append(Plane(sign * normal, sign * offset))
     return tuple(planes)
 

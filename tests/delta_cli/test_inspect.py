@@ -43,6 +43,36 @@ def test_inspect_prints_a_summary_and_draws_a_sheet(tmp_path, capsys):
     assert all(row[-1] == "6.7%" and row[3] == "1.500-3.000" for row in rows)
     header = read_header(sheet)
     assert (header.width, header.height, header.channels) == (2 * (W + W), 2 * H, 3)
+    # what the service will think: the shot is fine, but a 0.4 m box is nobody
+    assert "background: usable: the background shot matches the frames" in out
+    assert "person:    found by background shot; 0 people in view" in out
+    assert "sensor:    plausible intrinsics (53 degree horizontal field of view)" in out
+    assert "refuse:    no person found in any frame" in out
+    assert "verdict:   the service would refuse this recording" in out
+
+
+@pytest.mark.slow
+def test_inspect_says_what_the_service_will_think(female_model, tmp_path, capsys):
+    """An all-zero background shot and non-square pixels: the person is still found (not 93 %
+    of the image), and the intrinsics are refused."""
+    root = tmp_path / "rec"
+    assert main(["synth", str(root), "--motion", "static8", "--frames", "2", "--color-size",
+                 "96x54", "--background", "empty", "--intrinsics", "nonsquare"]) == 0
+    capsys.readouterr()
+    assert main(["inspect", str(root)]) == 0
+    out = capsys.readouterr().out
+    assert "1 background shot(s)" in out
+    rows = [line.split() for line in out.splitlines() if line.strip().startswith(("0 ", "1 "))]
+    assert len(rows) == 2 and all(0.5 < float(row[-1].rstrip("%")) < 10 for row in rows)
+    assert ("background: not usable: the background shot is empty or nearly: it measures 0% "
+            "of the pixels the frames measure") in out
+    assert "person:    found by planes and clusters; 1 person in view" in out
+    assert "view:      in view" in out
+    stature = next(line for line in out.splitlines() if line.startswith("stature:"))
+    assert 1.4 < float(stature.split()[1]) < 2.1
+    assert "sensor:    not plausible intrinsics" in out
+    assert "refuse:    non-square pixels: fx/fy = 1.47" in out
+    assert "verdict:   the service would refuse this recording" in out
 
 
 def test_inspect_refusal_is_one_line(tmp_path, capsys):

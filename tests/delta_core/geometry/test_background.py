@@ -1,7 +1,12 @@
 import numpy as np
 import pytest
 
-from delta_core.geometry.background import background_model, foreground_mask
+from delta_core.geometry.background import (
+    BackgroundCheck,
+    background_model,
+    check_background,
+    foreground_mask,
+)
 from delta_core.geometry.camera import backproject
 
 from .conftest import FLOOR_Y, person_distance, render
@@ -67,3 +72,37 @@ def test_empty_scene_has_no_foreground(scene):
     model = background_model(scene.background, scene.intr)
     assert not foreground_mask(scene.background, model).any()
     assert not foreground_mask(np.zeros_like(scene.depth), model).any()
+
+
+def test_a_clean_shot_is_usable(scene):
+    check = check_background(scene.background, scene.depth[None])
+    assert check.usable and check.covered > 0.99 and check.agree > 0.9 and check.behind == 0
+
+
+def test_no_shot_an_empty_one_and_one_with_holes_everywhere_are_not_usable(scene):
+    assert check_background(None, scene.depth[None]) == BackgroundCheck(
+        False, "there is no background shot")
+    empty = check_background(np.zeros_like(scene.background), scene.depth[None])
+    assert not empty.usable and empty.reason.startswith("the background shot is empty")
+    sparse = np.where(np.random.default_rng(0).random(scene.background.shape) < 0.5,
+                      scene.background, 0)  # half its pixels measured
+    assert not check_background(sparse, scene.depth[None]).usable
+
+
+def test_a_shot_of_another_place_or_pose_is_not_usable(scene):
+    larger_room = check_background(scene.background * 1.5, scene.depth[None])
+    assert not larger_room.usable and larger_room.agree < 0.1
+    assert "another scene or camera pose" in larger_room.reason
+    turned = render(seed=2).background[::-1]  # the camera upside down: the floor above
+    check = check_background(turned, scene.depth[None])
+    assert not check.usable and check.behind > 0.1
+
+
+def test_a_shot_with_the_person_in_it_is_not_usable(scene):
+    """The person moved after the shot: the frames see the wall where the shot has them."""
+    occupied = scene.depth
+    moved = np.roll(scene.depth, 30, axis=1)  # the person 30 pixels to the right
+    moved[:, :30] = scene.background[:, :30]
+    check = check_background(occupied, moved[None])
+    assert not check.usable and check.behind > 0.01
+    assert "something in it is gone" in check.reason

@@ -46,3 +46,19 @@ def test_empty_frame_gives_empty_clouds(scene):
     cloud = frame_cloud(scene.background, scene.color, scene.background, scene.rig)
     assert len(cloud) == 0 and cloud.points.shape == (0, 3) and cloud.background_points.shape == (
         0, 3)
+
+
+def test_a_given_mask_replaces_background_subtraction(scene):
+    half = scene.person & (np.arange(scene.person.shape[1]) < 80)  # the person's left half
+    cloud = frame_cloud(scene.depth, None, scene.background, scene.rig, mask=half)
+    assert len(cloud) == half.sum() and (cloud.pixels[:, 0] < 80).all()
+    assert len(cloud.background_points) > 0
+
+
+def test_without_a_background_a_mask_gives_the_person_and_no_background_points(scene):
+    cloud = frame_cloud(scene.depth, None, None, scene.rig, mask=scene.person,
+                        with_free_space=True)
+    assert len(cloud) == (scene.person & (scene.depth > 0)).sum()
+    assert len(cloud.background_points) == 0 and not cloud.free_space.seen_m.any()
+    with pytest.raises(ValueError, match="background or a mask"):
+        frame_cloud(scene.depth, None, None, scene.rig)
