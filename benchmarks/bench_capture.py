@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 from delta_capture.devices.base import Calibration, DeviceInfo
 from delta_capture.frames import Intrinsics
-from delta_capture.recording import RecordingWriter, pack_tar
+from delta_recording import RecordingWriter, pack_tar
 
 
 def main() -> None:
