@@ -38,3 +38,29 @@ def test_synth_refuses_a_bad_colour_size(tmp_path, capsys):
         main(["synth", str(tmp_path / "x"), "--color-size", "big"])
     assert exc.value.code == 2
     assert "WIDTHxHEIGHT" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_synth_scene_options_reach_the_recording(female_model, tmp_path):
+    import numpy as np
+
+    out = tmp_path / "rec"
+    assert main(["synth", str(out), "--motion", "static8", "--frames", "1", "--color-size",
+                 "64x36", "--background", "stale", "--people", "2", "--held-object",
+                 "--cut-off", "--scale", "0.9"]) == 0
+    synth = json.loads((out / "recording.json").read_text())["synth"]
+    assert {k: synth[k] for k in ("background", "people", "held_object", "cut_off", "scale",
+                                  "intrinsics")} == {
+        "background": "stale", "people": 2, "held_object": True, "cut_off": True, "scale": 0.9,
+        "intrinsics": "kinect-v2"}
+    labels = np.load(out / "ground_truth" / "labels.npz")["labels"]
+    assert labels.shape == (1, 424, 512) and set(np.unique(labels)) == {0, 1, 2, 255}
+
+
+@pytest.mark.unit
+def test_synth_refuses_impossible_scenes(tmp_path, capsys):
+    assert main(["synth", str(tmp_path / "x"), "--ambiguous"]) == 1
+    assert "--ambiguous places two people: give --people 2" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exc:  # the format holds no recording without a shot
+        main(["synth", str(tmp_path / "x"), "--background", "none"])
+    assert exc.value.code == 2 and "invalid choice: 'none'" in capsys.readouterr().err
