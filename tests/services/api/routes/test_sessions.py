@@ -78,3 +78,18 @@ def test_size_limit_and_unknown_session(tmp_path):
     assert r.status_code == 404 and "nope" in r.json()["detail"]
     r = gw.client.post("/v1/sessions", json={"subject_sex": "other"}, headers=gw.h())
     assert r.status_code == 422
+
+
+def test_an_unreachable_broker_fails_the_job_with_503(gateway, recording_tar, monkeypatch):
+    def send_job(celery, job_id, stages, retry_policy=None):
+        raise ConnectionError("connection refused")
+
+    monkeypatch.setattr("services.queue.send_job", send_job)
+    gw = gateway
+    sid = _session(gw)
+    _put(gw, sid, recording_tar.read_bytes())
+    r = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h())
+    assert r.status_code == 503 and "broker unreachable" in r.json()["detail"], r.text
+    (job,) = gw.client.get("/v1/jobs", params={"session_id": sid},
+                           headers=gw.h("read")).json()["items"]
+    assert job["state"] == "failed" and "connection refused" in job["error"]
