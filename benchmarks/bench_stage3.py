@@ -30,6 +30,7 @@ import trimesh
 from delta_core.io.jax_cache import enable_compilation_cache
 from delta_core.io.model_file import load_model
 from delta_core.io.recording import RecordingWriter, open_recording
+from delta_core.io.work_folder import Stage2Result, Stage3Result, save_stats
 from delta_core.model import rest_vertices
 from delta_core.pipeline import run_stage
 from delta_core.settings import CoreSettings
@@ -37,9 +38,9 @@ from delta_core.stages.displacement import normal_offsets
 from delta_core.synth.truth import truth_stage_arrays
 
 
-def surface_error_mm(model, arrays: dict, scan: np.ndarray) -> float:
-    rest = rest_vertices(model.fine, jnp.asarray(arrays["beta"]),
-                         jnp.asarray(arrays["beta_head"]), jnp.asarray(arrays["offsets"]))
+def surface_error_mm(model, result: Stage2Result, scan: np.ndarray) -> float:
+    rest = rest_vertices(model.fine, jnp.asarray(result.beta), jnp.asarray(result.beta_head),
+                         jnp.asarray(result.offsets))
     distances = normal_offsets(scan, np.asarray(rest), np.asarray(model.fine.faces))[3]
     return float(distances.mean() * 1e3)
 
@@ -82,18 +83,18 @@ def main() -> None:
     arrays = {k: v if k in ("beta", "beta_head", "offsets") else np.repeat(v, args.repeat, 0)
               for k, v in truth.items()}
     arrays["frames"] = np.arange(len(arrays["frames"]))
+    start = Stage2Result(**arrays)
     work = Path(tmp.name) / "work"
     work.mkdir()
     stats = {"sex": model.sex, "fps": 30.0, "frames": len(arrays["frames"])}
     for stage in ("stage1", "stage2"):
-        (work / f"{stage}.json").write_text(json.dumps({"stage": stage, **stats}))
-    np.savez(work / "stage2.npz", **arrays)
+        save_stats(work, stage, {"stage": stage, **stats})
+    start.save(work)
     rss_before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     started = time.perf_counter()
     result = run_stage("stage3", long, work)
     total = time.perf_counter() - started
-    with np.load(work / "stage3.npz") as z:
-        refined = {k: z[k] for k in z.files}
+    refined = Stage3Result.load(work)
     scan = np.asarray(trimesh.load(gt / "scan.ply", process=False).vertices)
     t = result["timings"]
     print(f"frames {result['frames_used']}, P∪ {result['fused_points']:,} points, "
@@ -102,7 +103,7 @@ def main() -> None:
           f"{t['refine_s']:.1f} s, displacement map {t['displacement_s']:.1f} s)")
     print(f"peak resident memory {result['peak_memory_mb']:.0f} MiB "
           f"(before the stage {rss_before:.0f} MiB)")
-    print(f"shape vs truth, scan-to-body mean: {surface_error_mm(model, arrays, scan):.2f} mm "
+    print(f"shape vs truth, scan-to-body mean: {surface_error_mm(model, start, scan):.2f} mm "
           f"before, {surface_error_mm(model, refined, scan):.2f} mm after")
 
 

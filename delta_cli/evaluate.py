@@ -31,7 +31,8 @@ def _run(args: argparse.Namespace) -> int:
     )
     from delta_core.io.jax_cache import enable_compilation_cache
     from delta_core.io.recording import open_recording
-    from delta_core.pipeline import latest_result, load_fitted
+    from delta_core.io.work_folder import latest_result
+    from delta_core.pipeline import load_fitted
     from delta_core.settings import CoreSettings
 
     enable_compilation_cache(CoreSettings().jax_cache_dir)
@@ -58,11 +59,11 @@ def _run(args: argparse.Namespace) -> int:
         report["registration_with_displacement"] = displaced_registration(
             model, reg, avatar.displacement, np.asarray(scan.vertices), np.asarray(scan.faces))
     if frames_doc is not None:
-        _, _, z = latest_result(args.dir / "work")
+        fitted = latest_result(args.dir / "work")
         names = list(model.joint_names)
         order = [frames_doc["joints"].index(n) for n in names if n in frames_doc["joints"]]
         keep = [names.index(frames_doc["joints"][k]) for k in order]
-        est = {int(i): z["joints"][k][keep] for k, i in enumerate(z["frames"])}
+        est = {int(i): fitted.joints[k][keep] for k, i in enumerate(fitted.frames)}
         true = {int(f["index"]): np.asarray(f["joints_m"])[order] for f in frames_doc["frames"]}
         report["tracking"] = tracking_error(est, true)
     heat = args.heat_map or args.dir / "error_heat_map.png"

@@ -29,6 +29,7 @@ from delta_core.geometry.uv_atlas import UvAtlas, uv_atlas
 from delta_core.io.images import read_texture
 from delta_core.io.model_file import load_model
 from delta_core.io.recording import open_recording
+from delta_core.io.work_folder import Stage2Result
 from delta_core.stages.stage2 import depth_check, to_colour
 from delta_core.stages.texture_map import blend_texture
 
@@ -62,8 +63,8 @@ def best_single_view(recording: Path, work: Path, atlas: UvAtlas, faces: np.ndar
                      fallback: np.ndarray) -> np.ndarray:
     """Per texel, the colour from the frame with the largest blend weight on its alignment;
     ``fallback (T,T,3)`` where no frame sees the texel."""
-    with np.load(work / "stage2.npz") as z:
-        alignments, used = z["alignments"], [int(i) for i in z["frames"]]
+    s2 = Stage2Result.load(work)
+    alignments, used = s2.alignments, [int(i) for i in s2.frames]
     best, best_w = fallback.copy(), np.zeros(fallback.shape[:2])
     with open_recording(recording) as rec:
         rig = rec.manifest.rig

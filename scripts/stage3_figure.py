@@ -11,7 +11,6 @@ WORK_DIR is a work folder after stage 3 (``stage2.npz``, ``stage3.npz`` with its
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
 import jax.numpy as jnp
@@ -20,6 +19,7 @@ import open3d as o3d
 from PIL import Image
 
 from delta_core.io.model_file import load_model
+from delta_core.io.work_folder import Stage2Result, Stage3Result, load_stats
 from delta_core.model import rest_vertices, vertex_normals
 
 HEIGHT = 560
@@ -90,19 +90,18 @@ def main() -> None:
     ap.add_argument("work", type=Path)
     ap.add_argument("out", type=Path)
     args = ap.parse_args()
-    sex = json.loads((args.work / "stage3.json").read_text())["sex"]
+    sex = load_stats(args.work, "stage3")["sex"]
     model = load_model(sex)
     faces = np.asarray(model.fine.faces)
 
-    def body(stage: str) -> np.ndarray:
-        with np.load(args.work / f"{stage}.npz") as z:
-            return np.asarray(rest_vertices(model.fine, jnp.asarray(z["beta"]),
-                                            jnp.asarray(z["beta_head"]),
-                                            jnp.asarray(z["offsets"])), np.float64)
+    def body(result: Stage2Result) -> np.ndarray:
+        return np.asarray(rest_vertices(model.fine, jnp.asarray(result.beta),
+                                        jnp.asarray(result.beta_head),
+                                        jnp.asarray(result.offsets)), np.float64)
 
-    with np.load(args.work / "stage3.npz") as z:
-        preview, displacement = z["fused_preview"], z["displacement"]
-    before, after = body("stage2"), body("stage3")
+    s3 = Stage3Result.load(args.work)
+    preview, displacement = s3.fused_preview, s3.displacement
+    before, after = body(Stage2Result.load(args.work)), body(s3)
     frame = frame_of(after)
     panels = [splat(preview, frame), shaded(before, faces, frame), shaded(after, faces, frame),
               shaded(after, faces, frame, np.asarray(model.uvs), np.asarray(model.uv_faces),

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import tempfile
 import zipfile
 from collections.abc import Callable
@@ -28,6 +29,7 @@ from delta_core.stages.stage2 import AlignedFrames, Stage2State
 from delta_core.stages.texture_map import TextureMap
 
 STAGES = ("stage1", "stage2", "stage3")
+_STEPS = "stage2"  # the folder of stage 2's step files
 
 
 def write_atomic(path: Path, write: Callable[[IO[bytes]], None]) -> None:
@@ -166,7 +168,7 @@ class Stage2RoundState:
 
     @staticmethod
     def path(work_dir: Path, rnd: int) -> Path:
-        return work_dir / "stage2" / f"state_{rnd}.npz"
+        return work_dir / _STEPS / f"state_{rnd}.npz"
 
     def save(self, work_dir: Path) -> None:
         s = self.state
@@ -205,7 +207,7 @@ class Stage2Part:
 
     @staticmethod
     def path(work_dir: Path, rnd: int, part: int) -> Path:
-        return work_dir / "stage2" / f"part_{rnd}_{part}.npz"
+        return work_dir / _STEPS / f"part_{rnd}_{part}.npz"
 
     def save(self, work_dir: Path) -> None:
         a = self.aligned
@@ -222,3 +224,8 @@ class Stage2Part:
         return cls(rnd, part, tuple(int(i) for i in z["frame_ids"]),
                    AlignedFrames(z["alignments"], z["theta"], z["trans"], z["seen"],
                                  json.loads(str(z["seconds"]))))
+
+
+def remove_stage2_steps(work_dir: Path) -> None:
+    """Remove stage 2's step files (once its result is written)."""
+    shutil.rmtree(work_dir / _STEPS)

@@ -9,6 +9,7 @@ import jax
 import numpy as np
 import pytest
 
+from delta_core.io.work_folder import Stage1Result, Stage2Result, save_stats
 from delta_core.synth.truth import truth_stage_arrays
 
 
@@ -25,23 +26,24 @@ def uv_plane(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def truth_work_folder(model, recording: Path, work: Path, beta_error: float,
-                      stages: tuple[str, ...] = ("stage1", "stage2")) -> dict:
+                      stages: tuple[str, ...] = ("stage1", "stage2")) -> Stage2Result:
     """``stages``' files (stage1, stage2) of a `delta synth` recording from its true poses
-    and a shape ``beta_error`` off (per component); returns the stage-2 arrays."""
+    and a shape ``beta_error`` off (per component); returns the stage-2 result."""
     gt = recording / "ground_truth"
     subject = json.loads((gt / "subject.json").read_text())
     frames = json.loads((gt / "frames.json").read_text())
     wrong = np.asarray(subject["beta"]) + beta_error * np.random.default_rng(0).normal(size=20)
     arrays = truth_stage_arrays(model, {**subject, "beta": wrong.tolist()}, frames)
+    truth = Stage2Result(**arrays)
     work.mkdir(parents=True)
-    stats = {"sex": model.sex, "fps": 1.0, "frames": len(arrays["frames"])}
+    stats = {"sex": model.sex, "fps": 1.0, "frames": len(truth.frames)}
     for stage in stages:
-        (work / f"{stage}.json").write_text(json.dumps({"stage": stage, **stats}))
-    np.savez(work / "stage1.npz", **{k: v for k, v in arrays.items()
-                                     if k not in ("offsets", "alignments")})
+        save_stats(work, stage, {"stage": stage, **stats})
+    Stage1Result(**{k: v for k, v in arrays.items()
+                    if k not in ("offsets", "alignments")}).save(work)
     if "stage2" in stages:
-        np.savez(work / "stage2.npz", **arrays)
-    return arrays
+        truth.save(work)
+    return truth
 
 
 @pytest.fixture()

@@ -1,7 +1,6 @@
 """The pipeline's work-folder plumbing, and the stage-2 driver on a short recording."""
 
 import io
-import json
 import zipfile
 
 import numpy as np
@@ -9,7 +8,8 @@ import pytest
 import trimesh
 
 from delta_core.errors import FitError
-from delta_core.pipeline import alignment_sequence, latest_result, run_stage
+from delta_core.io.work_folder import Stage2Result, latest_result, load_stats, save_stats
+from delta_core.pipeline import alignment_sequence, run_stage
 
 
 @pytest.mark.unit
@@ -22,13 +22,15 @@ def test_a_stage_needs_the_ones_before_it(tmp_path):
 def test_alignments_are_exported_as_one_ply_per_frame(female_model, tmp_path):
     work = tmp_path / "work"
     work.mkdir()
-    n_v = len(female_model.fine.template)
+    n_v, n_j = len(female_model.fine.template), len(female_model.joint_names)
     alignments = np.random.default_rng(0).normal(0, 1, (2, n_v, 3)).astype(np.float32)
-    (work / "stage1.json").write_text(json.dumps({"sex": "female", "fps": 30.0}))
-    (work / "stage2.json").write_text(json.dumps({"sex": "female", "fps": 30.0}))
-    np.savez(work / "stage2.npz", frames=np.array([3, 7]), alignments=alignments,
-             beta=np.zeros(20))
-    assert latest_result(work)[0] == "stage2"
+    for stage in ("stage1", "stage2"):
+        save_stats(work, stage, {"sex": "female", "fps": 30.0})
+    Stage2Result(beta=np.zeros(20), beta_head=np.zeros(20), theta=np.zeros((2, n_j, 3)),
+                 trans=np.zeros((2, 3)), joints=np.zeros((2, n_j, 3)), frames=np.array([3, 7]),
+                 t_ms=np.array([100.0, 233.3]), offsets=np.zeros((n_v, 3)),
+                 alignments=alignments).save(work)
+    assert latest_result(work).stage == "stage2"
     with zipfile.ZipFile(io.BytesIO(alignment_sequence(work))) as zf:
         assert zf.namelist() == ["frame_000003.ply", "frame_000007.ply"]
         mesh = trimesh.load(io.BytesIO(zf.read("frame_000007.ply")), file_type="ply",
@@ -77,16 +79,17 @@ def test_stage2_driver_writes_the_avatar_so_far_and_its_parts_agree(female_model
     shutil.copytree(work, parts)
     stats = run_stage("stage2", recording, work)
 
-    stage, doc, z = latest_result(work)
-    assert stage == "stage2" and doc == stats and stats["frames_used"] == 3
+    z = latest_result(work)
+    assert z.stage == "stage2" and load_stats(work, "stage2") == stats
+    assert stats["frames_used"] == 3
     n_v = female_model.fine.template.shape[0]
-    assert z["alignments"].shape == (3, n_v, 3) and z["offsets"].shape == (n_v, 3)
+    assert z.alignments.shape == (3, n_v, 3) and z.offsets.shape == (n_v, 3)
     for key in ("beta", "beta_head", "frames", "t_ms"):
-        assert np.array_equal(z[key], truth[key])  # carried over from stage 1
-    assert z["theta"].shape == truth["theta"].shape and z["joints"].shape == truth["joints"].shape
+        assert np.array_equal(getattr(z, key), getattr(truth, key))  # carried over from stage 1
+    assert z.theta.shape == truth.theta.shape and z.joints.shape == truth.joints.shape
     # each alignment lies on its frame's data and near the true surface
     assert stats["mean_residual_mm"] < 4.0
-    assert np.linalg.norm(z["alignments"] - truth["alignments"], axis=-1).mean() < 0.006
+    assert np.linalg.norm(z.alignments - truth.alignments, axis=-1).mean() < 0.006
     pe = stats["photometric_error"]
     assert pe["alignments_final_texture"] < pe["stage1_model_stage1_texture"]
     texture = read_texture(work / "texture.png")
@@ -105,11 +108,10 @@ def test_stage2_driver_writes_the_avatar_so_far_and_its_parts_agree(female_model
         in_parts = stage2_merge(recording, parts, rnd, len(split))
         assert (in_parts is None) == (rnd < info["rounds"] - 1)
     assert not (parts / "stage2").exists()
-    with np.load(work / "stage2.npz") as a, np.load(parts / "stage2.npz") as b:
-        assert sorted(a.files) == sorted(b.files)
-        for key in ("alignments", "joints", "offsets"):
-            diff = np.abs(b[key] - a[key])
-            assert diff.mean() < 1e-4 and diff.max() < 0.002, (key, diff.mean(), diff.max())
+    a, b = Stage2Result.load(work), Stage2Result.load(parts)
+    for key in ("alignments", "joints", "offsets"):
+        diff = np.abs(getattr(b, key) - getattr(a, key))
+        assert diff.mean() < 1e-4 and diff.max() < 0.002, (key, diff.mean(), diff.max())
     assert np.abs(read_texture(parts / "texture.png").astype(int) - texture).mean() < 1.0
     assert in_parts["mean_residual_mm"] == pytest.approx(stats["mean_residual_mm"], abs=0.05)
     assert [r["round"] for r in in_parts["rounds"]] == [1, 2, 3]
@@ -135,34 +137,3 @@ def test_full_resolution_adds_a_round_at_the_colour_cameras_resolution(monkeypat
     assert full.image_scales == (0, 4, 2, 1) and full.rounds == 4
     monkeypatch.setenv("DELTA_STAGE2_FULL_RESOLUTION", "true")
     assert stage2_settings() == full
-
-
-@pytest.mark.unit
-@pytest.mark.parametrize("full_resolution", [False, True])
-def test_a_stage2_state_is_read_back_as_written_with_its_settings(tmp_path, full_resolution):
-    """What the parts of stage 2 hand each other through the work folder."""
-    from delta_core.pipeline import load_stage2_state, save_stage2_state
-    from delta_core.stages.stage2 import Stage2State
-    from delta_core.stages.texture_map import TextureMap
-
-    rng = np.random.default_rng(0)
-    texture = TextureMap(rng.integers(0, 255, (8, 8, 3), dtype=np.uint8),
-                         rng.uniform(0, 1, (8, 8)).astype(np.float32))
-    state = Stage2State(2, rng.normal(size=(5, 3)).astype(np.float32),
-                        rng.normal(size=(3, 4, 3)).astype(np.float32),
-                        rng.normal(size=(3, 3)).astype(np.float32),
-                        rng.normal(size=(3, 5, 3)).astype(np.float32), texture, (64, 96, 4096))
-    save_stage2_state(tmp_path, state, [{"round": 1}, {"round": 2}], full_resolution)
-    back, rounds, full = load_stage2_state(tmp_path, 2)
-    assert rounds == [{"round": 1}, {"round": 2}] and full == full_resolution
-    assert back.rnd == 2 and back.window == (64, 96, 4096)
-    for key in ("offsets", "theta", "trans", "alignments"):
-        assert np.array_equal(getattr(back, key), getattr(state, key))
-    assert np.array_equal(back.texture.srgb, texture.srgb)
-    assert np.array_equal(back.texture.weight, texture.weight)
-    save_stage2_state(tmp_path, Stage2State(0, state.offsets, state.theta, state.trans,
-                                      state.alignments, None, None), [], full_resolution)
-    first, rounds, _ = load_stage2_state(tmp_path, 0)
-    assert first.texture is None and first.window is None and rounds == []
-    with pytest.raises(FitError, match="round 4 has no starting state"):
-        load_stage2_state(tmp_path, 3)

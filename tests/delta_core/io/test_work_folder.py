@@ -16,6 +16,7 @@ from delta_core.io.work_folder import (
     completed_stages,
     latest_result,
     load_stats,
+    remove_stage2_steps,
     save_stats,
     write_atomic,
 )
@@ -129,6 +130,8 @@ def test_a_part_is_read_back_as_written(tmp_path):
     assert back.aligned.seconds == aligned.seconds
     with pytest.raises(FitError, match=r"round 2: part 1 is missing \(part_1_0.npz\)"):
         Stage2Part.load(tmp_path, 1, 0)
+    remove_stage2_steps(tmp_path)
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_a_missing_result_names_its_file(tmp_path):

@@ -3,7 +3,6 @@ made from the ground truth with a wrong shape."""
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import jax.numpy as jnp
@@ -15,6 +14,7 @@ import trimesh
 from delta_core.errors import FitError
 from delta_core.export.displaced import displaced_surface
 from delta_core.geometry.uv_atlas import uv_atlas
+from delta_core.io.work_folder import Stage2Result, Stage3Result, load_stats
 from delta_core.model import rest_vertices
 from delta_core.pipeline import export_avatar, run_stage
 from delta_core.stages.displacement import normal_offsets
@@ -113,22 +113,20 @@ def test_stage3_refines_the_shape_and_the_avatar_gets_a_normal_map(female_model,
     before = truth_work_folder(female_model, static_recording, work, beta_error=0.4)
     stats = run_stage("stage3", static_recording, work)
 
-    with np.load(work / "stage3.npz") as z:
-        after = {k: z[k] for k in z.files}
-    assert set(before) | {"displacement", "fused_preview"} == set(after)
-    assert after["fused_preview"].shape == (20_000, 3)
+    after = Stage3Result.load(work)
+    assert after.fused_preview.shape == (20_000, 3)
     for key in ("theta", "trans", "joints", "frames", "t_ms", "alignments"):
-        assert np.array_equal(after[key], before[key])
+        assert np.array_equal(getattr(after, key), getattr(before, key))
     fine = female_model.fine
-    assert after["offsets"].shape == (fine.template.shape[0], 3)
+    assert after.offsets.shape == (fine.template.shape[0], 3)
 
     # the refined surface is nearer the true one (same frame: the reposed cloud is in it)
     scan = np.asarray(trimesh.load(static_recording / "ground_truth" / "scan.ply",
                                    process=False).vertices)
 
-    def error_mm(a: dict, displacement: np.ndarray | None = None) -> float:
-        rest = np.asarray(rest_vertices(fine, jnp.asarray(a["beta"]), jnp.asarray(a["beta_head"]),
-                                        jnp.asarray(a["offsets"])))
+    def error_mm(a: Stage2Result, displacement: np.ndarray | None = None) -> float:
+        rest = np.asarray(rest_vertices(fine, jnp.asarray(a.beta), jnp.asarray(a.beta_head),
+                                        jnp.asarray(a.offsets)))
         faces = np.asarray(fine.faces)
         if displacement is not None:
             rest, faces, *_ = displaced_surface(rest, faces, np.asarray(female_model.uvs),
@@ -138,7 +136,7 @@ def test_stage3_refines_the_shape_and_the_avatar_gets_a_normal_map(female_model,
 
     assert error_mm(after) < 0.75 * error_mm(before), (error_mm(before), error_mm(after))
 
-    d = after["displacement"]
+    d = after.displacement
     inside = uv_atlas(np.asarray(female_model.uvs), np.asarray(female_model.uv_faces),
                        512).covered
     assert d.shape == (512, 512) and d.dtype == np.float32
@@ -149,7 +147,7 @@ def test_stage3_refines_the_shape_and_the_avatar_gets_a_normal_map(female_model,
 
     assert stats["fused_points"] > 20_000 and stats["peak_memory_mb"] > 0
     assert stats["rounds"][-1]["median_distance_mm"] < stats["rounds"][0]["median_distance_mm"]
-    assert json.loads((work / "stage3.json").read_text())["stage"] == "stage3"
+    assert load_stats(work, "stage3")["stage"] == "stage3"
 
     gltf = pygltflib.GLTF2.load_from_bytes(export_avatar(work, "glb"))
     assert gltf.materials[0].normalTexture is not None
