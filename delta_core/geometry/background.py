@@ -171,8 +171,10 @@ def check_background(background_depth_m: np.ndarray | None,
     bg = np.asarray(background_depth_m, dtype=np.float32)
     far = np.asarray(depth_frames_m, dtype=np.float32).max(axis=0)
     seen = far > 0
+    if not seen.any():
+        return BackgroundCheck(False, "the frames measure no depth")
     both = seen & (bg > 0)
-    covered = both.sum() / max(seen.sum(), 1)
+    covered = both.sum() / seen.sum()
     if covered < MIN_COVERED_SHARE:
         return BackgroundCheck(False, f"the background shot is empty or nearly: it measures "
                                       f"{covered:.0%} of the pixels the frames measure",

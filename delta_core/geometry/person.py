@@ -73,12 +73,14 @@ AMBIGUOUS_MARGIN = 0.1
 STATURE_RANGE_M = (1.40, 2.10)
 #: Surfaces within this many pixels of each other in the image meet (flying pixels between
 #: them are gone). Surfaces of at least ``ATTACH_PX`` pixels form one group when one hides
-#: the other and they come within ``TOUCH_GAP_M``, or a third hides both and they come within
+#: the other, they come within ``TOUCH_GAP_M`` and the depth step where they meet is below
+#: ``TOUCH_STEP_M``, or a third hides both, both have ``MIN_BODY_PX`` and they come within
 #: ``MERGE_GAP_M``; one that the subject hides in part (an arm seen past the body) joins it
 #: when within ``ATTACH_M`` of its points.
 NEAR_PX = 3
 ATTACH_PX = 64
 TOUCH_GAP_M = 0.15
+TOUCH_STEP_M = 0.5
 MERGE_GAP_M = 0.45
 ATTACH_M = 0.5
 #: A mask within this many pixels of an image edge touches it.
@@ -259,12 +261,13 @@ def surface_components(depth_m: np.ndarray, mask: np.ndarray) -> tuple[np.ndarra
     return labels, count
 
 
-def hidden_surfaces(depth_m: np.ndarray, labels: np.ndarray) -> dict[int, set[int]]:
-    """Which surfaces each surface hides in part: ``{front: {behind, ...}}`` over the
-    surfaces ``labels`` (H, W) of a depth image (H, W) metres that come within ``NEAR_PX``
-    pixels of each other in the image, ``front`` nearer along most of where they meet."""
+def hidden_surfaces(depth_m: np.ndarray, labels: np.ndarray) -> dict[int, dict[int, float]]:
+    """Which surfaces each surface hides in part, and the median depth step (metres) where
+    they meet: ``{front: {behind: step}}`` over the surfaces ``labels`` (H, W) of a depth
+    image (H, W) metres that come within ``NEAR_PX`` pixels of each other in the image,
+    ``front`` nearer along most of where they meet."""
     height, width = labels.shape
-    firsts, seconds, votes = [], [], []
+    firsts, seconds, steps = [], [], []
     for k in range(1, NEAR_PX + 1):
         for dv, du in ((0, k), (k, 0), (k, k), (k, -k)):
             a = (slice(0, height - dv), slice(max(-du, 0), width - max(du, 0)))
@@ -272,18 +275,21 @@ def hidden_surfaces(depth_m: np.ndarray, labels: np.ndarray) -> dict[int, set[in
             la, lb = labels[a], labels[b]
             meet = (la > 0) & (lb > 0) & (la != lb)
             la, lb = la[meet], lb[meet]
-            a_nearer = np.sign(depth_m[b][meet] - depth_m[a][meet])
+            b_farther = depth_m[b][meet] - depth_m[a][meet]
             firsts.append(np.minimum(la, lb))
             seconds.append(np.maximum(la, lb))
-            votes.append(np.where(la < lb, a_nearer, -a_nearer))
-    first, second, vote = (np.concatenate(x) for x in (firsts, seconds, votes))
+            steps.append(np.where(la < lb, b_farther, -b_farther))  # second's depth - first's
+    first, second, step = (np.concatenate(x) for x in (firsts, seconds, steps))
     pairs, inverse = np.unique(np.stack([first, second], axis=1), axis=0, return_inverse=True)
-    total = np.bincount(inverse.ravel(), weights=vote, minlength=len(pairs))
-    hidden: dict[int, set[int]] = {}
-    for (x, y), t in zip(pairs.tolist(), total, strict=True):
-        if t != 0:
-            front, behind = (x, y) if t > 0 else (y, x)
-            hidden.setdefault(front, set()).add(behind)
+    inverse = inverse.ravel()
+    order = np.lexsort((step, inverse))
+    starts = np.concatenate([[0], np.cumsum(np.bincount(inverse, minlength=len(pairs)))])
+    medians = step[order][(starts[:-1] + starts[1:]) // 2]
+    hidden: dict[int, dict[int, float]] = {}
+    for (x, y), median in zip(pairs.tolist(), medians.tolist(), strict=True):
+        if median != 0:
+            front, behind = (x, y) if median > 0 else (y, x)
+            hidden.setdefault(front, {})[behind] = abs(median)
     return hidden
 
 
@@ -300,11 +306,13 @@ def _gap_m(a: np.ndarray, b: np.ndarray, limit_m: float) -> float:
 
 
 def surface_groups(depth_m: np.ndarray, labels: np.ndarray, rays: np.ndarray,
-                   hidden: dict[int, set[int]]) -> list[list[int]]:
+                   hidden: dict[int, dict[int, float]]) -> list[list[int]]:
     """The surfaces of ``labels`` (H, W) of at least ``ATTACH_PX`` pixels, grouped: two go
-    together when one hides the other in part and they come within ``TOUCH_GAP_M`` of each
-    other (an arm across the hips), or when a third hides both and they come within
-    ``MERGE_GAP_M`` (a body that a held object splits)."""
+    together when one hides the other in part, they come within ``TOUCH_GAP_M`` of each other
+    and the depth step where they meet is below ``TOUCH_STEP_M`` (an arm across the hips, not
+    a hand reaching past someone behind), or when a third hides both, both have
+    ``MIN_BODY_PX`` pixels and they come within ``MERGE_GAP_M`` (a body that a held object
+    splits; small pieces would chain one person to the next)."""
     sizes = np.bincount(labels.ravel())
     big = [k for k in range(1, len(sizes)) if sizes[k] >= ATTACH_PX]
     root = {k: k for k in big}
@@ -316,21 +324,22 @@ def surface_groups(depth_m: np.ndarray, labels: np.ndarray, rays: np.ndarray,
 
     points: dict[int, np.ndarray] = {}
 
-    def join(x: int, y: int, gap_m: float) -> None:
-        if x not in root or y not in root or find(x) == find(y):
-            return
+    def near(x: int, y: int, gap_m: float) -> bool:
         for k in (x, y):
             if k not in points:
                 points[k] = _points(depth_m, rays, labels == k)
-        if _gap_m(points[x], points[y], gap_m) < gap_m:
-            root[find(y)] = find(x)
+        return _gap_m(points[x], points[y], gap_m) < gap_m
 
     for front, behind in sorted(hidden.items()):
-        pieces = sorted(behind)
-        for i, x in enumerate(pieces):
-            join(front, x, TOUCH_GAP_M)
-            for y in pieces[i + 1:]:
-                join(x, y, MERGE_GAP_M)
+        for x, step in sorted(behind.items()):
+            if (front in root and x in root and find(x) != find(front)
+                    and step < TOUCH_STEP_M and near(front, x, TOUCH_GAP_M)):
+                root[find(x)] = find(front)
+        halves = sorted(k for k in behind if sizes[k] >= MIN_BODY_PX)
+        for i, x in enumerate(halves):
+            for y in halves[i + 1:]:
+                if find(x) != find(y) and near(x, y, MERGE_GAP_M):
+                    root[find(y)] = find(x)
     groups: dict[int, list[int]] = {}
     for k in big:
         groups.setdefault(find(k), []).append(k)
@@ -381,7 +390,7 @@ def people_in_frame(depth_m: np.ndarray, labels: np.ndarray, rays: np.ndarray,
 
 
 def subject_mask(depth_m: np.ndarray, labels: np.ndarray, rays: np.ndarray,
-                 people: tuple[Person, ...], hidden: dict[int, set[int]]) -> np.ndarray:
+                 people: tuple[Person, ...], hidden: dict[int, dict[int, float]]) -> np.ndarray:
     """The pixels (H, W) bool of ``people[0]`` and of the surfaces of ``labels`` (H, W) it
     hides in part that are no person and lie within ``ATTACH_M`` of it (a depth step cut off
     the far arm of a body seen from the side). What is in front of the body stays out."""
@@ -401,13 +410,13 @@ def subject_mask(depth_m: np.ndarray, labels: np.ndarray, rays: np.ndarray,
     return out
 
 
-def _in_front(labels: np.ndarray, person: Person, hidden: dict[int, set[int]]) -> int:
+def _in_front(labels: np.ndarray, person: Person, hidden: dict[int, dict[int, float]]) -> int:
     """Pixels of the surfaces of at least ``ATTACH_PX`` pixels that hide part of ``person``
     without belonging to it."""
     sizes = np.bincount(labels.ravel())
     return int(sum(sizes[k] for k, behind in hidden.items()
                    if k not in person.labels and sizes[k] >= ATTACH_PX
-                   and behind & set(person.labels)))
+                   and behind.keys() & set(person.labels)))
 
 
 def _edges(mask: np.ndarray) -> tuple[str, ...]:

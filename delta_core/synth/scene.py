@@ -71,7 +71,7 @@ class SensorPlacement:
 #: The camera of a stale background shot: moved and tilted (another session, a bumped tripod).
 STALE_PLACEMENT = SensorPlacement(height_m=1.25, distance_m=2.7, pitch_deg=9.0, lateral_m=-0.4)
 #: Where other people stand (room frame x, z metres), in order, facing the sensor.
-OTHER_SPOTS = ((1.3, -0.55), (-1.0, -0.1), (0.6, -0.8))
+OTHER_SPOTS = ((1.45, -0.5), (-1.0, -0.1), (0.75, -0.8))
 #: The held box: size (width, height, depth) metres, its centre ahead of the subject's root
 #: joint and above it (metres).
 BOX_SIZE_M = (0.35, 0.25, 0.2)

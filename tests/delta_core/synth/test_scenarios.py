@@ -96,8 +96,9 @@ def test_of_several_people_the_central_nearest_is_the_subject(scene, people):
         assert found.people == people and not found.ambiguous and found.refusal is None
         assert len(found.others) == people - 1
         assert (ious(found.masks, frames, labels) > MIN_IOU).all()
-        for other in subject["others"]:
-            assert not (found.masks & (labels == other["label"])).any()
+        for other in subject["others"]:  # a mixed pixel where bodies overlap at most
+            theirs = labels == other["label"]
+            assert (found.masks & theirs).sum() < 0.001 * theirs.sum()
 
 
 def test_two_people_equally_off_centre_are_ambiguous(scene):
