@@ -4,8 +4,12 @@ With a background shot that passes :func:`~delta_core.geometry.background.check_
 each frame's foreground is what lies in front of the shot. Without one (missing, empty or
 stale) the room's large planes, floor and walls, are found by RANSAC on the frames' farthest
 depth and removed. Either way what is left is split into surfaces connected on the depth image
-(no step between neighbours beyond the same-surface limit), and every cluster of a person's
-size is a person: 0.8-2.2 m tall, 0.15-1.8 m wide, at most 1.2 m deep, 0.5-5 m away.
+(no step between neighbours beyond the same-surface limit). Surfaces that one hides in part
+are put back together where a body was split (an arm across the hips, a held object in front
+of the belly), and every group of a person's size is a person: 0.8-2.2 m tall, 0.15-1.8 m
+wide, at most 1.2 m deep, 0.5-5 m away. The subject's mask is its group plus the pieces it
+hides that belong to no one else (the far arm seen past the body); what is in front of it
+stays out.
 
 Several people: the subject is the one with the lowest score, the horizontal offset of its
 image centre from the image centre as a share of half the image width plus its median depth
@@ -410,13 +414,12 @@ def subject_mask(depth_m: np.ndarray, labels: np.ndarray, rays: np.ndarray,
     return out
 
 
-def _in_front(labels: np.ndarray, person: Person, hidden: dict[int, dict[int, float]]) -> int:
-    """Pixels of the surfaces of at least ``ATTACH_PX`` pixels that hide part of ``person``
-    without belonging to it."""
+def _hidden_by_something(labels: np.ndarray, person: Person,
+                         hidden: dict[int, dict[int, float]]) -> bool:
+    """Whether a surface of at least ``ATTACH_PX`` pixels not of ``person`` hides part of it."""
     sizes = np.bincount(labels.ravel())
-    return int(sum(sizes[k] for k, behind in hidden.items()
-                   if k not in person.labels and sizes[k] >= ATTACH_PX
-                   and behind.keys() & set(person.labels)))
+    return any(k not in person.labels and sizes[k] >= ATTACH_PX
+               and behind.keys() & set(person.labels) for k, behind in hidden.items())
 
 
 def _edges(mask: np.ndarray) -> tuple[str, ...]:
@@ -446,7 +449,7 @@ def find_subject(depth_frames_m: np.ndarray, background_depth_m: np.ndarray | No
     floor = floor_plane(planes)
     masks = np.zeros(frames.shape, dtype=bool)
     seen: list[tuple[Person, ...]] = []
-    hidden_by = np.zeros(n_frames, dtype=int)
+    blocked = np.zeros(n_frames, dtype=bool)
     for i, depth in enumerate(frames):
         if check.usable:
             candidates = foreground_mask(depth, model)
@@ -460,12 +463,12 @@ def find_subject(depth_frames_m: np.ndarray, background_depth_m: np.ndarray | No
         seen.append(people)
         if people:
             masks[i] = subject_mask(depth, labels, rays, people, hidden)
-            hidden_by[i] = _in_front(labels, people[0], hidden)
+            blocked[i] = _hidden_by_something(labels, people[0], hidden)
         elif check.usable:
             masks[i] = candidates
-    if hidden_by.any():
+    if blocked.any():
         warnings.append(f"something in front of the person hides part of the body in "
-                        f"{np.count_nonzero(hidden_by)} of {n_frames} frames (left out of the "
+                        f"{np.count_nonzero(blocked)} of {n_frames} frames (left out of the "
                         f"person's pixels)")
     return _summarise(masks, method, check, seen, floor, warnings)
 
