@@ -26,7 +26,7 @@ made every registration figure worse. So the estimate here is noise-aware:
   in every frame that sees it; a bias of some frames (a misregistered alignment, grazing
   views) is not. So the map is estimated from the even and from the odd frames apart and a
   texel keeps the smaller of the two offsets where both have the same sign, else 0. The
-  threshold rule alone left such biases in: on rotate-f102 (stage 3 of session 7) D with
+  threshold rule alone left such biases in: on rotate-f102 D with
   the thresholds only made the scan→avatar median 0.005 mm and the avatar→scan mean
   0.009 mm worse; with the agreement 0.001 and 0.001 mm, the mean and p95 better.
 
@@ -82,7 +82,7 @@ def pad_charts(values: np.ndarray, inside: np.ndarray, pad: int) -> np.ndarray:
 
 
 #: Gaussian pooling radii (standard deviations, texels) tried from the finest; 0 = one texel.
-#: No wider: at 4–8 texels (1.4–2.7 cm on a 512² map, until session 8) a pool estimates what
+#: No wider: at 4–8 texels (1.4–2.7 cm on a 512² map) a pool estimates what
 #: the mesh resolves itself and, where P∪ is sparse (the crown, which no frame sees from
 #: above), extrapolates — on rotate-f102 that put all of D's damage on the head (its scan
 #: vertices 0.91 → 0.98 mm with D).

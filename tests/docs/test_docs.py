@@ -137,10 +137,18 @@ def _markdown_files() -> list[Path]:
     return [README, REPO / "CHANGELOG.md", *sorted(DOCS.rglob("*.md"))]
 
 
+def _documented_files() -> list[Path]:
+    """The docs and every source file's docstrings and comments."""
+    code = [p for folder in ("delta_core", "services", "delta_cli", "clients", "recording")
+            for p in sorted((REPO / folder).rglob("*")) if p.suffix in (".py", ".md", ".js")
+            and "node_modules" not in p.parts]
+    return [*_markdown_files(), *code]
+
+
 @pytest.mark.unit
-def test_no_development_diary_in_the_readme_and_the_docs():
+def test_no_development_diary_in_the_docs_and_the_code():
     found = [f"{path.relative_to(REPO)}:{n}: {line.strip()}"
-             for path in _markdown_files()
+             for path in _documented_files()
              for n, line in enumerate(path.read_text().splitlines(), 1)
              if DIARY.search(line)]
     assert not found, "dated diary entries belong in git history:\n" + "\n".join(found)
