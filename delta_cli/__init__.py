@@ -4,7 +4,8 @@ Each sub-command lives in its own module of this package, which exposes
 ``register(subparsers)`` and sets ``func`` on its parser; heavy imports (JAX, open3d, the
 services) happen inside the handlers so that ``delta --help`` stays fast. Errors are printed
 as one line (``delta: error: ...``) with a non-zero exit code; ``DELTA_DEBUG=1`` shows the
-traceback of unexpected ones.
+traceback of unexpected ones. A bad setting names its environment variable and the form its
+value should have (:mod:`delta_cli.common`), whichever command read it.
 """
 
 from __future__ import annotations
@@ -69,12 +70,32 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("delta: interrupted", file=sys.stderr)
         return 130
-    except Exception as exc:  # a bug: one line unless asked for the traceback
-        if os.environ.get("DELTA_DEBUG"):
+    except Exception as exc:
+        line = _settings_error(exc)
+        if line is not None:
+            print(f"delta: error: {line}", file=sys.stderr)
+            return 1
+        if os.environ.get("DELTA_DEBUG"):  # a bug: one line unless asked for the traceback
             raise
         print(f"delta: internal error: {type(exc).__name__}: {exc} (DELTA_DEBUG=1 shows the "
               "traceback)", file=sys.stderr)
         return 70
+
+
+def _settings_error(exc: Exception) -> str | None:
+    """The one line of a settings class's validation error (a command that read its settings
+    without :func:`delta_cli.common.load_settings`), or None for any other exception."""
+    from pydantic import ValidationError
+    from pydantic_settings import SettingsError
+
+    from delta_cli import common
+
+    if isinstance(exc, ValidationError):
+        cls = common.settings_class(exc.title)
+        return None if cls is None else common.describe_validation_error(cls, exc)
+    if isinstance(exc, SettingsError):
+        return common.describe_settings_error(None, exc)
+    return None
 
 
 if __name__ == "__main__":

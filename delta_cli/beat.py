@@ -13,16 +13,11 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from pydantic import ValidationError
-
-    from delta_core.errors import ConfigError
+    from delta_cli.common import load_settings
     from services.queue import create_celery
     from services.worker.settings import WorkerSettings
 
-    try:
-        settings = WorkerSettings()
-    except ValidationError as exc:
-        raise ConfigError(exc.errors()[0]["msg"]) from None
+    settings = load_settings(WorkerSettings)
     celery = create_celery(settings)
     celery.Beat(loglevel="INFO", schedule=str(settings.data_dir / "beat-schedule")).run()
     return 0

@@ -32,16 +32,11 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def _engine():
-    from pydantic import ValidationError
-
-    from delta_core.errors import ConfigError
+    from delta_cli.common import load_settings
     from services.db import make_engine
     from services.settings import ServiceSettings
 
-    try:
-        settings = ServiceSettings()
-    except ValidationError as exc:
-        raise ConfigError(exc.errors()[0]["msg"]) from None
+    settings = load_settings(ServiceSettings)
     return make_engine(settings.database_url)
 
 

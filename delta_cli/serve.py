@@ -33,17 +33,13 @@ def _run(args: argparse.Namespace) -> int:
     import threading
 
     import uvicorn
-    from pydantic import ValidationError
 
-    from delta_core.errors import ConfigError
+    from delta_cli.common import load_settings
     from services.api.app import create_app
     from services.api.settings import ApiSettings
     from services.db import make_engine, upgrade
 
-    try:
-        settings = ApiSettings()
-    except ValidationError as exc:
-        raise ConfigError(exc.errors()[0]["msg"]) from None
+    settings = load_settings(ApiSettings)
     engine = make_engine(settings.database_url)  # the start-up step: the schema to the head
     try:
         upgrade(engine)

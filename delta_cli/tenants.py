@@ -1,10 +1,20 @@
 """``delta tenants create|list|set|disable|purge|retention``: the operator's management of
 tenants (organisations) in the job database; the same as ``/v1/tenants`` with an operator key.
+
+Each action takes ``--json``: one JSON document on stdout instead of the text lines (a tenant
+as ``{id, name, recording_retention_days, avatar_retention_days, anonymise_faces, created_at,
+disabled_at}``, times in ISO 8601, a retention period of null: kept).
 """
 
 from __future__ import annotations
 
 import argparse
+
+from delta_cli.common import add_json_flag, iso, load_settings, print_json
+
+#: What ``--json`` prints of a tenant (see the module docstring).
+TENANT = "the tenant's {id, name, recording_retention_days, avatar_retention_days, " \
+    "anonymise_faces, created_at, disabled_at}"
 
 
 def _days(text: str) -> int | None:
@@ -42,29 +52,56 @@ def register(sub: argparse._SubParsersAction) -> None:
     c = actions.add_parser("create", help="create a tenant")
     c.add_argument("id", help="a slug: lower-case letters, digits, dashes (its storage prefix)")
     _settings_arguments(c)
+    add_json_flag(c, TENANT)
     c.set_defaults(func=_create)
     ls = actions.add_parser("list", help="list tenants and their privacy settings")
+    add_json_flag(ls, "a list of tenants (as create)")
     ls.set_defaults(func=_list)
     s = actions.add_parser("set", help="change a tenant's settings")
     s.add_argument("id")
     _settings_arguments(s)
+    add_json_flag(s, TENANT)
     s.set_defaults(func=_set)
     d = actions.add_parser("disable", help="stop every key of a tenant (its data is kept)")
     d.add_argument("id")
+    add_json_flag(d, TENANT)
     d.set_defaults(func=_disable)
     pg = actions.add_parser("purge", help="offboard a tenant: delete all its data and keys")
     pg.add_argument("id")
     pg.add_argument("--yes", action="store_true", required=True,
                     help="confirm: everything of the tenant is deleted for good")
+    add_json_flag(pg, "{tenant, objects_deleted}")
     pg.set_defaults(func=_purge)
     r = actions.add_parser("retention", help="apply every tenant's retention now (what the "
                            "Celery beat task does)")
+    add_json_flag(r, "{recordings, avatars, objects_deleted, orphans_deleted}")
     r.set_defaults(func=_retention)
 
 
 def _changes(args: argparse.Namespace) -> dict:
     """The settings given on the command line (``never`` clears a retention period)."""
     return {field: getattr(args, field) for field in SETTINGS if hasattr(args, field)}
+
+
+def tenant_document(t) -> dict:
+    """A tenant's row as JSON."""
+    return {"id": t.id, "name": t.name, "recording_retention_days": t.recording_retention_days,
+            "avatar_retention_days": t.avatar_retention_days,
+            "anonymise_faces": bool(t.anonymise_faces), "created_at": iso(t.created_at),
+            "disabled_at": iso(t.disabled_at)}
+
+
+def _shown(args: argparse.Namespace, tenant):
+    """What to print of ``tenant`` (read while its transaction is open; printed once it is
+    committed)."""
+    return tenant_document(tenant) if args.json else _show(tenant)
+
+
+def _print(shown) -> None:
+    if isinstance(shown, dict):
+        print_json(shown)
+    else:
+        print(shown)
 
 
 def _show(t) -> str:
@@ -87,7 +124,8 @@ def _create(args: argparse.Namespace) -> int:
     with transaction(job_db()) as db:
         tenant = create_tenant(db, args.id, changes.pop("name", None), **changes)
         audit.record(db, tenant.id, None, "tenant.create", "tenant", tenant.id)
-        print(_show(tenant))
+        shown = _shown(args, tenant)
+    _print(shown)
     return 0
 
 
@@ -97,7 +135,11 @@ def _list(args: argparse.Namespace) -> int:
     from services.tenants import list_tenants
 
     with transaction(job_db()) as db:
-        for tenant in list_tenants(db):
+        tenants = list_tenants(db)
+        if args.json:
+            print_json([tenant_document(t) for t in tenants])
+            return 0
+        for tenant in tenants:
             print(_show(tenant))
     return 0
 
@@ -111,7 +153,8 @@ def _set(args: argparse.Namespace) -> int:
     with transaction(job_db()) as db:
         tenant = update_tenant(get_tenant(db, args.id), **_changes(args))
         audit.record(db, tenant.id, None, "tenant.update", "tenant", tenant.id, **_changes(args))
-        print(_show(tenant))
+        shown = _shown(args, tenant)
+    _print(shown)
     return 0
 
 
@@ -124,21 +167,16 @@ def _disable(args: argparse.Namespace) -> int:
     with transaction(job_db()) as db:
         tenant = disable_tenant(db, args.id)
         audit.record(db, tenant.id, None, "tenant.disable", "tenant", tenant.id)
-        print(_show(tenant))
+        shown = _shown(args, tenant)
+    _print(shown)
     return 0
 
 
 def _storage():
-    from pydantic import ValidationError
-
-    from delta_core.errors import ConfigError
     from services.settings import ServiceSettings
     from services.storage import open_storage
 
-    try:
-        settings = ServiceSettings()
-    except ValidationError as exc:
-        raise ConfigError(exc.errors()[0]["msg"]) from None
+    settings = load_settings(ServiceSettings)
     return settings, open_storage(settings)
 
 
@@ -152,7 +190,11 @@ def _purge(args: argparse.Namespace) -> int:
     with transaction(job_db()) as db:
         tenant = get_tenant(db, args.id)
         removed = purge_tenant(db, store, tenant, settings.data_dir / "uploads")
-        print(f"purged {tenant.id}: {removed} stored object(s) deleted, keys revoked, disabled")
+        doc = tenant_document(tenant)
+    if args.json:
+        print_json({"tenant": doc, "objects_deleted": removed})
+    else:
+        print(f"purged {doc['id']}: {removed} stored object(s) deleted, keys revoked, disabled")
     return 0
 
 
@@ -167,6 +209,10 @@ def _retention(args: argparse.Namespace) -> int:
     with transaction(factory) as db:
         report = apply_retention(db, store, utcnow())
     orphans = sweep_orphans(factory, store)
+    if args.json:
+        print_json({"recordings": report.recordings, "avatars": report.avatars,
+                    "objects_deleted": report.objects, "orphans_deleted": orphans})
+        return 0
     print(f"retention: {len(report.recordings)} recording(s), {len(report.avatars)} avatar(s), "
           f"{report.objects} stored object(s) deleted; {orphans} orphaned object(s)")
     return 0

@@ -13,16 +13,12 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from pydantic import ValidationError
-
+    from delta_cli.common import load_settings
     from delta_core.errors import ConfigError
     from services.queue import QUEUES, create_celery
     from services.worker.settings import WorkerSettings
 
-    try:
-        settings = WorkerSettings()
-    except ValidationError as exc:
-        raise ConfigError(exc.errors()[0]["msg"]) from None
+    settings = load_settings(WorkerSettings)
     queues = args.queues.split(",") if args.queues else settings.queues
     unknown = sorted(set(queues) - set(QUEUES))
     if unknown:
