@@ -1,11 +1,18 @@
 """``delta evaluate DIR --recording RECORDING``: accuracy against the recording's ground truth
-(registration error of the avatar, tracking error of the joints) and a heat-map PNG."""
+(registration error of the avatar, tracking error of the joints) and a heat-map PNG.
+
+The report is written to ``DIR/evaluation.json``; ``--json`` prints it on stdout as well (one
+document, nothing else there), the summary lines otherwise."""
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
+import sys
 from pathlib import Path
+
+from delta_cli.common import add_json_flag, load_settings, note, print_json
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -13,10 +20,23 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("dir", type=Path, help="output folder of `delta reconstruct`")
     p.add_argument("--recording", type=Path, required=True, help="the recording it came from")
     p.add_argument("--heat-map", type=Path, help="PNG path (default DIR/error_heat_map.png)")
+    add_json_flag(p, "the report (as DIR/evaluation.json)")
     p.set_defaults(func=_run)
 
 
 def _run(args: argparse.Namespace) -> int:
+    if not args.json:
+        _summary(_evaluate(args), args.dir)
+        return 0
+    with contextlib.redirect_stdout(sys.stderr):  # stdout holds the one JSON document
+        report = _evaluate(args)
+    print_json(report)
+    note(f"report: {args.dir / 'evaluation.json'}")
+    return 0
+
+
+def _evaluate(args: argparse.Namespace) -> dict:
+    """The report (also written to ``DIR/evaluation.json``) and its heat map."""
     import numpy as np
     import trimesh
     from PIL import Image
@@ -35,7 +55,7 @@ def _run(args: argparse.Namespace) -> int:
     from delta_core.pipeline import load_fitted
     from delta_core.settings import CoreSettings
 
-    enable_compilation_cache(CoreSettings().jax_cache_dir)
+    enable_compilation_cache(load_settings(CoreSettings).jax_cache_dir)
     model, avatar, stats = load_fitted(args.dir / "work")
     with open_recording(args.recording) as rec:
         gt = rec.ground_truth_dir()
@@ -71,6 +91,11 @@ def _run(args: argparse.Namespace) -> int:
                                    reg.scan_errors_m)).save(heat)
     report["heat_map"] = str(heat)
     (args.dir / "evaluation.json").write_text(json.dumps(report, indent=1))
+    return report
+
+
+def _summary(report: dict, folder: Path) -> None:
+    """The report in a few lines."""
     r = report["registration"]
     print(f"registration (scan→avatar): mean {r['scan_to_avatar_mm']['mean']:.2f} mm, median "
           f"{r['scan_to_avatar_mm']['median']:.2f}, p95 {r['scan_to_avatar_mm']['p95']:.2f}")
@@ -92,5 +117,4 @@ def _run(args: argparse.Namespace) -> int:
         print(f"tracking: mean {t['mean_mm']:.1f} mm over {t['frames']} frames, worst frame "
               f"{t['worst_frame']} {t['worst_frame_mean_mm']:.1f} mm, max joint "
               f"{t['max_joint_mm']:.1f} mm")
-    print(f"heat map: {heat}; report: {args.dir / 'evaluation.json'}")
-    return 0
+    print(f"heat map: {report['heat_map']}; report: {folder / 'evaluation.json'}")

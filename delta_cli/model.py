@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from delta_cli.common import add_json_flag, load_settings, print_json
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("model", help="build, describe or render the body-model files")
@@ -17,6 +19,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     build.add_argument("--force", action="store_true", help="rebuild existing files")
     build.set_defaults(func=_build)
     info = cmds.add_parser("info", help="print the figures of the built model files")
+    add_json_flag(info, "a list of {sex, path, size_bytes, source, meta} (the file headers)")
     info.set_defaults(func=_info)
     show = cmds.add_parser("show", help="render mean shapes and +-2 sigma along the first "
                                         "components to a PNG")
@@ -32,7 +35,7 @@ def _build(args: argparse.Namespace) -> int:
     from delta_core.model.build import BuildConfig
     from delta_core.settings import CoreSettings
 
-    settings = CoreSettings()
+    settings = load_settings(CoreSettings)
     t0 = time.monotonic()
     config = BuildConfig(n_train=args.samples, seed=args.seed)
     built = build_model_files(settings.assets_dir, settings.models_dir,
@@ -50,18 +53,24 @@ def _info(args: argparse.Namespace) -> int:
     from delta_core.io.model_file import SEXES, model_path, read_header
     from delta_core.settings import CoreSettings
 
-    models_dir = CoreSettings().models_dir
-    found = False
+    models_dir = load_settings(CoreSettings).models_dir
+    files = []
     for sex in SEXES:
         path = model_path(models_dir, sex)
-        if not path.is_file():
-            continue
-        found = True
-        h = read_header(path)
-        m = h["meta"]
-        print(f"{path}  ({path.stat().st_size / 1e6:.1f} MB)")
-        print(f"  source {h['source']['wheel']}=={h['source']['version']} "
-              f"sha256 {h['source']['sha256'][:12]}..., seed {m['seed']}")
+        if path.is_file():
+            h = read_header(path)
+            files.append({"sex": sex, "path": str(path), "size_bytes": path.stat().st_size,
+                          "source": h["source"], "meta": h["meta"]})
+    if not files:
+        raise AssetError(f"no model files in {models_dir}: run `delta setup`")
+    if args.json:
+        print_json(files)
+        return 0
+    for f in files:
+        src, m = f["source"], f["meta"]
+        print(f"{f['path']}  ({f['size_bytes'] / 1e6:.1f} MB)")
+        print(f"  source {src['wheel']}=={src['version']} "
+              f"sha256 {src['sha256'][:12]}..., seed {m['seed']}")
         print(f"  fine {m['vertices_fine']} vertices / {m['faces_fine']} faces, coarse "
               f"{m['vertices_coarse']} / {m['faces_coarse']}, {m['joints']} joints, "
               f"mean height {m['height_m']:.3f} m")
@@ -73,8 +82,6 @@ def _info(args: argparse.Namespace) -> int:
               f"{m['heldout_head_error_with_head_mm']:.2f} mm with head comps")
         print(f"  joint regressor {m['heldout_joint_regressor_error_mm']:.2f} mm vs rig; coarse "
               f"joints {m['heldout_coarse_joint_error_mm']:.2f} mm vs fine")
-    if not found:
-        raise AssetError(f"no model files in {models_dir}: run `delta setup`")
     return 0
 
 
