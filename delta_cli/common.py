@@ -60,14 +60,24 @@ def settings_class(title: str | None = None, field: str | None = None) -> type |
     return None
 
 
+def _alias(info: Any) -> str | None:
+    return next((a for a in (info.validation_alias, info.alias) if isinstance(a, str)), None)
+
+
+def field_name(cls: type, key: str) -> str:
+    """The field of ``cls`` that an error's first location ``key`` (its name or alias) is."""
+    fields = getattr(cls, "model_fields", {})
+    if key in fields:
+        return key
+    return next((name for name, info in fields.items() if _alias(info) == key), key)
+
+
 def env_name(cls: type, field: str) -> str:
-    """The environment variable that sets ``field`` of settings class ``cls``."""
+    """The environment variable that sets ``field`` of settings class ``cls`` (its alias if it
+    has one, else ``env_prefix`` and its name)."""
     config = getattr(cls, "model_config", {})
     info = getattr(cls, "model_fields", {}).get(field)
-    alias = None
-    if info is not None:
-        alias = next((a for a in (info.validation_alias, info.alias) if isinstance(a, str)),
-                     None)
+    alias = _alias(info) if info is not None else None
     name = alias or f"{config.get('env_prefix', '')}{field}"
     return name if config.get("case_sensitive") else name.upper()
 
@@ -154,7 +164,8 @@ def describe_validation_error(cls: type, exc: Any) -> str:
         if not loc:  # a model validator: its message names the variables itself
             parts.append(message)
             continue
-        name = env_name(cls, str(loc[0]))
+        loc = (field_name(cls, str(loc[0])), *loc[1:])
+        name = env_name(cls, loc[0])
         if len(loc) > 1:
             nested = getattr(cls, "model_config", {}).get("env_nested_delimiter")
             if nested and all(isinstance(p, str) for p in loc[1:]):
@@ -165,14 +176,21 @@ def describe_validation_error(cls: type, exc: Any) -> str:
         kind = error.get("type", "")
         ctx = error.get("ctx") or {}
         bounds = [f"{_BOUNDS[k]} {ctx[k]}" for k in _BOUNDS if k in ctx]
+        bounds += [f"of length {op} {ctx[k]}" for k, op in (("min_length", ">="),
+                                                             ("max_length", "<="))
+                   if k in ctx]
+        if "pattern" in ctx:
+            bounds.append(f"matching {ctx['pattern']}")
         if bounds:
             expected = f"{form(annotation)} {' and '.join(bounds)}"
-        elif kind in ("missing",):
+        elif kind == "missing":
             expected = f"a value ({form(annotation)})"
         elif any(t in kind for t in _TYPE_ERRORS) and annotation is not None:
             expected = form(annotation)
+        elif message.startswith("Input should be "):
+            expected = message.removeprefix("Input should be ")
         else:
-            expected = re.sub(r"^Input should be ", "", message)
+            expected = f"{form(annotation)} ({message[:1].lower()}{message[1:]})"
         got = "" if kind == "missing" else _got(error.get("input"), _is_secret(annotation))
         parts.append(f"{name}: expected {expected}{got}")
     return "; ".join(parts)

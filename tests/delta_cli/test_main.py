@@ -48,3 +48,104 @@ def test_bad_setting_is_one_line(tmp_path):
                               "PATH": "/usr/bin:/bin"})
     assert out.returncode == 1
     assert "DELTA_SECRET_KEY" in out.stderr and out.stderr.count("\n") == 1
+
+
+def _serve_env(tmp_path, **settings: str) -> dict[str, str]:
+    return {"DELTA_DATA_DIR": str(tmp_path), "PATH": "/usr/bin:/bin", **settings}
+
+
+def test_bad_setting_names_the_variable_and_the_form(tmp_path):
+    out = subprocess.run([sys.executable, "-m", "delta_cli", "serve"], capture_output=True,
+                         text=True, timeout=60, env=_serve_env(tmp_path, DELTA_PORT="abc"))
+    assert out.returncode == 1 and out.stdout == ""
+    assert out.stderr == "delta: error: DELTA_PORT: expected an integer, got 'abc'\n"
+
+
+@pytest.mark.parametrize(("settings", "line"), [
+    ({"DELTA_PORT": "99999"}, "DELTA_PORT: expected an integer <= 65535, got '99999'"),
+    ({"DELTA_ENV": "prod"},
+     "DELTA_ENV: expected one of 'development', 'test', 'production', got 'prod'"),
+    ({"DELTA_EMBEDDED_WORKER": "maybe"},
+     "DELTA_EMBEDDED_WORKER: expected a boolean (true/false, 1/0, yes/no, on/off), got 'maybe'"),
+    ({"DELTA_RATE_LIMIT_PER_S": "0"}, "DELTA_RATE_LIMIT_PER_S: expected a number > 0.0, got '0'"),
+    # a complex value: pydantic-settings decodes JSON before validating
+    ({"DELTA_CORS_ORIGINS": "https://a.example"},
+     "DELTA_CORS_ORIGINS: expected a JSON list of strings, got 'https://a.example'"),
+    ({"DELTA_CORS_ORIGINS": "[1]"}, "DELTA_CORS_ORIGINS[0]: expected a string, got 1"),
+    # a model validator's message names its variables itself
+    ({"DELTA_ENV": "production"}, "DELTA_SECRET_KEY is at its default value"),
+])
+def test_settings_errors_of_the_gateway(monkeypatch, settings, line):
+    from delta_cli.common import load_settings
+    from delta_core.errors import ConfigError
+    from services.api.settings import ApiSettings
+
+    for name, value in settings.items():
+        monkeypatch.setenv(name, value)
+    with pytest.raises(ConfigError) as caught:
+        load_settings(ApiSettings)
+    assert str(caught.value).startswith(line) and "\n" not in str(caught.value)
+
+
+def test_several_bad_settings_in_one_line(monkeypatch):
+    from delta_cli.common import load_settings
+    from delta_core.errors import ConfigError
+    from services.worker.settings import WorkerSettings
+
+    monkeypatch.setenv("DELTA_CONCURRENCY", "0")
+    monkeypatch.setenv("DELTA_VISIBILITY_TIMEOUT_S", "soon")
+    with pytest.raises(ConfigError, match=r"^DELTA_VISIBILITY_TIMEOUT_S: expected an integer, "
+                       r"got 'soon'; DELTA_CONCURRENCY: expected an integer >= 1, got '0'$"):
+        load_settings(WorkerSettings)
+
+
+def test_a_secret_is_never_echoed_and_aliases_name_the_variable(monkeypatch):
+    from pydantic import Field, SecretStr
+    from pydantic_settings import BaseSettings, SettingsConfigDict
+
+    from delta_cli.common import load_settings
+    from delta_core.errors import ConfigError
+
+    class Probe(BaseSettings):
+        model_config = SettingsConfigDict(env_prefix="PROBE_")
+        token: SecretStr = Field(SecretStr("x"), min_length=8)
+        depth: int = Field(1, validation_alias="OTHER_DEPTH")
+
+    monkeypatch.setenv("PROBE_TOKEN", "hunter2")
+    monkeypatch.setenv("OTHER_DEPTH", "deep")
+    with pytest.raises(ConfigError) as caught:
+        load_settings(Probe)
+    line = str(caught.value)
+    assert line.startswith("PROBE_TOKEN: expected ") and "hunter2" not in line
+    assert "OTHER_DEPTH: expected an integer, got 'deep'" in line
+
+
+def test_settings_read_without_the_helper_are_reported_too(monkeypatch, capsys):
+    """A command that builds a settings class itself still gets the one line from main()."""
+    import argparse
+
+    import delta_cli
+    from services.api.settings import ApiSettings
+
+    def parser():
+        p = argparse.ArgumentParser(prog="delta")
+        p.add_subparsers().add_parser("probe").set_defaults(func=lambda args: ApiSettings())
+        return p
+
+    monkeypatch.setattr(delta_cli, "build_parser", parser)
+    monkeypatch.setenv("DELTA_PORT", "eighty")
+    assert main(["probe"]) == 1
+    assert capsys.readouterr().err == \
+        "delta: error: DELTA_PORT: expected an integer, got 'eighty'\n"
+
+
+def test_json_documents_hold_no_nan(capsys):
+    import json
+    from datetime import UTC, datetime
+
+    from delta_cli.common import print_json
+
+    print_json({"a": float("nan"), "b": [1.5, float("inf")],
+                "t": datetime(2026, 1, 2, 3, 4, 5, tzinfo=UTC)})
+    assert json.loads(capsys.readouterr().out) == {"a": None, "b": [1.5, None],
+                                                   "t": "2026-01-02T03:04:05+00:00"}
