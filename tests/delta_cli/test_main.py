@@ -149,3 +149,14 @@ def test_json_documents_hold_no_nan(capsys):
                 "t": datetime(2026, 1, 2, 3, 4, 5, tzinfo=UTC)})
     assert json.loads(capsys.readouterr().out) == {"a": None, "b": [1.5, None],
                                                    "t": "2026-01-02T03:04:05+00:00"}
+
+
+def test_model_info_json(female_model, capsys):
+    import json
+
+    assert main(["model", "info", "--json"]) == 0
+    files = json.loads(capsys.readouterr().out)
+    assert files and all(set(f) == {"sex", "path", "size_bytes", "source", "meta"}
+                         for f in files)
+    female = next(f for f in files if f["sex"] == "female")
+    assert female["size_bytes"] > 0 and female["meta"]["joints"] == len(female_model.joint_names)
