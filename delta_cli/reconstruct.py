@@ -1,5 +1,10 @@
 """``delta reconstruct RECORDING --out DIR``: the pipeline in-process, with a progress bar per
-stage; writes ``avatar.glb``, ``avatar.json``, ``poses.json`` and the stages' work files."""
+stage; writes ``avatar.glb``, ``avatar.json``, ``poses.json`` and the stages' work files.
+
+A recording the pipeline refuses (implausible intrinsics, no person or none clearly the
+subject, a body outside the supported adults, a fit that does not explain the depth) ends
+the command with exit status 1 and the reason on one line; a stage's warnings are printed
+after its summary line."""
 
 from __future__ import annotations
 
@@ -49,6 +54,8 @@ def _run(args: argparse.Namespace) -> int:
             bar.n = 100
         print(f"{stage}: {stats['frames_used']}/{stats['frames']} frames, mean residual "
               f"{stats['mean_residual_mm']:.1f} mm, {stats['timings']['total_s']:.1f} s")
+        for warning in stats.get("warnings", ()):
+            print(f"{stage}: warning: {warning}")
     paths = write_outputs(work, args.out)
     if args.alignments:
         paths["alignments"] = args.out / "alignments.zip"

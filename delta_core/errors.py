@@ -20,3 +20,8 @@ class RecordingError(DeltaError):
 
 class FitError(DeltaError):
     """A reconstruction stage cannot proceed on the given data."""
+
+
+class SubjectError(FitError):
+    """The recording cannot give the subject's avatar: no person found, several and none
+    clearly the subject, or a body outside the supported adults; the reason in one line."""

@@ -5,6 +5,17 @@ recording reader, the fitting stages and the avatar export. Used in-process by
 Each stage reads the recording and the earlier stages' results and writes its own (the files
 of :mod:`delta_core.io.work_folder`), so stages can run on different machines with the folder
 synced through object storage.
+
+Every stage reads the recording through :func:`_read_recording`, which refuses what cannot
+give a trustworthy avatar before any fitting: implausible depth intrinsics
+(:func:`~delta_core.geometry.sensor_checks.check_intrinsics`), then no person, several and none
+clearly the subject, or a stature outside the supported adults
+(:func:`~delta_core.geometry.person.find_subject`, run once over all frames). The clouds of
+every stage are the subject's pixels of each frame, found against the background shot when it
+passes its check, else by planes and clusters (then with no background points and no free
+space). Stage 1 stores the subject's masks (``subject.npz``) and stages 2 and 3 read them, so
+all stages fit the same pixels. After stage 1 a quality gate (:mod:`delta_core.fit_gate`)
+refuses a fit that does not explain the depth and warns about a marginal one.
 """
 
 from __future__ import annotations
@@ -24,12 +35,19 @@ import jax.numpy as jnp
 import numpy as np
 import trimesh
 
-from delta_core.errors import DeltaError, FitError
+from delta_core.errors import DeltaError, FitError, RecordingError, SubjectError
 from delta_core.export.avatar import FittedAvatar, measure_avatar
 from delta_core.export.avatar import export_avatar as avatar_bytes
-from delta_core.geometry.background import BackgroundModel, background_model
+from delta_core.fit_gate import judge_stage1
+from delta_core.geometry.background import (
+    BackgroundModel,
+    background_model,
+    no_background_model,
+)
 from delta_core.geometry.camera import StereoRig
 from delta_core.geometry.cloud import FrameCloud, frame_cloud
+from delta_core.geometry.person import BY_BACKGROUND, SubjectMasks, find_subject
+from delta_core.geometry.sensor_checks import SensorCheck, check_intrinsics
 from delta_core.io.images import read_texture, write_color
 from delta_core.io.model_file import load_model
 from delta_core.io.recording import Recording, open_recording
@@ -45,6 +63,7 @@ from delta_core.io.work_folder import (
     load_stats,
     remove_stage2_steps,
     save_stats,
+    write_atomic,
 )
 from delta_core.model import DeltaModel, rest_vertices
 from delta_core.objectives.surface import MODEL_TO_CAMERA
@@ -127,40 +146,139 @@ class _Frame:
     color: np.ndarray | None = None
 
 
+#: The subject's masks of a recording as stage 1 found them, for the later stages.
+SUBJECT_FILE = "subject.npz"
+
+
+@dataclass(frozen=True)
+class _Subject:
+    """Where the subject is: ``masks`` (F, H, W) bool per frame in recording order,
+    ``method`` how it was found (:data:`~delta_core.geometry.person.BY_BACKGROUND` or
+    :data:`~delta_core.geometry.person.BY_PLANES`) and, when found here rather than read
+    from the work folder, the whole :class:`~delta_core.geometry.person.SubjectMasks`."""
+
+    masks: np.ndarray
+    method: str
+    found: SubjectMasks | None = None
+
+    def save(self, work_dir: Path, frame_indices: list[int]) -> None:
+        f, h, w = self.masks.shape
+        packed = np.packbits(self.masks.reshape(f, h * w), axis=1)
+        write_atomic(work_dir / SUBJECT_FILE, lambda out: np.savez_compressed(
+            out, masks=packed, shape=np.asarray([f, h, w]), method=self.method,
+            frames=np.asarray(frame_indices)))
+
+    @classmethod
+    def load(cls, work_dir: Path, frame_indices: list[int],
+             size: tuple[int, int]) -> _Subject | None:
+        """The stored masks, or None when absent or of another recording."""
+        path = work_dir / SUBJECT_FILE
+        if not path.is_file():
+            return None
+        with np.load(path) as z:
+            f, h, w = (int(v) for v in z["shape"])
+            if (h, w) != size or z["frames"].tolist() != frame_indices:
+                return None
+            masks = np.unpackbits(z["masks"], axis=1, count=h * w).reshape(f, h, w)
+            return cls(masks.astype(bool), str(z["method"]))
+
+
 @dataclass(frozen=True)
 class _OpenRecording:
     """An open recording with what every stage needs first: its cameras (``rig``), the depth
-    camera's pixel ``grid`` and the ``background`` model that segments the person."""
+    camera's pixel ``grid``, the intrinsics' ``sensor`` check, the ``subject``'s masks and
+    the ``background`` model behind the clouds' background points and free space (the shot's
+    when the subject was found against it, else one of nothing measured)."""
 
     recording: Recording
     rig: StereoRig
     grid: PinholeGrid
+    sensor: SensorCheck
+    subject: _Subject
     background: BackgroundModel
 
     def frames(self, indices: Iterable[int] | None = None, *, images: bool = False,
                **cloud_options) -> Iterator[_Frame]:
         """The frames of manifest ``indices`` (all when None) in that order, read one at a
-        time; ``cloud_options``: :func:`~delta_core.geometry.cloud.frame_cloud`'s
-        (``max_points``, ``with_free_space``)."""
+        time, their clouds the subject's pixels; ``cloud_options``:
+        :func:`~delta_core.geometry.cloud.frame_cloud`'s (``max_points``,
+        ``with_free_space``)."""
         rec = self.recording
         by_index = {f.index: k for k, f in enumerate(rec.manifest.frames)}
         places = range(len(rec)) if indices is None else [by_index[int(i)] for i in indices]
         for k in places:
             depth = rec.depth_m(k)
-            cloud = frame_cloud(depth, None, self.background, self.rig, seed=k, **cloud_options)
+            cloud = frame_cloud(depth, None, self.background, self.rig, seed=k,
+                                mask=self.subject.masks[k], **cloud_options)
             yield _Frame(k, cloud, depth, rec.color(k)) if images else _Frame(k, cloud)
 
 
+def _find_subject(rec: Recording) -> _Subject:
+    """:func:`~delta_core.geometry.person.find_subject` over all of a recording's frames
+    (their depth images in memory at once: 0.9 MB per Kinect v2 frame); its refusal raised
+    as a :class:`~delta_core.errors.SubjectError`."""
+    depth = np.stack([d for _, d, _ in rec.frames(color=False)])
+    found = find_subject(depth, rec.background_depth_m(), rec.manifest.depth.intrinsics)
+    del depth
+    if found.refusal:
+        reason = found.refusal
+        if not found.background.usable and not any(found.masks.reshape(len(found.masks),
+                                                                       -1).any(axis=1)):
+            reason += f" ({found.background.reason})"
+        raise SubjectError(f"refused: {reason}")
+    return _Subject(found.masks, found.method, found)
+
+
 @contextmanager
-def _read_recording(recording_dir: Path) -> Iterator[_OpenRecording]:
-    """The recording (folder or archive) opened, with its cameras, depth grid and background
-    model; closed (an archive's unpacked files removed) on leaving."""
+def _read_recording(recording_dir: Path, work_dir: Path | None = None, *,
+                    find: bool = False) -> Iterator[_OpenRecording]:
+    """The recording (folder or archive) opened, with its cameras, depth grid, the subject's
+    masks (from ``work_dir``'s ``subject.npz`` unless ``find`` or absent: then found afresh)
+    and the background model; closed (an archive's unpacked files removed) on leaving.
+    Implausible intrinsics raise a :class:`~delta_core.errors.RecordingError`, a subject that
+    cannot be fitted a :class:`~delta_core.errors.SubjectError`."""
     with open_recording(Path(recording_dir)) as rec:
         rig, d = rec.manifest.rig, rec.manifest.depth
+        intr = d.intrinsics
+        sensor = check_intrinsics(d.width, d.height, intr.fx, intr.fy, intr.cx, intr.cy)
+        if sensor.refusals:
+            raise RecordingError("refused: the depth camera's intrinsics are implausible: "
+                                 + "; ".join(sensor.refusals))
         grid = PinholeGrid.from_intrinsics(rig.depth.fx, rig.depth.fy, rig.depth.cx,
                                            rig.depth.cy, d.width, d.height)
-        yield _OpenRecording(rec, rig, grid, background_model(rec.background_depth_m(),
-                                                              rig.depth))
+        indices = [f.index for f in rec.manifest.frames]
+        subject = None
+        if work_dir is not None and not find:
+            subject = _Subject.load(work_dir, indices, (d.height, d.width))
+        if subject is None:
+            subject = _find_subject(rec)
+        background = (background_model(rec.background_depth_m(), rig.depth)
+                      if subject.method == BY_BACKGROUND
+                      else no_background_model(d.width, d.height, rig.depth))
+        yield _OpenRecording(rec, rig, grid, sensor, subject, background)
+
+
+def _person_stats(subject: _Subject, sensor: SensorCheck) -> dict:
+    """Stage 1's ``person`` and ``sensor`` statistics."""
+    found = subject.found
+    person = {"method": subject.method}
+    if found is not None:
+        person.update(
+            people=found.people,
+            others=[{"depth_m": p.depth_m, "centre_px": list(p.centre_px), "top_m": p.top_m,
+                     "width_m": p.width_m, "score": p.score} for p in found.others],
+            cut_off=list(found.cut_off), warnings=list(found.warnings),
+            stature_estimate_m=found.stature_estimate_m,
+            background={"usable": found.background.usable,
+                        "reason": found.background.reason})
+    return {"person": person,
+            "sensor": {"warnings": list(sensor.warnings), "fov_deg": sensor.fov_deg}}
+
+
+def _fitted_stature_m(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray) -> float:
+    """Standing height (m) of the fitted shape: the rest pose's vertical extent."""
+    verts = np.asarray(rest_vertices(model.fine, jnp.asarray(beta), jnp.asarray(beta_head)))
+    return float(verts[:, 1].max() - verts[:, 1].min())
 
 
 # --- the stages ---------------------------------------------------------------------------
@@ -168,13 +286,18 @@ def _read_recording(recording_dir: Path) -> Iterator[_OpenRecording]:
 def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
             progress: Progress | None) -> dict:
     started = time.perf_counter()
-    with _read_recording(recording_dir) as rec:
+    (work_dir / SUBJECT_FILE).unlink(missing_ok=True)
+    with _read_recording(recording_dir, find=True) as rec:
         manifest, n = rec.recording.manifest, len(rec.recording)
+        if progress:
+            progress(0.02, f"person found by {rec.subject.method}")
         clouds = []
         for i, frame in enumerate(rec.frames(max_points=6000, with_free_space=True)):
             clouds.append(frame.cloud)
             if progress:
-                progress(0.1 * (i + 1) / n, f"frame {i + 1}/{n} read")
+                progress(0.02 + 0.08 * (i + 1) / n, f"frame {i + 1}/{n} read")
+        subject_stats = _person_stats(rec.subject, rec.sensor)
+        subject = rec.subject
     load_s = time.perf_counter() - started
     chosen = sex or manifest.subject.sex
     sexes = [chosen] if chosen else ["female", "male"]  # unknown: fit both, keep the better
@@ -190,10 +313,6 @@ def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
         if best is None or score < best[2]:
             best = (s, result, score)
     sex_used, result, _ = best
-    t_ms = {f.index: f.t_ms for f in manifest.frames}
-    Stage1Result(beta=result.beta, beta_head=result.beta_head, theta=result.theta,
-                 trans=result.trans, joints=result.joints, frames=np.asarray(result.frames),
-                 t_ms=np.asarray([t_ms[i] for i in result.frames])).save(work_dir)
     stats = {
         "stage": "stage1", "sex": sex_used, "fps": manifest.fps, "frames": len(frames),
         "frames_used": len(result.frames), "skipped_frames": list(result.skipped),
@@ -203,7 +322,20 @@ def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
         "mean_residual_mm": float(np.nanmean([f.residual_mm for f in result.fits])),
         "mean_inlier_ratio": float(np.mean([f.inlier_ratio for f in result.fits])),
         "reinitialised_frames": [f.index for f in result.fits if f.reinitialised],
+        "fitted_stature_m": _fitted_stature_m(_model(sex_used), result.beta,
+                                              result.beta_head),
+        **subject_stats,
     }
+    verdict = judge_stage1(stats)
+    if verdict.refusal:
+        raise FitError(f"refused: {verdict.refusal}")
+    stats["warnings"] = [*subject_stats["sensor"]["warnings"],
+                         *subject_stats["person"].get("warnings", []), *verdict.warnings]
+    t_ms = {f.index: f.t_ms for f in manifest.frames}
+    subject.save(work_dir, frames)
+    Stage1Result(beta=result.beta, beta_head=result.beta_head, theta=result.theta,
+                 trans=result.trans, joints=result.joints, frames=np.asarray(result.frames),
+                 t_ms=np.asarray([t_ms[i] for i in result.frames])).save(work_dir)
     save_stats(work_dir, "stage1", stats)
     return stats
 
@@ -330,7 +462,7 @@ def _stage2_inputs(recording_dir: Path, work_dir: Path, frame_ids: list[int] | N
     stats, s1 = load_stats(work_dir, "stage1"), Stage1Result.load(work_dir)
     chosen = range(len(s1.frames)) if frame_ids is None else frame_ids
     frames = []
-    with _read_recording(recording_dir) as rec:
+    with _read_recording(recording_dir, work_dir) as rec:
         read = rec.frames([s1.frames[i] for i in chosen], images=True, max_points=8000)
         for n, frame in enumerate(read):
             frames.append(Stage2Frame(frame.cloud, frame.color, frame.depth_m))
@@ -385,7 +517,7 @@ def _stage3(recording_dir: Path, work_dir: Path, sex: str | None,
     reference = np.asarray(rest_vertices(model.fine, jnp.asarray(s2.beta),
                                          jnp.asarray(s2.beta_head), jnp.asarray(s2.offsets)))
     n_frames, fused = len(s2.frames), []
-    with _read_recording(recording_dir) as rec:
+    with _read_recording(recording_dir, work_dir) as rec:
         for n, frame in enumerate(rec.frames(s2.frames)):
             fused.append(fuse_frame(frame.cloud, s2.alignments[n], faces, reference, rec.grid,
                                     settings, n_frames=n_frames, seed=frame.k))
