@@ -44,7 +44,7 @@ def test_the_import_contracts_hold():
 
 
 @pytest.mark.parametrize(("module", "line", "contract"), [
-    ("delta_core/__init__.py", "import services.jobs", "the core, the recording format at the bottom"),
+    ("delta_core/__init__.py", "import services.jobs", "the recording format at the bottom"),
     ("services/api/app.py", "import services.worker.tasks", "gateway does not import"),
     ("delta_client/__init__.py", "import jax", "stay light"),
 ])
