@@ -16,7 +16,7 @@ import base64
 import binascii
 import fcntl
 import hashlib
-from datetime import datetime, timedelta
+from datetime import UTC, datetime, timedelta
 from email.utils import format_datetime
 from pathlib import Path
 
@@ -74,7 +74,14 @@ def _expires(upload: Upload, settings) -> datetime:
 
 
 def _expires_header(upload: Upload, settings) -> dict[str, str]:
-    return {"Upload-Expires": format_datetime(_expires(upload, settings), usegmt=True)}
+    return {"Upload-Expires": http_date(_expires(upload, settings))}
+
+
+def http_date(when: datetime) -> str:
+    """``when`` as an HTTP date (RFC 9110: ``Sun, 06 Nov 1994 08:49:37 GMT``), whatever its
+    zone object (naive: taken as UTC)."""
+    aware = when if when.tzinfo is not None else when.replace(tzinfo=UTC)
+    return format_datetime(aware.astimezone(UTC), usegmt=True)
 
 
 def _load(db, upload_id: str, settings, tenant_id: str) -> Upload:

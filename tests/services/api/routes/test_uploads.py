@@ -147,3 +147,39 @@ def test_partial_files_without_an_upload_go_once_expired(gateway, sid):
     os.utime(stale, (old, old))
     kept = _create(gw, sid, 100).headers["location"].rsplit("/", 1)[1]
     assert not stale.exists() and recent.exists() and (spool / f"{kept}.part").exists()
+
+
+@pytest.mark.parametrize("zone", ["timezone0", "zoneinfo", "naive", "plus2"])
+def test_upload_expires_is_an_http_date_whatever_the_zone_object(zone):
+    from datetime import datetime, timedelta, timezone
+    from zoneinfo import ZoneInfo
+
+    from services.api.routes.uploads import _expires_header
+    from services.models import Upload
+
+    base = datetime(2026, 3, 1, 12, 0, 0)
+    created = {"timezone0": base.replace(tzinfo=timezone(timedelta(0))),
+               "zoneinfo": base.replace(tzinfo=ZoneInfo("Etc/UTC")),
+               "naive": base,
+               "plus2": (base + timedelta(hours=2)).replace(tzinfo=timezone(timedelta(hours=2)))}
+    upload = Upload(created_at=created[zone], length=1)
+
+    class Settings:
+        upload_expiry_h = 24
+
+    expires = _expires_header(upload, Settings())
+    assert expires == {"Upload-Expires": "Mon, 02 Mar 2026 12:00:00 GMT"}
+
+
+def test_utc_datetime_gives_the_utc_zone_object_whatever_the_driver_gives():
+    from datetime import UTC, datetime, timedelta, timezone
+
+    from services.models import UTCDateTime
+
+    t = UTCDateTime()
+    plus2 = datetime(2026, 3, 1, 14, tzinfo=timezone(timedelta(hours=2)))
+    for value in (datetime(2026, 3, 1, 12), datetime(2026, 3, 1, 12, tzinfo=timezone(timedelta(0))),
+                  plus2):
+        out = t.process_result_value(value, None)
+        assert out.tzinfo is UTC and out == datetime(2026, 3, 1, 12, tzinfo=UTC)
+    assert t.process_result_value(None, None) is None
