@@ -3,19 +3,40 @@
 from __future__ import annotations
 
 from datetime import datetime
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from fastapi import Path
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
 from services.jobs import plan_of
 from services.models import Job
+
+#: What an id in a path may be: generated ids are hex (``services.models.new_id``), tenant
+#: ids slugs; anything else (a NUL, a slash, 2 kB of text) is refused before the database.
+ID_PATTERN = r"^[A-Za-z0-9_-]{1,64}$"
+
+
+def _no_nul(value: str) -> str:
+    if "\x00" in value:
+        raise ValueError("must not contain NUL characters")
+    return value
+
+
+#: A string of untrusted input stored or looked up in the database: no NUL characters
+#: (PostgreSQL's text cannot hold them).
+Text = Annotated[str, AfterValidator(_no_nul)]
+#: An id as a path parameter.
+IdPath = Annotated[str, Path(pattern=ID_PATTERN, max_length=64,
+                             description="An id (letters, digits, - and _).")]
+#: Bounds of ``offset`` in listings (a database's signed 64-bit integer is the hard limit).
+MAX_OFFSET = 2**31
 
 
 class SessionCreate(BaseModel):
     model_config = ConfigDict(extra="forbid")
     subject_sex: Literal["female", "male"] | None = Field(
         None, description="Body-model shape space; absent: taken from the recording.")
-    label: str | None = Field(None, max_length=200, description="Free text, e.g. a kiosk id.")
+    label: Text | None = Field(None, max_length=200, description="Free text, e.g. a kiosk id.")
 
 
 class SessionPublic(BaseModel):
@@ -89,17 +110,18 @@ class AvatarPublic(BaseModel):
 
 
 class TenantSettings(BaseModel):
-    """Privacy settings of a tenant; absent fields are left as they are."""
+    """Privacy settings of a tenant; absent fields are left as they are (null clears only a
+    retention period: ``name`` and ``anonymise_faces`` cannot be null)."""
 
     model_config = ConfigDict(extra="forbid")
-    name: str | None = Field(None, min_length=1, max_length=200)
+    name: Text = Field(None, min_length=1, max_length=200)  # type: ignore[assignment]
     recording_retention_days: int | None = Field(
         None, ge=1, description="Delete raw recordings this many days after their session "
         "was created; null: keep them.")
     avatar_retention_days: int | None = Field(
         None, ge=1, description="Delete avatars this many days after they were made; null: "
         "keep them.")
-    anonymise_faces: bool | None = Field(
+    anonymise_faces: bool = Field(  # type: ignore[assignment]
         None, description="Downloads blur the face unless a request says anonymise_face=false.")
 
 

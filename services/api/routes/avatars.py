@@ -22,7 +22,7 @@ from sqlalchemy import select
 
 from services import audit
 from services.api.deps import AdminKey, DbDep, DownloadKey, SettingsDep, StorageDep
-from services.api.schemas import AvatarPublic, ErrorPublic
+from services.api.schemas import AvatarPublic, ErrorPublic, IdPath
 from services.deletion import delete_avatar as delete_avatar_data
 from services.models import ApiKey, Avatar, Tenant
 from services.storage import ObjectStore, download_prefix
@@ -126,7 +126,7 @@ def _send(store: ObjectStore, key: str, media_type: str, filename: str, settings
 
 
 def _format_route(suffix: str):
-    def download(avatar_id: str, options: Annotated[ExportOptions, Query()],
+    def download(avatar_id: IdPath, options: Annotated[ExportOptions, Query()],
                  db: DbDep, store: StorageDep, settings: SettingsDep,
                  caller: DownloadKey) -> Response:
         return _download(avatar_id, suffix, options, db, store, settings, caller)
@@ -145,7 +145,7 @@ for _suffix in FORMATS:
 
 
 @router.get("/{avatar_id}", summary="An avatar's metadata and download links.")
-def get_avatar(avatar_id: str, db: DbDep, caller: DownloadKey) -> AvatarPublic:
+def get_avatar(avatar_id: IdPath, db: DbDep, caller: DownloadKey) -> AvatarPublic:
     return _public(load_avatar(db, avatar_id, caller.tenant_id))
 
 
@@ -153,21 +153,21 @@ def get_avatar(avatar_id: str, db: DbDep, caller: DownloadKey) -> AvatarPublic:
                description="Removes the avatar's files, exports and its job's work folder "
                "(the fitted body) from storage, then its row; answers when that is done. The "
                "session and its recording stay (DELETE the session to remove those).")
-def delete_avatar(avatar_id: str, db: DbDep, store: StorageDep, caller: AdminKey) -> Response:
+def delete_avatar(avatar_id: IdPath, db: DbDep, store: StorageDep, caller: AdminKey) -> Response:
     delete_avatar_data(db, store, load_avatar(db, avatar_id, caller.tenant_id), caller)
     db.commit()
     return Response(status_code=204)
 
 
 @router.get("/{avatar_id}/measurements", summary="Body measurements of the avatar (metres).")
-def get_measurements(avatar_id: str, db: DbDep, caller: DownloadKey) -> dict[str, Any]:
+def get_measurements(avatar_id: IdPath, db: DbDep, caller: DownloadKey) -> dict[str, Any]:
     return load_avatar(db, avatar_id, caller.tenant_id).measurements
 
 
 @router.get("/{avatar_id}/poses", summary="Per-frame poses: joints in depth-camera "
             "coordinates (metres) and pose parameters.", response_class=Response,
             responses={200: {"content": {"application/json": {}}}})
-def get_poses(avatar_id: str, db: DbDep, store: StorageDep, settings: SettingsDep,
+def get_poses(avatar_id: IdPath, db: DbDep, store: StorageDep, settings: SettingsDep,
               caller: DownloadKey) -> Response:
     avatar = load_avatar(db, avatar_id, caller.tenant_id)
     key = f"{avatar.work_prefix}/avatar/poses.json"

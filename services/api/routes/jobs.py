@@ -14,7 +14,7 @@ from starlette.concurrency import run_in_threadpool
 
 from services import jobs
 from services.api.deps import CeleryDep, DbDep, ReadKey, UploadKey
-from services.api.schemas import ErrorPublic, JobList, JobPublic
+from services.api.schemas import MAX_OFFSET, ErrorPublic, IdPath, JobList, JobPublic, Text
 from services.errors import NotFound
 from services.models import FINAL_JOB_STATES, Job
 from services.queue import queue_job
@@ -33,9 +33,9 @@ JobState = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 def list_jobs(db: DbDep, key: ReadKey,
               state: Annotated[JobState | None, Query(description="Only jobs in this state.")]
               = None,
-              session_id: Annotated[str | None, Query(description="Only this session's.")] = None,
+              session_id: Annotated[Text | None, Query(description="Only this session's.")] = None,
               limit: Annotated[int, Query(ge=1, le=200)] = 50,
-              offset: Annotated[int, Query(ge=0)] = 0) -> JobList:
+              offset: Annotated[int, Query(ge=0, le=MAX_OFFSET)] = 0) -> JobList:
     where = [Job.tenant_id == key.tenant_id]
     if state:
         where.append(Job.state == state)
@@ -54,14 +54,14 @@ def _job_public(factory, job_id: str, tenant_id: str) -> JobPublic:
 
 
 @router.get("/{job_id}", summary="A job: state, current stage, per-stage progress and timings.")
-async def get_job(job_id: str, request: Request, key: ReadKey) -> JobPublic:
+async def get_job(job_id: IdPath, request: Request, key: ReadKey) -> JobPublic:
     # async with one thread hop for the read: this is what dashboards poll
     return await run_in_threadpool(_job_public, request.app.state.db, job_id, key.tenant_id)
 
 
 @router.post("/{job_id}/cancel", summary="Cancel a queued or running job.",
              responses={409: {"model": ErrorPublic}})
-def cancel_job(job_id: str, db: DbDep, key: UploadKey) -> JobPublic:
+def cancel_job(job_id: IdPath, db: DbDep, key: UploadKey) -> JobPublic:
     job = jobs.load_job(db, job_id, key.tenant_id)
     if not jobs.cancel(job):
         raise HTTPException(status.HTTP_409_CONFLICT, f"the job is already {job.state}")
@@ -71,7 +71,7 @@ def cancel_job(job_id: str, db: DbDep, key: UploadKey) -> JobPublic:
 
 @router.post("/{job_id}/retry", status_code=202, summary="Run a failed or cancelled job again "
              "from its first unfinished stage.", responses={409: {"model": ErrorPublic}})
-def retry_job(job_id: str, db: DbDep, celery: CeleryDep, key: UploadKey) -> JobPublic:
+def retry_job(job_id: IdPath, db: DbDep, celery: CeleryDep, key: UploadKey) -> JobPublic:
     job = jobs.load_job(db, job_id, key.tenant_id)
     if not jobs.reset_for_retry(job):
         raise HTTPException(status.HTTP_409_CONFLICT,
@@ -87,7 +87,7 @@ def retry_job(job_id: str, db: DbDep, celery: CeleryDep, key: UploadKey) -> JobP
             "the stream ends after the job reaches a final state.",
             response_class=StreamingResponse,
             responses={200: {"content": {"text/event-stream": {}}}})
-def job_events(job_id: str, request: Request, db: DbDep, key: ReadKey) -> StreamingResponse:
+def job_events(job_id: IdPath, request: Request, db: DbDep, key: ReadKey) -> StreamingResponse:
     jobs.load_job(db, job_id, key.tenant_id)
 
     async def stream() -> AsyncIterator[str]:

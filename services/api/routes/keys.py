@@ -13,7 +13,7 @@ from sqlalchemy import select
 
 from services import audit
 from services.api.deps import AdminKey, DbDep
-from services.api.schemas import ErrorPublic
+from services.api.schemas import ErrorPublic, IdPath, Text
 from services.keys import create_key, list_keys
 from services.models import ApiKey, utcnow
 
@@ -24,7 +24,7 @@ router = APIRouter(prefix="/v1/keys", tags=["keys"],
 
 class KeyCreate(BaseModel):
     model_config = ConfigDict(extra="forbid")
-    name: str = Field(min_length=1, max_length=200, description="Who uses it, e.g. kiosk-3.")
+    name: Text = Field(min_length=1, max_length=200, description="Who uses it, e.g. kiosk-3.")
     scopes: list[Literal["upload", "read", "admin"]] = Field(min_length=1)
 
 
@@ -65,7 +65,7 @@ def list_all(db: DbDep, caller: AdminKey) -> list[ApiKeyPublic]:
 
 @router.delete("/{key_id}", summary="Revoke a key of this tenant (admin); it stops working "
                "within the gateway's 5 s key cache.")
-def revoke(key_id: str, db: DbDep, caller: AdminKey) -> ApiKeyPublic:
+def revoke(key_id: IdPath, db: DbDep, caller: AdminKey) -> ApiKeyPublic:
     row = _load(db, key_id, caller.tenant_id)
     if row.revoked_at is None:
         row.revoked_at = utcnow()

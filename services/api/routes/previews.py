@@ -14,7 +14,7 @@ from fastapi import APIRouter, HTTPException, Query, status
 from fastapi.responses import Response
 
 from services.api.deps import DbDep, ReadKey, StorageDep
-from services.api.schemas import ErrorPublic
+from services.api.schemas import ErrorPublic, IdPath
 from services.sessions import load_session
 from services.storage import ObjectStore, local_copy
 
@@ -55,7 +55,7 @@ def _preview(store: ObjectStore, recording_key: str, size: int, frames: int) -> 
 @router.get("/{session_id}/preview.jpg", summary="A contact sheet of the uploaded recording.",
             description="Evenly spaced frames, colour-mapped depth beside colour.",
             response_class=Response, responses={200: {"content": {"image/jpeg": {}}}})
-def get_preview(session_id: str, db: DbDep, store: StorageDep, key: ReadKey,
+def get_preview(session_id: IdPath, db: DbDep, store: StorageDep, key: ReadKey,
                 frames: Annotated[int, Query(ge=1, le=8, description="How many frames.")] = 4
                 ) -> Response:
     session = load_session(db, session_id, key.tenant_id)

@@ -20,7 +20,7 @@ from services.api.deps import (
     StorageDep,
     UploadKey,
 )
-from services.api.schemas import ErrorPublic, JobPublic, SessionCreate, SessionPublic
+from services.api.schemas import ErrorPublic, IdPath, JobPublic, SessionCreate, SessionPublic
 from services.deletion import delete_session as delete_session_data
 from services.models import ScanSession
 from services.queue import queue_job
@@ -49,7 +49,7 @@ def create_session(body: SessionCreate, db: DbDep, key: UploadKey) -> SessionPub
 
 
 @router.get("/{session_id}", summary="A scan session.")
-def get_session(session_id: str, db: DbDep, key: ReadKey) -> SessionPublic:
+def get_session(session_id: IdPath, db: DbDep, key: ReadKey) -> SessionPublic:
     return SessionPublic.model_validate(load_session(db, session_id, key.tenant_id))
 
 
@@ -59,7 +59,7 @@ def get_session(session_id: str, db: DbDep, key: ReadKey) -> SessionPublic:
                "avatars and exports from storage, then the rows; answers when that is done. "
                "Presigned URLs issued before answer 404 from then on (their objects are gone) "
                "and expire after DELTA_DOWNLOAD_TTL_S anyway.")
-def delete_session(session_id: str, db: DbDep, store: StorageDep, settings: SettingsDep,
+def delete_session(session_id: IdPath, db: DbDep, store: StorageDep, settings: SettingsDep,
                    key: AdminKey) -> Response:
     session = load_session(db, session_id, key.tenant_id)
     delete_session_data(db, store, session, spool_dir(settings), key)
@@ -72,7 +72,7 @@ def delete_session(session_id: str, db: DbDep, store: StorageDep, settings: Sett
             "unreliable networks use the resumable tus endpoint `/v1/uploads/`.",
             responses={409: {"model": ErrorPublic}, 413: {"model": ErrorPublic},
                        422: {"model": ErrorPublic}})
-async def put_recording(session_id: str, request: Request, db: DbDep, store: StorageDep,
+async def put_recording(session_id: IdPath, request: Request, db: DbDep, store: StorageDep,
                         settings: SettingsDep, key: UploadKey) -> SessionPublic:
     session = load_session(db, session_id, key.tenant_id)
     check_open(session)
@@ -112,7 +112,7 @@ async def put_recording(session_id: str, request: Request, db: DbDep, store: Sto
              summary="Validate the uploaded recording and queue its reconstruction.",
              responses={409: {"model": ErrorPublic}, 422: {"model": ErrorPublic},
                         503: {"model": ErrorPublic}})
-def finalise(session_id: str, db: DbDep, store: StorageDep, celery: CeleryDep,
+def finalise(session_id: IdPath, db: DbDep, store: StorageDep, celery: CeleryDep,
              settings: SettingsDep, key: UploadKey) -> JobPublic:
     session = load_session(db, session_id, key.tenant_id)
     job = finalise_session(db, store, session, jobs.plan_until(settings.until_stage))

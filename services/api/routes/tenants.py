@@ -9,6 +9,7 @@ from services import audit
 from services.api.deps import AdminKey, DbDep, OperatorKey, SettingsDep, StorageDep
 from services.api.schemas import (
     ErrorPublic,
+    IdPath,
     PurgePublic,
     TenantCreate,
     TenantPublic,
@@ -54,12 +55,12 @@ def list_all(db: DbDep, _: OperatorKey) -> list[TenantPublic]:
 
 
 @router.get("/v1/tenants/{tenant_id}", summary="A tenant (operator).")
-def get(tenant_id: str, db: DbDep, _: OperatorKey) -> TenantPublic:
+def get(tenant_id: IdPath, db: DbDep, _: OperatorKey) -> TenantPublic:
     return TenantPublic.model_validate(_load(db, tenant_id))
 
 
 @router.patch("/v1/tenants/{tenant_id}", summary="Change a tenant's settings (operator).")
-def change(tenant_id: str, body: TenantSettings, db: DbDep, caller: OperatorKey
+def change(tenant_id: IdPath, body: TenantSettings, db: DbDep, caller: OperatorKey
            ) -> TenantPublic:
     tenant = update_tenant(_load(db, tenant_id), **_changes(body))
     audit.record(db, tenant.id, caller, "tenant.update", "tenant", tenant.id, **_changes(body))
@@ -69,7 +70,7 @@ def change(tenant_id: str, body: TenantSettings, db: DbDep, caller: OperatorKey
 
 @router.post("/v1/tenants/{tenant_id}/disable", summary="Disable a tenant: its keys stop "
              "working, its data is kept (operator).")
-def disable(tenant_id: str, db: DbDep, caller: OperatorKey) -> TenantPublic:
+def disable(tenant_id: IdPath, db: DbDep, caller: OperatorKey) -> TenantPublic:
     _load(db, tenant_id)
     tenant = disable_tenant(db, tenant_id)
     audit.record(db, tenant.id, caller, "tenant.disable", "tenant", tenant.id)
@@ -82,7 +83,7 @@ def disable(tenant_id: str, db: DbDep, caller: OperatorKey) -> TenantPublic:
                "(operator).", description="Answers when the deletion is done. The tenant "
                "stays, disabled, with its audit log, so that its id is not reused.",
                responses={409: {"model": ErrorPublic}})
-def purge(tenant_id: str, db: DbDep, store: StorageDep, settings: SettingsDep,
+def purge(tenant_id: IdPath, db: DbDep, store: StorageDep, settings: SettingsDep,
           caller: OperatorKey) -> PurgePublic:
     tenant = _load(db, tenant_id)
     if tenant.id == caller.tenant_id:

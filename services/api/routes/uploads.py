@@ -28,7 +28,7 @@ from starlette.requests import ClientDisconnect
 from delta_core.errors import RecordingError
 from services import audit
 from services.api.deps import DbDep, SettingsDep, StorageDep, UploadKey
-from services.api.schemas import ErrorPublic
+from services.api.schemas import ErrorPublic, IdPath
 from services.models import ApiKey, Upload, utcnow
 from services.sessions import check_open, load_session, spool_dir, store_recording
 
@@ -62,6 +62,9 @@ def _metadata(header: str | None) -> dict[str, str]:
         except (binascii.Error, UnicodeDecodeError):
             raise HTTPException(status.HTTP_400_BAD_REQUEST,
                                 f"Upload-Metadata value of {name!r} is not base64 text") from None
+        if "\x00" in name + meta[name]:
+            raise HTTPException(status.HTTP_400_BAD_REQUEST,
+                                f"Upload-Metadata {name!r} must not contain NUL characters")
     return meta
 
 
@@ -151,7 +154,7 @@ def create_upload(request: Request, db: DbDep, settings: SettingsDep, key: Uploa
 
 
 @router.head("/{upload_id}", summary="tus: how many bytes have arrived.")
-def head_upload(upload_id: str, request: Request, db: DbDep, settings: SettingsDep,
+def head_upload(upload_id: IdPath, request: Request, db: DbDep, settings: SettingsDep,
                 key: UploadKey) -> Response:
     _require_tus(request)
     upload = _load(db, upload_id, settings, key.tenant_id)
@@ -177,7 +180,7 @@ def _checksum(header: str | None):
               responses={409: {"model": ErrorPublic}, 415: {"model": ErrorPublic},
                          422: {"model": ErrorPublic}, 423: {"model": ErrorPublic},
                          460: {"model": ErrorPublic}})
-async def patch_upload(upload_id: str, request: Request, db: DbDep, settings: SettingsDep,
+async def patch_upload(upload_id: IdPath, request: Request, db: DbDep, settings: SettingsDep,
                        store: StorageDep, key: UploadKey) -> Response:
     _require_tus(request)
     if request.headers.get("content-type") != "application/offset+octet-stream":
@@ -261,7 +264,7 @@ def _complete(db, store, upload: Upload, path: Path, key: ApiKey) -> None:
 
 
 @router.delete("/{upload_id}", status_code=204, summary="tus termination: drop an upload.")
-def delete_upload(upload_id: str, request: Request, db: DbDep, settings: SettingsDep,
+def delete_upload(upload_id: IdPath, request: Request, db: DbDep, settings: SettingsDep,
                   key: UploadKey) -> Response:
     _require_tus(request)
     upload = _load(db, upload_id, settings, key.tenant_id)
