@@ -31,8 +31,10 @@ from sqlalchemy.types import TypeDecorator
 #: Job states; the last three are final.
 JOB_STATES = ("queued", "running", "succeeded", "failed", "cancelled")
 FINAL_JOB_STATES = frozenset({"succeeded", "failed", "cancelled"})
-#: Session states, in order: created, a complete recording stored, validated and queued.
-SESSION_STATES = ("open", "uploaded", "finalised")
+#: Session states, in order: created, a complete recording stored, validated and queued;
+#: ``rejected``: the stored recording failed validation and was deleted (``error`` says why;
+#: another one may be uploaded).
+SESSION_STATES = ("open", "uploaded", "finalised", "rejected")
 #: Scopes of a key within its tenant (``admin`` holds the other two); ``operator`` manages
 #: tenants and grants nothing inside one.
 SCOPES = ("upload", "read", "admin", "operator")
@@ -123,6 +125,8 @@ class ScanSession(Base):
     recording_key: Mapped[str | None] = mapped_column(String(300), default=None)
     recording_bytes: Mapped[int | None] = mapped_column(BigInteger, default=None)
     recording_deleted_at: Mapped[datetime | None] = mapped_column(default=None)
+    #: Why the last recording uploaded was refused or rejected (None once one is stored).
+    error: Mapped[str | None] = mapped_column(Text, default=None)
     created_by: Mapped[str | None] = mapped_column(String(16), default=None)
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
     updated_at: Mapped[datetime] = mapped_column(default=utcnow, onupdate=utcnow)

@@ -67,8 +67,26 @@ def store_recording(store: ObjectStore, session: ScanSession, src: Path) -> None
         size = store.put_file(key, f)
     old = session.recording_key
     session.recording_key, session.recording_bytes, session.state = key, size, "uploaded"
+    session.error = None
     if old and old != key:
         store.delete(old)
+
+
+def refuse_recording(db: Session, session: ScanSession, reason: str) -> None:
+    """Note on ``session`` why an upload was refused before it was stored (a previous
+    recording stays); committed."""
+    session.error = reason
+    db.commit()
+
+
+def reject_recording(db: Session, store: ObjectStore, session: ScanSession, reason: str) -> None:
+    """The stored recording of ``session`` failed validation: delete it and mark the session
+    ``rejected`` with ``reason``; committed."""
+    if session.recording_key:
+        store.delete(session.recording_key)
+    session.recording_key, session.recording_bytes = None, None
+    session.state, session.error = "rejected", reason
+    db.commit()
 
 
 def validate_stored(store: ObjectStore, key: str) -> int:
@@ -89,9 +107,15 @@ def finalise_session(db: Session, store: ObjectStore, session: ScanSession, plan
     if session.state == "finalised":
         job_id = db.scalar(select(Job.id).where(Job.session_id == session.id))
         raise Conflict(f"the session is already finalised (job {job_id})")
+    if session.state == "rejected":
+        raise Conflict(f"the recording was rejected ({session.error}); upload another")
     if session.state != "uploaded" or not session.recording_key:
         raise Conflict("no complete recording uploaded yet")
-    validate_stored(store, session.recording_key)
+    try:
+        validate_stored(store, session.recording_key)
+    except RecordingError as exc:
+        reject_recording(db, store, session, str(exc))
+        raise
     claimed = cast(CursorResult, db.execute(update(ScanSession).where(
         ScanSession.id == session.id, ScanSession.state == "uploaded",
         ScanSession.recording_key == session.recording_key).values(state="finalised")))

@@ -42,9 +42,13 @@ class SessionCreate(BaseModel):
 class SessionPublic(BaseModel):
     model_config = ConfigDict(from_attributes=True)
     id: str
-    state: Literal["open", "uploaded", "finalised"]
+    state: Literal["open", "uploaded", "finalised", "rejected"] = Field(
+        description="rejected: the stored recording failed validation and was deleted; "
+        "upload another.")
     subject_sex: str | None
     label: str | None
+    error: str | None = Field(None, description="Why the last recording uploaded was refused "
+                              "or rejected; null once one is stored.")
     recording_bytes: int | None = Field(description="Size of the stored recording archive.")
     recording_deleted_at: datetime | None = Field(
         None, description="When the recording was deleted (retention or request).")

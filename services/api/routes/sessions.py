@@ -10,6 +10,7 @@ from fastapi import APIRouter, HTTPException, Request, Response, status
 from starlette.concurrency import run_in_threadpool
 from starlette.requests import ClientDisconnect
 
+from delta_core.errors import RecordingError
 from services import audit, jobs
 from services.api.deps import (
     AdminKey,
@@ -28,6 +29,7 @@ from services.sessions import (
     check_open,
     finalise_session,
     load_session,
+    refuse_recording,
     spool_dir,
     store_recording,
 )
@@ -101,7 +103,11 @@ async def put_recording(session_id: IdPath, request: Request, db: DbDep, store: 
                                 f"Content-Length said {declared}; nothing was stored")
         if received == 0:
             raise HTTPException(status.HTTP_400_BAD_REQUEST, "the body is empty")
-        await run_in_threadpool(store_recording, store, session, part)
+        try:
+            await run_in_threadpool(store_recording, store, session, part)
+        except RecordingError as exc:
+            await run_in_threadpool(refuse_recording, db, session, str(exc))
+            raise
     audit.record(db, key.tenant_id, key, "recording.upload", "session", session.id,
                  bytes=session.recording_bytes)
     db.commit()

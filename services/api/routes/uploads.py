@@ -250,6 +250,8 @@ def _complete(db, store, upload: Upload, path: Path, key: ApiKey) -> None:
         store_recording(store, session, path)
     except (HTTPException, RecordingError) as exc:
         upload.completed_at = utcnow()
+        if isinstance(exc, RecordingError):
+            session.error = str(exc)
         db.commit()
         path.unlink(missing_ok=True)
         if isinstance(exc, HTTPException):

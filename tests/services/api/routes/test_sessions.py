@@ -56,7 +56,9 @@ def test_bad_recordings_are_refused_and_keep_the_previous_one(gateway, recording
     r = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h())
     assert r.status_code == 422 and r.json()["detail"]
     assert not any(p.name == "escaped.txt" for p in tmp_path.parent.rglob("escaped.txt"))
-    assert gw.client.get(f"/v1/sessions/{sid}", headers=gw.h()).json()["state"] == "uploaded"
+    rejected = gw.client.get(f"/v1/sessions/{sid}", headers=gw.h()).json()
+    assert rejected["state"] == "rejected" and rejected["error"] == r.json()["detail"]
+    assert list(store.list(f"{PREFIX}/{sid}")) == []  # the rejected recording is gone
 
     truncated = good[: len(good) // 2]
     assert _put(gw, sid, truncated).status_code == 200
@@ -93,3 +95,33 @@ def test_an_unreachable_broker_fails_the_job_with_503(gateway, recording_tar, mo
     (job,) = gw.client.get("/v1/jobs", params={"session_id": sid},
                            headers=gw.h("read")).json()["items"]
     assert job["state"] == "failed" and "connection refused" in job["error"]
+
+
+def test_a_recording_rejected_at_finalise_is_deleted_and_the_session_says_why(
+        gateway, recording_tar):
+    gw, store = gateway, gateway.client.app.state.storage
+    sid = _session(gw)
+    good = recording_tar.read_bytes()
+    assert _put(gw, sid, good[: len(good) // 2]).status_code == 200  # a tar, cut short
+    assert list(store.list(f"{PREFIX}/{sid}"))
+    r = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h())
+    assert r.status_code == 422
+    s = gw.client.get(f"/v1/sessions/{sid}", headers=gw.h("read")).json()
+    assert s["state"] == "rejected" and s["error"] == r.json()["detail"]
+    assert s["recording_bytes"] is None
+    assert list(store.list(f"{PREFIX}/{sid}")) == []
+    again = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h())
+    assert again.status_code == 409 and "rejected" in again.json()["detail"]
+    # another upload is taken, and clears the reason
+    r = _put(gw, sid, good)
+    assert r.status_code == 200 and r.json()["state"] == "uploaded" and r.json()["error"] is None
+
+
+def test_a_refused_put_says_why_on_the_session(gateway):
+    gw = gateway
+    sid = _session(gw)
+    r = _put(gw, sid, b"not an archive" * 100)
+    assert r.status_code == 422
+    s = gw.client.get(f"/v1/sessions/{sid}", headers=gw.h("read")).json()
+    assert s["state"] == "open" and "not a recording archive" in s["error"]
+    assert list(gw.client.app.state.storage.list(f"{PREFIX}/{sid}")) == []

@@ -183,3 +183,15 @@ def test_utc_datetime_gives_the_utc_zone_object_whatever_the_driver_gives():
         out = t.process_result_value(value, None)
         assert out.tzinfo is UTC and out == datetime(2026, 3, 1, 12, tzinfo=UTC)
     assert t.process_result_value(None, None) is None
+
+
+def test_a_refused_tus_upload_leaves_nothing_stored_and_the_session_says_why(gateway, sid):
+    gw, data = gateway, b"not an archive" * 100
+    url = _create(gw, sid, len(data)).headers["location"]
+    r = _patch(gw, url, 0, data)
+    assert r.status_code == 422
+    s = gw.client.get(f"/v1/sessions/{sid}", headers=gw.h("read")).json()
+    assert s["state"] == "open" and "not a recording archive" in s["error"]
+    store = gw.client.app.state.storage
+    assert list(store.list(f"tenants/default/sessions/{sid}")) == []
+    assert not any((gw.settings.data_dir / "uploads").glob("*.part"))
