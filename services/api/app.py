@@ -8,6 +8,8 @@ as 404, 409 and 503, ``RecordingError`` as 422 and other ``DeltaError`` as 400.
 
 from __future__ import annotations
 
+import json
+
 from fastapi import FastAPI, Request
 from fastapi.encoders import jsonable_encoder
 from fastapi.exceptions import RequestValidationError
@@ -89,12 +91,20 @@ def create_app(settings: ApiSettings | None = None) -> FastAPI:
         app.include_router(module.router)
 
     @app.exception_handler(RequestValidationError)
-    def _invalid_request(request: Request, exc: RequestValidationError) -> JSONResponse:
+    def _invalid_request(request: Request, exc: RequestValidationError) -> Response:
         first = exc.errors()[0]
         where = ".".join(str(p) for p in first.get("loc", ()))
         more = f" (and {len(exc.errors()) - 1} more)" if len(exc.errors()) > 1 else ""
-        return JSONResponse({"detail": f"{where}: {first['msg']}{more}",
-                             "errors": jsonable_encoder(exc.errors())}, status_code=422)
+        problem = f"{where}: {first['msg']}{more}"
+        if first.get("type") == "json_invalid":  # loc is ("body", character position)
+            why = (first.get("ctx") or {}).get("error", "")
+            problem = (f"body: malformed JSON at character {first['loc'][-1]}"
+                       + (f" ({why})" if why else ""))
+        body = {"detail": problem,
+                "errors": jsonable_encoder(exc.errors())}
+        # ASCII escapes: the refused input may hold what UTF-8 cannot encode (lone surrogates)
+        return Response(json.dumps(body, ensure_ascii=True, default=str), status_code=422,
+                        media_type="application/json")
 
     @app.exception_handler(DeltaError)
     def _delta_error(request: Request, exc: DeltaError) -> JSONResponse:
@@ -118,4 +128,27 @@ def create_app(settings: ApiSettings | None = None) -> FastAPI:
         return Response(generate_latest(app.state.metrics.registry),
                         media_type=CONTENT_TYPE_LATEST)
 
+    app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]
     return app
+
+
+def _openapi(app: FastAPI) -> dict:
+    """FastAPI's schema, with the body every invalid request gets (``_invalid_request``)
+    instead of FastAPI's own: ``detail`` is one line, ``errors`` the full list."""
+    if app.openapi_schema is None:
+        from fastapi.openapi.utils import get_openapi
+
+        spec = get_openapi(title=app.title, version=app.version, description=app.description,
+                           routes=app.routes)
+        schemas = spec.get("components", {}).get("schemas", {})
+        if "HTTPValidationError" in schemas:
+            schemas["HTTPValidationError"] = {
+                "title": "HTTPValidationError", "type": "object", "required": ["detail"],
+                "description": "An invalid request (a malformed JSON body included): 422.",
+                "properties": {
+                    "detail": {"type": "string", "title": "Detail",
+                               "description": "One line naming the first problem."},
+                    "errors": {"type": "array", "title": "Errors",
+                               "items": {"$ref": "#/components/schemas/ValidationError"}}}}
+        app.openapi_schema = spec
+    return app.openapi_schema

@@ -19,11 +19,15 @@ ID_PATTERN = r"^[A-Za-z0-9_-]{1,64}$"
 def _no_nul(value: str) -> str:
     if "\x00" in value:
         raise ValueError("must not contain NUL characters")
+    try:
+        value.encode("utf-8")
+    except UnicodeEncodeError:
+        raise ValueError("must be valid Unicode text (no lone surrogates)") from None
     return value
 
 
 #: A string of untrusted input stored or looked up in the database: no NUL characters
-#: (PostgreSQL's text cannot hold them).
+#: (PostgreSQL's text cannot hold them), no lone surrogates (no database encodes them).
 Text = Annotated[str, AfterValidator(_no_nul)]
 #: An id as a path parameter.
 IdPath = Annotated[str, Path(pattern=ID_PATTERN, max_length=64,

@@ -42,6 +42,58 @@ router = APIRouter(prefix="/v1/uploads", tags=["uploads"],
                               404: {"model": ErrorPublic}, 412: {"model": ErrorPublic}})
 
 
+def _header(name: str, description: str, required: bool = False, **schema) -> dict:
+    """An OpenAPI header parameter (the routes read tus headers themselves)."""
+    return {"name": name, "in": "header", "required": required, "description": description,
+            "schema": {"type": "string", **schema}}
+
+
+def _out(description: str, **schema) -> dict:
+    """An OpenAPI response header."""
+    return {"description": description, "schema": {"type": "string", **schema}}
+
+
+_TUS_RESUMABLE = _header("Tus-Resumable", "The protocol version: 1.0.0.", True, enum=[TUS_VERSION])
+_INT = {"pattern": r"^\d+$"}
+_ANSWER = {"Tus-Resumable": _out("1.0.0")}
+_EXPIRES = {"Upload-Expires": _out("When the incomplete upload expires (an HTTP date).")}
+_OFFSET = {"Upload-Offset": _out("Bytes received so far.", **_INT)}
+OPENAPI = {
+    "create": {"parameters": [
+        _TUS_RESUMABLE,
+        _header("Upload-Length", "The recording's size in bytes.", True, **_INT),
+        _header("Upload-Metadata", "Comma-separated `key base64(value)` pairs; `session_id` "
+                "is required, `filename` optional.", True)],
+        "responses": {"201": {"description": "Created.", "headers": {
+            **_ANSWER, **_OFFSET, **_EXPIRES,
+            "Location": _out("The upload's URL, for HEAD, PATCH and DELETE.")}}}},
+    "head": {"parameters": [_TUS_RESUMABLE], "responses": {"200": {
+        "description": "Where the upload is.", "headers": {
+            **_ANSWER, **_OFFSET,
+            "Upload-Length": _out("The recording's size in bytes.", **_INT)}}}},
+    "patch": {"parameters": [
+        _TUS_RESUMABLE,
+        _header("Upload-Offset", "Where this chunk starts: the offset HEAD answered.", True,
+                **_INT),
+        _header("Content-Type", "application/offset+octet-stream", True,
+                enum=["application/offset+octet-stream"]),
+        _header("Upload-Checksum", "`<algorithm> base64(digest)` of this chunk (sha1, sha256 "
+                "or md5); a mismatch answers 460 and discards the chunk.")],
+        "requestBody": {"required": True, "content": {
+            "application/offset+octet-stream": {"schema": {"type": "string",
+                                                           "format": "binary"}}}},
+        "responses": {"204": {"description": "The chunk is stored.", "headers": {
+            **_ANSWER, **_OFFSET, **_EXPIRES}}}},
+    "delete": {"parameters": [_TUS_RESUMABLE], "responses": {"204": {
+        "description": "Dropped.", "headers": _ANSWER}}},
+    "options": {"responses": {"204": {"description": "The server's capabilities.", "headers": {
+        **_ANSWER, "Tus-Version": _out("1.0.0"),
+        "Tus-Extension": _out(EXTENSIONS),
+        "Tus-Max-Size": _out("The largest upload in bytes.", **_INT),
+        "Tus-Checksum-Algorithm": _out(",".join(CHECKSUMS))}}}},
+}
+
+
 def _tus_headers(**extra: str) -> dict[str, str]:
     return {"Tus-Resumable": TUS_VERSION, "Cache-Control": "no-store", **extra}
 
@@ -113,7 +165,8 @@ def _purge_expired(db, settings) -> None:
             part.unlink(missing_ok=True)
 
 
-@router.options("/", status_code=204, summary="tus: the server's capabilities.")
+@router.options("/", status_code=204, summary="tus: the server's capabilities.",
+                openapi_extra=OPENAPI["options"])
 @router.options("/{upload_id}", status_code=204, include_in_schema=False)
 def options(settings: SettingsDep) -> Response:
     return Response(status_code=204, headers=_tus_headers(
@@ -123,7 +176,8 @@ def options(settings: SettingsDep) -> Response:
 
 
 @router.post("/", status_code=201, summary="tus creation: start an upload.",
-             responses={409: {"model": ErrorPublic}, 413: {"model": ErrorPublic}})
+             responses={409: {"model": ErrorPublic}, 413: {"model": ErrorPublic}},
+             openapi_extra=OPENAPI["create"])
 def create_upload(request: Request, db: DbDep, settings: SettingsDep, key: UploadKey) -> Response:
     _require_tus(request)
     try:
@@ -153,7 +207,8 @@ def create_upload(request: Request, db: DbDep, settings: SettingsDep, key: Uploa
         **_expires_header(upload, settings)))
 
 
-@router.head("/{upload_id}", summary="tus: how many bytes have arrived.")
+@router.head("/{upload_id}", summary="tus: how many bytes have arrived.",
+             openapi_extra=OPENAPI["head"])
 def head_upload(upload_id: IdPath, request: Request, db: DbDep, settings: SettingsDep,
                 key: UploadKey) -> Response:
     _require_tus(request)
@@ -179,7 +234,8 @@ def _checksum(header: str | None):
 @router.patch("/{upload_id}", status_code=204, summary="tus: append bytes at Upload-Offset.",
               responses={409: {"model": ErrorPublic}, 415: {"model": ErrorPublic},
                          422: {"model": ErrorPublic}, 423: {"model": ErrorPublic},
-                         460: {"model": ErrorPublic}})
+                         460: {"model": ErrorPublic}},
+              openapi_extra=OPENAPI["patch"])
 async def patch_upload(upload_id: IdPath, request: Request, db: DbDep, settings: SettingsDep,
                        store: StorageDep, key: UploadKey) -> Response:
     _require_tus(request)
@@ -265,7 +321,8 @@ def _complete(db, store, upload: Upload, path: Path, key: ApiKey) -> None:
     path.unlink(missing_ok=True)
 
 
-@router.delete("/{upload_id}", status_code=204, summary="tus termination: drop an upload.")
+@router.delete("/{upload_id}", status_code=204, summary="tus termination: drop an upload.",
+               openapi_extra=OPENAPI["delete"])
 def delete_upload(upload_id: IdPath, request: Request, db: DbDep, settings: SettingsDep,
                   key: UploadKey) -> Response:
     _require_tus(request)

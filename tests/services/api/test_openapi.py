@@ -16,3 +16,42 @@ def test_openapi_documents_resources_schemas_and_auth(gateway):
     assert paths["/v1/jobs"]["get"]["security"] == [{"APIKeyHeader": []}, {"HTTPBearer": []}]
     glb_params = {p["name"] for p in paths["/v1/avatars/{avatar_id}.glb"]["get"]["parameters"]}
     assert {"lod", "texture_size", "pose", "animation", "subdivisions"} <= glb_params
+
+
+def test_the_tus_operations_declare_their_headers(gateway):
+    paths = gateway.client.get("/openapi.json").json()["paths"]
+
+    def headers(path: str, method: str) -> set[str]:
+        return {p["name"] for p in paths[path][method]["parameters"] if p["in"] == "header"}
+
+    def answered(path: str, method: str, code: str) -> set[str]:
+        return set(paths[path][method]["responses"][code]["headers"])
+
+    create, one = "/v1/uploads/", "/v1/uploads/{upload_id}"
+    assert {"Tus-Resumable", "Upload-Length", "Upload-Metadata"} <= headers(create, "post")
+    assert {"Tus-Resumable", "Upload-Offset", "Upload-Checksum"} <= headers(one, "patch")
+    assert "Tus-Resumable" in headers(one, "head") and "Tus-Resumable" in headers(one, "delete")
+    assert {"upload_id"} <= {p["name"] for p in paths[one]["patch"]["parameters"]}
+    assert {"Location", "Upload-Offset", "Upload-Expires"} <= answered(create, "post", "201")
+    assert {"Upload-Offset", "Upload-Length"} <= answered(one, "head", "200")
+    assert {"Upload-Offset", "Tus-Resumable"} <= answered(one, "patch", "204")
+    assert {"Tus-Version", "Tus-Extension", "Tus-Max-Size"} <= answered(create, "options", "204")
+
+
+def test_malformed_json_answers_422_json_as_the_openapi_declares(gateway):
+    gw = gateway
+    spec = gw.client.get("/openapi.json").json()
+    declared = spec["paths"]["/v1/sessions"]["post"]["responses"]["422"]
+    ref = declared["content"]["application/json"]["schema"]["$ref"].rsplit("/", 1)[-1]
+    shape = spec["components"]["schemas"][ref]
+    assert shape["properties"]["detail"]["type"] == "string" and "errors" in shape["properties"]
+    for body in (b"{bad", b'{"label": "a"', b"\xff\xfe"):
+        r = gw.client.post("/v1/sessions", content=body,
+                           headers=gw.h(**{"Content-Type": "application/json"}))
+        assert r.status_code == 422 and r.headers["content-type"] == "application/json"
+        assert r.json()["detail"].startswith("body: malformed JSON at character "), r.json()
+        assert isinstance(r.json()["errors"], list)
+    # a lone surrogate is refused by name, and the answer is still valid UTF-8 JSON
+    r = gw.client.post("/v1/sessions", content=b'{"label": "\\ud800"}',
+                       headers=gw.h(**{"Content-Type": "application/json"}))
+    assert r.status_code == 422 and r.json()["detail"].startswith("body.label: ")
