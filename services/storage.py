@@ -24,11 +24,31 @@ from pathlib import Path, PurePosixPath
 from typing import BinaryIO, Protocol
 from urllib.parse import urlparse
 
+from services.errors import Unavailable
 from services.settings import ServiceSettings
 
 
 class StorageError(Exception):
     """An object is missing or a key is malformed."""
+
+
+class StorageUnavailable(Unavailable):
+    """The store cannot be reached now (connection refused or cut, a timeout); try again
+    later. The gateway answers 503 with ``Retry-After``, workers retry the task."""
+
+
+@contextlib.contextmanager
+def _reachable(bucket: str) -> Iterator[None]:
+    """Transport failures of the S3 client (and ``OSError`` under it) as
+    ``StorageUnavailable``; answers of the server (``ClientError``) pass unchanged."""
+    from botocore.exceptions import ConnectionError as TransportError
+    from botocore.exceptions import HTTPClientError
+
+    try:
+        yield
+    except (TransportError, HTTPClientError, OSError) as exc:
+        raise StorageUnavailable(f"storage (bucket {bucket!r}) is not reachable: {exc}") \
+            from exc
 
 
 def check_key(key: str) -> str:
@@ -151,13 +171,16 @@ class S3Store:
         return f"{self.prefix}/{key}" if self.prefix else key
 
     def put_file(self, key: str, src: BinaryIO) -> int:
-        self.client.upload_fileobj(src, self.bucket, self._k(key),
-                                   ExtraArgs=self.extra_args or None)
-        return int(self.client.head_object(Bucket=self.bucket, Key=self._k(key))["ContentLength"])
+        with _reachable(self.bucket):
+            self.client.upload_fileobj(src, self.bucket, self._k(key),
+                                       ExtraArgs=self.extra_args or None)
+            answer = self.client.head_object(Bucket=self.bucket, Key=self._k(key))
+        return int(answer["ContentLength"])
 
     def open(self, key: str) -> BinaryIO:
         try:
-            return self.client.get_object(Bucket=self.bucket, Key=self._k(key))["Body"]
+            with _reachable(self.bucket):
+                return self.client.get_object(Bucket=self.bucket, Key=self._k(key))["Body"]
         except self.client.exceptions.NoSuchKey:
             raise StorageError(f"no object {key!r}") from None
 
@@ -165,7 +188,8 @@ class S3Store:
         from botocore.exceptions import ClientError
 
         try:
-            self.client.head_object(Bucket=self.bucket, Key=self._k(key))
+            with _reachable(self.bucket):
+                self.client.head_object(Bucket=self.bucket, Key=self._k(key))
             return True
         except ClientError:
             return False
@@ -174,7 +198,8 @@ class S3Store:
         """Remove one object; False when there was none."""
         found = self.exists(key)
         if found:
-            self.client.delete_object(Bucket=self.bucket, Key=self._k(key))
+            with _reachable(self.bucket):
+                self.client.delete_object(Bucket=self.bucket, Key=self._k(key))
         return found
 
     def list(self, prefix: str) -> Iterator[str]:
@@ -182,15 +207,16 @@ class S3Store:
         folder = self._k(prefix) + "/" if prefix else (self.prefix + "/" if self.prefix else "")
         pages = self.client.get_paginator("list_objects_v2").paginate(
             Bucket=self.bucket, Prefix=folder)
-        for page in pages:
-            for obj in page.get("Contents", []):
-                yield obj["Key"][strip:]
+        with _reachable(self.bucket):
+            found = [obj["Key"][strip:] for page in pages for obj in page.get("Contents", [])]
+        yield from found
 
     def delete_prefix(self, prefix: str) -> int:
         keys = list(self.list(check_key(prefix)))
         for i in range(0, len(keys), 1000):
-            answer = self.client.delete_objects(Bucket=self.bucket, Delete={
-                "Objects": [{"Key": self._k(k)} for k in keys[i:i + 1000]]})
+            with _reachable(self.bucket):
+                answer = self.client.delete_objects(Bucket=self.bucket, Delete={
+                    "Objects": [{"Key": self._k(k)} for k in keys[i:i + 1000]]})
             if answer.get("Errors"):  # S3 reports failed keys in a 200 answer
                 first = answer["Errors"][0]
                 raise StorageError(f"{len(answer['Errors'])} object(s) under {prefix!r} were not "

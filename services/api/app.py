@@ -41,8 +41,11 @@ from services.storage import open_storage
 
 #: The HTTP status of each kind of domain error (the first that matches; others: 400).
 ERROR_STATUS = ((NotFound, 404), (Conflict, 409), (Unavailable, 503), (RecordingError, 422))
+#: Seconds a client is asked to wait (``Retry-After``) when a service behind is unreachable.
+RETRY_AFTER_S = 5
 TUS_HEADERS = ["Tus-Resumable", "Upload-Offset", "Upload-Length", "Upload-Metadata",
-               "Upload-Checksum", "Location", "Tus-Version", "Tus-Extension", "Tus-Max-Size"]
+               "Upload-Checksum", "Location", "Tus-Version", "Tus-Extension", "Tus-Max-Size",
+               "Upload-Expires", "Retry-After"]
 
 
 def _broker_problems(celery) -> list[str]:
@@ -109,7 +112,8 @@ def create_app(settings: ApiSettings | None = None) -> FastAPI:
     @app.exception_handler(DeltaError)
     def _delta_error(request: Request, exc: DeltaError) -> JSONResponse:
         code = next((code for kind, code in ERROR_STATUS if isinstance(exc, kind)), 400)
-        return JSONResponse({"detail": str(exc)}, status_code=code)
+        retry = {"Retry-After": str(RETRY_AFTER_S)} if code == 503 else None
+        return JSONResponse({"detail": str(exc)}, status_code=code, headers=retry)
 
     @app.get("/healthz", tags=["probes"], summary="Liveness: the process answers.")
     def healthz() -> dict[str, str]:

@@ -30,6 +30,7 @@ from sqlalchemy.exc import OperationalError
 from delta_core.errors import DeltaError
 from services import jobs, queue
 from services.db import transaction
+from services.errors import Unavailable
 from services.models import MERGE_PART, utcnow
 from services.tenants import job_work_prefix
 from services.worker import runner
@@ -38,7 +39,7 @@ from services.worker.runner import JobCancelled, PipelineMissing, WorkerContext
 log = logging.getLogger(__name__)
 T = TypeVar("T")
 TRANSIENT = (ConnectionError, TimeoutError, EndpointConnectionError, ConnectTimeoutError,
-             OperationalError)
+             OperationalError, Unavailable)
 MAX_RETRIES = 5
 STAGE = "stage2"
 
@@ -56,6 +57,11 @@ def _guarded(task, ctx: WorkerContext, job_id: str, stage: str, run: Callable[[]
             return run()
     except JobCancelled:
         raise Ignore() from None
+    except TRANSIENT as exc:  # before DeltaError: Unavailable is one
+        if task.request.retries >= MAX_RETRIES:
+            _fail(ctx, job_id, stage, f"{stage}: storage or database unreachable: {exc}")
+            raise Ignore() from None
+        raise task.retry(exc=exc, countdown=2 ** task.request.retries) from None
     except DeltaError as exc:
         _fail(ctx, job_id, stage, f"{stage}: {exc}")
         raise Ignore() from None
@@ -67,11 +73,6 @@ def _guarded(task, ctx: WorkerContext, job_id: str, stage: str, run: Callable[[]
         _fail(ctx, job_id, stage, f"{stage}: exceeded the time limit of "
               f"{ctx.settings.stage_time_limit_s} s")
         raise Ignore() from None
-    except TRANSIENT as exc:
-        if task.request.retries >= MAX_RETRIES:
-            _fail(ctx, job_id, stage, f"{stage}: storage or database unreachable: {exc}")
-            raise Ignore() from None
-        raise task.retry(exc=exc, countdown=2 ** task.request.retries) from None
     except Exception as exc:
         _fail(ctx, job_id, stage, f"{stage}: internal error: {type(exc).__name__}: {exc}")
         raise
