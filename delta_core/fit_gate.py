@@ -17,9 +17,9 @@ Thresholds from stage 1 on synthetic recordings (``delta synth --motion static8
 fitted stature / measured stature):
 
 - good, 8 frames (seeds 1 and 3 female, 2 male): 2.7 mm, 0.999, -0.2 % to +1.4 %;
-- good, 3 frames with an empty, stale or occupied shot (planes and clusters; 8 frames with a
-  stale one: 2.8 mm, 0.999, +0.8 %) or a second
-  person in view: 2.7 mm, 0.999, +0.9 % to +1.3 %;
+- good, 3 frames with an empty, stale or occupied shot (planes and clusters) or a second
+  person in view: 2.7 mm, 0.999, +0.9 % to +1.3 %; 8 frames with a stale shot: 2.8 mm,
+  0.999, +0.8 %;
 - wrong, the masks moved onto the wall beside the person (3 and 8 frames): 8-9 mm,
   0.06-0.08, -6 % to -9 %;
 - wrong, a stale shot subtracted as before this gate (the room's changed part taken for the
