@@ -84,7 +84,9 @@ class Tenant(Base):
     """An organisation (a shop, clinic, gym): owns keys and data, and its privacy settings.
 
     Retention: recordings / avatars older than that many days are deleted (None: kept).
-    ``anonymise_faces``: downloads blur the face unless a request says otherwise."""
+    ``anonymise_faces``: downloads blur the face unless a request says otherwise.
+    ``max_stage``: the last reconstruction stage its jobs may run (None: any); set by the
+    operator, not by the tenant's admin."""
 
     __tablename__ = "tenants"
     id: Mapped[str] = mapped_column(String(40), primary_key=True)
@@ -92,6 +94,7 @@ class Tenant(Base):
     recording_retention_days: Mapped[int | None] = mapped_column(Integer, default=None)
     avatar_retention_days: Mapped[int | None] = mapped_column(Integer, default=None)
     anonymise_faces: Mapped[bool] = mapped_column(Boolean, default=False)
+    max_stage: Mapped[str | None] = mapped_column(String(8), default=None)
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
     disabled_at: Mapped[datetime | None] = mapped_column(default=None)
 
