@@ -22,7 +22,7 @@ from typing import Any, Literal
 from sqlalchemy import delete, select, update
 from sqlalchemy.orm import Session
 
-from services.errors import NotFound
+from services.errors import Conflict, NotFound
 from services.models import (
     FINAL_JOB_STATES,
     MERGE_PART,
@@ -138,6 +138,18 @@ def cancel(job: Job) -> bool:
     return True
 
 
+def cancel_job(db: Session, job_id: str, tenant_id: str) -> Job:
+    """``cancel`` the job of ``tenant_id`` with its row locked (``lock_job``), so that a
+    worker cannot start or finish a stage between the check and the write; ``Conflict``
+    when it is already final (say succeeded a moment ago), ``NotFound`` when missing."""
+    job = lock_job(db, job_id, tenant_id)
+    if job is None:
+        job = load_job(db, job_id, tenant_id)  # NotFound, or final
+        raise Conflict(f"the job is already {job.state}")
+    cancel(job)
+    return job
+
+
 def reset_for_retry(job: Job) -> bool:
     """Queue a failed or cancelled job again from its first unfinished stage."""
     if job.state not in ("failed", "cancelled"):
@@ -163,10 +175,29 @@ class Claim:
     sex: str | None = None
 
 
+def lock_job(db: Session, job_id: str, tenant_id: str | None = None) -> Job | None:
+    """The job, read afresh with its row locked until the caller's transaction ends, if it
+    is there and not final; None otherwise (nothing locked).
+
+    The lock is a compare-and-set: ``UPDATE jobs ... WHERE id = :id AND state NOT IN
+    (final states)``, whose row count says whether the job is still live. It holds the row
+    (PostgreSQL) or the database (SQLite: one writer at a time) until commit, so a cancel and
+    a worker's claim or completion of a stage are serialised: whichever comes second sees
+    what the first wrote, never a state read before it."""
+    where = [Job.id == job_id, Job.state.not_in(sorted(FINAL_JOB_STATES))]
+    if tenant_id is not None:
+        where.append(Job.tenant_id == tenant_id)
+    done = db.execute(update(Job).where(*where).values(updated_at=utcnow())
+                      .execution_options(synchronize_session=False))
+    if done.rowcount != 1:
+        return None
+    return db.get(Job, job_id, populate_existing=True)
+
+
 def live_job(db: Session, job_id: str) -> Job | None:
-    """The job, or None when it is gone or final."""
-    job = db.get(Job, job_id)
-    return None if job is None or job.state in FINAL_JOB_STATES else job
+    """The job, or None when it is gone or final; locked (``lock_job``): what the caller
+    writes cannot undo a cancel committed meanwhile."""
+    return lock_job(db, job_id)
 
 
 def claim_stage(db: Session, job_id: str, stage: str, stale_s: float) -> Claim:
@@ -191,18 +222,18 @@ def claim_stage(db: Session, job_id: str, stage: str, stale_s: float) -> Claim:
 
 def record_progress(db: Session, job_id: str, stage: str, fraction: float,
                     message: str = "") -> bool:
-    """``report_progress``; False, writing nothing, when the job is gone or cancelled (its
-    worker stops)."""
-    job = db.get(Job, job_id)
-    if job is None or job.state == "cancelled":
+    """``report_progress``; False, writing nothing, when the job is gone or final (cancelled:
+    its worker stops)."""
+    job = live_job(db, job_id)
+    if job is None:
         return False
     report_progress(job, stage, fraction, message)
     return True
 
 
 def record_heartbeat(db: Session, job_id: str, stage: str) -> None:
-    """``heartbeat`` while the job is at ``stage``."""
-    job = db.get(Job, job_id)
+    """``heartbeat`` while the job is at ``stage`` (and not final)."""
+    job = live_job(db, job_id)
     if job is not None and job.current_stage == stage:
         heartbeat(job, stage)
 
@@ -210,9 +241,10 @@ def record_heartbeat(db: Session, job_id: str, stage: str) -> None:
 def complete_stage(db: Session, job_id: str, stage: str, seconds: float,
                    stats: dict[str, Any]) -> bool:
     """``finish_stage``, and after the export the job's avatar (``save_avatar``); False,
-    writing nothing, when the job is gone or cancelled."""
-    job = db.get(Job, job_id)
-    if job is None or job.state == "cancelled":
+    writing nothing, when the job is gone or final (cancelled meanwhile: no avatar). The row
+    is locked first (``live_job``): a cancel is either seen here or answered 409."""
+    job = live_job(db, job_id)
+    if job is None:
         return False
     finish_stage(job, stage, seconds, stats)
     if stage == "export":
@@ -222,7 +254,10 @@ def complete_stage(db: Session, job_id: str, stage: str, seconds: float,
 
 def save_avatar(db: Session, job: Job) -> Avatar:
     """The avatar of an exported ``job`` (made once, updated by a re-run): its GLB in the work
-    folder, every stage's statistics and the first measurements among them."""
+    folder, every stage's statistics and the first measurements among them. ``Conflict`` for
+    a cancelled (or otherwise final but not succeeded) job: it gets no avatar."""
+    if job.state != "succeeded":
+        raise Conflict(f"job {job.id} is {job.state}: no avatar")
     avatar = db.scalar(select(Avatar).where(Avatar.job_id == job.id))
     if avatar is None:
         avatar = Avatar(job_id=job.id, session_id=job.session_id, tenant_id=job.tenant_id)

@@ -160,3 +160,35 @@ def test_parts_are_recorded_once_and_complete_their_round(db):
     assert stats["worker_seconds"] == 5.0 and stats["workers"] == ["w"]  # the old run's gone
     assert _row(db, StagePart, ("j1", "stage2", 0, 0)).seconds == 1.0
     assert _in(db, jobs.remaining_of, "j1") == ["stage1", "stage3", "export"]
+
+
+def test_a_cancel_is_a_compare_and_set_on_the_job(db):
+    from services.errors import Conflict, NotFound
+    from services.models import Avatar
+
+    _in(db, jobs.claim_stage, "j1", "stage1", 20.0)
+    assert _in(db, jobs.cancel_job, "j1", "t1").state == "cancelled"
+    with pytest.raises(Conflict, match="already cancelled"):
+        _in(db, jobs.cancel_job, "j1", "t1")
+    with pytest.raises(NotFound):
+        _in(db, jobs.cancel_job, "j1", "another tenant")
+    # the worker that ran stage 1 finishes it: nothing is written, no avatar
+    assert not _in(db, jobs.complete_stage, "j1", "export", 1.0, {})
+    _in(db, jobs.record_heartbeat, "j1", "stage1")
+    job = _row(db, Job, "j1")
+    assert job.state == "cancelled" and job.stages["stage1"]["state"] == "cancelled"
+    with db() as s:
+        assert s.query(Avatar).count() == 0
+        with pytest.raises(Conflict, match="no avatar"):
+            jobs.save_avatar(s, s.get(Job, "j1"))
+
+
+def test_a_succeeded_job_cannot_be_cancelled(db):
+    from services.errors import Conflict
+
+    for stage in jobs.PIPELINE:
+        _in(db, jobs.claim_stage, "j1", stage, 20.0)
+        _in(db, jobs.complete_stage, "j1", stage, 1.0, {})
+    with pytest.raises(Conflict, match="already succeeded"):
+        _in(db, jobs.cancel_job, "j1", "t1")
+    assert _row(db, Job, "j1").state == "succeeded"

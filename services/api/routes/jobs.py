@@ -62,9 +62,9 @@ async def get_job(job_id: IdPath, request: Request, key: ReadKey) -> JobPublic:
 @router.post("/{job_id}/cancel", summary="Cancel a queued or running job.",
              responses={409: {"model": ErrorPublic}})
 def cancel_job(job_id: IdPath, db: DbDep, key: UploadKey) -> JobPublic:
-    job = jobs.load_job(db, job_id, key.tenant_id)
-    if not jobs.cancel(job):
-        raise HTTPException(status.HTTP_409_CONFLICT, f"the job is already {job.state}")
+    # the row is locked from the check to the commit: a worker cannot finish the job between
+    # them (a cancel that comes too late answers 409, "the job is already succeeded")
+    job = jobs.cancel_job(db, job_id, key.tenant_id)
     db.commit()
     return JobPublic.of(job)
 
