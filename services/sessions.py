@@ -15,9 +15,10 @@ from typing import cast
 from sqlalchemy import CursorResult, select, update
 from sqlalchemy.orm import Session
 
-from delta_core.errors import RecordingError
+from delta_core.errors import DeltaError, RecordingError
 from services.errors import Conflict, NotFound
-from services.models import Job, ScanSession
+from services.jobs import PIPELINE, plan_until
+from services.models import Job, ScanSession, Tenant
 from services.settings import ServiceSettings
 from services.storage import ObjectStore, local_copy
 from services.tenants import session_prefix
@@ -98,6 +99,24 @@ def validate_stored(store: ObjectStore, key: str) -> int:
         with open_recording(archive, workdir=Path(tmp)) as rec:
             validate_recording(rec)
             return len(rec)
+
+
+class StageNotAllowed(DeltaError):
+    """A new job asked for a stage beyond its tenant's maximum (``Tenant.max_stage``)."""
+
+
+def plan_for(tenant: Tenant, asked: str | None, default: str) -> list[str]:
+    """The plan of a new job of ``tenant`` (``plan_until``): up to the stage ``asked``, or with
+    none asked up to ``default`` capped at the tenant's ``max_stage``; ``StageNotAllowed``
+    when ``asked`` goes beyond ``max_stage``."""
+    maximum = tenant.max_stage
+    if maximum is None:
+        return plan_until(asked or default)
+    if asked is None:
+        return plan_until(min(default, maximum, key=PIPELINE.index))
+    if PIPELINE.index(asked) > PIPELINE.index(maximum):
+        raise StageNotAllowed(f"this tenant's jobs may run up to {maximum}; asked for {asked}")
+    return plan_until(asked)
 
 
 def finalise_session(db: Session, store: ObjectStore, session: ScanSession, plan: list[str]) -> Job:

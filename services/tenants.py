@@ -19,6 +19,12 @@ TENANT_ID = re.compile(r"^[a-z0-9][a-z0-9-]{0,39}$")
 #: Settings a tenant's admin (and the operator) may change.
 TENANT_SETTINGS = ("name", "recording_retention_days", "avatar_retention_days",
                    "anonymise_faces")
+#: Settings only the operator may change: ``max_stage``, the last reconstruction stage the
+#: tenant's jobs may run (None: any).
+OPERATOR_SETTINGS = (*TENANT_SETTINGS, "max_stage")
+#: What ``max_stage`` may name: the reconstruction stages in order (``services.jobs.PIPELINE``
+#: before the export).
+STAGES = ("stage1", "stage2", "stage3")
 
 
 class TenantError(DeltaError):
@@ -45,7 +51,7 @@ def job_work_prefix(tenant_id: str, job_id: str) -> str:
 
 
 def create_tenant(db: Session, tenant_id: str, name: str | None = None, **settings) -> Tenant:
-    """A new tenant; ``settings`` as in :data:`TENANT_SETTINGS`."""
+    """A new tenant; ``settings`` as in :data:`OPERATOR_SETTINGS`."""
     if not TENANT_ID.match(tenant_id):
         raise TenantError(f"tenant id {tenant_id!r} must be 1-40 lower-case letters, digits or "
                           "dashes, starting with a letter or digit")
@@ -60,14 +66,19 @@ def create_tenant(db: Session, tenant_id: str, name: str | None = None, **settin
 
 
 def update_tenant(tenant: Tenant, **settings) -> Tenant:
-    """Change ``settings`` (names of :data:`TENANT_SETTINGS`; None days: keep forever)."""
-    unknown = sorted(set(settings) - set(TENANT_SETTINGS))
+    """Change ``settings`` (names of :data:`OPERATOR_SETTINGS`; None days: keep forever;
+    None ``max_stage``: no limit). Whether the caller may change them is its own check."""
+    unknown = sorted(set(settings) - set(OPERATOR_SETTINGS))
     if unknown:
         raise TenantError(f"unknown tenant setting(s) {', '.join(unknown)}")
     for field in ("recording_retention_days", "avatar_retention_days"):
         days = settings.get(field)
         if days is not None and (not isinstance(days, int) or days < 1):
             raise TenantError(f"{field} must be a whole number of days >= 1 (got {days!r})")
+    stage = settings.get("max_stage")
+    if stage is not None and stage not in STAGES:
+        raise TenantError(f"max_stage must be one of {', '.join(STAGES)} or none "
+                          f"(got {stage!r})")
     for field, value in settings.items():
         setattr(tenant, field, value)
     return tenant

@@ -34,6 +34,8 @@ IdPath = Annotated[str, Path(pattern=ID_PATTERN, max_length=64,
                              description="An id (letters, digits, - and _).")]
 #: Bounds of ``offset`` in listings (a database's signed 64-bit integer is the hard limit).
 MAX_OFFSET = 2**31
+#: A reconstruction stage a job may stop after (``services.tenants.STAGES``).
+Stage = Literal["stage1", "stage2", "stage3"]
 
 
 class SessionCreate(BaseModel):
@@ -58,6 +60,16 @@ class SessionPublic(BaseModel):
         None, description="When the recording was deleted (retention or request).")
     created_at: datetime
     updated_at: datetime
+
+
+class JobCreate(BaseModel):
+    """How far the job of a finalised session goes; no body: the deployment's default."""
+
+    model_config = ConfigDict(extra="forbid")
+    until: Stage | None = Field(
+        None, description="The last reconstruction stage to run, then the export; absent or "
+        "null: the deployment's default (DELTA_UNTIL_STAGE), capped at the tenant's "
+        "max_stage. Beyond max_stage: 403.")
 
 
 class StagePublic(BaseModel):
@@ -133,7 +145,17 @@ class TenantSettings(BaseModel):
         None, description="Downloads blur the face unless a request says anonymise_face=false.")
 
 
-class TenantCreate(TenantSettings):
+class TenantOperatorSettings(TenantSettings):
+    """A tenant's settings as the operator changes them: its privacy settings and its
+    limits."""
+
+    max_stage: Stage | None = Field(
+        None, description="The last reconstruction stage the tenant's jobs may run; a "
+        "finalise asking for more answers 403, one asking for nothing gets the deployment's "
+        "default capped at this. Null: no limit.")
+
+
+class TenantCreate(TenantOperatorSettings):
     id: str = Field(pattern=r"^[a-z0-9][a-z0-9-]{0,39}$",
                     description="A slug; also the tenant's storage prefix.")
 
@@ -145,6 +167,8 @@ class TenantPublic(BaseModel):
     recording_retention_days: int | None
     avatar_retention_days: int | None
     anonymise_faces: bool
+    max_stage: str | None = Field(description="The last reconstruction stage the tenant's "
+                                  "jobs may run (set by the operator); null: no limit.")
     created_at: datetime
     disabled_at: datetime | None
 

@@ -79,3 +79,42 @@ def test_settings_are_checked(factory):
 def test_objects_are_prefixed_by_tenant():
     assert session_prefix("a", "s1") == "tenants/a/sessions/s1"
     assert job_work_prefix("a", "j1") == "tenants/a/jobs/j1/work"
+
+
+def test_a_tenants_max_stage_names_a_reconstruction_stage(factory):
+    from services.jobs import PIPELINE
+    from services.tenants import STAGES
+
+    assert STAGES == PIPELINE[:-1]  # every stage but the export
+    with transaction(factory) as db:
+        tenant = create_tenant(db, "kiosk", max_stage="stage2")
+        assert tenant.max_stage == "stage2"
+        for bad in ("export", "stage4", "Stage1"):
+            with pytest.raises(TenantError, match="max_stage must be one of stage1, stage2"):
+                update_tenant(tenant, max_stage=bad)
+        assert update_tenant(tenant, max_stage=None).max_stage is None
+
+
+@pytest.mark.parametrize(("maximum", "asked", "default", "plan"), [
+    (None, None, "stage2", ["stage1", "stage2", "export"]),
+    (None, "stage3", "stage1", ["stage1", "stage2", "stage3", "export"]),
+    ("stage1", None, "stage3", ["stage1", "export"]),  # the default, capped
+    ("stage3", None, "stage1", ["stage1", "export"]),  # a default under the maximum
+    ("stage2", "stage2", "stage1", ["stage1", "stage2", "export"]),
+    ("stage2", "stage1", "stage3", ["stage1", "export"]),
+])
+def test_a_new_jobs_plan_goes_as_far_as_asked_within_the_tenants_maximum(
+        maximum, asked, default, plan):
+    from services.models import Tenant
+    from services.sessions import plan_for
+
+    assert plan_for(Tenant(id="t", max_stage=maximum), asked, default) == plan
+
+
+def test_asking_beyond_the_tenants_maximum_is_refused():
+    from services.models import Tenant
+    from services.sessions import StageNotAllowed, plan_for
+
+    with pytest.raises(StageNotAllowed) as refused:
+        plan_for(Tenant(id="t", max_stage="stage1"), "stage3", "stage1")
+    assert str(refused.value) == "this tenant's jobs may run up to stage1; asked for stage3"

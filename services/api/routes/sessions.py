@@ -11,7 +11,7 @@ from starlette.concurrency import run_in_threadpool
 from starlette.requests import ClientDisconnect
 
 from delta_core.errors import RecordingError
-from services import audit, jobs
+from services import audit
 from services.api.deps import (
     AdminKey,
     CeleryDep,
@@ -21,14 +21,23 @@ from services.api.deps import (
     StorageDep,
     UploadKey,
 )
-from services.api.schemas import ErrorPublic, IdPath, JobPublic, SessionCreate, SessionPublic
+from services.api.schemas import (
+    ErrorPublic,
+    IdPath,
+    JobCreate,
+    JobPublic,
+    SessionCreate,
+    SessionPublic,
+)
 from services.deletion import delete_session as delete_session_data
-from services.models import ScanSession
+from services.models import ScanSession, Tenant
 from services.queue import queue_job
 from services.sessions import (
+    StageNotAllowed,
     check_open,
     finalise_session,
     load_session,
+    plan_for,
     refuse_recording,
     spool_dir,
     store_recording,
@@ -116,13 +125,24 @@ async def put_recording(session_id: IdPath, request: Request, db: DbDep, store: 
 
 @router.post("/{session_id}/finalise", status_code=202,
              summary="Validate the uploaded recording and queue its reconstruction.",
+             description="The body (optional) says how far the job goes: `{\"until\": "
+             "\"stage2\"}` runs stages 1 and 2, then the export. Without one, the deployment's "
+             "default (DELTA_UNTIL_STAGE) capped at the tenant's `max_stage`. A stage beyond "
+             "the tenant's `max_stage` answers 403 and the session stays as it was.",
              responses={409: {"model": ErrorPublic}, 422: {"model": ErrorPublic},
                         503: {"model": ErrorPublic}})
 def finalise(session_id: IdPath, db: DbDep, store: StorageDep, celery: CeleryDep,
-             settings: SettingsDep, key: UploadKey) -> JobPublic:
+             settings: SettingsDep, key: UploadKey, body: JobCreate | None = None
+             ) -> JobPublic:
     session = load_session(db, session_id, key.tenant_id)
-    job = finalise_session(db, store, session, jobs.plan_until(settings.until_stage))
-    audit.record(db, key.tenant_id, key, "job.create", "job", job.id, session_id=session.id)
+    asked = body.until if body is not None else None
+    try:
+        plan = plan_for(db.get_one(Tenant, key.tenant_id), asked, settings.until_stage)
+    except StageNotAllowed as exc:
+        raise HTTPException(status.HTTP_403_FORBIDDEN, str(exc)) from None
+    job = finalise_session(db, store, session, plan)
+    audit.record(db, key.tenant_id, key, "job.create", "job", job.id, session_id=session.id,
+                 until=plan[-2])
     db.commit()
     queue_job(db, celery, job, job.plan)
     return JobPublic.of(job)

@@ -1,5 +1,6 @@
-"""``/v1/tenants`` (operator keys): create, list, change, disable and purge tenants; and
-``/v1/tenant`` (a tenant's admin): its own privacy settings."""
+"""``/v1/tenants`` (operator keys): create, list, change, disable and purge tenants, and set
+their limits (``max_stage``); and ``/v1/tenant`` (a tenant's admin): its own privacy settings,
+not its limits."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ from services.api.schemas import (
     IdPath,
     PurgePublic,
     TenantCreate,
+    TenantOperatorSettings,
     TenantPublic,
     TenantSettings,
 )
@@ -32,7 +34,7 @@ def _load(db, tenant_id: str) -> Tenant:
     return tenant
 
 
-def _changes(body: TenantSettings) -> dict:
+def _changes(body: TenantSettings | TenantOperatorSettings) -> dict:
     """The fields the request sent (a sent null clears a retention period)."""
     return body.model_dump(include=body.model_fields_set - {"id"})
 
@@ -60,7 +62,7 @@ def get(tenant_id: IdPath, db: DbDep, _: OperatorKey) -> TenantPublic:
 
 
 @router.patch("/v1/tenants/{tenant_id}", summary="Change a tenant's settings (operator).")
-def change(tenant_id: IdPath, body: TenantSettings, db: DbDep, caller: OperatorKey
+def change(tenant_id: IdPath, body: TenantOperatorSettings, db: DbDep, caller: OperatorKey
            ) -> TenantPublic:
     tenant = update_tenant(_load(db, tenant_id), **_changes(body))
     audit.record(db, tenant.id, caller, "tenant.update", "tenant", tenant.id, **_changes(body))

@@ -217,3 +217,32 @@ def test_the_tenants_default_turns_face_blurring_on_unless_asked_otherwise():
     off = ExportOptions(anonymise_face=False, lod=2)
     assert off.export_kwargs(anonymise_default=True) == {"lod": 2}
     assert ExportOptions(anonymise_face=True).export_kwargs() == {"anonymise_face": True}
+
+
+def test_only_the_operator_sets_a_tenants_max_stage(tenants, recording_tar):
+    c, op = tenants.client, {"X-API-Key": tenants.operator}
+    r = c.post("/v1/tenants", json={"id": "kiosk-9", "max_stage": "stage2"}, headers=op)
+    assert r.status_code == 201 and r.json()["max_stage"] == "stage2"
+    assert c.get("/v1/tenants/kiosk-9", headers=op).json()["max_stage"] == "stage2"
+    assert c.post("/v1/tenants", json={"id": "kiosk-10", "max_stage": "export"},
+                  headers=op).status_code == 422
+    r = c.patch("/v1/tenants/a", json={"max_stage": "stage1"}, headers=op)
+    assert r.status_code == 200 and r.json()["max_stage"] == "stage1"
+    assert c.get("/v1/tenant", headers=tenants.h("a")).json()["max_stage"] == "stage1"
+    assert c.get("/v1/tenant", headers=tenants.h("b")).json()["max_stage"] is None
+    # the tenant's admin sees its maximum but cannot lift it
+    r = c.patch("/v1/tenant", json={"max_stage": "stage3"}, headers=tenants.h("a"))
+    assert r.status_code == 422 and "max_stage" in r.json()["detail"]
+    assert c.get("/v1/tenant", headers=tenants.h("a")).json()["max_stage"] == "stage1"
+    # each tenant's own maximum holds for its own jobs
+    sids = {}
+    for t in ("a", "b"):
+        sids[t] = c.post("/v1/sessions", json={}, headers=tenants.h(t)).json()["id"]
+        assert c.put(f"/v1/sessions/{sids[t]}/recording", content=recording_tar.read_bytes(),
+                     headers=tenants.h(t)).status_code == 200
+    r = c.post(f"/v1/sessions/{sids['a']}/finalise", json={"until": "stage2"},
+               headers=tenants.h("a", "upload"))
+    assert r.status_code == 403 and "up to stage1; asked for stage2" in r.json()["detail"]
+    r = c.post(f"/v1/sessions/{sids['b']}/finalise", json={"until": "stage2"},
+               headers=tenants.h("b", "upload"))
+    assert r.status_code == 202 and r.json()["plan"] == ["stage1", "stage2", "export"]

@@ -125,3 +125,136 @@ def test_a_refused_put_says_why_on_the_session(gateway):
     s = gw.client.get(f"/v1/sessions/{sid}", headers=gw.h("read")).json()
     assert s["state"] == "open" and "not a recording archive" in s["error"]
     assert list(gw.client.app.state.storage.list(f"{PREFIX}/{sid}")) == []
+
+
+def _uploaded(gw, recording_tar) -> str:
+    sid = _session(gw)
+    assert _put(gw, sid, recording_tar.read_bytes()).status_code == 200
+    return sid
+
+
+@pytest.fixture()
+def sent(monkeypatch) -> list[list[str]]:
+    """The stages of every job sent to the broker, in order."""
+    seen: list[list[str]] = []
+    monkeypatch.setattr("services.queue.send_job",
+                        lambda celery, job_id, stages, retry_policy=None: seen.append(stages))
+    return seen
+
+
+def _operator(gw) -> dict[str, str]:
+    from services.db import transaction
+    from services.keys import create_key
+
+    with transaction(gw.client.app.state.db) as db:
+        return {"X-API-Key": create_key(db, "ops", ["operator"])[1]}
+
+
+def _run(gw, job_id: str) -> None:
+    """What the workers do: each stage the job has left, in order, claimed and finished."""
+    from services import jobs
+    from services.db import transaction
+
+    with transaction(gw.client.app.state.db) as db:
+        for stage in jobs.remaining_of(db, job_id):
+            assert jobs.claim_stage(db, job_id, stage, stale_s=60).outcome == "run"
+            assert jobs.complete_stage(db, job_id, stage, 1.0, {})
+
+
+def test_a_job_asked_to_go_until_stage1_runs_stage1_then_the_export_and_stops(
+        tmp_path, recording_tar, sent):
+    from tests.services.api.conftest import make_gateway
+
+    gw = make_gateway(tmp_path, until_stage="stage3")  # the deployment would go further
+    with gw.client:
+        sid = _uploaded(gw, recording_tar)
+        r = gw.client.post(f"/v1/sessions/{sid}/finalise", json={"until": "stage1"},
+                           headers=gw.h())
+        assert r.status_code == 202, r.text
+        job = r.json()
+        assert job["plan"] == ["stage1", "export"] and sent == [["stage1", "export"]]
+        _run(gw, job["id"])
+        done = gw.client.get(f"/v1/jobs/{job['id']}", headers=gw.h("read")).json()
+        assert done["state"] == "succeeded" and done["progress"] == 1
+        assert done["plan"] == ["stage1", "export"] and set(done["stages"]) == {
+            "stage1", "export"}
+        assert done["avatar_id"]
+
+
+def test_finalise_without_a_body_runs_the_deployments_default(tmp_path, recording_tar, sent):
+    from tests.services.api.conftest import make_gateway
+
+    gw = make_gateway(tmp_path, until_stage="stage2")
+    with gw.client:
+        for kw in ({}, {"json": {}}, {"json": {"until": None}}):
+            sid = _uploaded(gw, recording_tar)
+            r = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h(), **kw)
+            assert r.status_code == 202, r.text
+            assert r.json()["plan"] == ["stage1", "stage2", "export"]
+        sid = _uploaded(gw, recording_tar)
+        for body in ({"until": "stage4"}, {"until": "export"}, {"stage": "stage1"}):
+            r = gw.client.post(f"/v1/sessions/{sid}/finalise", json=body, headers=gw.h())
+            assert r.status_code == 422 and r.json()["detail"].startswith("body."), r.text
+        assert gw.client.get(f"/v1/sessions/{sid}", headers=gw.h()).json()["state"] == "uploaded"
+
+
+def test_the_tenants_max_stage_refuses_more_and_caps_the_default(tmp_path, recording_tar, sent):
+    from tests.services.api.conftest import make_gateway
+
+    gw = make_gateway(tmp_path, until_stage="stage3")
+    with gw.client:
+        op = _operator(gw)
+        r = gw.client.patch("/v1/tenants/default", json={"max_stage": "stage1"}, headers=op)
+        assert r.status_code == 200 and r.json()["max_stage"] == "stage1"
+        sid = _uploaded(gw, recording_tar)
+        for asked in ("stage3", "stage2"):
+            r = gw.client.post(f"/v1/sessions/{sid}/finalise", json={"until": asked},
+                               headers=gw.h())
+            assert r.status_code == 403, r.text
+            assert r.json()["detail"] == (f"this tenant's jobs may run up to stage1; "
+                                          f"asked for {asked}")
+        session = gw.client.get(f"/v1/sessions/{sid}", headers=gw.h()).json()
+        assert session["state"] == "uploaded"  # nothing happened: ask again, for less
+        assert gw.client.get("/v1/jobs", headers=gw.h("read")).json()["total"] == 0 and not sent
+        r = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h())  # the default:
+        assert r.status_code == 202 and r.json()["plan"] == ["stage1", "export"]  # capped
+        sid = _uploaded(gw, recording_tar)
+        r = gw.client.post(f"/v1/sessions/{sid}/finalise", json={"until": "stage1"},
+                           headers=gw.h())
+        assert r.status_code == 202 and r.json()["plan"] == ["stage1", "export"]
+
+        gw.client.patch("/v1/tenants/default", json={"max_stage": "stage2"}, headers=op)
+        sid = _uploaded(gw, recording_tar)  # a default under the maximum is kept
+        r = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h())
+        assert r.json()["plan"] == ["stage1", "stage2", "export"]
+        cleared = gw.client.patch("/v1/tenants/default", json={"max_stage": None}, headers=op)
+        assert cleared.json()["max_stage"] is None
+        sid = _uploaded(gw, recording_tar)
+        r = gw.client.post(f"/v1/sessions/{sid}/finalise", json={"until": "stage3"},
+                           headers=gw.h())
+        assert r.status_code == 202 and r.json()["plan"] == ["stage1", "stage2", "stage3",
+                                                             "export"]
+
+
+def test_a_retried_job_keeps_its_plan(tmp_path, recording_tar, sent):
+    from services import jobs
+    from services.db import transaction
+    from tests.services.api.conftest import make_gateway
+
+    gw = make_gateway(tmp_path, until_stage="stage1")
+    with gw.client:
+        sid = _uploaded(gw, recording_tar)
+        job = gw.client.post(f"/v1/sessions/{sid}/finalise", json={"until": "stage2"},
+                             headers=gw.h()).json()
+        with transaction(gw.client.app.state.db) as db:  # stage 1 done, stage 2 failed
+            assert jobs.claim_stage(db, job["id"], "stage1", stale_s=60).outcome == "run"
+            jobs.complete_stage(db, job["id"], "stage1", 1.0, {})
+            jobs.claim_stage(db, job["id"], "stage2", stale_s=60)
+            jobs.fail_job(db, job["id"], "stage2", "stage2: out of memory")
+        r = gw.client.post(f"/v1/jobs/{job['id']}/retry", headers=gw.h())
+        assert r.status_code == 202, r.text
+        assert r.json()["plan"] == ["stage1", "stage2", "export"]
+        assert sent == [["stage1", "stage2", "export"], ["stage2", "export"]]
+        _run(gw, job["id"])
+        done = gw.client.get(f"/v1/jobs/{job['id']}", headers=gw.h("read")).json()
+        assert done["state"] == "succeeded" and "stage3" not in done["stages"]
