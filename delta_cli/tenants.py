@@ -2,8 +2,9 @@
 tenants (organisations) in the job database; the same as ``/v1/tenants`` with an operator key.
 
 Each action takes ``--json``: one JSON document on stdout instead of the text lines (a tenant
-as ``{id, name, recording_retention_days, avatar_retention_days, anonymise_faces, created_at,
-disabled_at}``, times in ISO 8601, a retention period of null: kept).
+as ``{id, name, recording_retention_days, avatar_retention_days, anonymise_faces, max_stage,
+created_at, disabled_at}``, times in ISO 8601, a retention period of null: kept, a
+``max_stage`` of null: jobs may run every stage).
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ from delta_cli.common import add_json_flag, iso, load_settings, print_json
 
 #: What ``--json`` prints of a tenant (see the module docstring).
 TENANT = "the tenant's {id, name, recording_retention_days, avatar_retention_days, " \
-    "anonymise_faces, created_at, disabled_at}"
+    "anonymise_faces, max_stage, created_at, disabled_at}"
 
 
 def _days(text: str) -> int | None:
@@ -30,8 +31,21 @@ def _days(text: str) -> int | None:
     return days
 
 
+def _stage(text: str) -> str | None:
+    """A reconstruction stage, or ``none`` (no limit)."""
+    from services.tenants import STAGES
+
+    if text == "none":
+        return None
+    if text not in STAGES:
+        raise argparse.ArgumentTypeError(f"{text!r} is not one of {', '.join(STAGES)} or "
+                                         "'none'")
+    return text
+
+
 #: Tenant settings on the command line; an option not given leaves its setting as it is.
-SETTINGS = ("name", "recording_retention_days", "avatar_retention_days", "anonymise_faces")
+SETTINGS = ("name", "recording_retention_days", "avatar_retention_days", "anonymise_faces",
+            "max_stage")
 
 
 def _settings_arguments(p: argparse.ArgumentParser) -> None:
@@ -43,6 +57,10 @@ def _settings_arguments(p: argparse.ArgumentParser) -> None:
                    help="delete avatars N days after they were made")
     p.add_argument("--anonymise-faces", action=argparse.BooleanOptionalAction, default=keep,
                    help="downloads blur the face unless a request asks otherwise")
+    p.add_argument("--max-stage", type=_stage, metavar="stage1|stage2|stage3|none",
+                   default=keep, help="the last reconstruction stage the tenant's jobs may "
+                   "run: a finalise asking for more is refused, the default is capped at it "
+                   "(none: no limit)")
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -87,8 +105,8 @@ def tenant_document(t) -> dict:
     """A tenant's row as JSON."""
     return {"id": t.id, "name": t.name, "recording_retention_days": t.recording_retention_days,
             "avatar_retention_days": t.avatar_retention_days,
-            "anonymise_faces": bool(t.anonymise_faces), "created_at": iso(t.created_at),
-            "disabled_at": iso(t.disabled_at)}
+            "anonymise_faces": bool(t.anonymise_faces), "max_stage": t.max_stage,
+            "created_at": iso(t.created_at), "disabled_at": iso(t.disabled_at)}
 
 
 def _shown(args: argparse.Namespace, tenant):
@@ -111,7 +129,8 @@ def _show(t) -> str:
     state = f"disabled {t.disabled_at:%Y-%m-%d %H:%M}" if t.disabled_at else "active"
     return (f"{t.id}\t{t.name}\trecordings {days(t.recording_retention_days)}\t"
             f"avatars {days(t.avatar_retention_days)}\t"
-            f"faces {'blurred' if t.anonymise_faces else 'kept'}\t{state}")
+            f"faces {'blurred' if t.anonymise_faces else 'kept'}\t"
+            f"jobs up to {t.max_stage or 'any stage'}\t{state}")
 
 
 def _create(args: argparse.Namespace) -> int:

@@ -10,7 +10,7 @@ from delta_cli import main
 pytestmark = pytest.mark.integration
 
 TENANT_FIELDS = {"id", "name", "recording_retention_days", "avatar_retention_days",
-                 "anonymise_faces", "created_at", "disabled_at"}
+                 "anonymise_faces", "max_stage", "created_at", "disabled_at"}
 
 
 @pytest.fixture()
@@ -76,7 +76,8 @@ def test_purge_and_retention_as_json(delta):
 def test_text_output_is_one_line_per_tenant(delta):
     code, out, err = delta("tenants", "create", "shop-1", "--recording-retention-days", "never")
     assert code == 0 and err == ""
-    assert out == "shop-1\tshop-1\trecordings kept\tavatars kept\tfaces kept\tactive\n"
+    assert out == ("shop-1\tshop-1\trecordings kept\tavatars kept\tfaces kept\t"
+                   "jobs up to any stage\tactive\n")
     code, out, _ = delta("tenants", "list")
     assert code == 0 and "shop-1\tshop-1\t" in out
 
@@ -85,3 +86,18 @@ def test_unknown_tenant_is_one_line_and_no_json(delta):
     code, out, err = delta("tenants", "set", "nosuch", "--name", "x", "--json")
     assert code == 1 and out == ""
     assert err.startswith("delta: error: ") and err.count("\n") == 1
+
+
+def test_max_stage_round_trip(delta):
+    made = _json(delta("tenants", "create", "kiosk", "--max-stage", "stage2", "--json"))
+    assert made["max_stage"] == "stage2"
+    changed = _json(delta("tenants", "set", "kiosk", "--max-stage", "stage1", "--json"))
+    assert changed["max_stage"] == "stage1"
+    assert {t["id"]: t for t in _json(delta("tenants", "list", "--json"))}["kiosk"] == changed
+    code, out, _ = delta("tenants", "set", "kiosk", "--name", "Kiosk")  # others: kept
+    assert code == 0 and "\tjobs up to stage1\t" in out
+    assert _json(delta("tenants", "set", "kiosk", "--max-stage", "none", "--json"))[
+        "max_stage"] is None
+    with pytest.raises(SystemExit) as refused:  # argparse: usage and exit 2
+        delta("tenants", "set", "kiosk", "--max-stage", "export")
+    assert refused.value.code == 2
