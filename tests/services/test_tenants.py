@@ -85,7 +85,7 @@ def test_a_tenants_max_stage_names_a_reconstruction_stage(factory):
     from services.jobs import PIPELINE
     from services.tenants import STAGES
 
-    assert STAGES == PIPELINE[:-1]  # every stage but the export
+    assert PIPELINE[:-1] == STAGES  # every stage but the export
     with transaction(factory) as db:
         tenant = create_tenant(db, "kiosk", max_stage="stage2")
         assert tenant.max_stage == "stage2"
