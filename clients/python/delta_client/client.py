@@ -118,9 +118,13 @@ class DeltaClient:
         r = self._call("HEAD", upload_url, headers={"Tus-Resumable": "1.0.0"})
         return int(r.headers["upload-offset"])
 
-    def finalise(self, session_id: str) -> Job:
-        """Validate the uploaded recording and queue its job."""
-        return Job.of(self._call("POST", f"/v1/sessions/{session_id}/finalise").json())
+    def finalise(self, session_id: str, until: str | None = None) -> Job:
+        """Validate the uploaded recording and queue its job, which runs the reconstruction
+        stages up to ``until`` (stage1, stage2 or stage3), then the export; None: the
+        service's default, capped at the tenant's maximum. A stage beyond the tenant's
+        maximum is refused (``DeltaClientError``, status 403)."""
+        body = {"json": {"until": until}} if until is not None else {}
+        return Job.of(self._call("POST", f"/v1/sessions/{session_id}/finalise", **body).json())
 
     # --- jobs -----------------------------------------------------------------------------
 

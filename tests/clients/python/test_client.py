@@ -1,5 +1,7 @@
 """The client's downloads: export options as query strings, presigned redirects followed
-without the API key, nothing left behind when the service refuses."""
+without the API key, nothing left behind when the service refuses; finalise's ``until``."""
+
+import json
 
 import httpx
 import pytest
@@ -34,3 +36,28 @@ def test_downloads_follow_presigned_redirects_without_the_api_key(tmp_path):
                        {"lod": "2", "animation": "true"})
     assert seen[1] == ("s3.test", "/k", None, {"sig": "1"})
     assert seen[3][:3] == ("s3.test", "/p", None)
+
+
+def test_finalise_sends_until_only_when_given():
+    seen = []
+    job = {"id": "j1", "session_id": "s1", "state": "queued", "plan": ["stage1", "export"],
+           "current_stage": None, "progress": 0.0, "stages": {}, "error": None, "attempts": 0,
+           "avatar_id": None, "created_at": None, "updated_at": None, "finished_at": None}
+
+    def handler(request: httpx.Request) -> httpx.Response:
+        seen.append((request.method, request.url.path, request.content))
+        if request.content and b"stage3" in request.content:
+            return httpx.Response(403, json={"detail": "this tenant's jobs may run up to "
+                                             "stage1; asked for stage3"})
+        return httpx.Response(202, json=job)
+
+    with DeltaClient("http://delta.test", "dk_secret",
+                     transport=httpx.MockTransport(handler)) as api:
+        assert api.finalise("s1").plan == ["stage1", "export"]
+        assert api.finalise("s1", until="stage1").id == "j1"
+        with pytest.raises(DeltaClientError) as refused:
+            api.finalise("s1", until="stage3")
+    assert refused.value.status == 403 and "up to stage1" in refused.value.detail
+    assert not refused.value.retryable
+    assert [(m, p) for m, p, _ in seen] == [("POST", "/v1/sessions/s1/finalise")] * 3
+    assert seen[0][2] == b"" and json.loads(seen[1][2]) == {"until": "stage1"}
