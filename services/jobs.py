@@ -70,11 +70,15 @@ def remaining_stages(job: Job) -> list[str]:
     return [s for s in plan_of(job) if not stage_done(job, s)]
 
 
+#: What ``reclaim_stage`` records in a stage's (public) ``stats`` when its worker was lost.
+LOST_STATS = ("worker_lost_at", "attempts")
+
+
 def start_stage(job: Job, stage: str) -> None:
     now = utcnow().isoformat()
     job.state, job.current_stage = "running", stage
     _set_stage(job, stage, state="running", progress=0.0, message="", started_at=now,
-               heartbeat=now, finished_at=None, seconds=None)
+               heartbeat=now, finished_at=None, seconds=None, resent_at=None)
 
 
 def heartbeat(job: Job, stage: str) -> None:
@@ -116,8 +120,10 @@ def parts_of(job: Job, stage: str, run: str) -> dict | None:
 
 
 def finish_stage(job: Job, stage: str, seconds: float, stats: dict[str, Any]) -> None:
+    lost = {k: v for k, v in (job.stages or {}).get(stage, {}).get("stats", {}).items()
+            if k in LOST_STATS}  # kept: the stage's workers lost before this run
     _set_stage(job, stage, state="done", progress=1.0, finished_at=utcnow().isoformat(),
-               seconds=round(seconds, 3), stats=stats)
+               seconds=round(seconds, 3), stats={**stats, **lost})
     if stage == plan_of(job)[-1]:
         job.state, job.current_stage, job.finished_at = "succeeded", None, utcnow()
 
@@ -372,3 +378,69 @@ def complete_parts(db: Session, job_id: str, stage: str, record: dict[str, Any],
         "steps": [{"round": s.round, "part": s.part, "worker": s.worker,
                    "seconds": round(s.seconds, 3)} for s in steps]}
     return complete_stage(db, job_id, stage, wall_s, stats)
+
+
+# --- the lease sweeper (``delta.reclaim``): stages whose worker was lost --------------------
+
+
+def _heartbeat_at(record: dict[str, Any]) -> datetime | None:
+    beat = record.get("heartbeat") or record.get("started_at")
+    return datetime.fromisoformat(beat) if beat else None
+
+
+def stage_lost(job: Job, lease_s: float, now: datetime) -> str | None:
+    """The stage of a running ``job`` whose worker is lost: the job's current stage runs
+    (``state`` running) but its last heartbeat is older than ``lease_s`` seconds, and it was
+    not sent again since (``resent_at`` newer than that heartbeat: it waits for a worker).
+    A stage running in parts (stage 2's split) has no one worker and is left out: each of its
+    steps is a message of its own. None when nothing is lost."""
+    stage = job.current_stage
+    record = (job.stages or {}).get(stage or "", {})
+    if job.state != "running" or record.get("state") != "running" or "split" in record:
+        return None
+    beat = _heartbeat_at(record)
+    if beat is None or (now - beat).total_seconds() < lease_s:
+        return None
+    resent = record.get("resent_at")
+    if resent and datetime.fromisoformat(resent) >= beat:
+        return None
+    return stage
+
+
+def lost_stages(db: Session, lease_s: float, now: datetime | None = None
+                ) -> list[tuple[str, str]]:
+    """``(job id, stage)`` of every running job whose stage's worker is lost (``stage_lost``),
+    oldest job first."""
+    now = now or utcnow()
+    running = db.scalars(select(Job).where(Job.state == "running")
+                         .order_by(Job.created_at, Job.id))
+    return [(job.id, stage) for job in running
+            if (stage := stage_lost(job, lease_s, now)) is not None]
+
+
+def reclaim_stage(db: Session, job_id: str, stage: str, lease_s: float,
+                  max_lost: int) -> tuple[Literal["resend", "failed", "skip"], list[str]]:
+    """Record that the worker running ``stage`` of the job was lost, with the job's row
+    locked (``live_job``; it is checked again: the worker may have been slow only): the
+    time joins ``worker_lost_at`` in the stage's ``stats``, with ``attempts`` (runs so far,
+    the next included). Returns ``("resend", stages)``: the stages to send again, that one
+    first; ``("failed", [])`` after its ``max_lost``-th loss: the job fails, naming the stage;
+    ``("skip", [])`` when it is no longer lost, or the job is final or gone."""
+    job = live_job(db, job_id)
+    now = utcnow()
+    if job is None or stage_lost(job, lease_s, now) != stage:
+        return "skip", []
+    record = job.stages[stage]
+    stats = dict(record.get("stats") or {})
+    lost_at = [*stats.get("worker_lost_at", []), now.isoformat()]
+    stats.update(worker_lost_at=lost_at, attempts=len(lost_at) + 1)
+    if len(lost_at) >= max_lost:
+        stats["attempts"] = len(lost_at)
+        _set_stage(job, stage, stats=stats)
+        fail(job, stage, f"{stage}: the worker running {stage} was lost {len(lost_at)} times "
+             f"(no heartbeat for {lease_s:.0f} s; last at {now.isoformat()})")
+        return "failed", []
+    _set_stage(job, stage, stats=stats, resent_at=now.isoformat(),
+               message=f"the worker running {stage} was lost (no heartbeat for "
+               f"{lease_s:.0f} s); sent again, attempt {len(lost_at) + 1} of {max_lost}")
+    return "resend", remaining_stages(job)

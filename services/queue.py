@@ -6,8 +6,10 @@ The gateway only sends; ``delta worker`` consumes with the same app. Tasks
 arrays; they are idempotent so that ``acks_late`` is safe: a task whose worker died is
 delivered again (Redis: after ``visibility_timeout_s``). Job state lives in the job database,
 so no result backend is used.
-Celery beat (``delta beat``) sends ``delta.retention`` every ``retention_interval_s`` to the
-``export`` queue (short tasks).
+Celery beat (``delta beat``) sends ``delta.retention`` every ``retention_interval_s`` and the
+lease sweeper ``delta.reclaim`` every ``RECLAIM_EVERY_S`` to the ``export`` queue (short tasks):
+a stage whose worker stopped beating (``services.worker.runner.LEASE_S``) is sent again long
+before the broker would redeliver it.
 """
 
 from __future__ import annotations
@@ -25,6 +27,9 @@ QUEUES = ("stage1", "stage2", "stage3", "export")
 #: The gateway gives up publishing after about a second: its caller gets a 503 instead.
 GATEWAY_RETRY = {"max_retries": 2, "interval_start": 0.2, "interval_step": 0.3,
                  "interval_max": 0.5}
+#: How often beat sends ``delta.reclaim``; one not started by then is dropped (the next one
+#: comes).
+RECLAIM_EVERY_S = 30.0
 
 
 def create_celery(settings: ServiceSettings | None = None) -> Celery:
@@ -40,10 +45,14 @@ def create_celery(settings: ServiceSettings | None = None) -> Celery:
         task_routes={**{f"delta.{q}": {"queue": q} for q in QUEUES},
                      "delta.stage2_part": {"queue": "stage2"},
                      "delta.stage2_merge": {"queue": "stage2"},
-                     "delta.retention": {"queue": "export"}},
+                     "delta.retention": {"queue": "export"},
+                     "delta.reclaim": {"queue": "export"}},
         beat_schedule={"retention": {"task": "delta.retention",
                                      "schedule": float(settings.retention_interval_s),
-                                     "options": {"queue": "export"}}},
+                                     "options": {"queue": "export"}},
+                       "reclaim": {"task": "delta.reclaim", "schedule": RECLAIM_EVERY_S,
+                                   "options": {"queue": "export",
+                                               "expires": RECLAIM_EVERY_S}}},
         task_create_missing_queues=False,
         task_default_queue="stage1",
         task_acks_late=True,

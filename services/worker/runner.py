@@ -43,6 +43,10 @@ PROGRESS_EVERY_S = 0.5
 #: A running stage's worker writes a heartbeat this often; one silent for STALE_S is dead.
 HEARTBEAT_S = 5.0
 STALE_S = 20.0
+#: ``delta.reclaim`` sends a stage again once its heartbeat is this old (its worker is lost:
+#: killed, or its machine gone), at most MAX_WORKER_LOST times; then the job fails.
+LEASE_S = 60.0
+MAX_WORKER_LOST = 3
 
 
 class JobCancelled(Exception):

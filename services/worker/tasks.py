@@ -272,3 +272,34 @@ def retention() -> dict:
              len(report.avatars), report.avatars, report.objects, orphans)
     return {"recordings": report.recordings, "avatars": report.avatars,
             "objects": report.objects, "orphans": orphans}
+
+
+@shared_task(bind=True, name="delta.reclaim", acks_late=True)
+def reclaim(self) -> dict:
+    """The lease sweeper (run by Celery beat every ``queue.RECLAIM_EVERY_S``, see
+    ``services.queue``): every running stage whose heartbeat is older than
+    ``runner.LEASE_S`` lost its worker; it is recorded on the stage and the job's remaining
+    stages are sent again (a stage already done is skipped by its task), or after
+    ``runner.MAX_WORKER_LOST`` losses the job fails. Without it such a job would wait for the
+    broker's redelivery (Redis: ``visibility_timeout_s``, an hour). Logs and returns what it
+    did."""
+    ctx = runner.context()
+    with ctx.db() as db:
+        lost = jobs.lost_stages(db, runner.LEASE_S)
+    done: dict[str, list[str]] = {"resent": [], "failed": []}
+    for job_id, stage in lost:
+        with transaction(ctx.db) as db:  # sent before the commit: a failed send is retried
+            outcome, stages = jobs.reclaim_stage(db, job_id, stage, runner.LEASE_S,
+                                                 runner.MAX_WORKER_LOST)
+            if outcome == "resend":
+                queue.send_job(self.app, job_id, stages,
+                               retry_policy=self.app.conf.task_publish_retry_policy)
+        if outcome == "resend":
+            done["resent"].append(job_id)
+            log.warning("job %s: the worker running %s was lost; %s sent again", job_id,
+                        stage, stages)
+        elif outcome == "failed":
+            done["failed"].append(job_id)
+            log.warning("job %s failed: the worker running %s was lost %d times", job_id,
+                        stage, runner.MAX_WORKER_LOST)
+    return done

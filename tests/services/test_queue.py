@@ -42,3 +42,13 @@ def test_declared_queues_exist_on_the_embedded_broker_before_any_use(tmp_path):
     with sqlite3.connect(path) as db:
         names = sorted(n for (n,) in db.execute("select name from kombu_queue"))
     assert names == sorted(QUEUES)
+
+
+def test_beat_sends_the_lease_sweeper_to_the_export_queue(tmp_path):
+    from services.queue import RECLAIM_EVERY_S
+
+    celery = create_celery(ServiceSettings(data_dir=tmp_path))
+    entry = celery.conf.beat_schedule["reclaim"]
+    assert entry["task"] == "delta.reclaim" and entry["schedule"] == RECLAIM_EVERY_S <= 60
+    assert entry["options"] == {"queue": "export", "expires": RECLAIM_EVERY_S}
+    assert celery.conf.task_routes["delta.reclaim"] == {"queue": "export"}
