@@ -167,7 +167,7 @@ class TenantPublic(BaseModel):
     recording_retention_days: int | None
     avatar_retention_days: int | None
     anonymise_faces: bool
-    max_stage: str | None = Field(description="The last reconstruction stage the tenant's "
+    max_stage: Stage | None = Field(description="The last reconstruction stage the tenant's "
                                   "jobs may run (set by the operator); null: no limit.")
     created_at: datetime
     disabled_at: datetime | None
