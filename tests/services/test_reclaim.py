@@ -135,3 +135,152 @@ def test_the_reclaim_task_sends_what_is_left(db, monkeypatch):
     assert tasks.reclaim.run.__func__(SimpleNamespace(app=app)) == {
         "resent": ["j1"], "failed": []}
     assert sent == [("j1", list(jobs.PIPELINE))]
+
+
+# --- integration: a real worker SIGKILLed mid-stage, a second one with beat ------------------
+
+FAKE_PIPELINE = '''
+"""A stand-in for delta_core.pipeline: stage 1 sleeps FAKE_SLEEP_S; every run is logged."""
+import json
+import os
+import time
+
+
+def _log(line):
+    with open(os.environ["FAKE_RUNS"], "a") as f:
+        f.write(f"{os.environ['FAKE_NAME']} {line}\\n")
+
+
+def run_stage(stage, recording, work, sex=None, progress=None):
+    _log(f"start {stage}")
+    time.sleep(float(os.environ["FAKE_SLEEP_S"]))
+    (work / f"{stage}.txt").write_text("done")
+    _log(f"end {stage}")
+    return {"frames": 2}
+
+
+def write_outputs(work, out):
+    _log("export")
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "avatar.glb").write_bytes(b"glTF")
+    (out / "avatar.json").write_text(json.dumps({"measurements_m": {"height_m": 1.7}}))
+    return {"glb": out / "avatar.glb", "json": out / "avatar.json"}
+'''
+
+LAUNCH = '''
+import importlib
+import sys
+
+from services.worker import runner
+
+runner.load_pipeline = lambda: importlib.import_module("fake_pipeline")
+from services.queue import create_celery  # noqa: E402
+from services.worker.settings import WorkerSettings  # noqa: E402
+
+args = ["worker", "--loglevel=INFO", "-Q", "stage1,export", "--concurrency=1",
+        "--pool=prefork", "--without-gossip", "--without-mingle", "-n", sys.argv[1] + "@%h"]
+if len(sys.argv) > 2:  # with beat, which sends delta.reclaim every 30 s
+    args += ["-B", "--schedule", sys.argv[2]]
+create_celery(WorkerSettings()).worker_main(args)
+'''
+
+
+@pytest.mark.integration
+@pytest.mark.slow
+def test_a_job_whose_worker_is_killed_mid_stage_is_reclaimed_and_succeeds_once(
+        service_env, tmp_path, redis_server, recording_tar, monkeypatch):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    from services.models import Avatar
+    from services.queue import create_celery, send_job
+    from services.storage import LocalStore
+    from services.worker.settings import WorkerSettings
+    from tests.services.conftest import REPO
+
+    fake = tmp_path / "fake"
+    fake.mkdir()
+    (fake / "fake_pipeline.py").write_text(FAKE_PIPELINE)
+    (fake / "launch.py").write_text(LAUNCH)
+    runs = tmp_path / "runs.log"
+    runs.touch()
+    env = {**service_env, "DELTA_BROKER_URL": redis_server.url, "FAKE_RUNS": str(runs),
+           "PYTHONPATH": os.pathsep.join([str(REPO), str(fake)])}
+    for k, v in env.items():
+        monkeypatch.setenv(k, v)
+    settings = WorkerSettings()
+    assert settings.visibility_timeout_s >= 3600  # the broker would redeliver in an hour
+    engine = make_engine(settings.database_url)
+    init_db(engine)
+    factory = session_factory(engine)
+    with recording_tar.open("rb") as f:
+        LocalStore(Path(settings.storage_url.removeprefix("file://"))).put_file(
+            "sessions/s1/recording.tar", f)
+    with transaction(factory) as s:
+        s.add(Tenant(id="t1", name="t1"))
+        s.flush()
+        s.add(ScanSession(id="s1", state="finalised", recording_key="sessions/s1/recording.tar",
+                          tenant_id="t1"))
+        s.flush()
+        s.add(Job(id="j1", session_id="s1", tenant_id="t1", state="queued",
+                  plan=["stage1", "export"], stages={}))
+    procs: list[subprocess.Popen] = []
+
+    def worker(name: str, sleep_s: float, *beat: str) -> subprocess.Popen:
+        log = (tmp_path / f"{name}.log").open("a")
+        proc = subprocess.Popen([sys.executable, str(fake / "launch.py"), name, *beat],
+                                env={**env, "FAKE_NAME": name, "FAKE_SLEEP_S": str(sleep_s)},
+                                stdout=log, stderr=subprocess.STDOUT, cwd=REPO,
+                                start_new_session=True)
+        procs.append(proc)
+        return proc
+
+    def wait(check, timeout_s: float, what: str) -> None:
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            if check():
+                return
+            time.sleep(0.5)
+        logs = "\n".join(f"--- {p.name}\n{p.read_text()[-3000:]}"
+                         for p in sorted(tmp_path.glob("*.log")))
+        raise AssertionError(f"{what} not within {timeout_s} s; job {_job(factory, 'j1').stages}"
+                             f"\n{logs}")
+
+    try:
+        first = worker("first", 3600)
+        send_job(create_celery(settings), "j1", ["stage1", "export"])
+        wait(lambda: "first start stage1" in runs.read_text(), 90, "stage 1 on the first worker")
+        time.sleep(6)  # a heartbeat or two
+        os.killpg(first.pid, signal.SIGKILL)  # the whole worker, its pool included
+        first.wait(10)
+        killed_at = time.monotonic()
+        assert _job(factory, "j1").state == "running"
+        worker("second", 1, str(tmp_path / "beat-schedule"))
+        wait(lambda: _job(factory, "j1").state in ("succeeded", "failed"), 180,
+             "the reclaimed job's end")
+        took_s = time.monotonic() - killed_at
+    finally:
+        for proc in procs:
+            if proc.poll() is None:
+                os.killpg(proc.pid, signal.SIGTERM)
+        for proc in procs:
+            try:
+                proc.wait(20)
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+                proc.wait(10)
+    job = _job(factory, "j1")
+    assert job.state == "succeeded", job.error
+    stage1 = job.stages["stage1"]
+    assert len(stage1["stats"]["worker_lost_at"]) == 1 and stage1["stats"]["attempts"] == 2
+    assert JobPublic.of(job).stages["stage1"].stats["worker_lost_at"]  # a client sees it
+    assert runs.read_text().splitlines() == [
+        "first start stage1", "second start stage1", "second end stage1", "second export"]
+    with factory() as s:
+        assert s.query(Avatar).filter_by(job_id="j1").count() == 1
+    assert took_s < 180
+    print(f"reclaimed and succeeded {took_s:.0f} s after the kill")
