@@ -1,5 +1,6 @@
 """Scan sessions: one tenant's sessions, a session's recording archive in storage (stored
-whole or not at all, then validated) and finalising it into a job.
+whole or not at all, then validated) and finalising it into a job, whose plan goes as far as
+the request asks within its tenant's ``max_stage`` (``plan_for``).
 
 The archive kind is recognised from its first bytes (not its name) and kept as the key's
 suffix: ``tenants/<tenant>/sessions/<id>/recording.tar|.tar.zst|.zip``. A finalised session's

@@ -142,7 +142,7 @@ def finalise(session_id: IdPath, db: DbDep, store: StorageDep, celery: CeleryDep
         raise HTTPException(status.HTTP_403_FORBIDDEN, str(exc)) from None
     job = finalise_session(db, store, session, plan)
     audit.record(db, key.tenant_id, key, "job.create", "job", job.id, session_id=session.id,
-                 until=plan[-2])
+                 plan=job.plan)
     db.commit()
     queue_job(db, celery, job, job.plan)
     return JobPublic.of(job)
