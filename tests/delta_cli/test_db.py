@@ -58,12 +58,14 @@ def test_db_revision_autogenerates_nothing_while_the_models_match_the_revisions(
     monkeypatch.setenv("DELTA_DATA_DIR", str(tmp_path))
     monkeypatch.delenv("DELTA_DATABASE_URL", raising=False)
     services.db._scripts.cache_clear()
+    head = len(list((migrations / "versions").glob("[0-9]*_*.py")))
     try:
         assert main(["db", "upgrade"]) == 0
         assert main(["db", "revision", "-m", "nothing new", "--autogenerate"]) == 0
     finally:
         services.db._scripts.cache_clear()
-    (made,) = (migrations / "versions").glob("0002_*.py")
+    (made,) = (migrations / "versions").glob(f"{head + 1:04d}_*.py")
     text = made.read_text()
-    assert made.name == "0002_nothing_new.py" and "down_revision: str | None = '0001'" in text
+    assert made.name == f"{head + 1:04d}_nothing_new.py"
+    assert f"down_revision: str | None = '{head:04d}'" in text
     assert "op." not in text, text  # no schema change the revisions lack
