@@ -1,5 +1,6 @@
 """``delta beat``: run Celery beat, which sends the scheduled tasks (the retention task every
-``DELTA_RETENTION_INTERVAL_S``) to the broker; run exactly one per deployment."""
+``DELTA_RETENTION_INTERVAL_S``, the lost-worker sweep every 30 s) to the broker; run exactly
+one per deployment."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ import argparse
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("beat", help="run the scheduler of periodic tasks (retention); one per "
+    p = sub.add_parser("beat", help="run the scheduler of periodic tasks (retention, lost workers); one per "
                        "deployment")
     p.set_defaults(func=_run)
 

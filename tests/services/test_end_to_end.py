@@ -188,7 +188,7 @@ def test_redis_and_s3_end_to_end_with_killed_workers_and_stage2_in_parts(
         names = work_folder(seaweedfs, job_id)
         assert names == ["avatar/avatar.glb", "avatar/avatar.json", "avatar/poses.json",
                          "stage1.json", "stage1.npz", "stage2.json", "stage2.npz",
-                         "texture.png", "texture_stage1.png"], names
+                         "subject.npz", "texture.png", "texture_stage1.png"], names
     finally:
         svc.stop()
 
