@@ -8,8 +8,8 @@ import argparse
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("beat", help="run the scheduler of periodic tasks (retention, lost workers); one per "
-                       "deployment")
+    p = sub.add_parser("beat", help="run the scheduler of periodic tasks (retention, lost "
+                       "workers); one per deployment")
     p.set_defaults(func=_run)
 
 
