@@ -19,7 +19,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from functools import cache
 from importlib import import_module
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 from types import ModuleType
 
 from sqlalchemy.exc import OperationalError
@@ -197,9 +197,10 @@ def run_stage2_merge(ctx: WorkerContext, job_id: str, parts: jobs.Parts, rnd: in
 
 def drop_round(ctx: WorkerContext, prefix: str, rnd: int, n_parts: int) -> None:
     """Remove round ``rnd``'s state and parts, merged into the next round's state."""
-    for key in [f"{prefix}/stage2/state_{rnd}.npz",
-                *(f"{prefix}/stage2/part_{rnd}_{k}.npz" for k in range(n_parts))]:
-        ctx.store.delete(key)
+    core, folder = load_pipeline(), PurePosixPath(prefix)
+    for path in [core.Stage2RoundState.path(folder, rnd),
+                 *(core.Stage2Part.path(folder, rnd, k) for k in range(n_parts))]:
+        ctx.store.delete(path.as_posix())
 
 
 def drop_steps(ctx: WorkerContext, prefix: str) -> None:

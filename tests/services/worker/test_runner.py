@@ -24,3 +24,20 @@ def test_only_the_pipeline_module_itself_missing_counts_as_missing(monkeypatch):
         with pytest.raises(ImportError) as raised:
             runner.load_pipeline()
         assert raised.value is bug
+
+
+def test_drop_round_removes_that_rounds_state_and_parts_only(tmp_path):
+    import io
+
+    from services.storage import LocalStore
+
+    store = LocalStore(tmp_path)
+    prefix = "tenants/t/jobs/j/work"
+    names = ["stage2/state_0.npz", "stage2/part_0_0.npz", "stage2/part_0_1.npz",
+             "stage2/state_1.npz", "stage2/part_1_0.npz", "stage1.npz"]
+    for name in names:
+        store.put_file(f"{prefix}/{name}", io.BytesIO(b"x"))
+    ctx = runner.WorkerContext(settings=None, db=None, store=store)
+    runner.drop_round(ctx, prefix, 0, 2)
+    left = sorted(k[len(prefix) + 1:] for k in store.list(prefix))
+    assert left == ["stage1.npz", "stage2/part_1_0.npz", "stage2/state_1.npz"]
