@@ -13,9 +13,10 @@ clearly the subject, or a stature outside the supported adults
 (:func:`~delta_core.geometry.person.find_subject`, run once over all frames). The clouds of
 every stage are the subject's pixels of each frame, found against the background shot when it
 passes its check, else by planes and clusters (then with no background points and no free
-space). Stage 1 stores the subject's masks (``subject.npz``) and stages 2 and 3 read them, so
-all stages fit the same pixels. After stage 1 a quality gate (:mod:`delta_core.fit_gate`)
-refuses a fit that does not explain the depth and warns about a marginal one.
+space). Stage 1 stores the subject's masks (``io.work_folder.SubjectFile``) and stages 2
+and 3 read them, so all stages fit the same pixels. After stage 1 a quality gate
+(:mod:`delta_core.fit_gate`) refuses a fit that does not explain the depth and warns about a
+marginal one.
 """
 
 from __future__ import annotations
@@ -58,12 +59,12 @@ from delta_core.io.work_folder import (
     Stage2Result,
     Stage2RoundState,
     Stage3Result,
+    SubjectFile,
     completed_stages,
     latest_result,
     load_stats,
     remove_stage2_steps,
     save_stats,
-    write_atomic,
 )
 from delta_core.model import DeltaModel, rest_vertices
 from delta_core.objectives.surface import MODEL_TO_CAMERA
@@ -146,10 +147,6 @@ class _Frame:
     color: np.ndarray | None = None
 
 
-#: The subject's masks of a recording as stage 1 found them, for the later stages.
-SUBJECT_FILE = "subject.npz"
-
-
 @dataclass(frozen=True)
 class _Subject:
     """Where the subject is: ``masks`` (F, H, W) bool per frame in recording order,
@@ -162,25 +159,17 @@ class _Subject:
     found: SubjectMasks | None = None
 
     def save(self, work_dir: Path, frame_indices: list[int]) -> None:
-        f, h, w = self.masks.shape
-        packed = np.packbits(self.masks.reshape(f, h * w), axis=1)
-        write_atomic(work_dir / SUBJECT_FILE, lambda out: np.savez_compressed(
-            out, masks=packed, shape=np.asarray([f, h, w]), method=self.method,
-            frames=np.asarray(frame_indices)))
+        SubjectFile(self.masks, self.method, np.asarray(frame_indices)).save(work_dir)
 
     @classmethod
     def load(cls, work_dir: Path, frame_indices: list[int],
              size: tuple[int, int]) -> _Subject | None:
         """The stored masks, or None when absent or of another recording."""
-        path = work_dir / SUBJECT_FILE
-        if not path.is_file():
+        stored = SubjectFile.load(work_dir)
+        if (stored is None or stored.masks.shape[1:] != size
+                or stored.frames.tolist() != frame_indices):
             return None
-        with np.load(path) as z:
-            f, h, w = (int(v) for v in z["shape"])
-            if (h, w) != size or z["frames"].tolist() != frame_indices:
-                return None
-            masks = np.unpackbits(z["masks"], axis=1, count=h * w).reshape(f, h, w)
-            return cls(masks.astype(bool), str(z["method"]))
+        return cls(stored.masks, stored.method)
 
 
 @dataclass(frozen=True)
@@ -233,7 +222,7 @@ def _find_subject(rec: Recording) -> _Subject:
 def _read_recording(recording_dir: Path, work_dir: Path | None = None, *,
                     find: bool = False) -> Iterator[_OpenRecording]:
     """The recording (folder or archive) opened, with its cameras, depth grid, the subject's
-    masks (from ``work_dir``'s ``subject.npz`` unless ``find`` or absent: then found afresh)
+    masks (from ``work_dir``'s :class:`SubjectFile` unless ``find`` or absent: then found afresh)
     and the background model; closed (an archive's unpacked files removed) on leaving.
     Implausible intrinsics raise a :class:`~delta_core.errors.RecordingError`, a subject that
     cannot be fitted a :class:`~delta_core.errors.SubjectError`."""
@@ -286,7 +275,7 @@ def _fitted_stature_m(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray
 def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
             progress: Progress | None) -> dict:
     started = time.perf_counter()
-    (work_dir / SUBJECT_FILE).unlink(missing_ok=True)
+    SubjectFile.remove(work_dir)
     with _read_recording(recording_dir, find=True) as rec:
         manifest, n = rec.recording.manifest, len(rec.recording)
         if progress:

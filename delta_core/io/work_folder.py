@@ -226,6 +226,42 @@ class Stage2Part:
                                  json.loads(str(z["seconds"]))))
 
 
+@dataclass(frozen=True)
+class SubjectFile:
+    """``subject.npz``: where stage 1 found the subject, for the later stages — ``masks``
+    (F, H, W) bool per frame in recording order, ``method`` how they were found, ``frames``
+    (F,) the recording's frame indices they belong to."""
+
+    masks: np.ndarray
+    method: str
+    frames: np.ndarray
+
+    @staticmethod
+    def path(work_dir: Path) -> Path:
+        return work_dir / "subject.npz"
+
+    def save(self, work_dir: Path) -> None:
+        f, h, w = self.masks.shape
+        write_atomic(self.path(work_dir), lambda out: np.savez_compressed(
+            out, masks=np.packbits(self.masks.reshape(f, h * w), axis=1),
+            shape=np.asarray([f, h, w]), method=self.method, frames=np.asarray(self.frames)))
+
+    @classmethod
+    def load(cls, work_dir: Path) -> SubjectFile | None:
+        """The stored masks, or None when stage 1 stored none."""
+        path = cls.path(work_dir)
+        if not path.is_file():
+            return None
+        z = _load_arrays(path, ["masks", "shape", "method", "frames"], "")
+        f, h, w = (int(v) for v in z["shape"])
+        masks = np.unpackbits(z["masks"], axis=1, count=h * w).reshape(f, h, w)
+        return cls(masks.astype(bool), str(z["method"]), z["frames"])
+
+    @classmethod
+    def remove(cls, work_dir: Path) -> None:
+        cls.path(work_dir).unlink(missing_ok=True)
+
+
 def remove_stage2_steps(work_dir: Path) -> None:
     """Remove stage 2's step files (once its result is written)."""
     shutil.rmtree(work_dir / _STEPS)

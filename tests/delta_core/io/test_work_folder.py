@@ -186,3 +186,16 @@ def test_a_failed_write_leaves_the_earlier_file_and_nothing_else(tmp_path):
     with pytest.raises(OSError, match="disk full"):
         write_atomic(tmp_path / "stage2.json", half)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["stage1.npz"]
+
+
+def test_the_subjects_masks_round_trip_and_are_removed(tmp_path):
+    from delta_core.io.work_folder import SubjectFile
+
+    assert SubjectFile.load(tmp_path) is None
+    masks = np.random.default_rng(0).random((3, 5, 7)) > 0.5
+    SubjectFile(masks, "planes and clusters", np.asarray([0, 2, 4])).save(tmp_path)
+    back = SubjectFile.load(tmp_path)
+    assert np.array_equal(back.masks, masks) and back.method == "planes and clusters"
+    assert back.frames.tolist() == [0, 2, 4]
+    SubjectFile.remove(tmp_path)
+    assert SubjectFile.load(tmp_path) is None
