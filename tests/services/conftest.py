@@ -45,6 +45,25 @@ def write_recording(folder: Path, frames: int = 2, size: tuple[int, int] = (64, 
     return folder
 
 
+def job_database(url: str, **session_fields):
+    """A session factory over the database at ``url`` (upgraded to the models' schema) holding
+    tenant t1 and its finalised session s1."""
+    from services.db import init_db, make_engine, session_factory, transaction, upgrade
+    from services.models import ScanSession, Tenant
+
+    engine = make_engine(url)
+    if engine.dialect.name != "sqlite":
+        upgrade(engine)  # `delta db upgrade`
+    init_db(engine)
+    factory = session_factory(engine)
+    with transaction(factory) as s:
+        s.add(Tenant(id="t1", name="t1"))
+        s.flush()
+        s.add(ScanSession(id="s1", state="finalised", recording_key="r.tar", tenant_id="t1",
+                          **session_fields))
+    return factory
+
+
 @pytest.fixture()
 def recording_tar(tmp_path: Path) -> Path:
     """A valid ``.tar`` recording archive."""

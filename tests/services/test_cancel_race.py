@@ -17,26 +17,14 @@ import pytest
 
 from services import jobs
 from services.api.routes.jobs import cancel_job
-from services.db import init_db, make_engine, session_factory, transaction, upgrade
+from services.db import transaction
 from services.errors import Conflict
-from services.models import Avatar, Job, ScanSession, Tenant
+from services.models import Avatar, Job
+from tests.services.conftest import job_database
 
 pytestmark = pytest.mark.integration
 ROUNDS = 60
 PLAN = ["stage1", "export"]
-
-
-def _factory(url: str):
-    engine = make_engine(url)
-    if engine.dialect.name != "sqlite":
-        upgrade(engine)  # `delta db upgrade`
-    init_db(engine)
-    factory = session_factory(engine)
-    with transaction(factory) as s:
-        s.add(Tenant(id="t1", name="t1"))
-        s.flush()
-        s.add(ScanSession(id="s1", state="finalised", recording_key="r.tar", tenant_id="t1"))
-    return factory
 
 
 def _worker(factory, job_id: str, go: threading.Barrier, rng: random.Random) -> None:
@@ -102,7 +90,7 @@ def _race(factory, rounds: int = ROUNDS) -> dict[str, int]:
 
 
 def test_a_cancel_racing_the_worker_is_never_lost_sqlite(tmp_path):
-    outcomes = _race(_factory(f"sqlite:///{tmp_path / 'race.sqlite'}"))
+    outcomes = _race(job_database(f"sqlite:///{tmp_path / 'race.sqlite'}"))
     assert outcomes["cancelled"] > 0
 
 
@@ -110,5 +98,5 @@ def test_a_cancel_racing_the_worker_is_never_lost_postgresql():
     from tests.deploy.conftest import fresh_database, postgres_cluster
 
     with postgres_cluster() as server:
-        outcomes = _race(_factory(fresh_database(server)))
+        outcomes = _race(job_database(fresh_database(server)))
     assert outcomes["cancelled"] > 0

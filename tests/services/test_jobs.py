@@ -3,6 +3,7 @@ import pytest
 
 from services import jobs
 from services.models import Job
+from tests.services.conftest import job_database
 
 pytestmark = pytest.mark.unit
 
@@ -66,18 +67,11 @@ def test_cancel_marks_the_running_stage():
 @pytest.fixture()
 def db(tmp_path):
     """A session factory over a fresh SQLite database with job j1 of session s1 (recorded)."""
-    from services.db import init_db, make_engine, session_factory, transaction
-    from services.models import ScanSession, Tenant
+    from services.db import transaction
+    from services.models import Job
 
-    engine = make_engine(f"sqlite:///{tmp_path / 'jobs.sqlite'}")
-    init_db(engine)
-    factory = session_factory(engine)
+    factory = job_database(f"sqlite:///{tmp_path / 'jobs.sqlite'}", subject_sex="female")
     with transaction(factory) as s:
-        s.add(Tenant(id="t1", name="t1"))
-        s.flush()
-        s.add(ScanSession(id="s1", state="finalised", recording_key="r.tar", tenant_id="t1",
-                          subject_sex="female"))
-        s.flush()
         s.add(Job(id="j1", session_id="s1", state="queued", stages={}, tenant_id="t1"))
     return factory
 

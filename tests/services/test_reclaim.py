@@ -13,6 +13,7 @@ from services import jobs
 from services.api.schemas import JobPublic
 from services.db import init_db, make_engine, session_factory, transaction
 from services.models import Job, ScanSession, Tenant, utcnow
+from tests.services.conftest import job_database
 
 pytestmark = pytest.mark.unit
 LEASE_S = 60.0
@@ -20,14 +21,7 @@ LEASE_S = 60.0
 
 @pytest.fixture()
 def db(tmp_path):
-    engine = make_engine(f"sqlite:///{tmp_path / 'jobs.sqlite'}")
-    init_db(engine)
-    factory = session_factory(engine)
-    with transaction(factory) as s:
-        s.add(Tenant(id="t1", name="t1"))
-        s.flush()
-        s.add(ScanSession(id="s1", state="finalised", recording_key="r.tar", tenant_id="t1"))
-    return factory
+    return job_database(f"sqlite:///{tmp_path / 'jobs.sqlite'}")
 
 
 def _add(factory, job_id: str, state: str = "running", stage: str | None = "stage1",
