@@ -70,6 +70,8 @@ from delta_core.model import DeltaModel, rest_vertices
 from delta_core.objectives.surface import MODEL_TO_CAMERA
 from delta_core.settings import CoreSettings
 from delta_core.stages.correspondence import PinholeGrid
+from delta_core.stages.keyframes import choose_keyframes, fit_quality, view_azimuths
+from delta_core.stages.posed import camera_joints, posed_model
 from delta_core.stages.stage1 import run_stage1
 from delta_core.stages.stage2 import (
     Stage2Frame,
@@ -103,10 +105,12 @@ NAMED_JOINTS = {
 
 
 def run_stage(stage: str, recording_dir: Path, work_dir: Path, *, sex: str | None = None,
-              progress: Progress | None = None, full_resolution: bool | None = None) -> dict:
+              progress: Progress | None = None, full_resolution: bool | None = None,
+              keyframes: int | None = None) -> dict:
     """Run one stage on the recording (folder or archive); returns its JSON-able statistics.
     ``full_resolution``: stage 2's E_U also at the colour camera's full resolution (None:
-    ``CoreSettings.stage2_full_resolution``)."""
+    ``CoreSettings.stage2_full_resolution``); ``keyframes``: how many frames stage 2 fits
+    (0: all; None: ``CoreSettings.stage2_keyframes``)."""
     if stage not in STAGES:
         raise DeltaError(f"unknown stage {stage!r} (stages: {', '.join(STAGES)})")
     done = completed_stages(work_dir)
@@ -115,7 +119,7 @@ def run_stage(stage: str, recording_dir: Path, work_dir: Path, *, sex: str | Non
         raise FitError(f"{stage} needs the result of {missing[0]} in {work_dir}")
     work_dir.mkdir(parents=True, exist_ok=True)
     if stage == "stage2":
-        return _stage2(recording_dir, work_dir, progress, full_resolution)
+        return _stage2(recording_dir, work_dir, progress, full_resolution, keyframes)
     return {"stage1": _stage1, "stage3": _stage3}[stage](recording_dir, work_dir, sex, progress)
 
 
@@ -131,6 +135,21 @@ def stage2_settings(full_resolution: bool | None = None) -> Stage2Settings:
 def _full_resolution(choice: bool | None) -> bool:
     """Stage 2's full-resolution choice: ``choice``, or ``CoreSettings``' when None."""
     return CoreSettings().stage2_full_resolution if choice is None else choice
+
+
+def stage2_keyframes(stats: dict, stage1: Stage1Result, count: int | None = None) -> list[int]:
+    """Stage 2's keyframes (sorted 0-based indices into stage 1's used frames) from stage 1's
+    statistics and result: ``count`` frames (0: all; None: ``CoreSettings.stage2_keyframes``)
+    by :func:`~delta_core.stages.keyframes.choose_keyframes` over the frames' view azimuths
+    (the root joint's rotation and position) and stage 1's fit quality."""
+    count = CoreSettings().stage2_keyframes if count is None else count
+    fits = {int(f["index"]): f for f in stats.get("fits", [])}
+    nan = {"inlier_ratio": np.nan, "residual_mm": np.nan}
+    per_frame = [fits.get(int(i), nan) for i in stage1.frames]
+    quality = fit_quality(np.array([f["inlier_ratio"] for f in per_frame]),
+                          np.array([f["residual_mm"] for f in per_frame]))
+    azimuths = view_azimuths(stage1.theta[:, 0], stage1.joints[:, 0])
+    return choose_keyframes(azimuths, quality, count)
 
 
 # --- reading the recording ----------------------------------------------------------------
@@ -330,11 +349,14 @@ def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
 
 
 def _stage2(recording_dir: Path, work_dir: Path, progress: Progress | None,
-            full_resolution: bool | None) -> dict:
-    """Per-frame alignments, personalised shape and texture from stage 1's fit, in one
-    process (:func:`begin_stage2_steps` and the functions after it run it in parts)."""
+            full_resolution: bool | None, count: int | None = None) -> dict:
+    """Per-frame alignments, personalised shape and texture on the keyframes
+    (:func:`stage2_keyframes`) from stage 1's fit, in one process
+    (:func:`begin_stage2_steps` and the functions after it run it in parts)."""
     started = time.perf_counter()
-    inputs = _stage2_inputs(recording_dir, work_dir, progress=progress)
+    keyframes = stage2_keyframes(load_stats(work_dir, "stage1"), Stage1Result.load(work_dir),
+                                 count)
+    inputs = _stage2_inputs(recording_dir, work_dir, keyframes, progress=progress)
     load_s = time.perf_counter() - started
 
     def step(f: float, msg: str) -> None:
@@ -342,11 +364,11 @@ def _stage2(recording_dir: Path, work_dir: Path, progress: Progress | None,
             progress(0.05 + 0.95 * f, msg)
 
     s1, settings = inputs.stage1, stage2_settings(full_resolution)
-    result = run_stage2(inputs.model, s1.beta, s1.beta_head, s1.theta, s1.trans,
-                        inputs.frames, inputs.background_color, inputs.rig, inputs.grid,
-                        settings, progress=step,
+    result = run_stage2(inputs.model, s1.beta, s1.beta_head, s1.theta[keyframes],
+                        s1.trans[keyframes], inputs.frames, inputs.background_color,
+                        inputs.rig, inputs.grid, settings, progress=step,
                         solvers=_stage2_solvers(inputs.stats["sex"], settings))
-    return _write_stage2(work_dir, inputs, result,
+    return _write_stage2(work_dir, inputs, result, keyframes,
                          {"load_s": load_s, **result.timings,
                           "total_s": time.perf_counter() - started})
 
@@ -370,27 +392,37 @@ def stage2_split(n_frames: int, frames_per_part: int) -> list[list[int]]:
 
 
 def begin_stage2_steps(recording_dir: Path, work_dir: Path,
-                       full_resolution: bool | None = None) -> dict:
-    """Round 0's state (a :class:`Stage2RoundState`, with the settings' choice that the later
-    steps follow) and stage 1's texture (``texture_stage1.png``); returns
-    ``{"frames": T, "rounds": R}``."""
+                       full_resolution: bool | None = None, keyframes: int | None = None
+                       ) -> dict:
+    """Round 0's state (a :class:`Stage2RoundState`, with the settings' choices and the
+    keyframes that the later steps follow) and stage 1's texture (``texture_stage1.png``);
+    returns ``{"frames": T, "rounds": R}``, T the keyframes, which the parts' ``frame_ids``
+    index."""
     if "stage1" not in completed_stages(work_dir):
         raise FitError(f"stage2 needs the result of stage1 in {work_dir}")
-    inputs = _stage2_inputs(recording_dir, work_dir)
+    chosen = stage2_keyframes(load_stats(work_dir, "stage1"), Stage1Result.load(work_dir),
+                              keyframes)
+    inputs = _stage2_inputs(recording_dir, work_dir, chosen)
     full_resolution = _full_resolution(full_resolution)
     s1, p = inputs.stage1, inputs.problem(stage2_settings(full_resolution))
-    state, initial = begin_stage2(p, s1.theta, s1.trans, inputs.frames)
+    state, initial = begin_stage2(p, s1.theta[chosen], s1.trans[chosen], inputs.frames)
     write_color(work_dir / "texture_stage1.png", initial.srgb)
-    Stage2RoundState(state, (), full_resolution).save(work_dir)
+    Stage2RoundState(state, (), full_resolution, tuple(chosen)).save(work_dir)
     return {"frames": len(inputs.frames), "rounds": p.settings.rounds}
+
+
+def _round_keyframes(start: Stage2RoundState, work_dir: Path) -> list[int]:
+    """The keyframes of a run of stage-2 steps (a state without them: all frames)."""
+    return list(start.keyframes) or list(range(len(Stage1Result.load(work_dir).frames)))
 
 
 def stage2_part(recording_dir: Path, work_dir: Path, rnd: int, part: int,
                 frame_ids: list[int]) -> dict:
-    """Round ``rnd``'s alignments and poses of ``frame_ids`` as the :class:`Stage2Part`
-    ``part``; returns its seconds."""
+    """Round ``rnd``'s alignments and poses of ``frame_ids`` (indices into the run's
+    keyframes) as the :class:`Stage2Part` ``part``; returns its seconds."""
     start = Stage2RoundState.load(work_dir, rnd)
-    inputs = _stage2_inputs(recording_dir, work_dir, frame_ids)
+    keyframes = _round_keyframes(start, work_dir)
+    inputs = _stage2_inputs(recording_dir, work_dir, [keyframes[i] for i in frame_ids])
     settings = stage2_settings(start.full_resolution)
     aligned = align_frames(inputs.problem(settings),
                            _stage2_solvers(inputs.stats["sex"], settings), start.state,
@@ -405,7 +437,8 @@ def stage2_merge(recording_dir: Path, work_dir: Path, rnd: int, n_parts: int) ->
     started = time.perf_counter()
     start = Stage2RoundState.load(work_dir, rnd)
     parts = [Stage2Part.load(work_dir, rnd, k) for k in range(n_parts)]
-    inputs = _stage2_inputs(recording_dir, work_dir)
+    keyframes = _round_keyframes(start, work_dir)
+    inputs = _stage2_inputs(recording_dir, work_dir, keyframes)
     if [i for part in parts for i in part.frame_ids] != list(range(len(inputs.frames))):
         raise FitError(f"stage2 round {rnd + 1}: its parts do not cover the frames in order")
     settings = stage2_settings(start.full_resolution)
@@ -414,14 +447,14 @@ def stage2_merge(recording_dir: Path, work_dir: Path, rnd: int, n_parts: int) ->
                               merge_aligned([part.aligned for part in parts]), inputs.frames)
     rounds = (*start.rounds, stats)
     if state.rnd < p.settings.rounds:
-        Stage2RoundState(state, rounds, start.full_resolution).save(work_dir)
+        Stage2RoundState(state, rounds, start.full_resolution, tuple(keyframes)).save(work_dir)
         return None
     initial = read_texture(work_dir / "texture_stage1.png")  # only its colours are stored
     s1 = inputs.stage1
     result = finish_stage2(p, state, inputs.frames,
                            TextureMap(initial, np.ones(initial.shape[:2], np.float32)),
-                           s1.theta, s1.trans, list(rounds))
-    stats = _write_stage2(work_dir, inputs, result,
+                           s1.theta[keyframes], s1.trans[keyframes], list(rounds))
+    stats = _write_stage2(work_dir, inputs, result, keyframes,
                           {"merge_s": time.perf_counter() - started})
     remove_stage2_steps(work_dir)
     return stats
@@ -462,19 +495,29 @@ def _stage2_inputs(recording_dir: Path, work_dir: Path, frame_ids: list[int] | N
                          rec.grid)
 
 
-def _write_stage2(work_dir: Path, inputs: _Stage2Inputs, result, timings: dict) -> dict:
-    """Stage 2's outputs from its fit (a :class:`delta_core.stages.stage2.Stage2Result`): its
-    :class:`Stage2Result` and statistics, ``texture.png`` and ``texture_stage1.png``; returns
-    the statistics."""
+def _write_stage2(work_dir: Path, inputs: _Stage2Inputs, result, keyframes: list[int],
+                  timings: dict) -> dict:
+    """Stage 2's outputs from its fit of the ``keyframes`` (a
+    :class:`delta_core.stages.stage2.Stage2Result`): its :class:`Stage2Result` over all of
+    stage 1's frames (the others keep stage 1's pose, their alignment the posed personalised
+    model), its statistics, ``texture.png`` and ``texture_stage1.png``; returns the
+    statistics."""
     s1, stage1 = inputs.stage1, inputs.stats
-    Stage2Result(beta=s1.beta, beta_head=s1.beta_head, theta=result.theta, trans=result.trans,
-                 joints=result.joints, frames=s1.frames, t_ms=s1.t_ms, offsets=result.offsets,
-                 alignments=result.alignments).save(work_dir)
+    theta, trans = s1.theta.astype(np.float32), s1.trans.astype(np.float32)
+    theta[keyframes], trans[keyframes] = result.theta, result.trans
+    args = (inputs.model, s1.beta, s1.beta_head, result.offsets, theta, trans)
+    alignments = np.array(posed_model(*args), np.float32)  # writable copies
+    joints = np.array(camera_joints(*args), np.float32)
+    alignments[keyframes], joints[keyframes] = result.alignments, result.joints
+    Stage2Result(beta=s1.beta, beta_head=s1.beta_head, theta=theta, trans=trans,
+                 joints=joints, frames=s1.frames, t_ms=s1.t_ms, offsets=result.offsets,
+                 alignments=alignments).save(work_dir)
     write_color(work_dir / "texture.png", result.texture.srgb)
     write_color(work_dir / "texture_stage1.png", result.initial_texture.srgb)
     stats = {
         "stage": "stage2", "sex": stage1["sex"], "fps": stage1["fps"],
         "frames": stage1["frames"], "frames_used": len(s1.frames),
+        "keyframes": [int(s1.frames[i]) for i in keyframes],
         "texture_size": int(result.texture.srgb.shape[0]),
         "texture_seen_fraction": float((result.texture.weight > 0).mean()),
         **result.stats, "timings": timings,
@@ -505,13 +548,15 @@ def _stage3(recording_dir: Path, work_dir: Path, sex: str | None,
     settings = Stage3Settings()
     reference = np.asarray(rest_vertices(model.fine, jnp.asarray(s2.beta),
                                          jnp.asarray(s2.beta_head), jnp.asarray(s2.offsets)))
-    n_frames, fused = len(s2.frames), []
+    chosen = _stage3_frames(stage2, s2)
+    n_frames, fused = len(chosen), []
     with _read_recording(recording_dir, work_dir) as rec:
-        for n, frame in enumerate(rec.frames(s2.frames)):
+        for done, (n, frame) in enumerate(zip(chosen, rec.frames(s2.frames[chosen]),
+                                              strict=True)):
             fused.append(fuse_frame(frame.cloud, s2.alignments[n], faces, reference, rec.grid,
                                     settings, n_frames=n_frames, seed=frame.k))
             if progress:
-                progress(0.6 * (n + 1) / n_frames, f"frame {n + 1} reposed")
+                progress(0.6 * (done + 1) / n_frames, f"frame {done + 1}/{n_frames} reposed")
     fused_points = np.concatenate(fused)
     even = np.concatenate([np.full(len(f), n % 2 == 0) for n, f in enumerate(fused)])
     del fused
@@ -528,7 +573,8 @@ def _stage3(recording_dir: Path, work_dir: Path, sex: str | None,
                  fused_preview=fused_points[preview]).save(work_dir)
     stats = {
         "stage": "stage3", "sex": stage2["sex"], "fps": stage2["fps"],
-        "frames": stage2["frames"], "frames_used": n_frames,
+        "frames": stage2["frames"], "frames_used": len(s2.frames),
+        "fused_frames": [int(s2.frames[n]) for n in chosen],
         **{k: v for k, v in result.stats.items() if k != "timings"},
         "mean_residual_mm": result.stats["rounds"][-1]["mean_distance_mm"],
         "peak_memory_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
@@ -537,6 +583,16 @@ def _stage3(recording_dir: Path, work_dir: Path, sex: str | None,
     }
     save_stats(work_dir, "stage3", stats)
     return stats
+
+
+def _stage3_frames(stage2: dict, s2: Stage2Result) -> list[int]:
+    """The frames (indices into stage 2's) stage 3 fuses: by ``CoreSettings.stage3_frames``
+    stage 2's keyframes (whose alignments it fitted) or all."""
+    keyframes = stage2.get("keyframes")
+    if CoreSettings().stage3_frames == "all" or keyframes is None:
+        return list(range(len(s2.frames)))
+    place = {int(i): n for n, i in enumerate(s2.frames)}
+    return [place[int(i)] for i in keyframes]
 
 
 # --- what a work folder gives ---------------------------------------------------------------

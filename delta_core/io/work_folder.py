@@ -160,11 +160,14 @@ def latest_result(work_dir: Path) -> Stage1Result | Stage2Result | Stage3Result:
 @dataclass(frozen=True)
 class Stage2RoundState:
     """``stage2/state_<r>.npz``: the fit at the start of round ``state.rnd``, the ``rounds``'
-    statistics before it and whether the run has the full-resolution round."""
+    statistics before it, whether the run has the full-resolution round and the
+    ``keyframes`` it fits (0-based indices into stage 1's used frames; the state's frames, and
+    the parts' ``frame_ids`` index them)."""
 
     state: Stage2State
     rounds: tuple[dict, ...]
     full_resolution: bool
+    keyframes: tuple[int, ...] = ()
 
     @staticmethod
     def path(work_dir: Path, rnd: int) -> Path:
@@ -178,7 +181,7 @@ class Stage2RoundState:
             "rnd": s.rnd, "offsets": s.offsets, "theta": s.theta, "trans": s.trans,
             "alignments": s.alignments, "window": np.asarray(s.window or (), np.int64),
             "rounds": json.dumps(list(self.rounds)), "full_resolution": self.full_resolution,
-            **texture})
+            "keyframes": np.asarray(self.keyframes, np.int64), **texture})
 
     @classmethod
     def load(cls, work_dir: Path, rnd: int) -> Stage2RoundState:
@@ -191,13 +194,15 @@ class Stage2RoundState:
         window = tuple(int(x) for x in z["window"]) or None
         state = Stage2State(int(z["rnd"]), z["offsets"], z["theta"], z["trans"],
                             z["alignments"], texture, window)
-        return cls(state, tuple(json.loads(str(z["rounds"]))), bool(z["full_resolution"]))
+        keyframes = tuple(int(i) for i in z["keyframes"]) if "keyframes" in z else ()
+        return cls(state, tuple(json.loads(str(z["rounds"]))), bool(z["full_resolution"]),
+                   keyframes)
 
 
 @dataclass(frozen=True)
 class Stage2Part:
     """``stage2/part_<rnd>_<part>.npz``: round ``rnd``'s per-frame step of the frames
-    ``frame_ids`` (0-based indices into stage 1's used frames); its ``solve_seconds`` are not
+    ``frame_ids`` (0-based indices into the round state's keyframes); its ``solve_seconds`` are not
     kept (the step over all frames does not read them)."""
 
     rnd: int

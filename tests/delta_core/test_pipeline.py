@@ -137,3 +137,30 @@ def test_full_resolution_adds_a_round_at_the_colour_cameras_resolution(monkeypat
     assert full.image_scales == (0, 4, 2, 1) and full.rounds == 4
     monkeypatch.setenv("DELTA_STAGE2_FULL_RESOLUTION", "true")
     assert stage2_settings() == full
+
+
+@pytest.mark.unit
+def test_stage2_keyframes_follow_the_turn_and_the_setting(monkeypatch):
+    """From stage 1's root rotations (a full turn), joints and fits: the setting's number of
+    frames spread around the body, a frame with a poor fit passed over; ``all``: every one."""
+    from delta_core.io.work_folder import Stage1Result
+    from delta_core.pipeline import stage2_keyframes
+
+    n = 24
+    theta = np.zeros((n, 5, 3))
+    theta[:, 0, 1] = np.linspace(0.0, 2 * np.pi, n, endpoint=False)
+    joints = np.zeros((n, 5, 3))
+    joints[:, 0] = [0.0, 0.0, 2.2]
+    frames = np.arange(10, 10 + n)
+    s1 = Stage1Result(beta=np.zeros(20), beta_head=np.zeros(20), theta=theta,
+                      trans=joints[:, 0], joints=joints, frames=frames, t_ms=frames * 33.3)
+    fits = [{"index": int(i), "inlier_ratio": 0.9, "residual_mm": 3.0} for i in frames]
+    fits[6]["inlier_ratio"] = 0.1  # 90 degrees: its neighbours show nearly the same view
+    stats = {"fits": fits[::-1]}  # matched by frame index, not by place
+    monkeypatch.setenv("DELTA_STAGE2_KEYFRAMES", "4")
+    chosen = stage2_keyframes(stats, s1)
+    assert len(chosen) == 4 and 6 not in chosen
+    assert np.diff(chosen).min() >= 4  # spread over the turn
+    assert stage2_keyframes(stats, s1, count=0) == list(range(n))
+    monkeypatch.setenv("DELTA_STAGE2_KEYFRAMES", "all")
+    assert stage2_keyframes(stats, s1) == list(range(n))
