@@ -34,7 +34,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--color-size", type=_size, default=(1920, 1080), metavar="WxH",
                    help="colour image size (the Kinect v2 camera scaled; default 1920x1080)")
     p.add_argument("--clean", action="store_true",
-                   help="no sensor noise and no personal detail beyond the model's shape space")
+                   help="no sensor noise and no personal detail beyond the model's shape space "
+                        "(but --regional-cm)")
+    p.add_argument("--regional-cm", type=float, default=0.0, metavar="CM",
+                   help="large smooth fields beyond the shape space: belly, chest, buttocks, "
+                        "thighs, hips, upper back and shoulders bulge by up to CM each, left "
+                        "and right apart (0-8, default 0)")
     scenes = p.add_argument_group(
         "test scenes for finding the person (the recording format needs a background shot "
         "and colour in every frame, so there is no --background none or --no-color)")
@@ -70,7 +75,8 @@ def _run(args: argparse.Namespace) -> int:
                      color_size=args.color_size, clean=args.clean, background=args.background,
                      people=args.people, ambiguous=args.ambiguous,
                      held_object=args.held_object, cut_off=args.cut_off,
-                     intrinsics=args.intrinsics, scale=args.scale)
+                     intrinsics=args.intrinsics, scale=args.scale,
+                     regional_cm=args.regional_cm)
     spec.check()
     t0 = time.monotonic()
     model = load_model(args.sex)

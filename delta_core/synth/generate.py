@@ -74,6 +74,9 @@ class SynthSpec:
     and right of the view's centre; ``held_object``: a box in front of the body; ``cut_off``:
     the head out of view; ``intrinsics`` a key of :data:`~delta_core.synth.scene.DEPTH_CAMERAS`;
     ``scale`` the subject's size (below 1: child-sized, outside the shape space).
+    ``regional_cm``: the peak (cm) of the large regional fields beyond the shape space (belly,
+    chest, buttocks, thighs, hips, upper back, shoulders; :data:`~delta_core.synth.subject.
+    REGIONS`), added with or without ``clean``; 0 none.
     """
 
     motion: str = "turn-walk"
@@ -92,6 +95,7 @@ class SynthSpec:
     cut_off: bool = False
     intrinsics: str = "kinect-v2"
     scale: float = 1.0
+    regional_cm: float = 0.0
 
     @property
     def depth_intrinsics(self) -> Intrinsics:
@@ -140,6 +144,8 @@ class SynthSpec:
                              f"{self.intrinsics!r}")
         if not 0.5 <= self.scale <= 1.3:
             raise SynthError(f"--scale must be 0.5 to 1.3, not {self.scale}")
+        if not 0.0 <= self.regional_cm <= 8.0:
+            raise SynthError(f"--regional-cm must be 0 to 8, not {self.regional_cm}")
 
 
 def color_intrinsics(size: tuple[int, int]) -> Intrinsics:
@@ -174,7 +180,8 @@ def manifest_head(spec: SynthSpec) -> dict:
         "synth": {"motion": spec.motion, "seed": spec.seed, "clean": spec.clean,
                   "background": spec.background, "people": spec.people,
                   "ambiguous": spec.ambiguous, "held_object": spec.held_object,
-                  "cut_off": spec.cut_off, "intrinsics": spec.intrinsics, "scale": spec.scale},
+                  "cut_off": spec.cut_off, "intrinsics": spec.intrinsics, "scale": spec.scale,
+                  "regional_cm": spec.regional_cm},
     }
 
 
@@ -211,7 +218,8 @@ def make_body(model, spec: SynthSpec, rng_subject: np.random.Generator,
     weights = np.asarray(fine.skin_weights, dtype=np.float64)
     normals = render.vertex_normals(template, faces)
     drawn = subject.random_subject(fine.shape_dirs.shape[-1], fine.head_dirs.shape[-1], template,
-                                   normals, weights, model.joint_names, rng_subject, spec.clean)
+                                   normals, weights, model.joint_names, rng_subject, spec.clean,
+                                   subject.DetailSpec(regional_mm=10.0 * spec.regional_cm))
     rest_j = rest_vertices(fine, jnp.asarray(drawn.beta, dtype=fine.template.dtype),
                            jnp.asarray(drawn.beta_head, dtype=fine.template.dtype),
                            jnp.asarray(drawn.offsets, dtype=fine.template.dtype))

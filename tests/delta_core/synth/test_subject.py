@@ -51,3 +51,22 @@ def test_clean_subject_is_in_the_shape_space_and_same_shape(female_model):
     assert np.array_equal(clean.beta, detailed.beta)
     assert np.abs(clean.beta).max() <= 2.5
     assert len(clean.beta) == female_model.fine.shape_dirs.shape[-1]
+
+
+def test_regional_fields_reach_their_peak_on_the_trunk_and_spare_the_head(female_model):
+    """``regional_mm``: centimetre-scale fields on the trunk and thighs, nothing on the head,
+    hands and feet, and left and right drawn apart."""
+    fine = female_model.fine
+    rest = np.asarray(fine.template, dtype=np.float64)
+    normals = vertex_normals(rest, np.asarray(fine.faces))
+    weights = np.asarray(fine.skin_weights)
+    drawn = random_subject(fine.shape_dirs.shape[-1], fine.head_dirs.shape[-1], rest, normals,
+                           weights, female_model.joint_names, np.random.default_rng(3), True,
+                           DetailSpec(regional_mm=30.0))
+    size = np.linalg.norm(drawn.offsets, axis=1)
+    bone = np.array(female_model.joint_names)[weights.argmax(axis=1)]
+    assert 10e-3 < size.max() <= 12 * 30e-3
+    assert size[np.isin(bone, ["Head", "LeftHand", "RightFoot"])].max() < 3e-3  # faded
+    mirror = rest * [-1.0, 1.0, 1.0]
+    twin = np.argmin(((rest[size > 5e-3, None] - mirror[None]) ** 2).sum(-1), axis=1)
+    assert np.abs(size[size > 5e-3] - size[twin]).max() > 3e-3  # asymmetric
