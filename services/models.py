@@ -1,5 +1,5 @@
 """Tables of the job database: tenants, API keys, scan sessions, uploads, jobs and the parts
-of their stages, avatars and the audit log.
+of their stages, the outbox of messages to the broker, avatars and the audit log.
 
 Every key and every row made through it belongs to one tenant (``tenant_id``); the gateway
 filters every read by it. Ids are random hex strings (tenant ids are chosen slugs); times are
@@ -186,6 +186,25 @@ class StagePart(Base):
 
 #: ``StagePart.part`` of a round's step over all frames.
 MERGE_PART = -1
+
+
+class OutboxMessage(Base):
+    """A job's stages to be sent to the broker (the transactional outbox): added in the same
+    transaction as the job (or its retry), sent after the commit and marked ``sent_at``; one
+    that could not be sent (the broker was down) stays unsent and the sweeper sends it later
+    (``services.queue.sweep_outbox``). ``claimed_until``: the sender that holds it until then
+    (a compare-and-set, so two senders never send one message at once)."""
+
+    __tablename__ = "outbox"
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    job_id: Mapped[str] = mapped_column(String(16), index=True)
+    stages: Mapped[list[str]] = mapped_column(default=list)
+    created_at: Mapped[datetime] = mapped_column(default=utcnow)
+    claimed_until: Mapped[datetime | None] = mapped_column(default=None)
+    sent_at: Mapped[datetime | None] = mapped_column(default=None, index=True)
+    attempts: Mapped[int] = mapped_column(Integer, default=0)
+    #: Why the last try to send it failed (None once sent).
+    error: Mapped[str | None] = mapped_column(Text, default=None)
 
 
 class Avatar(Base):

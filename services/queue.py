@@ -9,19 +9,28 @@ so no result backend is used.
 Celery beat (``delta beat``) sends ``delta.retention`` every ``retention_interval_s`` and the
 lease sweeper ``delta.reclaim`` every ``RECLAIM_EVERY_S`` to the ``export`` queue (short tasks):
 a stage whose worker stopped beating (``services.worker.runner.LEASE_S``) is sent again long
-before the broker would redeliver it.
+before the broker would redeliver it; and the outbox sweeper ``delta.outbox`` every
+``OUTBOX_EVERY_S``.
+
+A job's stages reach the broker through the transactional outbox (``services.outbox``):
+``queue_job`` records the message with the job, commits, then sends it; when the broker is
+down the job stays ``queued`` and ``sweep_outbox`` (beat, and the gateway as it starts) sends
+it once the broker is back.
 """
 
 from __future__ import annotations
 
+import logging
+
 from celery import Celery, chain
 from kombu import Exchange, Queue
-from sqlalchemy.orm import Session
+from sqlalchemy.orm import Session, sessionmaker
 
-from services import jobs
-from services.errors import Unavailable
+from services import outbox
 from services.models import Job
 from services.settings import ServiceSettings
+
+log = logging.getLogger(__name__)
 
 QUEUES = ("stage1", "stage2", "stage3", "export")
 #: The gateway gives up publishing after about a second: its caller gets a 503 instead.
@@ -30,6 +39,8 @@ GATEWAY_RETRY = {"max_retries": 2, "interval_start": 0.2, "interval_step": 0.3,
 #: How often beat sends ``delta.reclaim``; one not started by then is dropped (the next one
 #: comes).
 RECLAIM_EVERY_S = 30.0
+#: How often beat sends the outbox sweeper ``delta.outbox`` (messages the broker missed).
+OUTBOX_EVERY_S = 10.0
 
 
 def create_celery(settings: ServiceSettings | None = None) -> Celery:
@@ -46,13 +57,16 @@ def create_celery(settings: ServiceSettings | None = None) -> Celery:
                      "delta.stage2_part": {"queue": "stage2"},
                      "delta.stage2_merge": {"queue": "stage2"},
                      "delta.retention": {"queue": "export"},
-                     "delta.reclaim": {"queue": "export"}},
+                     "delta.reclaim": {"queue": "export"},
+                     "delta.outbox": {"queue": "export"}},
         beat_schedule={"retention": {"task": "delta.retention",
                                      "schedule": float(settings.retention_interval_s),
                                      "options": {"queue": "export"}},
                        "reclaim": {"task": "delta.reclaim", "schedule": RECLAIM_EVERY_S,
                                    "options": {"queue": "export",
-                                               "expires": RECLAIM_EVERY_S}}},
+                                               "expires": RECLAIM_EVERY_S}},
+                       "outbox": {"task": "delta.outbox", "schedule": OUTBOX_EVERY_S,
+                                  "options": {"queue": "export", "expires": OUTBOX_EVERY_S}}},
         task_create_missing_queues=False,
         task_default_queue="stage1",
         task_acks_late=True,
@@ -100,12 +114,59 @@ def send_job(celery: Celery, job_id: str, stages: list[str],
         retry_policy=retry_policy or GATEWAY_RETRY)
 
 
-def queue_job(db: Session, celery: Celery, job: Job, stages: list[str]) -> None:
-    """Send ``job``'s ``stages``; a broker that cannot be reached fails the job (committed) and
-    raises ``Unavailable`` (retry later)."""
+def queue_job(db: Session, celery: Celery, job: Job, stages: list[str]) -> bool:
+    """Send ``job``'s ``stages`` through the outbox: the message is recorded in the caller's
+    transaction, committed, then sent at once. True when the broker took it; False when it
+    could not be reached: the job stays ``queued`` and the sweeper (``sweep_outbox``) sends it
+    once the broker is back. Never fails the job."""
+    message = outbox.add(db, job.id, stages)
+    db.commit()
+    return send_queued(db, celery, message.id, job.id, stages)
+
+
+def send_queued(db: Session, celery: Celery, message_id: int, job_id: str,
+                stages: list[str], retry_policy: dict | None = None) -> bool:
+    """Publish a held outbox message and record the outcome (committed): sent, or released
+    with the broker's error for the sweeper to try again. True when sent."""
     try:
-        send_job(celery, job.id, stages)
+        send_job(celery, job_id, stages, retry_policy)
     except Exception as exc:  # kombu raises transport-specific errors
-        jobs.fail(job, None, f"could not queue the job, broker unreachable: {exc}")
+        db.rollback()
+        outbox.release(db, message_id, f"broker unreachable: {exc}")
         db.commit()
-        raise Unavailable(job.error) from None
+        log.warning("job %s: the broker is unreachable (%s); its stages stay in the outbox",
+                    job_id, exc)
+        return False
+    outbox.mark_sent(db, message_id)
+    db.commit()
+    return True
+
+
+def sweep_outbox(factory: sessionmaker[Session], celery: Celery,
+                 retry_policy: dict | None = None) -> dict[str, int]:
+    """Send every outbox message that is unsent and held by nobody (``outbox.claim``), oldest
+    first; one whose job is final or gone is dropped unsent. Stops at the first failure (the
+    broker is down: the rest would fail too). Run by beat (``delta.outbox``) and as the
+    gateway starts. Returns how many were sent, dropped, and failed (0 or 1)."""
+    done = {"sent": 0, "dropped": 0, "failed": 0}
+    with factory() as db:
+        ids = outbox.pending(db)
+    for message_id in ids:
+        with factory() as db:
+            message = outbox.claim(db, message_id)
+            if message is None:  # sent or taken by another sender meanwhile
+                db.rollback()
+                continue
+            job_id, stages = message.job_id, list(message.stages)
+            if not outbox.still_wanted(db, message):
+                outbox.mark_sent(db, message_id, "dropped: the job is final or gone")
+                db.commit()
+                done["dropped"] += 1
+                continue
+            db.commit()
+            if not send_queued(db, celery, message_id, job_id, stages, retry_policy):
+                done["failed"] += 1
+                break
+            done["sent"] += 1
+            log.info("job %s: %s sent from the outbox", job_id, stages)
+    return done

@@ -303,3 +303,17 @@ def reclaim(self) -> dict:
             log.warning("job %s failed: the worker running %s was lost %d times", job_id,
                         stage, runner.MAX_WORKER_LOST)
     return done
+
+
+@shared_task(name="delta.outbox", acks_late=True)
+def outbox_sweep() -> dict:
+    """The outbox sweeper (run by Celery beat every ``queue.OUTBOX_EVERY_S``): sends the jobs'
+    stages that were recorded but not sent (the broker was down when the gateway tried; see
+    ``services.queue.sweep_outbox``). Logs and returns what it did."""
+    from celery import current_app
+
+    done = queue.sweep_outbox(runner.context().db, current_app)
+    if any(done.values()):
+        log.info("outbox: %(sent)d sent, %(dropped)d dropped, %(failed)d failed", done)
+    return done
+

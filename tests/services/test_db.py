@@ -23,6 +23,7 @@ from services.models import (
     Avatar,
     Base,
     Job,
+    OutboxMessage,
     ScanSession,
     StagePart,
     Tenant,
@@ -91,6 +92,8 @@ def test_a_database_made_by_create_all_is_adopted_with_its_rows(engine):
                          seconds=1.5, finished_at=T0))
         db.add(AuditEvent(tenant_id="shop", key_id="k1", action="session.create",
                           object_kind="session", object_id="s1", detail={}, at=T0))
+        db.add(OutboxMessage(job_id="j1", stages=["stage1", "export"], attempts=1,
+                             created_at=T0, sent_at=T0))
     before = snapshot(engine, Base.metadata)
     assert all(before.values())
     assert upgrade(engine) == (None, head_revision())
@@ -101,7 +104,7 @@ def test_a_database_made_by_create_all_is_adopted_with_its_rows(engine):
 #: Columns the tables gained after they were first made (tenants, retention, job plans).
 LATER_COLUMNS = ("tenant_id", "recording_deleted_at", "plan")
 #: Tables made after the others.
-LATER_TABLES = ("tenants", "stage_parts", "audit_events")
+LATER_TABLES = ("tenants", "stage_parts", "audit_events", "outbox")
 
 
 def _before_tenants() -> sa.MetaData:

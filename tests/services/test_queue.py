@@ -52,3 +52,13 @@ def test_beat_sends_the_lease_sweeper_to_the_export_queue(tmp_path):
     assert entry["task"] == "delta.reclaim" and entry["schedule"] == RECLAIM_EVERY_S <= 60
     assert entry["options"] == {"queue": "export", "expires": RECLAIM_EVERY_S}
     assert celery.conf.task_routes["delta.reclaim"] == {"queue": "export"}
+
+
+def test_beat_sends_the_outbox_sweeper_to_the_export_queue(tmp_path):
+    from services.queue import OUTBOX_EVERY_S
+
+    celery = create_celery(ServiceSettings(data_dir=tmp_path))
+    entry = celery.conf.beat_schedule["outbox"]
+    assert entry["task"] == "delta.outbox" and entry["schedule"] == OUTBOX_EVERY_S <= 30
+    assert entry["options"] == {"queue": "export", "expires": OUTBOX_EVERY_S}
+    assert celery.conf.task_routes["delta.outbox"] == {"queue": "export"}

@@ -1,17 +1,24 @@
 """``/v1/sessions``: create a scan session, upload its recording in one request, finalise it,
-delete it with everything that came from it. Only the caller's tenant's sessions exist here."""
+delete it with everything that came from it. Only the caller's tenant's sessions exist here.
+
+Finalise records the job and its outbox message in one transaction, then sends it; as the
+gateway starts it sends what the outbox still holds (``sweep_at_start``)."""
 
 from __future__ import annotations
 
+import logging
 import tempfile
+import threading
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
 from pathlib import Path
 
-from fastapi import APIRouter, HTTPException, Request, Response, status
+from fastapi import APIRouter, FastAPI, HTTPException, Request, Response, status
 from starlette.concurrency import run_in_threadpool
 from starlette.requests import ClientDisconnect
 
 from delta_core.errors import RecordingError
-from services import audit
+from services import audit, outbox
 from services.api.deps import (
     AdminKey,
     CeleryDep,
@@ -31,7 +38,7 @@ from services.api.schemas import (
 )
 from services.deletion import delete_session as delete_session_data
 from services.models import ScanSession, Tenant
-from services.queue import queue_job
+from services.queue import send_queued, sweep_outbox
 from services.sessions import (
     StageNotAllowed,
     check_open,
@@ -43,7 +50,29 @@ from services.sessions import (
     store_recording,
 )
 
-router = APIRouter(prefix="/v1/sessions", tags=["sessions"],
+log = logging.getLogger(__name__)
+
+
+def sweep_at_start(app: FastAPI) -> dict[str, int] | None:
+    """Send what the outbox holds unsent (a gateway that stopped between a finalise's commit
+    and its send, or a broker that was down): None when the database or broker is not
+    reachable now (beat's ``delta.outbox`` tries again)."""
+    try:
+        return sweep_outbox(app.state.db, app.state.celery)
+    except Exception as exc:  # any driver or transport error: the next sweep
+        log.warning("outbox sweep at start failed: %s", exc)
+        return None
+
+
+@asynccontextmanager
+async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
+    """As the gateway starts: ``sweep_at_start`` in a thread (it never delays serving)."""
+    threading.Thread(target=sweep_at_start, args=(app,), name="outbox-sweep",
+                     daemon=True).start()
+    yield
+
+
+router = APIRouter(prefix="/v1/sessions", tags=["sessions"], lifespan=_lifespan,
                    responses={401: {"model": ErrorPublic}, 403: {"model": ErrorPublic},
                               404: {"model": ErrorPublic}, 429: {"model": ErrorPublic}})
 
@@ -128,7 +157,9 @@ async def put_recording(session_id: IdPath, request: Request, db: DbDep, store: 
              description="The body (optional) says how far the job goes: `{\"until\": "
              "\"stage2\"}` runs stages 1 and 2, then the export. Without one, the deployment's "
              "default (DELTA_UNTIL_STAGE) capped at the tenant's `max_stage`. A stage beyond "
-             "the tenant's `max_stage` answers 403 and the session stays as it was.",
+             "the tenant's `max_stage` answers 403 and the session stays as it was. The job is "
+             "recorded before it is sent to the queue: while the broker is unreachable the "
+             "answer is still 202 with the job `queued`, and it starts once the broker is back.",
              responses={409: {"model": ErrorPublic}, 422: {"model": ErrorPublic},
                         503: {"model": ErrorPublic}})
 def finalise(session_id: IdPath, db: DbDep, store: StorageDep, celery: CeleryDep,
@@ -143,6 +174,7 @@ def finalise(session_id: IdPath, db: DbDep, store: StorageDep, celery: CeleryDep
     job = finalise_session(db, store, session, plan)
     audit.record(db, key.tenant_id, key, "job.create", "job", job.id, session_id=session.id,
                  plan=job.plan)
+    message = outbox.add(db, job.id, job.plan)  # committed with the job: never lost
     db.commit()
-    queue_job(db, celery, job, job.plan)
+    send_queued(db, celery, message.id, job.id, job.plan)  # or later, by the sweeper
     return JobPublic.of(job)

@@ -82,7 +82,10 @@ def test_size_limit_and_unknown_session(tmp_path):
     assert r.status_code == 422
 
 
-def test_an_unreachable_broker_fails_the_job_with_503(gateway, recording_tar, monkeypatch):
+def test_an_unreachable_broker_leaves_the_job_queued_in_the_outbox(gateway, recording_tar,
+                                                                     monkeypatch):
+    from services import outbox
+
     def send_job(celery, job_id, stages, retry_policy=None):
         raise ConnectionError("connection refused")
 
@@ -91,10 +94,13 @@ def test_an_unreachable_broker_fails_the_job_with_503(gateway, recording_tar, mo
     sid = _session(gw)
     _put(gw, sid, recording_tar.read_bytes())
     r = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h())
-    assert r.status_code == 503 and "broker unreachable" in r.json()["detail"], r.text
+    assert r.status_code == 202 and r.json()["state"] == "queued", r.text
     (job,) = gw.client.get("/v1/jobs", params={"session_id": sid},
                            headers=gw.h("read")).json()["items"]
-    assert job["state"] == "failed" and "connection refused" in job["error"]
+    assert job["state"] == "queued" and job["error"] is None
+    with gw.client.app.state.db() as db:
+        (message,) = outbox.unsent_of(db, job["id"])
+        assert "connection refused" in message.error
 
 
 def test_a_recording_rejected_at_finalise_is_deleted_and_the_session_says_why(

@@ -1,0 +1,87 @@
+"""The transactional outbox: what is to be sent to the broker, recorded in the job database in
+the same transaction as the job it belongs to, so that a committed job is never without its
+message and a broker outage only delays it.
+
+A message (``OutboxMessage``) is ``add``-ed with the job, held by its adder for
+``CLAIM_S`` seconds (the adder sends it right after the commit), then ``mark_sent``; one whose
+send failed is ``release``-d with the reason. The sweeper (``services.queue.sweep_outbox``)
+takes the unsent ones that nobody holds (``claim``: a compare-and-set on ``claimed_until``)
+and sends them. Delivery is at least once: a sender that dies between the broker's answer and
+``mark_sent`` leaves its message to be sent again, which the workers' claim of a stage
+(``services.jobs.claim_stage``) makes harmless. These functions read and write in the
+caller's transaction.
+"""
+
+from __future__ import annotations
+
+from datetime import timedelta
+
+from sqlalchemy import or_, select, update
+from sqlalchemy.orm import Session
+
+from services.models import FINAL_JOB_STATES, Job, OutboxMessage, utcnow
+
+#: How long a sender holds a message it is sending; after that the sweeper may take it.
+CLAIM_S = 30.0
+
+
+def add(db: Session, job_id: str, stages: list[str]) -> OutboxMessage:
+    """Record that ``stages`` of the job are to be sent, held by the caller (who sends it
+    after committing)."""
+    message = OutboxMessage(job_id=job_id, stages=list(stages), attempts=1,
+                            claimed_until=utcnow() + timedelta(seconds=CLAIM_S))
+    db.add(message)
+    db.flush()
+    return message
+
+
+def pending(db: Session, limit: int = 100) -> list[int]:
+    """Ids of unsent messages nobody holds now, oldest first."""
+    now = utcnow()
+    return list(db.scalars(select(OutboxMessage.id).where(
+        OutboxMessage.sent_at.is_(None),
+        or_(OutboxMessage.claimed_until.is_(None), OutboxMessage.claimed_until < now))
+        .order_by(OutboxMessage.id).limit(limit)))
+
+
+def claim(db: Session, message_id: int) -> OutboxMessage | None:
+    """Hold the message for ``CLAIM_S`` if it is unsent and nobody holds it (compare-and-set:
+    of two sweepers, one gets it); None otherwise."""
+    now = utcnow()
+    done = db.execute(update(OutboxMessage).where(
+        OutboxMessage.id == message_id, OutboxMessage.sent_at.is_(None),
+        or_(OutboxMessage.claimed_until.is_(None), OutboxMessage.claimed_until < now))
+        .values(claimed_until=now + timedelta(seconds=CLAIM_S),
+                attempts=OutboxMessage.attempts + 1)
+        .execution_options(synchronize_session=False))
+    if done.rowcount != 1:
+        return None
+    return db.get(OutboxMessage, message_id, populate_existing=True)
+
+
+def still_wanted(db: Session, message: OutboxMessage) -> bool:
+    """The message's job is there and not final (a cancelled or deleted job needs nothing
+    sent)."""
+    job = db.get(Job, message.job_id)
+    return job is not None and job.state not in FINAL_JOB_STATES
+
+
+def mark_sent(db: Session, message_id: int, note: str | None = None) -> None:
+    """The broker took the message (or, with ``note``, it is dropped: its job needs nothing)."""
+    db.execute(update(OutboxMessage).where(OutboxMessage.id == message_id)
+               .values(sent_at=utcnow(), claimed_until=None, error=note)
+               .execution_options(synchronize_session=False))
+
+
+def release(db: Session, message_id: int, error: str) -> None:
+    """Sending failed: anyone may take the message again; ``error`` says why."""
+    db.execute(update(OutboxMessage).where(OutboxMessage.id == message_id)
+               .values(claimed_until=None, error=error[:2000])
+               .execution_options(synchronize_session=False))
+
+
+def unsent_of(db: Session, job_id: str) -> list[OutboxMessage]:
+    """The job's messages not sent yet, oldest first."""
+    return list(db.scalars(select(OutboxMessage).where(
+        OutboxMessage.job_id == job_id, OutboxMessage.sent_at.is_(None))
+        .order_by(OutboxMessage.id)))
