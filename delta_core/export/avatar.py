@@ -1,6 +1,8 @@
 """A fitted avatar exported with the download options: format, level of detail, texture size,
-pose, animation, an anonymised (blurred) face and the displacement map baked into a
-subdivided mesh instead of the normal map; and its measurements.
+pose, animation (on the floor, with root motion or in place), an anonymised (blurred) face,
+the displacement map baked into a subdivided mesh instead of the normal map, the skeleton's
+bone names (a retarget preset), the GLB's vertex and texture encodings and the ``web``
+preset; and its measurements.
 
 This is what a download endpoint calls once it has loaded the model and the stages' results
 into a :class:`FittedAvatar`. Invalid options raise :class:`ExportOptionError` (HTTP 4xx).
@@ -19,19 +21,29 @@ from delta_core.export.anonymise import (
     flatten_face_offsets,
 )
 from delta_core.export.displaced import displaced_rigged_mesh
-from delta_core.export.from_model import LODS, animation_from_poses, rigged_mesh_from_model
-from delta_core.export.gltf import write_glb
+from delta_core.export.from_model import LODS, floor_animation, rigged_mesh_from_model
+from delta_core.export.gltf import COMPRESSIONS, TEXTURE_FORMATS, write_glb
 from delta_core.export.images import resized_colour, resized_normal_map
 from delta_core.export.measurements import measurements
 from delta_core.export.normal_map import normal_map_from_displacement, uv_scale
 from delta_core.export.obj import write_obj_zip
 from delta_core.export.ply import write_ply
+from delta_core.export.retarget import PRESETS
 from delta_core.model import DeltaModel
 
 FORMATS = ("glb", "obj", "ply")
 TEXTURE_SIZES = (512, 1024, 2048)
 NAMED_POSES = ("a-pose", "t-pose")
 SUBDIVISIONS = (0, 1, 2)
+#: Delivery presets: name -> the GLB options it stands for.
+DELIVERY_PRESETS = {"web": {"compression": "quantize", "texture_format": "webp",
+                            "texture_size": 1024}}
+#: Encodings asked for by name that this build cannot write, and why.
+UNAVAILABLE_COMPRESSIONS = {
+    "draco": "Draco (KHR_draco_mesh_compression) needs the DracoPy library, not installed",
+    "meshopt": "meshopt (EXT_meshopt_compression) needs a meshoptimizer encoder, not installed"}
+UNAVAILABLE_TEXTURE_FORMATS = {
+    "ktx2": "KTX2 (KHR_texture_basisu) needs a Basis Universal encoder (libktx), not installed"}
 
 
 class ExportOptionError(DeltaError):
@@ -61,7 +73,9 @@ class FittedAvatar:
 def export_avatar(model: DeltaModel, avatar: FittedAvatar, fmt: str = "glb", *, lod: int = 1,
                   texture_size: int | None = None, pose: str | int = "a-pose",
                   animation: bool = False, anonymise_face: bool = False,
-                  subdivisions: int = 0) -> bytes:
+                  subdivisions: int = 0, in_place: bool = False, rig: str | None = None,
+                  compression: str | None = None, texture_format: str | None = None,
+                  preset: str | None = None) -> bytes:
     """The avatar as a file's bytes.
 
     fmt: "glb", "obj" (zip of OBJ + MTL + PNGs) or "ply" (vertex colours from the texture).
@@ -73,8 +87,24 @@ def export_avatar(model: DeltaModel, avatar: FittedAvatar, fmt: str = "glb", *, 
     subdivisions: 1 or 2: the fine mesh subdivided that often (4× or 16× the triangles) with
         the displacement map baked into its vertices instead of the normal map
         (:mod:`delta_core.export.displaced`); needs stage 3's map.
+    in_place: the animation's root keeps its place on the floor (no horizontal root motion).
+    rig: name the joints after a retarget preset (mixamo, unity, unreal, vrm; GLB only).
+    compression: "none" or "quantize" (``KHR_mesh_quantization``; GLB only).
+    texture_format: "png", "jpeg" or "webp" (``EXT_texture_webp``; GLB only).
+    preset: "web": quantized, WebP, 1024² textures (options given explicitly win).
     """
+    if preset is not None:
+        if preset not in DELIVERY_PRESETS:
+            raise ExportOptionError(f"unknown preset {preset!r}: use "
+                                    f"{', '.join(DELIVERY_PRESETS)}")
+        given = {"compression": compression, "texture_format": texture_format,
+                 "texture_size": texture_size}
+        chosen = {k: v if given[k] is None else given[k]
+                  for k, v in DELIVERY_PRESETS[preset].items()}
+        compression, texture_format = chosen["compression"], chosen["texture_format"]
+        texture_size = chosen["texture_size"]
     _check_options(avatar, fmt, lod, texture_size, pose, animation, subdivisions)
+    _check_delivery(fmt, animation, in_place, rig, compression, texture_format)
     if anonymise_face:
         avatar = _anonymised(model, avatar)
     texture, normal_map = _maps(model, avatar, texture_size,
@@ -88,8 +118,16 @@ def export_avatar(model: DeltaModel, avatar: FittedAvatar, fmt: str = "glb", *, 
         return write_obj_zip(mesh)
     if fmt == "ply":
         return write_ply(mesh)
-    motion = animation_from_poses(avatar.theta, avatar.trans, avatar.fps) if animation else None
-    return write_glb(mesh, animation=motion)
+    motion = None
+    if animation:
+        motion = floor_animation(model, mesh, avatar.theta, avatar.trans, avatar.fps,
+                                 avatar.beta, avatar.beta_head, avatar.offsets,
+                                 in_place=in_place)
+        mesh = replace(mesh, extras={**mesh.extras, "animation": {
+            "frame": "floor: feet on y = 0, root above the origin facing +Z in frame 0",
+            "root_motion": "in place" if in_place else "on the floor plane"}})
+    return write_glb(mesh, animation=motion, rig=rig, compression=compression or "none",
+                     texture_format=texture_format or "png")
 
 
 def measure_avatar(model: DeltaModel, avatar: FittedAvatar) -> dict[str, float]:
@@ -124,6 +162,32 @@ def _maps(model: DeltaModel, avatar: FittedAvatar, size: int | None,
         texture = None if texture is None else resized_colour(texture, size)
         normal_map = None if normal_map is None else resized_normal_map(normal_map, size)
     return texture, normal_map
+
+
+def _check_delivery(fmt: str, animation: bool, in_place: bool, rig: str | None,
+                    compression: str | None, texture_format: str | None) -> None:
+    if in_place and not animation:
+        raise ExportOptionError("in_place is an option of the animation: add animation")
+    if compression in UNAVAILABLE_COMPRESSIONS:
+        raise ExportOptionError(f"compression {compression!r} is not offered here: "
+                                f"{UNAVAILABLE_COMPRESSIONS[compression]}; use "
+                                f"{', '.join(COMPRESSIONS)}")
+    if compression is not None and compression not in COMPRESSIONS:
+        raise ExportOptionError(f"unknown compression {compression!r}: use "
+                                f"{', '.join(COMPRESSIONS)}")
+    if texture_format in UNAVAILABLE_TEXTURE_FORMATS:
+        raise ExportOptionError(f"texture format {texture_format!r} is not offered here: "
+                                f"{UNAVAILABLE_TEXTURE_FORMATS[texture_format]}; use "
+                                f"{', '.join(TEXTURE_FORMATS)}")
+    if texture_format is not None and texture_format not in TEXTURE_FORMATS:
+        raise ExportOptionError(f"unknown texture format {texture_format!r}: use "
+                                f"{', '.join(TEXTURE_FORMATS)}")
+    if rig is not None and rig not in PRESETS:
+        raise ExportOptionError(f"unknown rig preset {rig!r}: use {', '.join(PRESETS)}")
+    given = [name for name, value in (("rig", rig), ("compression", compression),
+                                      ("texture_format", texture_format)) if value is not None]
+    if given and fmt != "glb":
+        raise ExportOptionError(f"{', '.join(given)} apply to GLB files only, not {fmt}")
 
 
 def _check_options(avatar: FittedAvatar, fmt: str, lod: int, texture_size: int | None,

@@ -12,12 +12,14 @@ from __future__ import annotations
 
 from typing import Any
 
+import jax
 import jax.numpy as jnp
 import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 from scipy.spatial.transform import Rotation
 
+from delta_core.export.floor import floor_frame
 from delta_core.export.rigged_mesh import Animation, RiggedMesh
 from delta_core.model import DeltaModel, pose_vertices, rest_joints, rest_vertices
 
@@ -91,6 +93,45 @@ def animation_from_poses(theta: np.ndarray, trans: np.ndarray, fps: float) -> An
     quats = Rotation.from_rotvec(theta.reshape(-1, 3)).as_quat().reshape(*theta.shape[:2], 4)
     return Animation(fps=float(fps), rotations=quats,
                      root_translation=np.asarray(trans, np.float64))
+
+
+def floor_animation(model: DeltaModel, mesh: RiggedMesh, theta: np.ndarray, trans: np.ndarray,
+                    fps: float, beta, beta_head=None, offsets=None, *, in_place: bool = False,
+                    up: np.ndarray | None = None) -> Animation:
+    """The per-frame poses ``theta (T, J, 3)``, ``trans (T, 3)`` (the model's y-up frame of
+    the camera, metres) as an :class:`Animation` of the A-pose ``mesh`` in the floor frame
+    (:mod:`delta_core.export.floor`): feet on y = 0, the root above the origin and facing +Z
+    in the first frame, the root's motion on the floor plane (none across it with
+    ``in_place``: the root keeps its height above the floor and its rotation).
+
+    beta, beta_head, offsets: the body's shape (its fine mesh, posed per frame, finds the
+    floor). up: (3,) the floor's normal in the model's frame, when known.
+    """
+    theta, trans = np.asarray(theta, np.float64), np.asarray(trans, np.float64)
+    rest = rest_vertices(model.fine, _array(beta), _array(beta_head), _array(offsets))
+    lowest = _lowest_vertices(model, rest)
+    posed = jax.jit(jax.vmap(lambda t, x: pose_vertices(model.fine, rest, t, x)[0][lowest]))
+    body = np.concatenate([np.asarray(posed(jnp.asarray(theta[k:k + 64], jnp.float32),
+                                            jnp.asarray(trans[k:k + 64], jnp.float32)))
+                           for k in range(0, len(theta), 64)])
+    root_rest = mesh.joints[0].astype(np.float64) - np.asarray(mesh.extras["offset_m"])
+    roots = Rotation.from_rotvec(theta[:, 0]).as_matrix()
+    frame = floor_frame(roots, root_rest + trans, body, up)
+    motion = animation_from_poses(theta, trans, fps)
+    rotations = motion.rotations.copy()
+    rotations[:, 0] = Rotation.from_matrix(frame.rotation @ roots).as_quat()
+    root = frame.apply(root_rest + trans)
+    if in_place:
+        root[:, [0, 2]] = 0.0
+    return Animation(fps=motion.fps, rotations=rotations,
+                     root_translation=root - mesh.joints[0].astype(np.float64))
+
+
+def _lowest_vertices(model: DeltaModel, rest, share: float = 0.25) -> np.ndarray:
+    """Indices of the fine rest vertices in the lowest ``share`` of the body (feet, legs):
+    the ones that can touch the floor standing."""
+    height = np.asarray(rest)[:, 1]
+    return np.flatnonzero(height <= height.min() + share * (height.max() - height.min()))
 
 
 def t_pose_theta(joints: np.ndarray, joint_names: tuple[str, ...]) -> np.ndarray:

@@ -1,12 +1,22 @@
 """A :class:`RiggedMesh` (and optionally an :class:`Animation`) as a binary glTF 2.0 file.
 
-Layout of the file: nodes ``0 .. J-1`` are the joints (same order and names as
-``mesh.joint_names``, the skeleton as a node hierarchy, each with its bind offset from its
-parent as ``translation``); node ``J`` is the skinned mesh, at the scene root. One primitive
-with POSITION, NORMAL, TANGENT, TEXCOORD_0, JOINTS_0, WEIGHTS_0 (the four strongest
-influences, renormalised); vertices are split along UV seams. One PBR material (metallic 0,
-roughness 0.8) with the texture as ``baseColorTexture`` and the normal map as
-``normalTexture``, embedded as PNG. ``mesh.extras`` goes to ``asset.extras``.
+Layout of the file: nodes ``0 .. J-1`` are the joints (same order as ``mesh.joint_names``,
+the skeleton as a node hierarchy); node ``J`` is the skinned mesh, at the scene root. Each
+joint's local frame lies along its bone (local +Y towards its child, see
+:mod:`delta_core.export.rig`), its rest ``rotation`` and ``translation`` relative to its
+parent, the inverse bind matrices to match. Each joint node's ``extras`` name the joint in
+the retarget presets (:mod:`delta_core.export.retarget`) and give its bone's length; with
+``rig`` the nodes carry one preset's bone names instead of Delta's. One primitive with
+POSITION, NORMAL, TANGENT, TEXCOORD_0, JOINTS_0, WEIGHTS_0 (the four strongest influences,
+renormalised); vertices are split along UV seams. One PBR material (metallic 0, roughness 0.8)
+with the texture as ``baseColorTexture`` and the normal map as ``normalTexture``, embedded as
+PNG, JPEG or WebP (``EXT_texture_webp``). ``mesh.extras`` goes to ``asset.extras``.
+
+``compression="quantize"`` stores the vertex attributes as integers (``KHR_mesh_quantization``):
+positions as 16-bit integers on a uniform grid (26 µm for a 1.7 m body) whose scale and
+offset are folded into the inverse bind matrices (a skinned mesh ignores its node's
+transform), normals and tangents as normalised bytes, UVs as normalised 16-bit integers (when
+they lie in [0, 1]), weights as normalised bytes summing to 255.
 """
 
 from __future__ import annotations
@@ -18,22 +28,46 @@ import numpy as np
 import pygltflib as gl
 
 from delta_core import __version__
-from delta_core.export.images import png_bytes, resized_colour, resized_normal_map
+from delta_core.export.images import (
+    IMAGE_FORMATS,
+    image_bytes,
+    resized_colour,
+    resized_normal_map,
+)
+from delta_core.export.retarget import PRESETS, joint_extras, retarget_map
+from delta_core.export.rig import (
+    bone_frames,
+    bone_lengths,
+    bone_rotations,
+    inverse_bind_matrices,
+    rest_locals,
+)
 from delta_core.export.rigged_mesh import Animation, RiggedMesh
 from delta_core.export.tangents import vertex_normals, vertex_tangents
 
 ROUGHNESS = 0.8
 INFLUENCES = 4
+#: Vertex-attribute encodings of :func:`write_glb`.
+COMPRESSIONS = ("none", "quantize")
+#: Texture encodings of :func:`write_glb`.
+TEXTURE_FORMATS = tuple(IMAGE_FORMATS)
+QUANTIZATION = "KHR_mesh_quantization"
+WEBP = "EXT_texture_webp"
 
 
 def write_glb(mesh: RiggedMesh, *, animation: Animation | None = None,
-              texture_size: int | None = None) -> bytes:
+              texture_size: int | None = None, rig: str | None = None,
+              compression: str = "none", texture_format: str = "png") -> bytes:
     """GLB file content of ``mesh``; ``animation`` becomes the glTF animation "recording"
     (its rotations are relative to the rest pose, so the mesh must not be baked in another
     pose: ``extras["pose"]``, when present, must be "a-pose").
 
     texture_size: side in pixels the texture and normal map are resampled to (square), or None
-    to keep them as they are.
+        to keep them as they are.
+    rig: None (Delta's joint names) or a retarget preset (:data:`~delta_core.export.retarget.
+        PRESETS`) whose bone names the joint nodes take (unmapped joints keep Delta's).
+    compression: "none" (float attributes) or "quantize" (``KHR_mesh_quantization``).
+    texture_format: "png", "jpeg" or "webp" (``EXT_texture_webp``, required by the file).
     """
     if animation is not None and animation.rotations.shape[1] != len(mesh.joint_names):
         raise ValueError(f"animation has {animation.rotations.shape[1]} joints, "
@@ -41,15 +75,25 @@ def write_glb(mesh: RiggedMesh, *, animation: Animation | None = None,
     if animation is not None and mesh.extras.get("pose", "a-pose") != "a-pose":
         raise ValueError("an animation needs the rest (A-pose) bind pose, the mesh is baked in "
                          f"pose {mesh.extras['pose']!r}")
-    builder = _Builder()
-    primitive = _primitive(builder, mesh, texture_size)
+    if compression not in COMPRESSIONS:
+        raise ValueError(f"unknown compression {compression!r}: use one of "
+                         f"{', '.join(COMPRESSIONS)}")
+    if texture_format not in TEXTURE_FORMATS:
+        raise ValueError(f"unknown texture format {texture_format!r}: use one of "
+                         f"{', '.join(TEXTURE_FORMATS)}")
+    names = _node_names(mesh.joint_names, rig)
+    builder = _Builder(texture_format)
+    primitive, dequantize = _primitive(builder, mesh, texture_size, compression == "quantize")
     n_joints = len(mesh.joint_names)
-    nodes = _joint_nodes(mesh)
+    frames = bone_frames(mesh.joints, mesh.parents)
+    nodes = _joint_nodes(mesh, frames, names)
     nodes.append(gl.Node(name="avatar", mesh=0, skin=0))
     roots = [j for j, p in enumerate(mesh.parents) if p == -1]
+    ibm = inverse_bind_matrices(mesh.joints, frames) @ dequantize
     gltf = gl.GLTF2(
         asset=gl.Asset(version="2.0", generator=f"Delta {__version__}",
-                       extras=_jsonable({"units": "metres", **mesh.extras})),
+                       extras=_jsonable({"units": "metres", **mesh.extras,
+                                         "rig": _rig_extras(rig)})),
         scene=0,
         scenes=[gl.Scene(name="avatar", nodes=[*roots, n_joints])],
         nodes=nodes,
@@ -58,13 +102,27 @@ def write_glb(mesh: RiggedMesh, *, animation: Animation | None = None,
             name="skeleton",
             joints=list(range(n_joints)),
             skeleton=roots[0] if len(roots) == 1 else None,
-            inverseBindMatrices=builder.accessor(_inverse_bind_matrices(mesh.joints), "MAT4"),
+            inverseBindMatrices=builder.accessor(
+                ibm.transpose(0, 2, 1).reshape(n_joints, 16).astype(np.float32), "MAT4"),
         )],
     )
     if animation is not None:
-        gltf.animations = [_animation(builder, mesh, animation)]
+        gltf.animations = [_animation(builder, mesh, animation, frames)]
     builder.finish(gltf)
     return b"".join(gltf.save_to_bytes())
+
+
+def _node_names(joint_names: tuple[str, ...], rig: str | None) -> list[str]:
+    if rig is None:
+        return list(joint_names)
+    table = retarget_map(rig)
+    return [table.get(name) or name for name in joint_names]
+
+
+def _rig_extras(rig: str | None) -> dict[str, Any]:
+    return {"names": rig or "delta", "joint_frames": "bone-aligned: local +Y to the child",
+            "retarget_presets": list(PRESETS),
+            "frame": "+Y up, facing +Z, standing on y = 0"}
 
 
 def strongest_influences(skin_weights: np.ndarray, k: int = INFLUENCES
@@ -103,7 +161,10 @@ def split_uv_seams(faces: np.ndarray, uv_faces: np.ndarray
     return unique[:, 0], unique[:, 1], inverse.reshape(faces.shape).astype(np.int32)
 
 
-def _primitive(builder: _Builder, mesh: RiggedMesh, texture_size: int | None) -> gl.Primitive:
+def _primitive(builder: _Builder, mesh: RiggedMesh, texture_size: int | None,
+               quantize: bool) -> tuple[gl.Primitive, np.ndarray]:
+    """The mesh's primitive and the (4, 4) matrix that maps its stored positions to metres
+    (identity unless ``quantize``)."""
     vertex_index, uv_index, faces = split_uv_seams(mesh.faces, mesh.uv_faces)
     positions = mesh.vertices[vertex_index].astype(np.float32)
     normals = vertex_normals(mesh.vertices, mesh.faces)[vertex_index]
@@ -111,22 +172,79 @@ def _primitive(builder: _Builder, mesh: RiggedMesh, texture_size: int | None) ->
     joints, weights = strongest_influences(mesh.skin_weights)
     if len(mesh.joint_names) <= 256:
         joints = joints.astype(np.uint8)
-    attributes = gl.Attributes(
-        POSITION=builder.accessor(positions, "VEC3", bounds=True, target=gl.ARRAY_BUFFER),
-        NORMAL=builder.accessor(normals, "VEC3", target=gl.ARRAY_BUFFER),
-        TEXCOORD_0=builder.accessor(_gltf_uvs(uvs), "VEC2", target=gl.ARRAY_BUFFER),
-        JOINTS_0=builder.accessor(joints[vertex_index], "VEC4", target=gl.ARRAY_BUFFER),
-        WEIGHTS_0=builder.accessor(weights[vertex_index], "VEC4", target=gl.ARRAY_BUFFER),
-    )
-    if mesh.normal_map is not None:
-        attributes.TANGENT = builder.accessor(
-            vertex_tangents(positions, normals, uvs, faces), "VEC4", target=gl.ARRAY_BUFFER)
+    tangents = (vertex_tangents(positions, normals, uvs, faces)
+                if mesh.normal_map is not None else None)
+    dequantize = np.eye(4)
+    vertex = {"target": gl.ARRAY_BUFFER}
+    if quantize:
+        stored, dequantize = quantized_positions(positions)
+        attributes = gl.Attributes(
+            POSITION=builder.accessor(stored, "VEC3", bounds=True, **vertex),
+            NORMAL=builder.accessor(normalised_bytes(normals), "VEC3", normalized=True,
+                                    **vertex),
+            WEIGHTS_0=builder.accessor(byte_weights(weights[vertex_index]), "VEC4",
+                                       normalized=True, **vertex))
+        gltf_uvs = _gltf_uvs(uvs)
+        attributes.TEXCOORD_0 = (
+            builder.accessor(np.rint(gltf_uvs * 65535).astype(np.uint16), "VEC2",
+                             normalized=True, **vertex)
+            if gltf_uvs.min() >= 0 and gltf_uvs.max() <= 1
+            else builder.accessor(gltf_uvs, "VEC2", **vertex))
+        if tangents is not None:
+            attributes.TANGENT = builder.accessor(normalised_bytes(tangents), "VEC4",
+                                                  normalized=True, **vertex)
+        builder.extensions_required.add(QUANTIZATION)
+    else:
+        attributes = gl.Attributes(
+            POSITION=builder.accessor(positions, "VEC3", bounds=True, **vertex),
+            NORMAL=builder.accessor(normals.astype(np.float32), "VEC3", **vertex),
+            TEXCOORD_0=builder.accessor(_gltf_uvs(uvs), "VEC2", **vertex),
+            WEIGHTS_0=builder.accessor(weights[vertex_index], "VEC4", **vertex))
+        if tangents is not None:
+            attributes.TANGENT = builder.accessor(tangents, "VEC4", **vertex)
+    attributes.JOINTS_0 = builder.accessor(joints[vertex_index], "VEC4", **vertex)
     index_type = np.uint16 if len(positions) < 65535 else np.uint32
     indices = builder.accessor(faces.ravel().astype(index_type), "SCALAR",
                                target=gl.ELEMENT_ARRAY_BUFFER)
     material = _material(builder, mesh, texture_size)
     return gl.Primitive(attributes=attributes, indices=indices, material=material,
-                        mode=gl.TRIANGLES)
+                        mode=gl.TRIANGLES), dequantize
+
+
+def quantized_positions(positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(N, 4) int16 grid positions (the 4th column padding, for 4-byte alignment) of (N, 3)
+    metres, and the (4, 4) matrix from grid to metres: one scale for all axes (so normals stay
+    normals under it) and the box's centre."""
+    positions = np.asarray(positions, np.float64)
+    lo, hi = positions.min(axis=0), positions.max(axis=0)
+    centre = 0.5 * (lo + hi)
+    scale = max(float((hi - lo).max()) / 65534.0, 1e-9)
+    grid = np.zeros((len(positions), 4), np.int16)
+    grid[:, :3] = np.clip(np.rint((positions - centre) / scale), -32767, 32767)
+    matrix = np.eye(4)
+    matrix[:3, :3] *= scale
+    matrix[:3, 3] = centre
+    return grid, matrix
+
+
+def normalised_bytes(vectors: np.ndarray) -> np.ndarray:
+    """(N, 4) int8 of (N, 3) or (N, 4) components in [-1, 1] as normalised bytes (``round(127
+    x)``); a 3-vector gets a zero 4th byte (padding for 4-byte alignment)."""
+    out = np.zeros((len(vectors), 4), np.int8)
+    out[:, :vectors.shape[1]] = np.clip(np.rint(np.asarray(vectors) * 127.0), -127, 127)
+    return out
+
+
+def byte_weights(weights: np.ndarray) -> np.ndarray:
+    """(N, 4) uint8 normalised weights of (N, 4) weights that sum to 1: each row sums to
+    exactly 255 (largest remainders round up)."""
+    scaled = np.asarray(weights, np.float64) * 255.0
+    out = np.floor(scaled)
+    short = (255 - out.sum(axis=1)).astype(int)
+    order = np.argsort(-(scaled - out), axis=1, kind="stable")
+    for k in range(weights.shape[1]):
+        out[np.arange(len(out)), order[:, k]] += k < short
+    return out.astype(np.uint8)
 
 
 def _gltf_uvs(uvs: np.ndarray) -> np.ndarray:
@@ -150,31 +268,30 @@ def _material(builder: _Builder, mesh: RiggedMesh, texture_size: int | None) -> 
     return len(builder.materials) - 1
 
 
-def _joint_nodes(mesh: RiggedMesh) -> list[gl.Node]:
-    joints = mesh.joints.astype(np.float64)
-    nodes = [gl.Node(name=name) for name in mesh.joint_names]
+def _joint_nodes(mesh: RiggedMesh, frames: np.ndarray, names: list[str]) -> list[gl.Node]:
+    rotations, translations = rest_locals(mesh.joints, mesh.parents, frames)
+    lengths = bone_lengths(mesh.joints, mesh.parents)
+    nodes = []
     for j, parent in enumerate(mesh.parents):
-        offset = joints[j] - (joints[parent] if parent >= 0 else 0.0)
-        nodes[j].translation = [float(x) for x in offset]
+        nodes.append(gl.Node(
+            name=names[j], rotation=[float(x) for x in _unit_quaternions(rotations[j])],
+            translation=[float(x) for x in translations[j]],
+            extras={"delta_joint": mesh.joint_names[j], "bone_length_m": round(
+                float(lengths[j]), 5), "retarget": joint_extras(mesh.joint_names[j])}))
         if parent >= 0:
             nodes[parent].children.append(j)
     return nodes
 
 
-def _inverse_bind_matrices(joints: np.ndarray) -> np.ndarray:
-    """(J, 16) column-major inverses of the joints' bind transforms (pure translations)."""
-    matrices = np.tile(np.eye(4, dtype=np.float32), (len(joints), 1, 1))
-    matrices[:, :3, 3] = -joints
-    return matrices.transpose(0, 2, 1).reshape(len(joints), 16)
-
-
-def _animation(builder: _Builder, mesh: RiggedMesh, animation: Animation) -> gl.Animation:
+def _animation(builder: _Builder, mesh: RiggedMesh, animation: Animation,
+               frames: np.ndarray) -> gl.Animation:
     t = len(animation.rotations)
     times = builder.accessor(np.arange(t, dtype=np.float32) / np.float32(animation.fps),
                              "SCALAR", bounds=True)
+    rotations = bone_rotations(animation.rotations, mesh.parents, frames)
     samplers, channels = [], []
     for j in range(len(mesh.joint_names)):
-        output = builder.accessor(_unit_quaternions(animation.rotations[:, j]), "VEC4")
+        output = builder.accessor(_unit_quaternions(_continuous(rotations[:, j])), "VEC4")
         samplers.append(gl.AnimationSampler(input=times, output=output, interpolation="LINEAR"))
         channels.append(gl.AnimationChannel(
             sampler=j, target=gl.AnimationChannelTarget(node=j, path="rotation")))
@@ -188,6 +305,16 @@ def _animation(builder: _Builder, mesh: RiggedMesh, animation: Animation) -> gl.
     return gl.Animation(name="recording", samplers=samplers, channels=channels)
 
 
+def _continuous(q: np.ndarray) -> np.ndarray:
+    """(T, 4) quaternions with signs flipped so that neighbours lie in one hemisphere (linear
+    interpolation between keyframes then takes the short way)."""
+    q = np.array(q, np.float64)
+    for k in range(1, len(q)):
+        if q[k] @ q[k - 1] < 0:
+            q[k] = -q[k]
+    return q
+
+
 def _unit_quaternions(q: np.ndarray) -> np.ndarray:
     """(..., 4) quaternions scaled to unit length, float32."""
     q = np.asarray(q, dtype=np.float64)
@@ -195,13 +322,15 @@ def _unit_quaternions(q: np.ndarray) -> np.ndarray:
 
 
 _COMPONENT = {np.dtype(np.float32): gl.FLOAT, np.dtype(np.uint32): gl.UNSIGNED_INT,
-              np.dtype(np.uint16): gl.UNSIGNED_SHORT, np.dtype(np.uint8): gl.UNSIGNED_BYTE}
+              np.dtype(np.uint16): gl.UNSIGNED_SHORT, np.dtype(np.uint8): gl.UNSIGNED_BYTE,
+              np.dtype(np.int16): gl.SHORT, np.dtype(np.int8): gl.BYTE}
+_WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
 
 
 class _Builder:
     """Collects the binary chunk, buffer views, accessors, images and textures of one file."""
 
-    def __init__(self) -> None:
+    def __init__(self, image_format: str = "png") -> None:
         self.blob = bytearray()
         self.views: list[gl.BufferView] = []
         self.accessors: list[gl.Accessor] = []
@@ -210,31 +339,45 @@ class _Builder:
         self.materials: list[gl.Material] = []
         self.samplers = [gl.Sampler(magFilter=gl.LINEAR, minFilter=gl.LINEAR_MIPMAP_LINEAR,
                                     wrapS=gl.REPEAT, wrapT=gl.REPEAT)]
+        self.image_format = image_format
+        self.extensions_required: set[str] = set()
 
-    def view(self, data: bytes, target: int | None = None) -> int:
+    def view(self, data: bytes, target: int | None = None, stride: int | None = None) -> int:
         self.blob.extend(b"\0" * (-len(self.blob) % 4))
         self.views.append(gl.BufferView(buffer=0, byteOffset=len(self.blob),
-                                        byteLength=len(data), target=target))
+                                        byteLength=len(data), target=target, byteStride=stride))
         self.blob.extend(data)
         return len(self.views) - 1
 
     def accessor(self, array: np.ndarray, kind: str, *, bounds: bool = False,
-                 target: int | None = None) -> int:
+                 target: int | None = None, normalized: bool = False) -> int:
+        """An accessor of ``kind`` over the rows of ``array``; rows wider than ``kind``
+        (padding to 4 bytes) are stored with a byte stride."""
         array = np.ascontiguousarray(array)
-        accessor = gl.Accessor(bufferView=self.view(array.tobytes(), target),
+        flat = array.reshape(len(array), -1)
+        width = _WIDTH[kind]
+        stride = flat.itemsize * flat.shape[1] if flat.shape[1] != width else None
+        accessor = gl.Accessor(bufferView=self.view(array.tobytes(), target, stride),
                                componentType=_COMPONENT[array.dtype], count=len(array),
-                               type=kind)
+                               type=kind, normalized=normalized)
         if bounds:
-            flat = array.reshape(len(array), -1)
-            accessor.min = [float(x) for x in flat.min(axis=0)]
-            accessor.max = [float(x) for x in flat.max(axis=0)]
+            accessor.min = [float(x) for x in flat[:, :width].min(axis=0)]
+            accessor.max = [float(x) for x in flat[:, :width].max(axis=0)]
         self.accessors.append(accessor)
         return len(self.accessors) - 1
 
     def texture(self, image: np.ndarray, name: str) -> int:
-        self.images.append(gl.Image(name=name, mimeType="image/png",
-                                    bufferView=self.view(png_bytes(image))))
-        self.textures.append(gl.Texture(name=name, sampler=0, source=len(self.images) - 1))
+        mime = IMAGE_FORMATS[self.image_format][1]
+        self.images.append(gl.Image(name=name, mimeType=mime,
+                                    bufferView=self.view(image_bytes(image,
+                                                                     self.image_format))))
+        source = len(self.images) - 1
+        if self.image_format == "webp":
+            self.textures.append(gl.Texture(name=name, sampler=0,
+                                            extensions={WEBP: {"source": source}}))
+            self.extensions_required.add(WEBP)
+        else:
+            self.textures.append(gl.Texture(name=name, sampler=0, source=source))
         return len(self.textures) - 1
 
     def finish(self, gltf: gl.GLTF2) -> None:
@@ -245,6 +388,9 @@ class _Builder:
         gltf.materials = self.materials
         if self.textures:
             gltf.images, gltf.textures, gltf.samplers = self.images, self.textures, self.samplers
+        if self.extensions_required:
+            gltf.extensionsUsed = sorted(self.extensions_required)
+            gltf.extensionsRequired = sorted(self.extensions_required)
         gltf.set_binary_blob(bytes(self.blob))
 
 

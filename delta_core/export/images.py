@@ -1,4 +1,5 @@
-"""Texture images for the export formats: resizing and in-memory PNG encoding (Pillow)."""
+"""Texture images for the export formats: resizing and in-memory PNG, JPEG and WebP encoding
+(Pillow)."""
 
 from __future__ import annotations
 
@@ -12,6 +13,26 @@ def png_bytes(image: np.ndarray) -> bytes:
     """PNG file content of an (H, W, 3) uint8 RGB image (row 0 = top)."""
     out = io.BytesIO()
     Image.fromarray(np.ascontiguousarray(image), mode="RGB").save(out, format="PNG")
+    return out.getvalue()
+
+
+#: Texture format -> (Pillow format, MIME type).
+IMAGE_FORMATS = {"png": ("PNG", "image/png"), "jpeg": ("JPEG", "image/jpeg"),
+                 "webp": ("WEBP", "image/webp")}
+#: Quality of the lossy formats (JPEG, WebP), 0-100.
+LOSSY_QUALITY = 90
+
+
+def image_bytes(image: np.ndarray, fmt: str = "png") -> bytes:
+    """File content of an (H, W, 3) uint8 RGB image (row 0 = top) as ``fmt`` (a key of
+    :data:`IMAGE_FORMATS`); JPEG and WebP are lossy at :data:`LOSSY_QUALITY`."""
+    if fmt not in IMAGE_FORMATS:
+        raise ValueError(f"unknown image format {fmt!r}: use one of {', '.join(IMAGE_FORMATS)}")
+    if fmt == "png":
+        return png_bytes(image)
+    out = io.BytesIO()
+    Image.fromarray(np.ascontiguousarray(image), mode="RGB").save(
+        out, format=IMAGE_FORMATS[fmt][0], quality=LOSSY_QUALITY)
     return out.getvalue()
 
 

@@ -43,18 +43,26 @@ def tube(radius: float, length: float, rings: int, segments: int
 
 
 _DTYPES = {gl.FLOAT: np.float32, gl.UNSIGNED_INT: np.uint32, gl.UNSIGNED_SHORT: np.uint16,
-           gl.UNSIGNED_BYTE: np.uint8}
+           gl.UNSIGNED_BYTE: np.uint8, gl.SHORT: np.int16, gl.BYTE: np.int8}
 _WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
 
 
 def _read_accessor(gltf: gl.GLTF2, index: int) -> np.ndarray:
+    """An accessor's elements (strided views followed; normalised integers as floats, by the
+    glTF rules)."""
     accessor = gltf.accessors[index]
     view = gltf.bufferViews[accessor.bufferView]
     blob = gltf.binary_blob()
+    dtype = np.dtype(_DTYPES[accessor.componentType])
+    width = _WIDTH[accessor.type]
+    stride = view.byteStride or dtype.itemsize * width
     start = view.byteOffset + (accessor.byteOffset or 0)
-    data = np.frombuffer(blob, _DTYPES[accessor.componentType],
-                         accessor.count * _WIDTH[accessor.type], start)
-    return data.reshape(accessor.count, -1) if _WIDTH[accessor.type] > 1 else data
+    data = np.ndarray((accessor.count, width), dtype, buffer=blob, offset=start,
+                      strides=(stride, dtype.itemsize)).copy()
+    if accessor.normalized:
+        limit = float(np.iinfo(dtype).max)
+        data = np.maximum(data.astype(np.float64) / limit, -1.0)
+    return data if width > 1 else data[:, 0]
 
 
 def _local_matrix(node: gl.Node, rotation=None, translation=None) -> np.ndarray:
