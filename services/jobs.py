@@ -22,6 +22,7 @@ from typing import Any, Literal
 from sqlalchemy import delete, select, update
 from sqlalchemy.orm import Session
 
+from services import webhooks
 from services.errors import Conflict, NotFound
 from services.models import (
     FINAL_JOB_STATES,
@@ -126,12 +127,14 @@ def finish_stage(job: Job, stage: str, seconds: float, stats: dict[str, Any]) ->
                seconds=round(seconds, 3), stats={**stats, **lost})
     if stage == plan_of(job)[-1]:
         job.state, job.current_stage, job.finished_at = "succeeded", None, utcnow()
+    webhooks.emit_for_job(job, "job.stage_completed", stage=stage, seconds=round(seconds, 3))
 
 
 def fail(job: Job, stage: str | None, message: str) -> None:
     if stage:
         _set_stage(job, stage, state="failed", finished_at=utcnow().isoformat())
     job.state, job.error, job.finished_at = "failed", message, utcnow()
+    webhooks.emit_for_job(job, "job.failed", stage=stage, error=message)
 
 
 def cancel(job: Job) -> bool:
@@ -244,6 +247,16 @@ def record_heartbeat(db: Session, job_id: str, stage: str) -> None:
         heartbeat(job, stage)
 
 
+def record_retrying(db: Session, job_id: str, stage: str, message: str) -> None:
+    """The worker of ``stage`` gives it back to be retried after a transient failure
+    (storage or database unreachable): the stage is ``retrying``, not ``running``, so the
+    retried task claims it at once (no wait for a heartbeat to go stale) and the lease
+    sweeper leaves it alone. Nothing is written when the job is gone or final."""
+    job = live_job(db, job_id)
+    if job is not None and job.current_stage == stage and not stage_done(job, stage):
+        _set_stage(job, stage, state="retrying", message=message)
+
+
 def complete_stage(db: Session, job_id: str, stage: str, seconds: float,
                    stats: dict[str, Any]) -> bool:
     """``finish_stage``, and after the export the job's avatar (``save_avatar``); False,
@@ -277,6 +290,7 @@ def save_avatar(db: Session, job: Job) -> Avatar:
                                 if isinstance(st.get("measurements"), dict)), {})
     db.flush()
     job.avatar_id = avatar.id
+    webhooks.emit_for_job(job, "avatar.ready", avatar=webhooks.avatar_summary(avatar))
     return avatar
 
 

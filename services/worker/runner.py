@@ -4,13 +4,17 @@ merge), its progress and a heartbeat while it runs. The bookkeeping is ``service
 
 The work folder lives in storage between steps (``jobs/<job_id>/work/`` of its tenant): it is
 downloaded before a step and what the step wrote or changed is uploaded after it, under the
-same keys, so a re-run overwrites instead of duplicating.
+same keys, so a re-run overwrites instead of duplicating. Storing is tried again with bounded
+back-off (``STORE_RETRY_S``) while storage is unreachable; after that a finished stage's
+results are kept on the worker (``data_dir/kept/<job>/<stage>``) and its retry stores them
+instead of fitting again.
 """
 
 from __future__ import annotations
 
 import json
 import logging
+import shutil
 import tempfile
 import threading
 import time
@@ -29,6 +33,8 @@ from services import jobs
 from services.db import init_db, make_engine, session_factory, transaction
 from services.storage import (
     ObjectStore,
+    Snapshot,
+    StorageUnavailable,
     download_prefix,
     fetch_object,
     open_storage,
@@ -130,11 +136,73 @@ def heartbeat(ctx: WorkerContext, job_id: str, stage: str) -> Iterator[None]:
         thread.join()
 
 
+#: Waits between tries to store a step's results (seconds): about 1.5 minutes in all, while
+#: the heartbeat goes on; then the results are kept on this worker (``keep_results``).
+STORE_RETRY_S = (1.0, 2.0, 4.0, 8.0, 15.0, 30.0, 30.0)
+
+
+def kept_dir(ctx: WorkerContext, job_id: str, step: str) -> Path:
+    """Where a step's finished results wait on this worker while storage is unreachable."""
+    return ctx.settings.data_dir / "kept" / job_id / step
+
+
+def store_results(ctx: WorkerContext, prefix: str, work: Path, before: Snapshot) -> None:
+    """``upload_changed``, tried again after each of ``STORE_RETRY_S`` while storage is
+    unreachable (``StorageUnavailable``); raises the last such error after the last try.
+    Keys are overwritten whole, so a try that stopped halfway is simply repeated."""
+    for wait in (*STORE_RETRY_S, None):
+        try:
+            upload_changed(ctx.store, prefix, work, before)
+            return
+        except StorageUnavailable as exc:
+            if wait is None:
+                raise
+            log.warning("storing %s failed (%s); again in %.0f s", prefix, exc, wait)
+            time.sleep(wait)
+
+
+def keep_results(ctx: WorkerContext, job_id: str, step: str, prefix: str, work: Path,
+                 before: Snapshot, note: dict) -> Path:
+    """Move a finished step's work folder out of its temporary place to ``kept_dir``, with
+    what storing it needs (``kept.json``: the prefix, the snapshot before, ``note``)."""
+    folder = kept_dir(ctx, job_id, step)
+    shutil.rmtree(folder, ignore_errors=True)
+    folder.mkdir(parents=True)
+    shutil.move(str(work), folder / "work")
+    (folder / "kept.json").write_text(json.dumps({"prefix": prefix, "before": before,
+                                                  "note": note}))
+    return folder
+
+
+def store_kept(ctx: WorkerContext, job_id: str, step: str) -> dict | None:
+    """Store the results kept for ``step`` (``keep_results``) and remove them; returns their
+    ``note``, or None when none are kept here. Raises ``StorageUnavailable`` (they stay kept)
+    while storage is still unreachable."""
+    folder = kept_dir(ctx, job_id, step)
+    if not (folder / "kept.json").is_file():
+        return None
+    kept = json.loads((folder / "kept.json").read_text())
+    before = {k: tuple(v) for k, v in kept["before"].items()}
+    store_results(ctx, kept["prefix"], folder / "work", before)
+    shutil.rmtree(folder, ignore_errors=True)
+    log.info("job %s: %s results kept on this worker are stored now", job_id, step)
+    return kept["note"]
+
+
+def drop_kept(ctx: WorkerContext, job_id: str) -> None:
+    """Remove whatever this worker keeps for the job (it is final or gone)."""
+    shutil.rmtree(ctx.settings.data_dir / "kept" / job_id, ignore_errors=True)
+
+
 @contextmanager
 def workspace(ctx: WorkerContext, job_id: str, step: str, prefix: str,
-              recording_key: str | None) -> Iterator[tuple[Path, Path | None]]:
+              recording_key: str | None, note: dict | None = None
+              ) -> Iterator[tuple[Path, Path | None]]:
     """A temporary copy of the job's work folder and its opened recording (None without a
-    key); what the block writes or changes there is uploaded after it."""
+    key); what the block writes or changes there is stored after it (``store_results``).
+    With ``note`` (which the block may fill, say with the step's statistics), results that
+    cannot be stored are kept on this worker (``keep_results``) before the error is raised:
+    the step's retry stores them (``store_kept``) instead of running it again."""
     from delta_core.io.recording import open_recording
 
     with tempfile.TemporaryDirectory(prefix=f"delta-{job_id}-{step}-") as tmp:
@@ -146,21 +214,36 @@ def workspace(ctx: WorkerContext, job_id: str, step: str, prefix: str,
             archive = fetch_object(ctx.store, recording_key, Path(tmp) / "recording.archive")
             with open_recording(archive, workdir=Path(tmp)) as rec:
                 yield work, rec.root
-        upload_changed(ctx.store, prefix, work, before)
+        try:
+            store_results(ctx, prefix, work, before)
+        except StorageUnavailable:
+            if note is not None:
+                keep_results(ctx, job_id, step, prefix, work, before, note)
+            raise
 
 
 def run_stage(ctx: WorkerContext, job_id: str, stage: str, claim: jobs.Claim) -> dict:
-    """Run ``stage`` of the claimed job whole; returns its statistics."""
+    """Run ``stage`` of the claimed job whole; returns its statistics. Results of an earlier
+    run that this worker kept (storage was unreachable) are stored instead of running it
+    again."""
+    kept = store_kept(ctx, job_id, stage)
+    if kept is not None:
+        return kept["stats"]
     core = load_pipeline()
     report = progress_reporter(ctx, job_id, stage)
     recording_key = None if stage == "export" else claim.recording_key
-    with workspace(ctx, job_id, stage, claim.work_prefix, recording_key) as (work, recording):
+    note: dict = {}
+    with workspace(ctx, job_id, stage, claim.work_prefix, recording_key,
+                   note) as (work, recording):
         if stage == "export":  # avatar/{avatar.glb, avatar.json, poses.json}
             paths = core.write_outputs(work, work / "avatar")
             doc = json.loads(paths["json"].read_text())
-            return {"glb_bytes": paths["glb"].stat().st_size,
-                    "measurements": doc.get("measurements_m", {})}
-        return core.run_stage(stage, recording, work, sex=claim.sex, progress=report)
+            note["stats"] = {"glb_bytes": paths["glb"].stat().st_size,
+                             "measurements": doc.get("measurements_m", {})}
+        else:
+            note["stats"] = core.run_stage(stage, recording, work, sex=claim.sex,
+                                           progress=report)
+    return note["stats"]
 
 
 # --- stage 2 in parts ---------------------------------------------------------------------

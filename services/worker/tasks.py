@@ -2,9 +2,12 @@
 
 A task takes a job id. It skips a stage already done (a re-delivered message is harmless),
 stops when the job was cancelled, runs the stage on a temporary copy of the job's work folder
-and uploads what the stage wrote (``services.worker.runner``); the job's rows are written by
-``services.jobs``. Domain errors fail the job with their message; transient I/O errors are
-retried with back-off; anything else fails the job as an internal error.
+and uploads what the stage wrote (``services.worker.runner``: with retries, and a finished
+stage's results kept on the worker when storage stays down, so its retry stores them instead
+of fitting again); the job's rows are written by ``services.jobs``. Domain errors fail the job
+with their message; transient I/O errors are retried with back-off, counted in the task's
+``transient`` argument (waiting for a stage that another worker runs is no such retry);
+anything else fails the job as an internal error.
 
 Stage 2 runs in parts when ``stage2_frames_per_part`` is set: ``delta.stage2`` prepares round
 0 and sends one ``delta.stage2_part`` per run of frames (any free stage-2 worker takes one);
@@ -49,19 +52,47 @@ def _fail(ctx: WorkerContext, job_id: str, stage: str, message: str) -> None:
         jobs.fail_job(db, job_id, stage, message)
 
 
-def _guarded(task, ctx: WorkerContext, job_id: str, stage: str, run: Callable[[], T]) -> T:
+def transient_tries(task) -> int:
+    """How many times the task was retried for a transient error: its ``transient`` argument
+    (``retry_transient``), not Celery's ``retries``, which also counts the waits for a stage
+    that another worker runs."""
+    return int((getattr(task.request, "kwargs", None) or {}).get("transient", 0))
+
+
+def retry_transient(task, ctx: WorkerContext, job_id: str, stage: str, exc: Exception,
+                    whole_stage: bool = False):
+    """Retry the task after a transient error with back-off (2, 4, ... 30 s), ``MAX_RETRIES``
+    times; then fail the job. A whole stage is marked ``retrying`` (``jobs.record_retrying``),
+    so that its retry claims it at once instead of waiting for its heartbeat to go stale."""
+    tries = transient_tries(task)
+    if tries >= MAX_RETRIES:
+        _fail(ctx, job_id, stage, f"{stage}: storage or database unreachable: {exc}")
+        raise Ignore() from None
+    countdown = min(2 ** (tries + 1), 30)
+    if whole_stage:
+        try:
+            with transaction(ctx.db) as db:
+                jobs.record_retrying(db, job_id, stage, f"storage or database unreachable; "
+                                     f"trying again in {countdown} s ({tries + 1} of "
+                                     f"{MAX_RETRIES})")
+        except OperationalError as db_exc:  # the database is what is down: a stale wait
+            log.warning("job %s: could not mark %s retrying: %s", job_id, stage, db_exc)
+    kwargs = {**(getattr(task.request, "kwargs", None) or {}), "transient": tries + 1}
+    raise task.retry(exc=exc, countdown=countdown, kwargs=kwargs, max_retries=None) from None
+
+
+def _guarded(task, ctx: WorkerContext, job_id: str, stage: str, run: Callable[[], T],
+             whole_stage: bool = False) -> T:
     """``run()`` with the stage's heartbeat; a failure fails the job with a message that names
-    it (cancelled: the task stops; transient I/O errors: the task is retried with back-off)."""
+    it (cancelled: the task stops; transient I/O errors: the task is retried with back-off,
+    ``retry_transient``)."""
     try:
         with runner.heartbeat(ctx, job_id, stage):
             return run()
     except JobCancelled:
         raise Ignore() from None
     except TRANSIENT as exc:  # before DeltaError: Unavailable is one
-        if task.request.retries >= MAX_RETRIES:
-            _fail(ctx, job_id, stage, f"{stage}: storage or database unreachable: {exc}")
-            raise Ignore() from None
-        raise task.retry(exc=exc, countdown=2 ** task.request.retries) from None
+        retry_transient(task, ctx, job_id, stage, exc, whole_stage)
     except DeltaError as exc:
         _fail(ctx, job_id, stage, f"{stage}: {exc}")
         raise Ignore() from None
@@ -94,15 +125,17 @@ def run_stage_task(task, job_id: str, stage: str) -> None:
     if claim.outcome == "done":
         return
     if claim.outcome == "busy":  # delivered twice: try again once the other worker is silent
+        # (the arguments, ``transient`` among them, stay: a wait is not a transient retry)
         raise task.retry(countdown=runner.STALE_S, max_retries=None)
     if claim.outcome == "stop":
         log.info("job %s: %s skipped (final, gone or without its recording)", job_id, stage)
+        runner.drop_kept(ctx, job_id)
         raise Ignore()
     if stage == STAGE and ctx.settings.stage2_frames_per_part:
         _begin_parts(task, ctx, job_id, claim)
     t0 = time.monotonic()
     stats = _guarded(task, ctx, job_id, stage,
-                     lambda: runner.run_stage(ctx, job_id, stage, claim))
+                     lambda: runner.run_stage(ctx, job_id, stage, claim), whole_stage=True)
     _finish(ctx, job_id, stage, time.monotonic() - t0, stats)
 
 
@@ -218,7 +251,7 @@ def _send_remaining(task, job_id: str, stages: list[str]) -> None:
 
 def _stage_task(stage: str):
     @shared_task(bind=True, name=f"delta.{stage}", acks_late=True, max_retries=MAX_RETRIES)
-    def task(self, job_id: str) -> None:
+    def task(self, job_id: str, transient: int = 0) -> None:
         run_stage_task(self, job_id, stage)
 
     task.__doc__ = f"Run {stage} of a job (by id) and store its outputs."
@@ -232,21 +265,17 @@ def _retried(task, job_id: str, body: Callable[[], None]) -> None:
     try:
         body()
     except TRANSIENT as exc:
-        if task.request.retries >= MAX_RETRIES:
-            _fail(runner.context(), job_id, STAGE,
-                  f"{STAGE}: storage or database unreachable: {exc}")
-            raise Ignore() from None
-        raise task.retry(exc=exc, countdown=2 ** task.request.retries) from None
+        retry_transient(task, runner.context(), job_id, STAGE, exc)
 
 
 @shared_task(bind=True, name="delta.stage2_part", acks_late=True, max_retries=MAX_RETRIES)
-def stage2_part(self, job_id: str, rnd: int, part: int, run: str) -> None:
+def stage2_part(self, job_id: str, rnd: int, part: int, run: str, transient: int = 0) -> None:
     """Round ``rnd`` of stage 2 for the frames of ``part`` (see the module's docstring)."""
     _retried(self, job_id, lambda: run_stage2_part(self, job_id, rnd, part, run))
 
 
 @shared_task(bind=True, name="delta.stage2_merge", acks_late=True, max_retries=MAX_RETRIES)
-def stage2_merge(self, job_id: str, rnd: int, run: str) -> None:
+def stage2_merge(self, job_id: str, rnd: int, run: str, transient: int = 0) -> None:
     """Round ``rnd`` of stage 2 over all frames, once its parts are done."""
     _retried(self, job_id, lambda: run_stage2_merge(self, job_id, rnd, run))
 

@@ -229,3 +229,114 @@ def test_stage2_parts_of_a_cancelled_job_or_an_earlier_attempt_are_skipped(ctx, 
     with pytest.raises(Ignore):
         tasks.run_stage2_merge(_worker(app, "a"), "j1", 0, run)
     assert calls["part"] == [] and calls["merge"] == []
+
+
+# --- stage results and storage outages (#31, defect 9) --------------------------------------
+
+
+class _Retrying:
+    """A task whose retry is recorded: Celery's ``retries`` (every retry) and the arguments
+    it is sent again with."""
+
+    def __init__(self, retries: int = 0, transient: int = 0):
+        self.request = SimpleNamespace(retries=retries, hostname="w",
+                                       kwargs={"transient": transient} if transient else {})
+        self.retried: dict | None = None
+
+    def retry(self, exc=None, countdown=None, kwargs=None, max_retries=5):
+        from celery.exceptions import Retry
+
+        self.retried = {"countdown": countdown, "kwargs": kwargs, "max_retries": max_retries}
+        return Retry()
+
+
+@pytest.fixture()
+def fitting(ctx, monkeypatch):
+    """Stage 1 replaced by a fit that writes its result and counts its runs; storage that is
+    down for the next ``outage[0]`` writes; no waits between store tries."""
+    from delta_core import pipeline
+    from services.storage import StorageUnavailable
+
+    fits = []
+
+    def run_stage(stage, recording, work, sex=None, progress=None):
+        fits.append(stage)
+        (work / "stage1.npz").write_bytes(b"the fitted body")
+        return {"stage": stage, "frames": 2}
+
+    monkeypatch.setattr(pipeline, "run_stage", run_stage)
+    monkeypatch.setattr(runner, "STORE_RETRY_S", (0.0, 0.0))
+    outage = [0]
+    put = ctx.store.put_file
+
+    def put_file(key, src):
+        if outage[0] > 0:
+            outage[0] -= 1
+            raise StorageUnavailable("storage (bucket 'delta') is not reachable: refused")
+        return put(key, src)
+
+    monkeypatch.setattr(ctx.store, "put_file", put_file)
+    return fits, outage
+
+
+RESULT = "tenants/t1/jobs/j1/work/stage1.npz"
+
+
+def test_a_short_storage_outage_at_a_stages_end_is_ridden_out_by_store_retries(ctx, fitting):
+    fits, outage = fitting
+    outage[0] = 2  # two of the three tries fail
+    tasks.run_stage_task(_Retrying(), "j1", "stage1")
+    assert fits == ["stage1"]
+    assert ctx.store.open(RESULT).read() == b"the fitted body"
+    assert _job(ctx).stages["stage1"]["state"] == "done"
+
+
+def test_a_long_storage_outage_keeps_the_fit_and_its_retry_stores_it_without_fitting_again(
+        ctx, fitting):
+    from celery.exceptions import Retry
+
+    fits, outage = fitting
+    outage[0] = 3  # every try of the first run fails
+    first = _Retrying()
+    with pytest.raises(Retry):
+        tasks.run_stage_task(first, "j1", "stage1")
+    assert first.retried["kwargs"] == {"transient": 1} and first.retried["max_retries"] is None
+    assert not ctx.store.exists(RESULT)
+    record = _job(ctx).stages["stage1"]
+    assert record["state"] == "retrying" and "unreachable" in record["message"]
+    kept = runner.kept_dir(ctx, "j1", "stage1")
+    assert (kept / "work" / "stage1.npz").read_bytes() == b"the fitted body"
+    # the retry, right away: the stage is not "busy" (no wait for the heartbeat to go stale)
+    tasks.run_stage_task(_Retrying(retries=1, transient=1), "j1", "stage1")
+    assert fits == ["stage1"]  # fitted once
+    assert ctx.store.open(RESULT).read() == b"the fitted body"
+    job = _job(ctx)
+    assert job.stages["stage1"]["state"] == "done"
+    assert job.stages["stage1"]["stats"] == {"stage": "stage1", "frames": 2}
+    assert not kept.exists()
+
+
+def test_waits_for_a_busy_stage_do_not_use_up_the_retries_of_storage_outages(ctx, fitting):
+    from celery.exceptions import Retry
+
+    fits, outage = fitting
+    with transaction(ctx.db) as db:  # another worker runs stage 1 and beats
+        jobs.start_stage(db.get(Job, "j1"), "stage1")
+    waiting = _Retrying(retries=tasks.MAX_RETRIES + 3)
+    with pytest.raises(Retry):
+        tasks.run_stage_task(waiting, "j1", "stage1")
+    assert waiting.retried["max_retries"] is None and waiting.retried["kwargs"] is None
+    with transaction(ctx.db) as db:  # that worker is gone
+        db.get(Job, "j1").stages = {"stage1": {"state": "running", "heartbeat": None}}
+    outage[0] = 3
+    after_waits = _Retrying(retries=tasks.MAX_RETRIES + 3)  # Celery counted every wait
+    with pytest.raises(Retry):
+        tasks.run_stage_task(after_waits, "j1", "stage1")
+    assert after_waits.retried["kwargs"] == {"transient": 1}
+    assert _job(ctx).state == "running"  # not failed: no storage retry was used before
+    last = _Retrying(retries=20, transient=tasks.MAX_RETRIES)
+    outage[0] = 3
+    with pytest.raises(Ignore):
+        tasks.run_stage_task(last, "j1", "stage1")
+    assert _job(ctx).state == "failed" and "unreachable" in _job(ctx).error
+    assert fits == ["stage1"]  # the kept fit was tried again, not refitted
