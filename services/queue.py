@@ -9,8 +9,10 @@ so no result backend is used.
 Celery beat (``delta beat``) sends ``delta.retention`` every ``retention_interval_s`` and the
 lease sweeper ``delta.reclaim`` every ``RECLAIM_EVERY_S`` to the ``export`` queue (short tasks):
 a stage whose worker stopped beating (``services.worker.runner.LEASE_S``) is sent again long
-before the broker would redeliver it; and the outbox sweeper ``delta.outbox`` every
-``OUTBOX_EVERY_S``.
+before the broker would redeliver it; the outbox sweeper ``delta.outbox`` every
+``OUTBOX_EVERY_S``; and the webhook sweeper ``delta.webhook_sweep`` every
+``WEBHOOK_SWEEP_EVERY_S``. Webhook deliveries (``delta.webhook``) go to the ``export`` queue
+too (``services.worker.webhooks``).
 
 A job's stages reach the broker through the transactional outbox (``services.outbox``):
 ``queue_job`` records the message with the job, commits, then sends it; when the broker is
@@ -41,6 +43,8 @@ GATEWAY_RETRY = {"max_retries": 2, "interval_start": 0.2, "interval_step": 0.3,
 RECLAIM_EVERY_S = 30.0
 #: How often beat sends the outbox sweeper ``delta.outbox`` (messages the broker missed).
 OUTBOX_EVERY_S = 10.0
+#: How often beat sends the webhook sweeper ``delta.webhook_sweep`` (deliveries due).
+WEBHOOK_SWEEP_EVERY_S = 10.0
 
 
 def create_celery(settings: ServiceSettings | None = None) -> Celery:
@@ -48,7 +52,8 @@ def create_celery(settings: ServiceSettings | None = None) -> Celery:
     worker settings, whose ``stage_time_limit_s`` becomes the tasks' time limit)."""
     settings = settings or ServiceSettings()
     settings.data_dir.mkdir(parents=True, exist_ok=True)
-    celery = Celery("delta", broker=settings.broker_url, include=["services.worker.tasks"])
+    celery = Celery("delta", broker=settings.broker_url, include=["services.worker.tasks",
+                                                              "services.worker.webhooks"])
     limit = getattr(settings, "stage_time_limit_s", None)
     celery.conf.update(
         # one direct exchange per queue: a task sent to a queue reaches that queue only
@@ -58,7 +63,9 @@ def create_celery(settings: ServiceSettings | None = None) -> Celery:
                      "delta.stage2_merge": {"queue": "stage2"},
                      "delta.retention": {"queue": "export"},
                      "delta.reclaim": {"queue": "export"},
-                     "delta.outbox": {"queue": "export"}},
+                     "delta.outbox": {"queue": "export"},
+                     "delta.webhook": {"queue": "export"},
+                     "delta.webhook_sweep": {"queue": "export"}},
         beat_schedule={"retention": {"task": "delta.retention",
                                      "schedule": float(settings.retention_interval_s),
                                      "options": {"queue": "export"}},
@@ -66,7 +73,11 @@ def create_celery(settings: ServiceSettings | None = None) -> Celery:
                                    "options": {"queue": "export",
                                                "expires": RECLAIM_EVERY_S}},
                        "outbox": {"task": "delta.outbox", "schedule": OUTBOX_EVERY_S,
-                                  "options": {"queue": "export", "expires": OUTBOX_EVERY_S}}},
+                                  "options": {"queue": "export", "expires": OUTBOX_EVERY_S}},
+                       "webhooks": {"task": "delta.webhook_sweep",
+                                    "schedule": WEBHOOK_SWEEP_EVERY_S,
+                                    "options": {"queue": "export",
+                                                "expires": WEBHOOK_SWEEP_EVERY_S}}},
         task_create_missing_queues=False,
         task_default_queue="stage1",
         task_acks_late=True,

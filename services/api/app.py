@@ -32,6 +32,7 @@ from services.api.routes import (
     sessions,
     tenants,
     uploads,
+    webhooks,
 )
 from services.api.settings import ApiSettings
 from services.db import init_db, make_engine, session_factory
@@ -92,6 +93,7 @@ def create_app(settings: ApiSettings | None = None) -> FastAPI:
                            expose_headers=TUS_HEADERS)
     for module in (sessions, uploads, jobs, avatars, previews, dashboard, tenants, audit, keys):
         app.include_router(module.router)
+    app.include_router(webhooks.router)
 
     @app.exception_handler(RequestValidationError)
     def _invalid_request(request: Request, exc: RequestValidationError) -> Response:

@@ -28,6 +28,10 @@ from services.models import (
     StagePart,
     Tenant,
     Upload,
+    WebhookAttempt,
+    WebhookDelivery,
+    WebhookEndpoint,
+    WebhookEvent,
 )
 from tests.deploy.conftest import fresh_database, postgres_server  # noqa: F401
 
@@ -94,6 +98,16 @@ def test_a_database_made_by_create_all_is_adopted_with_its_rows(engine):
                           object_kind="session", object_id="s1", detail={}, at=T0))
         db.add(OutboxMessage(job_id="j1", stages=["stage1", "export"], attempts=1,
                              created_at=T0, sent_at=T0))
+        db.add(WebhookEndpoint(id="w1", tenant_id="shop", url="https://h.example/x",
+                               events=["avatar.ready"], secret="whsec_x", created_at=T0))
+        db.add(WebhookEvent(id="evt_1", tenant_id="shop", type="avatar.ready", job_id="j1",
+                            payload={"id": "evt_1"}, created_at=T0))
+        db.flush()
+        db.add(WebhookDelivery(id="d1", event_id="evt_1", endpoint_id="w1", tenant_id="shop",
+                               state="succeeded", attempts=1, created_at=T0))
+        db.flush()
+        db.add(WebhookAttempt(delivery_id="d1", attempt=1, at=T0, status_code=200,
+                              duration_ms=12))
     before = snapshot(engine, Base.metadata)
     assert all(before.values())
     assert upgrade(engine) == (None, head_revision())
@@ -104,7 +118,8 @@ def test_a_database_made_by_create_all_is_adopted_with_its_rows(engine):
 #: Columns the tables gained after they were first made (tenants, retention, job plans).
 LATER_COLUMNS = ("tenant_id", "recording_deleted_at", "plan")
 #: Tables made after the others.
-LATER_TABLES = ("tenants", "stage_parts", "audit_events", "outbox")
+LATER_TABLES = ("tenants", "stage_parts", "audit_events", "outbox", "webhook_endpoints",
+                "webhook_events", "webhook_deliveries", "webhook_attempts")
 
 
 def _before_tenants() -> sa.MetaData:
