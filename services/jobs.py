@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import secrets
 from dataclasses import dataclass
-from datetime import datetime
+from datetime import datetime, timedelta
 from typing import Any, Literal
 
 from sqlalchemy import delete, select, update
@@ -79,7 +79,7 @@ def start_stage(job: Job, stage: str) -> None:
     now = utcnow().isoformat()
     job.state, job.current_stage = "running", stage
     _set_stage(job, stage, state="running", progress=0.0, message="", started_at=now,
-               heartbeat=now, finished_at=None, seconds=None, resent_at=None)
+               heartbeat=now, finished_at=None, seconds=None, resent_at=None, retrying=None)
 
 
 def heartbeat(job: Job, stage: str) -> None:
@@ -90,7 +90,8 @@ def heartbeat(job: Job, stage: str) -> None:
 def stage_alive(job: Job, stage: str, stale_s: float) -> bool:
     """``stage`` runs on a worker that gave a heartbeat less than ``stale_s`` seconds ago."""
     record = (job.stages or {}).get(stage, {})
-    if record.get("state") != "running" or not record.get("heartbeat"):
+    if record.get("state") != "running" or not record.get("heartbeat") or record.get(
+            "retrying"):
         return False
     age = utcnow() - datetime.fromisoformat(record["heartbeat"])
     return age.total_seconds() < stale_s
@@ -247,14 +248,16 @@ def record_heartbeat(db: Session, job_id: str, stage: str) -> None:
         heartbeat(job, stage)
 
 
-def record_retrying(db: Session, job_id: str, stage: str, message: str) -> None:
-    """The worker of ``stage`` gives it back to be retried after a transient failure
-    (storage or database unreachable): the stage is ``retrying``, not ``running``, so the
-    retried task claims it at once (no wait for a heartbeat to go stale) and the lease
-    sweeper leaves it alone. Nothing is written when the job is gone or final."""
+def record_retrying(db: Session, job_id: str, stage: str, in_s: float, message: str) -> None:
+    """The worker of ``stage`` gives it back, to be retried in ``in_s`` seconds after a
+    transient failure (storage or database unreachable): the stage's ``retrying`` says when,
+    so the retried task claims it at once (``stage_alive`` is false: no wait for a heartbeat
+    to go stale), and the lease sweeper counts from then (``stage_lost``). Nothing is written
+    when the job is gone or final."""
     job = live_job(db, job_id)
     if job is not None and job.current_stage == stage and not stage_done(job, stage):
-        _set_stage(job, stage, state="retrying", message=message)
+        due = utcnow() + timedelta(seconds=in_s)
+        _set_stage(job, stage, retrying=due.isoformat(), message=message)
 
 
 def complete_stage(db: Session, job_id: str, stage: str, seconds: float,
@@ -398,7 +401,9 @@ def complete_parts(db: Session, job_id: str, stage: str, record: dict[str, Any],
 
 
 def _heartbeat_at(record: dict[str, Any]) -> datetime | None:
-    beat = record.get("heartbeat") or record.get("started_at")
+    """The last sign of life of a stage's worker; a stage given back to be retried
+    (``record_retrying``) counts from when its retry is due."""
+    beat = record.get("retrying") or record.get("heartbeat") or record.get("started_at")
     return datetime.fromisoformat(beat) if beat else None
 
 

@@ -72,7 +72,8 @@ def retry_transient(task, ctx: WorkerContext, job_id: str, stage: str, exc: Exce
     if whole_stage:
         try:
             with transaction(ctx.db) as db:
-                jobs.record_retrying(db, job_id, stage, f"storage or database unreachable; "
+                jobs.record_retrying(db, job_id, stage, countdown,
+                                     f"storage or database unreachable; "
                                      f"trying again in {countdown} s ({tries + 1} of "
                                      f"{MAX_RETRIES})")
         except OperationalError as db_exc:  # the database is what is down: a stale wait

@@ -303,7 +303,10 @@ def test_a_long_storage_outage_keeps_the_fit_and_its_retry_stores_it_without_fit
     assert first.retried["kwargs"] == {"transient": 1} and first.retried["max_retries"] is None
     assert not ctx.store.exists(RESULT)
     record = _job(ctx).stages["stage1"]
-    assert record["state"] == "retrying" and "unreachable" in record["message"]
+    assert record["state"] == "running" and record["retrying"]
+    assert "unreachable" in record["message"]
+    with ctx.db() as db:  # the lease sweeper waits for the retry
+        assert jobs.lost_stages(db, runner.LEASE_S) == []
     kept = runner.kept_dir(ctx, "j1", "stage1")
     assert (kept / "work" / "stage1.npz").read_bytes() == b"the fitted body"
     # the retry, right away: the stage is not "busy" (no wait for the heartbeat to go stale)
