@@ -34,7 +34,16 @@ def _parser() -> argparse.ArgumentParser:
         "DELTA_CAPTURE_SPOOL", Path.home() / ".cache" / "delta-capture")),
         help="the local queue of recordings ($DELTA_CAPTURE_SPOOL)")
     g = p.add_argument_group("capture")
-    g.add_argument("--duration", type=float, default=30.0, help="seconds of guided capture")
+    g.add_argument("--duration", type=float, default=40.0, help="seconds of capture at most "
+                   "(live guidance stops sooner, once every body region has been seen)")
+    g.add_argument("--guidance", choices=("live", "timed"), default="live",
+                   help="live: instructions from the depth as the person turns, stopping when "
+                   "the coverage is complete; timed: the protocol's prompts by the time")
+    g.add_argument("--kiosk-port", type=int, metavar="PORT",
+                   help="serve the kiosk screen (live depth, coverage, instruction, stop and "
+                   "restart buttons) on this port (0: any free one)")
+    g.add_argument("--kiosk-host", default="127.0.0.1",
+                   help="the address the kiosk screen listens on")
     g.add_argument("--step-out", type=float, default=5.0,
                    help="seconds for the subject to leave before the background shot")
     g.add_argument("--countdown", type=int, default=3, help="seconds counted down")
@@ -42,6 +51,12 @@ def _parser() -> argparse.ArgumentParser:
     g.add_argument("--label", help="the scan session's label, e.g. the kiosk's name")
     g.add_argument("--png", action="store_true", help="colour images as PNG, not JPEG")
     g.add_argument("--speak", action="store_true", help="speak the prompts (espeak-ng)")
+    c = p.add_argument_group("checks before upload")
+    c.add_argument("--accept-warnings", action="store_true",
+                   help="send a recording the checks only warn about (cut off, other people, no "
+                   "background shot, a region never seen)")
+    c.add_argument("--no-checks", action="store_true",
+                   help="send the recording without checking it")
     u = p.add_argument_group("upload")
     u.add_argument("--check", action="store_true", help="only open the device and describe it")
     u.add_argument("--upload-only", action="store_true", help="send the queued recordings, "
@@ -93,28 +108,67 @@ def _progress_bars():
     return make
 
 
+def _check(args, spool, folder: Path, entry, say, screen) -> None:
+    """The checks before upload: a refused recording (or one with warnings, unless accepted)
+    moves to the queue's ``refused/`` with the reasons and raises; warnings are said."""
+    from delta_capture.checks import check_recording
+    from delta_capture.errors import CaptureError
+
+    report = check_recording(folder)
+    for line in report.lines():
+        say(line)
+    if not report.blocks(args.accept_warnings):
+        return
+    reasons = "; ".join(f.reason for f in report.refusals or report.warnings)
+    where = spool.mark_refused(entry, "\n".join(report.lines()))
+    if screen:
+        screen.publish(phase="refused", instruction={"code": "refused",
+                                                     "text": f"Please record again: {reasons}"})
+    hint = "" if report.refusals else " (or pass --accept-warnings to send it)"
+    raise CaptureError(f"recording {entry.id} not sent: {reasons}; kept in {where}; record "
+                       f"again{hint}")
+
+
 def _record(args, spool, say) -> None:
+    from contextlib import ExitStack
+
+    from delta_capture.controls import Controls, TerminalKeys
     from delta_capture.devices import open_device
     from delta_capture.kiosk import CaptureSettings, capture, describe
+    from delta_capture.screen import KioskScreen
 
     device = open_device(args.device, args.source)
-    try:
+    with ExitStack() as stack:
+        stack.callback(device.close)
         if args.check:
             say(f"device: {describe(device)}")
             return
         sex = args.sex or getattr(device, "subject_sex", None)
         settings = CaptureSettings(duration_s=args.duration, step_out_s=args.step_out,
                                    countdown_s=args.countdown, sex=sex,
-                                   color_suffix=".png" if args.png else ".jpg")
+                                   color_suffix=".png" if args.png else ".jpg",
+                                   guidance=args.guidance)
+        controls = Controls()
+        screen = None
+        if args.kiosk_port is not None:
+            screen = stack.enter_context(KioskScreen(controls, args.kiosk_host,
+                                                     args.kiosk_port))
+            print(f"kiosk screen: {screen.url}", flush=True)
+        if stack.enter_context(TerminalKeys(controls)).active:
+            print("keys: s stops the recording (it is kept), r records again", flush=True)
         folder = spool.root / "incoming" / f"recording-{uuid.uuid4().hex[:8]}"
         try:
-            capture(device, folder, settings, say=say)
+            capture(device, folder, settings, say=say, controls=controls, screen=screen,
+                    note=lambda line: print(line, flush=True))
             entry = spool.add(folder, label=args.label, subject_sex=sex)
+            if not args.no_checks:
+                _check(args, spool, folder, entry, say, screen)
         finally:
             shutil.rmtree(folder, ignore_errors=True)
         say(f"recording {entry.id} queued ({entry.size / 1e6:.1f} MB)")
-    finally:
-        device.close()
+        if screen:
+            screen.publish(phase="queued", instruction={"code": "queued",
+                                                        "text": "Thank you. Recorded."})
 
 
 def _job_line(job) -> str:

@@ -46,6 +46,11 @@ class TerminalKeys:
         self._thread: threading.Thread | None = None
         self._saved = None
 
+    @property
+    def active(self) -> bool:
+        """Whether keys are being read (the stream is a terminal)."""
+        return self._thread is not None
+
     def __enter__(self) -> TerminalKeys:
         try:
             if not self.stream.isatty():

@@ -72,6 +72,9 @@ ARMS_VIEW_DEG = 35.0
 #: The trunk's side facing the sensor is "seen" within this many degrees of it.
 INCIDENCE_DEG = 45.0
 
+#: A frame this close to its due time is due (time stamps in ms are not exact in seconds).
+DUE_SLACK_S = 1e-3
+
 EDGES = ("top", "bottom", "left", "right")
 REGIONS = ("front", "left", "back", "right", "head", "arms", "legs")
 #: Yaw (degrees) at which each side of the trunk faces the sensor.
@@ -545,7 +548,8 @@ class Guide:
 
     def due(self, t_s: float) -> bool:
         """Whether a frame at ``t_s`` seconds is due for an estimate."""
-        return self._last_t_s is None or t_s - self._last_t_s >= 1.0 / self.settings.rate_hz
+        return (self._last_t_s is None
+                or t_s - self._last_t_s >= 1.0 / self.settings.rate_hz - DUE_SLACK_S)
 
     def observe(self, t_s: float, depth_m: np.ndarray) -> FrameEstimate | None:
         if not self.due(t_s):

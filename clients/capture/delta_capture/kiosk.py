@@ -130,7 +130,7 @@ def _record(device: Device, out: Path, settings: CaptureSettings, background: Fr
         seen: tuple[str, ...] = ()
         t0: float | None = None
         elapsed_s = 0.0
-        ended = f"{settings.duration_s:g} s limit"
+        ended = "end of the stream"
         for frame in stream:
             action = controls.poll() if controls else None
             if action == RESTART:
@@ -142,6 +142,7 @@ def _record(device: Device, out: Path, settings: CaptureSettings, background: Fr
             t0 = frame.t_ms if t0 is None else t0
             elapsed_s = (frame.t_ms - t0) / 1000.0
             if elapsed_s > settings.duration_s:
+                ended = f"{settings.duration_s:g} s limit"
                 break
             writer.add_frame(frame.t_ms - t0, frame.depth, frame.color)
             frames += 1
