@@ -33,7 +33,7 @@ data:
   DELTA_PORT: "8000"
   # workers run in their own Deployments
   DELTA_EMBEDDED_WORKER: "false"
-  DELTA_UNTIL_STAGE: stage1
+  DELTA_UNTIL_STAGE: stage3
   # the Ingress's proxy-body-size (gateway.yaml) must allow this
   DELTA_MAX_UPLOAD_MB: "2048"
   DELTA_UPLOAD_EXPIRY_H: "72"

@@ -17,9 +17,10 @@ class ApiSettings(ServiceSettings):
     cors_origins: list[str] = Field(default_factory=list, description="Allowed dashboard origins.")
     max_upload_mb: int = Field(2048, ge=1, description="Largest accepted recording, in MiB.")
     until_stage: Literal["stage1", "stage2", "stage3"] = Field(
-        "stage1", description="Last reconstruction stage of a job whose finalise request names "
-        "none (`until`), capped by its tenant's `max_stage`; stage2 and stage3 add texture, "
-        "personalised shape and displacement map but take minutes per frame on a CPU.")
+        "stage3", description="Last reconstruction stage of a job whose finalise request names "
+        "none (`until`), capped by its tenant's `max_stage`: stage1 the body from the shape "
+        "space and its poses, stage2 adds the texture and personalised shape, stage3 the "
+        "displacement map.")
     upload_expiry_h: int = Field(
         72, ge=1, description="Hours an incomplete resumable upload is kept.")
     rate_limit_per_s: float = Field(50.0, gt=0, description="Requests per second per API key.")
