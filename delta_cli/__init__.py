@@ -30,6 +30,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "model",
     "keys",
     "tenants",
+    "webhooks",
     "synth",
     "inspect",
     "reconstruct",
