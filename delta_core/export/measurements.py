@@ -19,6 +19,7 @@ Each entry of :data:`DEFINITIONS` says how its value is taken. Values are metres
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -60,11 +61,49 @@ METHOD = ("convex-hull girths of planar sections around rig landmarks, lengths b
           "and joint landmarks, on the rest (A-pose) mesh; see delta_core.export.measurements")
 
 
+#: Version of the measurements document (:func:`measurement_report`); version 2 added the
+#: ``measurements`` entries (value, unit, standard, definition, landmarks) beside the
+#: version-1 fields ``units``, ``values`` and ``definitions``, which keep their meaning.
+REPORT_VERSION = 2
+
+#: Name -> (the standard's clause, the landmarks the value is taken from).
+STANDARDS: dict[str, tuple[str, tuple[str, ...]]] = {
+    "height": ("ISO 7250-1:2017 4.1.2 stature", ("vertex (top of the head)", "floor")),
+    "neck_girth": ("ISO 8559-1:2017 5.3.2 neck girth",
+                   ("Neck joint (neck base)", "Head joint")),
+    "shoulder_width": ("ISO 7250-1:2017 4.2.8 biacromial breadth (approximation)",
+                       ("left acromion", "right acromion")),
+    "chest_girth": ("ISO 8559-1:2017 5.3.4 bust girth", ("bust point", "armpits")),
+    "underbust_girth": ("ISO 8559-1:2017 5.3.6 underbust girth",
+                        ("under-bust fold", "bust point")),
+    "waist_girth": ("ISO 8559-1:2017 5.3.10 waist girth",
+                    ("LowerBack joint", "Spine joint", "Spine1 joint")),
+    "hip_girth": ("ISO 8559-1:2017 5.3.13 hip girth", ("crotch", "waist level")),
+    "thigh_girth": ("ISO 8559-1:2017 5.3.20 thigh girth",
+                    ("crotch", "hip joints", "knee joints")),
+    "arm_length": ("ISO 8559-1:2017 5.4.16 arm length",
+                   ("acromion", "elbow joint", "wrist joint")),
+    "inside_leg": ("ISO 8559-1:2017 5.4.19 inside leg length", ("crotch", "floor")),
+}
+#: Unit of every value in the measurements document.
+UNIT = "m"
+
+
 def measurement_report(values: dict[str, float]) -> dict:
-    """The JSON document of measurements: values (metres, rounded to 0.1 mm), their
-    definitions and the method, for ``avatar.json`` and ``measurements.json``."""
-    return {"units": "metres", "method": METHOD,
-            "values": {k: round(float(v), 4) for k, v in values.items()},
+    """The JSON document of measurements (``format_version`` :data:`REPORT_VERSION`), for
+    ``avatar.json`` and ``measurements.json``: per measurement its value in metres (rounded to
+    0.1 mm), unit, the standard's clause, definition and landmarks (``measurements``); also the
+    version-1 fields ``units``, ``values`` and ``definitions``, and the method."""
+    rounded = {k: round(float(v), 4) for k, v in values.items()}
+    entries = {}
+    for name, value in rounded.items():
+        standard, landmarks = STANDARDS.get(name, (None, ()))
+        entries[name] = {"value": None if math.isnan(value) else value, "unit": UNIT,
+                         "standard": standard, "definition": DEFINITIONS.get(name),
+                         "landmarks": list(landmarks)}
+    return {"format_version": REPORT_VERSION, "unit": UNIT, "method": METHOD,
+            "measurements": entries,
+            "units": "metres", "values": rounded,
             "definitions": {k: DEFINITIONS[k] for k in values if k in DEFINITIONS}}
 
 

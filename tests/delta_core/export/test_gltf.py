@@ -10,7 +10,7 @@ import pytest
 import trimesh
 from scipy.spatial.transform import Rotation
 
-from delta_core.export.gltf import split_uv_seams, strongest_influences, write_glb
+from delta_core.export.gltf import byte_weights, split_uv_seams, strongest_influences, write_glb
 from delta_core.export.rigged_mesh import Animation
 
 pytestmark = pytest.mark.unit
@@ -142,3 +142,57 @@ def test_strongest_influences_of_few_joints_pads_with_zero_weights():
     np.testing.assert_array_equal(joints, [[1, 0, 0, 0], [0, 0, 0, 0]])
     np.testing.assert_array_equal(weights, [[1, 0, 0, 0], [1, 0, 0, 0]])
 
+
+
+@pytest.mark.parametrize("compression", ["none", "quantize"])
+@pytest.mark.parametrize("texture_format", ["png", "jpeg", "webp"])
+def test_every_delivery_option_passes_the_khronos_validator(make_arm, gltf_validate,
+                                                            compression, texture_format):
+    glb = write_glb(make_arm(), animation=bend_animation(), compression=compression,
+                    texture_format=texture_format)
+    report = gltf_validate(glb)
+    assert report["issues"]["numErrors"] == 0, report["issues"]["messages"]
+    assert report["issues"]["numWarnings"] == 0, report["issues"]["messages"]
+    mimes = {r["mimeType"] for r in report["info"]["resources"] if "image" in r}
+    assert mimes == {f"image/{texture_format}"}
+    gltf = gl.GLTF2.load_from_bytes(glb)
+    required = set(gltf.extensionsRequired or [])
+    assert ("KHR_mesh_quantization" in required) == (compression == "quantize")
+    assert ("EXT_texture_webp" in required) == (texture_format == "webp")
+
+
+def test_quantized_file_skins_like_the_float_one_and_is_smaller(make_arm, skin_glb,
+                                                                 read_accessor):
+    mesh = make_arm(rings=60, segments=48)
+    plain = write_glb(mesh, animation=bend_animation(shift=(0.1, 0.2, 0.0)))
+    small = write_glb(mesh, animation=bend_animation(shift=(0.1, 0.2, 0.0)),
+                      compression="quantize")
+    np.testing.assert_allclose(skin_glb(small, None), skin_glb(plain, None), atol=1e-5)
+    for frame in (2, 4):  # bent: byte weights (within 1/510 each) move blended points a bit
+        np.testing.assert_allclose(skin_glb(small, frame), skin_glb(plain, frame), atol=2e-4)
+    gltf = gl.GLTF2.load_from_bytes(small)
+    attributes = gltf.meshes[0].primitives[0].attributes
+    weights = read_accessor(gltf, attributes.WEIGHTS_0)
+    np.testing.assert_allclose(weights.sum(axis=1), 1.0, atol=1e-9)
+    normals = read_accessor(gltf, attributes.NORMAL)
+    np.testing.assert_allclose(np.linalg.norm(normals, axis=1), 1.0, atol=0.01)
+    vertex_bytes = sum(gltf.bufferViews[gltf.accessors[a].bufferView].byteLength
+                       for a in (attributes.POSITION, attributes.NORMAL, attributes.TANGENT,
+                                 attributes.TEXCOORD_0, attributes.WEIGHTS_0))
+    assert vertex_bytes == gltf.accessors[attributes.POSITION].count * (8 + 4 + 4 + 4 + 4)
+    assert len(small) < 0.7 * len(plain)
+
+
+def test_byte_weights_sum_to_255_and_stay_close():
+    rng = np.random.default_rng(1)
+    weights = rng.dirichlet(np.ones(4), 1000)
+    stored = byte_weights(weights)
+    assert np.all(stored.sum(axis=1, dtype=int) == 255)
+    assert np.abs(stored / 255.0 - weights).max() <= 1 / 255
+
+
+def test_unknown_encodings_are_refused(make_arm):
+    with pytest.raises(ValueError, match="unknown compression"):
+        write_glb(make_arm(), compression="zip")
+    with pytest.raises(ValueError, match="unknown texture format"):
+        write_glb(make_arm(), texture_format="gif")
