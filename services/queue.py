@@ -29,6 +29,7 @@ from kombu import Exchange, Queue
 from sqlalchemy.orm import Session, sessionmaker
 
 from services import outbox
+from services.errors import Unavailable
 from services.models import Job
 from services.settings import ServiceSettings
 
@@ -123,6 +124,16 @@ def send_job(celery: Celery, job_id: str, stages: list[str],
     Publishing gives up after ``retry_policy`` (default: the gateway's, about a second)."""
     chain(*(stage_signature(celery, s, job_id) for s in stages)).apply_async(
         retry_policy=retry_policy or GATEWAY_RETRY)
+
+
+def send_export(celery: Celery, avatar_id: str, fmt: str, options: dict, key: str) -> None:
+    """Ask a worker to make an avatar export (``delta.export_file`` on the ``export`` queue,
+    see ``services.exports``); ``Unavailable`` when the broker cannot be reached now."""
+    try:
+        celery.signature("delta.export_file", args=(avatar_id, fmt, options, key),
+                         immutable=True, queue="export").apply_async(retry_policy=GATEWAY_RETRY)
+    except Exception as exc:  # kombu raises transport-specific errors
+        raise Unavailable(f"could not queue the export, broker unreachable: {exc}") from None
 
 
 def queue_job(db: Session, celery: Celery, job: Job, stages: list[str]) -> bool:

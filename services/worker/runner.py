@@ -246,6 +246,19 @@ def run_stage(ctx: WorkerContext, job_id: str, stage: str, claim: jobs.Claim) ->
     return note["stats"]
 
 
+def export_file(ctx: WorkerContext, work_prefix: str, fmt: str, options: dict, key: str) -> int:
+    """Make an avatar export (``fmt`` with export ``options``) from the job's work folder and
+    store it under ``key``; returns its size in bytes."""
+    core = load_pipeline()
+    with tempfile.TemporaryDirectory(prefix="delta-export-") as tmp:
+        work = Path(tmp) / "work"
+        download_prefix(ctx.store, work_prefix, work)
+        out = Path(tmp) / "out"
+        out.write_bytes(core.export_avatar(work, fmt, **options))
+        with out.open("rb") as f:
+            return ctx.store.put_file(key, f)
+
+
 # --- stage 2 in parts ---------------------------------------------------------------------
 
 

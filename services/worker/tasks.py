@@ -31,10 +31,10 @@ from celery.exceptions import Ignore, SoftTimeLimitExceeded
 from sqlalchemy.exc import OperationalError
 
 from delta_core.errors import DeltaError
-from services import jobs, queue
+from services import exports, jobs, queue
 from services.db import transaction
 from services.errors import Unavailable
-from services.models import MERGE_PART, utcnow
+from services.models import MERGE_PART, Avatar, utcnow
 from services.tenants import job_work_prefix
 from services.worker import runner
 from services.worker.runner import JobCancelled, PipelineMissing, WorkerContext
@@ -346,4 +346,37 @@ def outbox_sweep() -> dict:
     if any(done.values()):
         log.info("outbox: %(sent)d sent, %(dropped)d dropped, %(failed)d failed", done)
     return done
+
+
+@shared_task(bind=True, name="delta.export_file", acks_late=True)
+def export_file(self, avatar_id: str, fmt: str, options: dict, key: str,
+                transient: int = 0) -> None:
+    """Make one avatar export (a format and option set the gateway was asked for) and store
+    it under ``key``, where the gateway finds it (``services.exports``). Options the avatar
+    cannot honour leave their reason in the export's marker; storage or database outages
+    are retried with back-off."""
+    ctx = runner.context()
+    with ctx.db() as db:
+        avatar = db.get(Avatar, avatar_id)
+        work_prefix = avatar.work_prefix if avatar is not None else None
+    try:
+        if work_prefix is None or ctx.store.exists(key):  # deleted, or made meanwhile
+            exports.clear(ctx.store, key)
+            return
+        size = runner.export_file(ctx, work_prefix, fmt, options, key)
+        exports.clear(ctx.store, key)
+        log.info("avatar %s: %s export %s made (%d bytes)", avatar_id, fmt, options, size)
+    except TRANSIENT as exc:
+        tries = transient_tries(self)
+        if tries >= MAX_RETRIES:
+            log.warning("avatar %s: %s export given up: %s", avatar_id, fmt, exc)
+            raise Ignore() from None  # its marker goes stale: the next request sends it again
+        raise self.retry(exc=exc, countdown=min(2 ** (tries + 1), 30), max_retries=None,
+                         kwargs={"transient": tries + 1}) from None
+    except (DeltaError, PipelineMissing) as exc:
+        exports.mark_failed(ctx.store, key, str(exc))
+        raise Ignore() from None
+    except Exception:  # a bug: no lasting answer; the next request sends it again
+        exports.clear(ctx.store, key)
+        raise
 

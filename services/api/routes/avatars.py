@@ -2,30 +2,38 @@
 
 Downloads come from object storage: a short-lived presigned redirect (S3) or the file streamed
 (local folder). The default GLB is made by the export stage; other formats and export options
-are made on first request from the job's work folder and kept under a key derived from them.
+are made by a worker on the ``export`` queue, once per option set, and kept under a key derived
+from it (``services.exports``): the gateway answers 202 with ``Location`` to poll until it is
+there, then redirects. Having one made needs the upload or admin scope; one already made is
+there for any key that downloads.
 Only the caller's tenant's avatars exist here; a tenant whose ``anonymise_faces`` is on gets
 faces blurred unless a request sets ``anonymise_face=false``. Every download is audited.
 """
 
 from __future__ import annotations
 
-import hashlib
-import json
-import tempfile
-from pathlib import Path
 from typing import Annotated, Any
 
-from fastapi import APIRouter, HTTPException, Query, Response, status
-from fastapi.responses import FileResponse, RedirectResponse
+from fastapi import APIRouter, HTTPException, Query, Request, Response, status
+from fastapi.responses import FileResponse, JSONResponse, RedirectResponse
 from pydantic import BaseModel, Field
 from sqlalchemy import select
 
-from services import audit
-from services.api.deps import AdminKey, DbDep, DownloadKey, SettingsDep, StorageDep
+from services import audit, exports
+from services.api.deps import (
+    AdminKey,
+    CeleryDep,
+    DbDep,
+    DownloadKey,
+    SettingsDep,
+    StorageDep,
+)
 from services.api.schemas import AvatarPublic, ErrorPublic, IdPath
 from services.deletion import delete_avatar as delete_avatar_data
+from services.errors import Unavailable
 from services.models import ApiKey, Avatar, Tenant
-from services.storage import ObjectStore, download_prefix
+from services.queue import send_export
+from services.storage import ObjectStore
 
 router = APIRouter(prefix="/v1/avatars", tags=["avatars"],
                    responses={401: {"model": ErrorPublic}, 403: {"model": ErrorPublic},
@@ -81,20 +89,45 @@ def _public(avatar: Avatar) -> AvatarPublic:
                                    "poses": f"/v1/avatars/{avatar.id}/poses"})
 
 
-def _export(store: ObjectStore, avatar: Avatar, fmt: str, kwargs: dict[str, Any], key: str) -> None:
-    from delta_core import pipeline
+#: Scopes that may have an export made (any key that downloads gets one already made).
+MAKE_EXPORT_SCOPES = frozenset({"upload", "admin"})
+#: Seconds a client polling an export being made is asked to wait.
+EXPORT_POLL_S = 2
 
-    with tempfile.TemporaryDirectory(prefix="delta-export-") as tmp:
-        work = Path(tmp) / "work"
-        download_prefix(store, avatar.work_prefix, work)
-        out = Path(tmp) / "out"
-        out.write_bytes(pipeline.export_avatar(work, fmt, **kwargs))
-        with out.open("rb") as f:
-            store.put_file(key, f)
+
+def _export_pending(db, store: ObjectStore, celery, avatar: Avatar, fmt: str,
+                    kwargs: dict[str, Any], key: str, caller: ApiKey,
+                    request: Request) -> Response:
+    """The export ``key`` is not in storage: its reason when it cannot be made (400); else,
+    for a key that may have it made, sent to a worker once (``services.exports``) and 202
+    with ``Location`` to poll; 403 for a read-only key."""
+    mark = exports.marker(store, key)
+    if mark and mark.get("error"):
+        raise HTTPException(status.HTTP_400_BAD_REQUEST, mark["error"])
+    if not exports.in_progress(mark):
+        if not caller.scope_set & MAKE_EXPORT_SCOPES:
+            raise HTTPException(status.HTTP_403_FORBIDDEN,
+                                "this export (format and options) is not made yet; a key "
+                                "with the upload scope as well as read (or admin) has it "
+                                "made, then any key that downloads gets it")
+        exports.mark_requested(store, key)
+        try:
+            send_export(celery, avatar.id, fmt, kwargs, key)
+        except Unavailable:
+            exports.clear(store, key)
+            raise
+        audit.record(db, caller.tenant_id, caller, "avatar.export", "avatar", avatar.id,
+                     format=fmt, **kwargs)
+        db.commit()
+    location = request.url.path + (f"?{request.url.query}" if request.url.query else "")
+    return JSONResponse({"detail": "the export is being made; GET the Location again in a "
+                         "few seconds", "location": location},
+                        status_code=status.HTTP_202_ACCEPTED,
+                        headers={"Location": location, "Retry-After": str(EXPORT_POLL_S)})
 
 
 def _download(avatar_id: str, suffix: str, options: ExportOptions,
-              db, store, settings, caller: ApiKey) -> Response:
+              db, store, settings, celery, caller: ApiKey, request: Request) -> Response:
     avatar = load_avatar(db, avatar_id, caller.tenant_id)
     fmt, media_type = FORMATS[suffix]
     tenant = db.get(Tenant, caller.tenant_id)
@@ -102,10 +135,10 @@ def _download(avatar_id: str, suffix: str, options: ExportOptions,
     if suffix == "glb" and not kwargs:
         key = avatar.glb_key
     else:
-        digest = hashlib.sha256(json.dumps([fmt, kwargs], sort_keys=True).encode()).hexdigest()
-        key = f"{avatar.work_prefix}/exports/{digest[:16]}.{suffix}"
+        key = exports.export_key(avatar.work_prefix, fmt, suffix, kwargs)
         if not store.exists(key):
-            _export(store, avatar, fmt, kwargs, key)
+            return _export_pending(db, store, celery, avatar, fmt, kwargs, key, caller,
+                                   request)
     _audited(db, caller, avatar, suffix, **kwargs)
     return _send(store, key, media_type, f"avatar-{avatar.id}.{suffix}", settings)
 
@@ -127,17 +160,24 @@ def _send(store: ObjectStore, key: str, media_type: str, filename: str, settings
 
 def _format_route(suffix: str):
     def download(avatar_id: IdPath, options: Annotated[ExportOptions, Query()],
-                 db: DbDep, store: StorageDep, settings: SettingsDep,
-                 caller: DownloadKey) -> Response:
-        return _download(avatar_id, suffix, options, db, store, settings, caller)
+                 request: Request, db: DbDep, store: StorageDep, settings: SettingsDep,
+                 celery: CeleryDep, caller: DownloadKey) -> Response:
+        return _download(avatar_id, suffix, options, db, store, settings, celery, caller,
+                         request)
 
     router.add_api_route(
         f"/{{avatar_id}}.{suffix}", download, methods=["GET"], response_class=Response,
         summary=f"Download the avatar as {suffix.upper()}.",
         description="Streamed from a local store; a 307 redirect to a short-lived presigned "
-        "URL from S3.", responses={200: {"content": {FORMATS[suffix][1]: {}}},
-                                   307: {"description": "presigned storage URL"},
-                                   422: {"model": ErrorPublic}})
+        "URL from S3. Another format or any export option: made once per option set by a "
+        "worker and kept; until it is there the answer is 202 with `Location` (this URL) "
+        "and `Retry-After` to poll. Having one made needs a key with the upload or admin "
+        "scope (403 for a read key); one already made is there for any key that downloads.",
+        responses={200: {"content": {FORMATS[suffix][1]: {}}},
+                   202: {"description": "the export is being made: poll `Location`"},
+                   307: {"description": "presigned storage URL"},
+                   400: {"model": ErrorPublic}, 422: {"model": ErrorPublic},
+                   503: {"model": ErrorPublic}})
 
 
 for _suffix in FORMATS:

@@ -1,4 +1,5 @@
 import io
+import time
 
 import pytest
 
@@ -63,8 +64,6 @@ def test_bad_export_options_and_unknown_avatars(gateway):
     r = gw.client.get(f"/v1/avatars/{aid}.glb", params={"subdivisions": 3},
                       headers=gw.h("read"))
     assert r.status_code == 422 and "subdivisions" in r.json()["detail"]
-    r = gw.client.get(f"/v1/avatars/{aid}.glb", params={"lod": "2"}, headers=gw.h("read"))
-    assert r.status_code == 400 and r.json()["detail"]  # export attempted: no fit in work/
     assert not list(gw.client.app.state.storage.list(f"{WORK}/exports"))
     r = gw.client.get("/v1/avatars/nope.ply", headers=gw.h("read"))
     assert r.status_code == 404 and "nope" in r.json()["detail"]
@@ -87,3 +86,101 @@ def test_s3_downloads_are_presigned_redirects(tmp_path, seaweedfs):
     body = httpx.get(url)
     assert body.status_code == 200 and body.content.startswith(b"glTF")
     assert httpx.get(url.replace("Signature=", "Signature=x")).status_code == 403
+
+
+# --- exports made by a worker (#31, defect 10) ----------------------------------------------
+
+
+@pytest.fixture()
+def export_queue(monkeypatch) -> list[tuple]:
+    """What the gateway sends to the export queue, instead of a broker."""
+    sent: list[tuple] = []
+    monkeypatch.setattr("services.api.routes.avatars.send_export",
+                        lambda celery, *args: sent.append(args))
+    return sent
+
+
+def _worker_makes(gw, monkeypatch, args: tuple, made: bytes | Exception) -> None:
+    """``delta.export_file`` as a worker runs it, on the gateway's storage and database."""
+    from delta_core import pipeline
+    from services.worker import runner, tasks
+
+    def export_avatar(work, fmt, **options):
+        if isinstance(made, Exception):
+            raise made
+        return made
+
+    monkeypatch.setattr(pipeline, "export_avatar", export_avatar)
+    settings = gw.settings
+    monkeypatch.setattr(runner, "context", lambda: runner.WorkerContext(
+        settings, gw.client.app.state.db, gw.client.app.state.storage))
+    try:
+        tasks.export_file.run(*args)
+    except Exception as exc:  # Ignore: the task stops (its reason in the marker)
+        assert type(exc).__name__ == "Ignore", exc
+
+
+def test_an_export_is_made_by_a_worker_once_per_option_set_and_then_served(
+        gateway, export_queue, monkeypatch):
+    gw = gateway
+    aid = _avatar(gw)
+    url = f"/v1/avatars/{aid}.ply"
+    t0 = time.monotonic()
+    r = gw.client.get(url, params={"lod": 2}, headers=gw.h("admin"))
+    assert r.status_code == 202 and time.monotonic() - t0 < 2  # nothing made here
+    assert r.headers["location"] == f"{url}?lod=2" and r.headers["retry-after"]
+    (args,) = export_queue
+    assert args[:3] == (aid, "ply", {"lod": 2})
+    # polled while it is being made: not sent again
+    assert gw.client.get(url, params={"lod": 2}, headers=gw.h("admin")).status_code == 202
+    assert len(export_queue) == 1
+    _worker_makes(gw, monkeypatch, args, b"ply made by the worker")
+    r = gw.client.get(url, params={"lod": 2}, headers=gw.h("read"))  # a read key gets it
+    assert r.status_code == 200 and r.content == b"ply made by the worker"
+    assert len(export_queue) == 1
+    # another option set is another export
+    assert gw.client.get(url, params={"lod": 1}, headers=gw.h("admin")).status_code == 202
+    assert [a[2] for a in export_queue] == [{"lod": 2}, {"lod": 1}]
+
+
+def test_a_read_key_gets_exports_already_made_but_cannot_have_one_made(
+        gateway, export_queue):
+    gw = gateway
+    aid = _avatar(gw)
+    r = gw.client.get(f"/v1/avatars/{aid}.obj.zip", headers=gw.h("read"))
+    assert r.status_code == 403 and "upload scope" in r.json()["detail"]
+    assert export_queue == []
+    glb = gw.client.get(f"/v1/avatars/{aid}.glb", headers=gw.h("read"))  # the stage's own
+    assert glb.status_code == 200 and glb.content.startswith(b"glTF")
+
+
+def test_options_the_avatar_cannot_honour_answer_400_with_the_workers_reason(
+        gateway, export_queue, monkeypatch):
+    from delta_core.errors import FitError
+
+    gw = gateway
+    aid = _avatar(gw)
+    url = f"/v1/avatars/{aid}.glb"
+    assert gw.client.get(url, params={"subdivisions": 1},
+                         headers=gw.h("admin")).status_code == 202
+    _worker_makes(gw, monkeypatch, export_queue[0], FitError("this avatar has no "
+                                                             "displacement map"))
+    for scope in ("admin", "read"):
+        r = gw.client.get(url, params={"subdivisions": 1}, headers=gw.h(scope))
+        assert r.status_code == 400 and "displacement map" in r.json()["detail"]
+    assert len(export_queue) == 1
+
+
+def test_an_export_asked_for_while_the_broker_is_down_answers_503(gateway, monkeypatch):
+    from services.errors import Unavailable
+
+    def down(*args):
+        raise Unavailable("could not queue the export, broker unreachable: refused")
+
+    monkeypatch.setattr("services.api.routes.avatars.send_export", down)
+    gw = gateway
+    aid = _avatar(gw)
+    r = gw.client.get(f"/v1/avatars/{aid}.ply", headers=gw.h("admin"))
+    assert r.status_code == 503 and r.headers["retry-after"]
+    assert not list(gw.client.app.state.storage.list(f"{WORK}/exports"))  # no marker left
+
