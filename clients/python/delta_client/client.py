@@ -245,16 +245,29 @@ class DeltaClient:
         return dest
 
     @contextlib.contextmanager
-    def _get_stored(self, path: str, params: dict[str, Any]) -> Iterator[httpx.Response]:
+    def _get_stored(self, path: str, params: dict[str, Any], *,
+                    made_within_s: float = 900.0) -> Iterator[httpx.Response]:
         """``GET path`` as a stream; a redirect to a presigned storage URL is followed
-        without the API key (it is for the gateway only). Error answers raise."""
+        without the API key (it is for the gateway only). An export being made (202 with
+        ``Location`` and ``Retry-After``) is polled until it is there, for at most
+        ``made_within_s``. Error answers raise."""
+        deadline = time.monotonic() + made_within_s
         try:
-            with self._http.stream("GET", path, params=params) as r:
-                if r.is_redirect and "location" in r.headers:
-                    location = str(r.url.join(r.headers["location"]))
-                    with self._storage.stream("GET", location) as stored:
-                        yield _checked(stored)
-                else:
-                    yield _checked(r)
+            while True:
+                with self._http.stream("GET", path, params=params) as r:
+                    if r.status_code == 202 and time.monotonic() < deadline:
+                        wait = r.headers.get("retry-after", "2")
+                        time.sleep(float(wait) if wait.isdigit() else 2.0)
+                        continue
+                    if r.status_code == 202:
+                        raise DeltaClientError(202, f"the export was not made within "
+                                               f"{made_within_s:.0f} s; ask again later", {})
+                    if r.is_redirect and "location" in r.headers:
+                        location = str(r.url.join(r.headers["location"]))
+                        with self._storage.stream("GET", location) as stored:
+                            yield _checked(stored)
+                    else:
+                        yield _checked(r)
+                    return
         except httpx.TransportError as exc:
             raise ServerUnreachable(self.base_url, exc) from None

@@ -61,3 +61,25 @@ def test_finalise_sends_until_only_when_given():
     assert not refused.value.retryable
     assert [(m, p) for m, p, _ in seen] == [("POST", "/v1/sessions/s1/finalise")] * 3
     assert seen[0][2] == b"" and json.loads(seen[1][2]) == {"until": "stage1"}
+
+
+def test_an_export_being_made_is_polled_until_it_is_there(tmp_path, monkeypatch):
+    import delta_client.client
+
+    monkeypatch.setattr(delta_client.client.time, "sleep", lambda s: None)
+    polls = []
+
+    def handler(request: httpx.Request) -> httpx.Response:
+        if request.url.host == "s3.test":
+            return httpx.Response(200, content=b"ply made")
+        polls.append(dict(request.url.params))
+        if len(polls) < 3:
+            return httpx.Response(202, json={"detail": "being made"},
+                                  headers={"Location": "/v1/avatars/a1.ply?lod=2",
+                                           "Retry-After": "2"})
+        return httpx.Response(307, headers={"Location": "http://s3.test/e?sig=1"})
+
+    with DeltaClient("http://delta.test", "dk_secret",
+                     transport=httpx.MockTransport(handler)) as api:
+        dest = api.download_avatar("a1", tmp_path / "a.ply", fmt="ply", lod=2)
+    assert dest.read_bytes() == b"ply made" and polls == [{"lod": "2"}] * 3
