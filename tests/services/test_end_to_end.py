@@ -130,6 +130,16 @@ def check_outcome(svc: Service, job: dict) -> None:
     assert len(poses["frames"]) == job["stages"]["stage1"]["stats"]["frames_used"]
 
 
+def _made(url: str, params: dict, headers: dict, within_s: float = 300) -> httpx.Response:
+    """GET an export, polling while the gateway answers 202 (a worker is making it)."""
+    deadline = time.monotonic() + within_s
+    while True:
+        r = httpx.get(url, params=params, headers=headers, timeout=60)
+        if r.status_code != 202 or time.monotonic() > deadline:
+            return r
+        time.sleep(float(r.headers["retry-after"]))
+
+
 def test_embedded_default_end_to_end(service_env, tmp_path):
     svc = Service(service_env, tmp_path / "svc")
     try:
@@ -137,15 +147,18 @@ def test_embedded_default_end_to_end(service_env, tmp_path):
         assert httpx.get(svc.base + "/readyz").json()["problems"] == []
         job = dashboard(svc, kiosk(svc, _recording(tmp_path)))
         check_outcome(svc, job)
-        # other formats and options are exported on demand, then kept
+        # other formats and options are made by the worker on demand (a key that uploads
+        # has them made), then kept: a read key gets them
         read = {"X-API-Key": svc.key("read")}
+        maker = {"X-API-Key": svc.key("upload", "read")}
         url = f"{svc.base}/v1/avatars/{job['avatar_id']}"
-        ply = httpx.get(url + ".ply", headers=read, timeout=300)
+        assert httpx.get(url + ".ply", headers=read).status_code == 403
+        ply = _made(url + ".ply", {}, maker)
         assert ply.status_code == 200 and ply.content.startswith(b"ply")
-        posed = httpx.get(url + ".glb", params={"pose": "0", "lod": 2}, headers=read,
-                          timeout=300)
+        assert httpx.get(url + ".ply", headers=read).content == ply.content
+        posed = _made(url + ".glb", {"pose": "0", "lod": 2}, maker)
         assert posed.status_code == 200 and posed.content[:4] == b"glTF", posed.text
-        bad = httpx.get(url + ".glb", params={"pose": "999"}, headers=read, timeout=300)
+        bad = _made(url + ".glb", {"pose": "999"}, maker)
         assert 400 <= bad.status_code < 500 and bad.json()["detail"], bad.text
     finally:
         svc.stop()
