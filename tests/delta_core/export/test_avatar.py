@@ -100,3 +100,98 @@ def test_measure_avatar(model, avatar):
     values = measure_avatar(model, avatar)
     assert set(values) == set(DEFINITIONS)
     assert 1.4 < values["height"] < 2.0 and 0.5 < values["waist_girth"] < values["hip_girth"]
+
+
+def _tilted_walk(model, frames: int = 3) -> FittedAvatar:
+    """The rest pose turning about the body's up axis and walking 20 cm along +X, seen by a
+    camera tilted by 6° from 2.2 m (the model's y-up frame of the camera)."""
+    from scipy.spatial.transform import Rotation
+
+    theta = np.zeros((frames, len(model.joint_names), 3))
+    tilt = Rotation.from_euler("x", 6, degrees=True)
+    theta[:, 0] = [(tilt * Rotation.from_euler("y", 30 + 20 * t, degrees=True)).as_rotvec()
+                   for t in range(frames)]
+    walk = np.linspace(0.0, 0.2, frames)[:, None] * [1.0, 0.0, 0.0]
+    trans = tilt.apply(walk) + [0.3, -0.75, -2.2]
+    return FittedAvatar(beta=np.array([0.5, -0.3]), beta_head=None, offsets=None,
+                        theta=theta, trans=trans, fps=15.0)
+
+
+def test_animation_stands_on_the_floor_at_the_origin_facing_z(model, gltf_validate, skin_glb):
+    walker = _tilted_walk(model)
+    glb = export_avatar(model, walker, animation=True)
+    assert gltf_validate(glb)["issues"]["numErrors"] == 0
+    bind = skin_glb(glb, None)
+    first = skin_glb(glb, 0)  # the camera's tilt and the first frame's turn are undone
+    np.testing.assert_allclose(first, bind, atol=1e-4)
+    assert bind[:, 1].min() == pytest.approx(0.0, abs=1e-6)
+    for frame in (1, 2):
+        posed = skin_glb(glb, frame)
+        assert posed[:, 1].min() == pytest.approx(0.0, abs=1e-4)
+    gltf = gl.GLTF2.load_from_bytes(glb)
+    hips = next(c for c in gltf.animations[0].channels if c.target.path == "translation")
+    track = read_track(gltf, gltf.animations[0].samplers[hips.sampler].output)
+    np.testing.assert_allclose(track[0][[0, 2]], 0.0, atol=1e-6)
+    np.testing.assert_allclose(track[:, 1], track[0, 1], atol=1e-5)  # level walk
+    assert np.linalg.norm(track[-1] - track[0]) == pytest.approx(0.2, abs=1e-4)
+    in_place = gl.GLTF2.load_from_bytes(export_avatar(model, walker, animation=True,
+                                                      in_place=True))
+    hips = next(c for c in in_place.animations[0].channels if c.target.path == "translation")
+    still = read_track(in_place, in_place.animations[0].samplers[hips.sampler].output)
+    np.testing.assert_allclose(still[:, [0, 2]], 0.0, atol=1e-6)
+    np.testing.assert_allclose(still[:, 1], track[:, 1], atol=1e-6)
+
+
+def read_track(gltf: gl.GLTF2, accessor: int) -> np.ndarray:
+    a = gltf.accessors[accessor]
+    view = gltf.bufferViews[a.bufferView]
+    return np.frombuffer(gltf.binary_blob(), np.float32, a.count * 3,
+                         view.byteOffset).reshape(-1, 3)
+
+
+def test_rig_joints_point_along_the_bones_with_no_zero_length(model, avatar):
+    from scipy.spatial.transform import Rotation
+
+    gltf = gl.GLTF2.load_from_bytes(export_avatar(model, avatar, rig="unity"))
+    joints = gltf.skins[0].joints
+    parent = {c: i for i, n in enumerate(gltf.nodes) for c in n.children}
+
+    def world(i):
+        n = gltf.nodes[i]
+        m = np.eye(4)
+        m[:3, :3] = Rotation.from_quat(n.rotation).as_matrix()
+        m[:3, 3] = n.translation
+        return world(parent[i]) @ m if i in parent else m
+
+    worlds = {j: world(j) for j in joints}
+    for j in joints:
+        extras = gltf.nodes[j].extras
+        assert extras["bone_length_m"] > 0.01, extras["delta_joint"]
+        children = [c for c in gltf.nodes[j].children
+                    if np.linalg.norm(worlds[c][:3, 3] - worlds[j][:3, 3]) > 1e-4]
+        if children:  # local +Y points at one of its children
+            directions = [worlds[c][:3, 3] - worlds[j][:3, 3] for c in children]
+            cosines = [d @ worlds[j][:3, 1] / np.linalg.norm(d) for d in directions]
+            assert max(cosines) > 0.9999, extras["delta_joint"]
+    names = [gltf.nodes[j].name for j in joints]
+    assert {"Hips", "LeftUpperLeg", "LeftLowerArm", "Head"} <= set(names)
+
+
+def test_web_preset_is_small_and_valid(model, avatar, gltf_validate):
+    plain = export_avatar(model, avatar, texture_size=1024)
+    web = export_avatar(model, avatar, preset="web", animation=True)
+    report = gltf_validate(web)
+    assert report["issues"]["numErrors"] == 0, report["issues"]["messages"]
+    assert {(r["image"]["width"], r["mimeType"]) for r in report["info"]["resources"]
+            if "image" in r} == {(1024, "image/webp")}
+    assert len(web) < 0.6 * len(plain)
+
+
+@pytest.mark.parametrize("options, message", [
+    (dict(compression="draco"), "needs the DracoPy"), (dict(compression="meshopt"), "meshopt"),
+    (dict(texture_format="ktx2"), "Basis Universal"), (dict(rig="fbx"), "unknown rig"),
+    (dict(in_place=True), "add animation"), (dict(fmt="obj", rig="mixamo"), "GLB files only"),
+    (dict(preset="tiny"), "unknown preset")])
+def test_bad_delivery_options_are_refused(model, avatar, options, message):
+    with pytest.raises(ExportOptionError, match=message):
+        export_avatar(model, avatar, **options)

@@ -140,3 +140,17 @@ def test_missing_joints_are_named():
 def _merged(*meshes: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
     mesh = trimesh.util.concatenate(list(meshes))
     return mesh.vertices, mesh.faces
+
+
+def test_report_gives_unit_standard_and_landmarks_and_keeps_version_1_fields():
+    from delta_core.export.measurements import DEFINITIONS, measurement_report
+
+    report = measurement_report({"waist_girth": 0.71234, "height": 1.6549, "hip_girth": np.nan})
+    assert report["format_version"] == 2 and report["unit"] == "m"
+    waist = report["measurements"]["waist_girth"]
+    assert waist["value"] == 0.7123 and waist["unit"] == "m"
+    assert waist["standard"].startswith("ISO 8559-1") and waist["landmarks"]
+    assert waist["definition"] == DEFINITIONS["waist_girth"]
+    assert report["measurements"]["hip_girth"]["value"] is None
+    assert report["values"]["height"] == 1.6549 and report["units"] == "metres"
+    assert set(report["definitions"]) == {"waist_girth", "height", "hip_girth"}
