@@ -264,6 +264,7 @@ def emit(db: Session, tenant_id: str, event_type: str, data: dict[str, Any],
     row.payload = {"id": row.id, "type": event_type, "created_at": now.isoformat(),
                    "data": data}
     db.add(row)
+    db.flush()  # before its deliveries (no relationship orders the inserts)
     ids = []
     for endpoint in endpoints:
         delivery = WebhookDelivery(id=new_id(), event_id=row.id, endpoint_id=endpoint.id,
