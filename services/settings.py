@@ -49,6 +49,13 @@ class ServiceSettings(BaseSettings):
         3600, ge=60, description="How often Celery beat (delta beat) runs the retention task.")
     secret_key: SecretStr = Field(
         SecretStr(DEFAULT_SECRET), description="Signs download URLs; must be set in production.")
+    log_format: Literal["text", "json"] = Field(
+        "text", description="Log lines on standard error: text, or json (one object a line "
+        "with ts, level, logger, message, request_id, job_id).")
+    log_level: Literal["DEBUG", "INFO", "WARNING", "ERROR"] = Field(
+        "INFO", description="The least severe log level written.")
+    access_log: bool = Field(
+        True, description="The gateway logs a line per request (off in `delta serve --demo`).")
 
     @model_validator(mode="after")
     def _fill_defaults_and_refuse_unsafe(self) -> ServiceSettings:

@@ -1,24 +1,25 @@
-"""The FastAPI application factory: probes and metrics, the ``/v1`` routers, error bodies.
+"""The FastAPI application factory: probes and metrics, the ``/v1`` routers, error answers,
+the API documentation.
 
-Every error is a JSON body ``{"detail": "..."}`` naming the problem in one line:
-``HTTPException`` from routes and dependencies, invalid requests as 422 (with the full
-``errors`` list beside), the service layer's ``NotFound``, ``Conflict`` and ``Unavailable``
-as 404, 409 and 503, ``RecordingError`` as 422 and other ``DeltaError`` as 400.
+Every error is an RFC 9457 problem (``application/problem+json``) made by the one set of
+handlers in ``services.api.problems``; every response carries ``X-Request-ID``. ``/docs``
+(Swagger UI) and ``/redoc`` load their scripts from the gateway itself (the files of the
+``fastapi-offline`` package), so they work offline.
 """
 
 from __future__ import annotations
 
-import json
+from pathlib import Path
 
-from fastapi import FastAPI, Request
-from fastapi.encoders import jsonable_encoder
-from fastapi.exceptions import RequestValidationError
+from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
-from fastapi.responses import JSONResponse, Response
+from fastapi.openapi.docs import get_redoc_html, get_swagger_ui_html
+from fastapi.responses import HTMLResponse, JSONResponse, Response
+from fastapi.staticfiles import StaticFiles
 from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 
 from delta_core import __version__
-from delta_core.errors import DeltaError, RecordingError
+from services.api import problems
 from services.api.deps import KeyCache
 from services.api.metrics import Metrics, MetricsMiddleware
 from services.api.ratelimit import make_buckets
@@ -34,19 +35,23 @@ from services.api.routes import (
     uploads,
     webhooks,
 )
+from services.api.schemas import HealthPublic, ReadinessPublic
 from services.api.settings import ApiSettings
 from services.db import init_db, make_engine, session_factory
-from services.errors import Conflict, NotFound, Unavailable
+from services.logs import install_publish_context
 from services.queue import create_celery
 from services.storage import open_storage
 
-#: The HTTP status of each kind of domain error (the first that matches; others: 400).
-ERROR_STATUS = ((NotFound, 404), (Conflict, 409), (Unavailable, 503), (RecordingError, 422))
 #: Seconds a client is asked to wait (``Retry-After``) when a service behind is unreachable.
-RETRY_AFTER_S = 5
+RETRY_AFTER_S = problems.RETRY_AFTER_S
 TUS_HEADERS = ["Tus-Resumable", "Upload-Offset", "Upload-Length", "Upload-Metadata",
                "Upload-Checksum", "Location", "Tus-Version", "Tus-Extension", "Tus-Max-Size",
                "Upload-Expires", "Retry-After"]
+#: Response headers a browser page on another origin may read.
+EXPOSED_HEADERS = [*TUS_HEADERS, "X-Request-ID", "ETag", "RateLimit-Limit",
+                   "RateLimit-Remaining", "RateLimit-Reset", "RateLimit-Policy"]
+#: Swagger UI's and ReDoc's scripts and styles, served at /static/docs.
+DOCS_STATIC = Path(__import__("fastapi_offline").__file__).parent / "static"
 
 
 def _broker_problems(celery) -> list[str]:
@@ -72,9 +77,12 @@ def _database_problems(engine) -> list[str]:
 def create_app(settings: ApiSettings | None = None) -> FastAPI:
     """Build the gateway for ``settings`` (read from the environment when omitted)."""
     settings = settings or ApiSettings()
-    app = FastAPI(title="Delta", version=__version__,
+    app = FastAPI(title="Delta", version=__version__, docs_url=None, redoc_url=None,
                   description="Avatars from RGB-D recordings: uploads, jobs, downloads. "
-                  "Every /v1 route needs an API key (X-API-Key or Authorization: Bearer).")
+                  "Every /v1 route needs an API key (X-API-Key or Authorization: Bearer). "
+                  "Errors are RFC 9457 problems (application/problem+json) with a stable "
+                  "`code` and the `request_id`; every response carries X-Request-ID, "
+                  "rate-limited ones RateLimit-Limit, -Remaining, -Reset and -Policy.")
     engine = make_engine(settings.database_url)
     init_db(engine)
     app.state.settings = settings
@@ -90,43 +98,28 @@ def create_app(settings: ApiSettings | None = None) -> FastAPI:
     if settings.cors_origins:
         app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins,
                            allow_methods=["*"], allow_headers=["*"],
-                           expose_headers=TUS_HEADERS)
+                           expose_headers=EXPOSED_HEADERS)
     for module in (sessions, uploads, jobs, avatars, previews, dashboard, tenants, audit, keys):
         app.include_router(module.router)
     app.include_router(webhooks.router)
 
-    @app.exception_handler(RequestValidationError)
-    def _invalid_request(request: Request, exc: RequestValidationError) -> Response:
-        first = exc.errors()[0]
-        where = ".".join(str(p) for p in first.get("loc", ()))
-        more = f" (and {len(exc.errors()) - 1} more)" if len(exc.errors()) > 1 else ""
-        problem = f"{where}: {first['msg']}{more}"
-        if first.get("type") == "json_invalid":  # loc is ("body", character position)
-            why = (first.get("ctx") or {}).get("error", "")
-            problem = (f"body: malformed JSON at character {first['loc'][-1]}"
-                       + (f" ({why})" if why else ""))
-        body = {"detail": problem,
-                "errors": jsonable_encoder(exc.errors())}
-        # ASCII escapes: the refused input may hold what UTF-8 cannot encode (lone surrogates)
-        return Response(json.dumps(body, ensure_ascii=True, default=str), status_code=422,
-                        media_type="application/json")
-
-    @app.exception_handler(DeltaError)
-    def _delta_error(request: Request, exc: DeltaError) -> JSONResponse:
-        code = next((code for kind, code in ERROR_STATUS if isinstance(exc, kind)), 400)
-        retry = {"Retry-After": str(RETRY_AFTER_S)} if code == 503 else None
-        return JSONResponse({"detail": str(exc)}, status_code=code, headers=retry)
+    problems.install(app)  # after the other middleware: the request id wraps them all
+    install_publish_context()
+    _docs(app)
 
     @app.get("/healthz", tags=["probes"], summary="Liveness: the process answers.")
-    def healthz() -> dict[str, str]:
-        return {"status": "ok", "version": __version__}
+    def healthz() -> HealthPublic:
+        return HealthPublic(status="ok", version=__version__)
 
-    @app.get("/readyz", tags=["probes"], summary="Readiness: storage, database and broker.")
+    @app.get("/readyz", tags=["probes"], summary="Readiness: storage, database and broker.",
+             response_model=ReadinessPublic,
+             responses={503: {"model": ReadinessPublic, "description": "Not ready: "
+                              "`problems` names what is unreachable."}})
     def readyz() -> JSONResponse:
-        problems = (app.state.storage.check() + _database_problems(engine)
-                    + _broker_problems(app.state.celery))
-        body = {"status": "ok" if not problems else "unavailable", "problems": problems}
-        return JSONResponse(body, status_code=200 if not problems else 503)
+        found = (app.state.storage.check() + _database_problems(engine)
+                 + _broker_problems(app.state.celery))
+        body = ReadinessPublic(status="ok" if not found else "unavailable", problems=found)
+        return JSONResponse(body.model_dump(), status_code=200 if not found else 503)
 
     @app.get("/metrics", tags=["probes"], summary="Prometheus metrics.",
              response_class=Response)
@@ -138,23 +131,32 @@ def create_app(settings: ApiSettings | None = None) -> FastAPI:
     return app
 
 
+def _docs(app: FastAPI) -> None:
+    """Swagger UI at /docs and ReDoc at /redoc, their files from the gateway itself."""
+    app.mount("/static/docs", StaticFiles(directory=DOCS_STATIC), name="docs-static")
+
+    @app.get("/docs", include_in_schema=False)
+    def swagger_ui() -> HTMLResponse:
+        return get_swagger_ui_html(openapi_url="/openapi.json", title=f"{app.title} API",
+                                   swagger_js_url="/static/docs/swagger-ui-bundle.js",
+                                   swagger_css_url="/static/docs/swagger-ui.css",
+                                   swagger_favicon_url="/static/docs/favicon.png")
+
+    @app.get("/redoc", include_in_schema=False)
+    def redoc() -> HTMLResponse:
+        return get_redoc_html(openapi_url="/openapi.json", title=f"{app.title} API",
+                              redoc_js_url="/static/docs/redoc.standalone.js",
+                              redoc_favicon_url="/static/docs/favicon.png",
+                              with_google_fonts=False)
+
+
 def _openapi(app: FastAPI) -> dict:
-    """FastAPI's schema, with the body every invalid request gets (``_invalid_request``)
-    instead of FastAPI's own: ``detail`` is one line, ``errors`` the full list."""
+    """FastAPI's schema, with the error answers as the handlers send them
+    (``services.api.problems.declare_problems``)."""
     if app.openapi_schema is None:
         from fastapi.openapi.utils import get_openapi
 
         spec = get_openapi(title=app.title, version=app.version, description=app.description,
                            routes=app.routes)
-        schemas = spec.get("components", {}).get("schemas", {})
-        if "HTTPValidationError" in schemas:
-            schemas["HTTPValidationError"] = {
-                "title": "HTTPValidationError", "type": "object", "required": ["detail"],
-                "description": "An invalid request (a malformed JSON body included): 422.",
-                "properties": {
-                    "detail": {"type": "string", "title": "Detail",
-                               "description": "One line naming the first problem."},
-                    "errors": {"type": "array", "title": "Errors",
-                               "items": {"$ref": "#/components/schemas/ValidationError"}}}}
-        app.openapi_schema = spec
+        app.openapi_schema = problems.declare_problems(spec)
     return app.openapi_schema

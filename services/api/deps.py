@@ -101,10 +101,13 @@ def require(*scopes: str) -> Callable[..., Awaitable[ApiKey]]:
         if not any(has_scope(key, s) for s in scopes):
             raise HTTPException(status.HTTP_403_FORBIDDEN,
                                 f"this API key lacks the scope {' or '.join(scopes)}")
-        if not await request.app.state.buckets.allow(key.id):
+        decision = await request.app.state.buckets.allow(key.id)
+        request.state.ratelimit = decision  # its fields go on the response (RequestContext)
+        if not decision:
             raise HTTPException(status.HTTP_429_TOO_MANY_REQUESTS,
-                                "rate limit exceeded for this API key; slow down",
-                                headers={"Retry-After": "1"})
+                                f"rate limit exceeded for this API key ({decision.burst} at "
+                                f"once, {decision.rate_per_s:g} a second); slow down",
+                                headers={"Retry-After": str(decision.retry_after_s)})
         return key
 
     return check

@@ -2,13 +2,22 @@
 
 Shared by every gateway process in Redis (one atomic Lua script) when the broker is Redis,
 kept in this process's memory otherwise. A Redis outage lets requests through.
+
+Each decision says what the client may do next, sent as the IETF draft's
+(draft-ietf-httpapi-ratelimit-headers) separate fields on every response of a rate-limited
+route: ``RateLimit-Limit`` (the burst: requests the key may make at once),
+``RateLimit-Remaining`` (requests left now) and ``RateLimit-Reset`` (seconds until the bucket
+is full again), with ``RateLimit-Policy: <burst>;w=<seconds to refill it>``; a refusal (429)
+adds ``Retry-After``, the seconds until the next request is allowed.
 """
 
 from __future__ import annotations
 
 import logging
+import math
 import threading
 import time
+from dataclasses import dataclass
 
 log = logging.getLogger(__name__)
 
@@ -20,8 +29,51 @@ local allowed = 0
 if tokens >= 1 then tokens = tokens - 1; allowed = 1 end
 redis.call('HSET', KEYS[1], 'tokens', tokens, 'ts', now)
 redis.call('EXPIRE', KEYS[1], math.ceil(burst / rate) + 1)
-return allowed
+return {allowed, tostring(tokens)}
 """
+
+
+@dataclass(frozen=True)
+class Decision:
+    """One request's verdict; true when allowed. ``tokens`` is what the bucket holds after
+    it (None: not known, Redis unreachable)."""
+
+    allowed: bool
+    burst: int
+    rate_per_s: float
+    tokens: float | None
+
+    def __bool__(self) -> bool:
+        return self.allowed
+
+    @property
+    def retry_after_s(self) -> int:
+        """Whole seconds until the bucket holds a token again (at least 1)."""
+        missing = 1.0 - (self.tokens or 0.0)
+        return max(1, math.ceil(missing / self.rate_per_s))
+
+    def headers(self) -> dict[str, str]:
+        """The RateLimit fields (and Retry-After when refused); none when not known."""
+        if self.tokens is None:
+            return {}
+        window = math.ceil(self.burst / self.rate_per_s)
+        out = {"RateLimit-Limit": str(self.burst),
+               "RateLimit-Remaining": str(max(0, math.floor(self.tokens))),
+               "RateLimit-Reset": str(math.ceil(max(0.0, self.burst - self.tokens)
+                                                / self.rate_per_s)),
+               "RateLimit-Policy": f"{self.burst};w={window}"}
+        if not self.allowed:
+            out["Retry-After"] = str(self.retry_after_s)
+        return out
+
+
+#: The response headers a rate-limited route declares (``services.api.app``).
+HEADERS = {
+    "RateLimit-Limit": "Requests this API key may make at once (the bucket's size).",
+    "RateLimit-Remaining": "Requests left to this API key now.",
+    "RateLimit-Reset": "Seconds until the key's bucket is full again.",
+    "RateLimit-Policy": "The policy: <limit>;w=<seconds to refill the bucket from empty>.",
+}
 
 
 class MemoryBuckets:
@@ -32,14 +84,15 @@ class MemoryBuckets:
         self._buckets: dict[str, tuple[float, float]] = {}
         self._lock = threading.Lock()
 
-    async def allow(self, key: str) -> bool:
+    async def allow(self, key: str) -> Decision:
         now = time.monotonic()
         with self._lock:
             tokens, ts = self._buckets.get(key, (float(self.burst), now))
             tokens = min(self.burst, tokens + (now - ts) * self.rate)
             allowed = tokens >= 1
-            self._buckets[key] = (tokens - 1 if allowed else tokens, now)
-        return allowed
+            tokens = tokens - 1 if allowed else tokens
+            self._buckets[key] = (tokens, now)
+        return Decision(allowed, self.burst, self.rate, tokens)
 
 
 class RedisBuckets:
@@ -53,15 +106,16 @@ class RedisBuckets:
                                                    socket_connect_timeout=0.5)
         self._script = self._redis.register_script(_LUA)
 
-    async def allow(self, key: str) -> bool:
+    async def allow(self, key: str) -> Decision:
         import redis
 
         try:
-            return bool(await self._script(keys=[f"delta:ratelimit:{key}"],
-                                           args=[self.rate, self.burst, time.time()]))
+            allowed, tokens = await self._script(keys=[f"delta:ratelimit:{key}"],
+                                                 args=[self.rate, self.burst, time.time()])
         except redis.RedisError as exc:
             log.warning("rate limit not enforced, Redis unreachable: %s", exc)
-            return True
+            return Decision(True, self.burst, self.rate, None)
+        return Decision(bool(allowed), self.burst, self.rate, float(tokens))
 
 
 def make_buckets(broker_url: str, rate_per_s: float, burst: int) -> MemoryBuckets | RedisBuckets:

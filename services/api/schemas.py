@@ -198,5 +198,56 @@ class AuditList(BaseModel):
     offset: int
 
 
-class ErrorPublic(BaseModel):
-    detail: str = Field(description="One line naming the problem.")
+class HealthPublic(BaseModel):
+    model_config = ConfigDict(json_schema_extra={"examples": [
+        {"status": "ok", "version": "0.9.0"}]})
+    status: Literal["ok"]
+    version: str = Field(description="The gateway's version.")
+
+
+class ReadinessPublic(BaseModel):
+    model_config = ConfigDict(json_schema_extra={"examples": [
+        {"status": "ok", "problems": []},
+        {"status": "unavailable", "problems": ["broker localhost:6379 is not reachable: "
+                                               "Error 111 connecting to localhost:6379"]}]})
+    status: Literal["ok", "unavailable"]
+    problems: list[str] = Field(description="What is unreachable, one line each; empty when "
+                                "ready.")
+
+
+class FieldError(BaseModel):
+    """One invalid input of a 422 (pydantic's error, as FastAPI reports it)."""
+
+    model_config = ConfigDict(extra="allow")
+    loc: list[str | int] = Field(description="Where: body, query, path or header, then the "
+                                 "field names and list indices.")
+    msg: str = Field(description="What is wrong with it.")
+    type: str = Field(description="A stable kind of error, e.g. missing, string_too_long.")
+
+
+class Problem(BaseModel):
+    """Every error answer (HTTP 4xx and 5xx), an RFC 9457 problem, media type
+    ``application/problem+json``."""
+
+    model_config = ConfigDict(json_schema_extra={"examples": [{
+        "type": "/problems/not-found", "title": "Not found", "status": 404,
+        "detail": "no job 'f3a9c1d2e4b5a6978'", "instance": "/v1/jobs/f3a9c1d2e4b5a6978",
+        "code": "not-found", "request_id": "8f14e45fceea167a5a36dedd4bea2543"}]})
+    type: str = Field(description="The problem type, a URI reference: /problems/<code>, "
+                      "resolved against the gateway (GET it for a description).")
+    title: str = Field(description="A short summary of the problem type, the same for every "
+                       "occurrence.")
+    status: int = Field(ge=400, le=599, description="The HTTP status of this answer.")
+    detail: str = Field(description="One line naming this occurrence's problem.")
+    instance: str = Field(description="The path of the request that failed.")
+    code: str = Field(description="The problem type as a stable machine-readable string "
+                      "(the last segment of type), e.g. not-found, rate-limited.")
+    request_id: str = Field(description="The request's id (its X-Request-ID), also in the "
+                            "gateway's log lines of it.")
+    errors: list[FieldError] | None = Field(
+        None, description="400 malformed-json and 422 validation-error only: every invalid "
+        "input with its location.")
+
+
+#: Error bodies, as the routes declare them.
+ErrorPublic = Problem

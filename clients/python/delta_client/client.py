@@ -1,8 +1,9 @@
 """A thin client of the gateway's ``/v1`` routes, for kiosks, dashboards and third-party apps.
 
-Only HTTP (httpx): no dependency on the fitting core. An error answer (HTTP 4xx/5xx with a JSON
-``detail``) becomes :class:`DeltaClientError` carrying the status, that message and the body;
-no answer at all becomes :class:`ServerUnreachable`.
+Only HTTP (httpx): no dependency on the fitting core. An error answer (HTTP 4xx/5xx, an RFC 9457
+problem with a one-line ``detail``, a ``code`` and the ``request_id``) becomes
+:class:`DeltaClientError` carrying the status, that message and the body; no answer at all
+becomes :class:`ServerUnreachable`.
 """
 
 from __future__ import annotations
@@ -26,13 +27,19 @@ FORMATS = ("glb", "obj.zip", "ply")
 
 
 def _error(r: httpx.Response) -> DeltaClientError:
+    """The error of an answer: a problem (``application/problem+json``) or the older
+    ``{"detail": ...}`` JSON, else its text."""
     try:
         body = r.json()
     except ValueError:
         body = {}
-    detail = body.get("detail") if isinstance(body, dict) else None
-    return DeltaClientError(r.status_code, str(detail or r.text or r.reason_phrase),
-                            body if isinstance(body, dict) else {})
+    body = body if isinstance(body, dict) else {}
+    detail = body.get("detail") or body.get("title")
+    retry_after = r.headers.get("retry-after")
+    return DeltaClientError(r.status_code, str(detail or r.text or r.reason_phrase), body,
+                            request_id=r.headers.get("x-request-id"),
+                            retry_after_s=float(retry_after) if retry_after and
+                            retry_after.isdigit() else None)
 
 
 def _checked(r: httpx.Response) -> httpx.Response:

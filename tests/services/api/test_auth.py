@@ -40,7 +40,12 @@ def test_rate_limit_per_key(tmp_path):
     codes = [gw.client.get("/v1/jobs", headers=gw.h("read")).status_code for _ in range(5)]
     assert codes == [200, 200, 200, 429, 429]
     r = gw.client.get("/v1/jobs", headers=gw.h("read"))
-    assert "rate limit" in r.json()["detail"] and r.headers["retry-after"] == "1"
+    assert "rate limit" in r.json()["detail"] and r.json()["code"] == "rate-limited"
+    # a token comes back after 1 / 0.01 = 100 s; the bucket is full after 300 s
+    assert 99 <= int(r.headers["retry-after"]) <= 100
+    assert r.headers["ratelimit-limit"] == "3" and r.headers["ratelimit-remaining"] == "0"
+    assert 297 <= int(r.headers["ratelimit-reset"]) <= 300
+    assert r.headers["ratelimit-policy"] == "3;w=300"
     assert gw.client.get("/v1/jobs", headers=gw.h("admin")).status_code == 200  # its own bucket
 
 

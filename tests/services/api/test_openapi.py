@@ -38,20 +38,43 @@ def test_the_tus_operations_declare_their_headers(gateway):
     assert {"Tus-Version", "Tus-Extension", "Tus-Max-Size"} <= answered(create, "options", "204")
 
 
-def test_malformed_json_answers_422_json_as_the_openapi_declares(gateway):
+def test_malformed_json_answers_400_problem_as_the_openapi_declares(gateway):
     gw = gateway
     spec = gw.client.get("/openapi.json").json()
-    declared = spec["paths"]["/v1/sessions"]["post"]["responses"]["422"]
-    ref = declared["content"]["application/json"]["schema"]["$ref"].rsplit("/", 1)[-1]
-    shape = spec["components"]["schemas"][ref]
+    declared = spec["paths"]["/v1/sessions"]["post"]["responses"]
+    for code in ("400", "422"):
+        ref = declared[code]["content"]["application/problem+json"]["schema"]["$ref"]
+        assert ref == "#/components/schemas/Problem"
+    shape = spec["components"]["schemas"]["Problem"]
     assert shape["properties"]["detail"]["type"] == "string" and "errors" in shape["properties"]
     for body in (b"{bad", b'{"label": "a"', b"\xff\xfe"):
         r = gw.client.post("/v1/sessions", content=body,
                            headers=gw.h(**{"Content-Type": "application/json"}))
-        assert r.status_code == 422 and r.headers["content-type"] == "application/json"
+        assert r.status_code == 400 and r.headers["content-type"] == "application/problem+json"
         assert r.json()["detail"].startswith("body: malformed JSON at character "), r.json()
-        assert isinstance(r.json()["errors"], list)
+        assert r.json()["code"] == "malformed-json" and isinstance(r.json()["errors"], list)
     # a lone surrogate is refused by name, and the answer is still valid UTF-8 JSON
     r = gw.client.post("/v1/sessions", content=b'{"label": "\\ud800"}',
                        headers=gw.h(**{"Content-Type": "application/json"}))
     assert r.status_code == 422 and r.json()["detail"].startswith("body.label: ")
+    assert r.json()["code"] == "validation-error"
+
+
+def test_every_operation_declares_its_errors_as_problems(gateway):
+    spec = gateway.client.get("/openapi.json").json()
+    assert "HTTPValidationError" not in spec["components"]["schemas"]
+    for path, item in spec["paths"].items():
+        for method, op in item.items():
+            responses = op["responses"]
+            assert "500" in responses, (method, path)
+            if op.get("security"):
+                assert {"401", "403", "429", "503"} <= set(responses), (method, path)
+                assert "Retry-After" in responses["429"]["headers"]
+                assert "RateLimit-Remaining" in responses["429"]["headers"]
+            if "{" in path:
+                assert "404" in responses, (method, path)
+            for code, response in responses.items():
+                assert "X-Request-ID" in response["headers"], (method, path, code)
+                if int(code) >= 400:
+                    assert set(response["content"]) == {"application/problem+json"}, (
+                        method, path, code)

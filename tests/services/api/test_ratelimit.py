@@ -9,7 +9,7 @@ pytestmark = pytest.mark.unit
 
 def test_bucket_allows_burst_then_refills(monkeypatch):
     def allow(key: str) -> bool:
-        return asyncio.run(buckets.allow(key))
+        return bool(asyncio.run(buckets.allow(key)))
 
     now = [100.0]
     monkeypatch.setattr("services.api.ratelimit.time.monotonic", lambda: now[0])
@@ -20,3 +20,15 @@ def test_bucket_allows_burst_then_refills(monkeypatch):
     assert allow("k") and not allow("k")
     now[0] += 60  # never more than the burst
     assert [allow("k") for _ in range(4)] == [True, True, True, False]
+
+
+def test_a_decision_says_what_is_left_and_when_to_come_back():
+    from services.api.ratelimit import Decision
+
+    allowed = Decision(True, burst=10, rate_per_s=2.0, tokens=6.5)
+    assert allowed.headers() == {"RateLimit-Limit": "10", "RateLimit-Remaining": "6",
+                                 "RateLimit-Reset": "2", "RateLimit-Policy": "10;w=5"}
+    refused = Decision(False, burst=10, rate_per_s=2.0, tokens=0.2)
+    assert refused.headers()["Retry-After"] == "1" and refused.retry_after_s == 1
+    assert Decision(False, burst=10, rate_per_s=0.1, tokens=0.0).retry_after_s == 10
+    assert Decision(True, burst=10, rate_per_s=2.0, tokens=None).headers() == {}  # Redis down

@@ -32,7 +32,8 @@ def offline(tmp_path, no_retries):
 
 def _unavailable(r) -> None:
     assert r.status_code == 503, (r.status_code, r.text)
-    assert r.headers["content-type"] == "application/json"
+    assert r.headers["content-type"] == "application/problem+json"
+    assert r.json()["code"] == "unavailable" and r.json()["status"] == 503
     assert int(r.headers["retry-after"]) > 0
     assert "not reachable" in r.json()["detail"]
 

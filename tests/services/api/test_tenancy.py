@@ -102,6 +102,9 @@ def _requests(ids: dict[str, str]) -> list[tuple[str, str, dict]]:
     ]
 
 
+SAME_ID = {"X-Request-ID": "probe-1"}
+
+
 def _masked(ids: dict[str, str], text: str) -> str:
     for value in ids.values():
         text = text.replace(value, "<id>")
@@ -115,11 +118,11 @@ def test_other_tenants_ids_answer_like_missing_ones(tenants, recording_tar):
     guessed = {k: secrets.token_hex(len(v) // 2) for k, v in a.items()}
     for (method, path, kw), (_, guess_path, guess_kw) in zip(_requests(a), _requests(guessed),
                                                             strict=True):
-        extra = kw.pop("headers", {})
+        extra = {**kw.pop("headers", {}), **SAME_ID}  # the request id is in the body too
         theirs = tenants.client.request(method, path, headers=tenants.h("b", **extra), **kw)
+        guessed_headers = {**guess_kw.pop("headers", {}), **SAME_ID}
         missing = tenants.client.request(method, guess_path,
-                                         headers=tenants.h("b", **guess_kw.pop("headers", {})),
-                                         **guess_kw)
+                                         headers=tenants.h("b", **guessed_headers), **guess_kw)
         assert theirs.status_code == missing.status_code == 404, (method, path, theirs.text)
         if method != "HEAD":
             assert _masked(a, theirs.text) == _masked(guessed, missing.text), (method, path)
@@ -128,7 +131,7 @@ def test_other_tenants_ids_answer_like_missing_ones(tenants, recording_tar):
     for sid in (a["open_session"], guessed["open_session"]):  # a tus upload into their session
         meta = "session_id " + base64.b64encode(sid.encode()).decode()
         answers.append(tenants.client.post("/v1/uploads/", headers=tenants.h(
-            "b", **tus, **{"Upload-Metadata": meta})))
+            "b", **tus, **SAME_ID, **{"Upload-Metadata": meta})))
     assert [r.status_code for r in answers] == [404, 404]
     assert _masked(a, answers[0].text) == _masked(guessed, answers[1].text)
     assert sorted(store.list("")) == objects_before  # nothing was changed or made

@@ -12,7 +12,7 @@ pytestmark = pytest.mark.unit
 
 def _refused(r, field: str) -> None:
     assert 400 <= r.status_code < 500, (r.status_code, r.text)
-    assert r.headers["content-type"].startswith("application/json")
+    assert r.headers["content-type"] == "application/problem+json"
     assert field in r.json()["detail"], r.json()
 
 
