@@ -34,6 +34,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "synth",
     "inspect",
     "reconstruct",
+    "export",
     "evaluate",
 )
 
