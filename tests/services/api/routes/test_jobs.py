@@ -76,3 +76,39 @@ def test_events_stream_keeps_a_quiet_connection_alive(gateway, monkeypatch):
             jobs.cancel(db.get(Job, job_id))
         rest = list(lines)
     assert any('"state":"cancelled"' in line for line in rest), rest
+
+
+def test_a_polled_job_answers_304_until_it_changes(gateway):
+    gw = gateway
+    (job_id,) = _jobs(gw, ["running"])
+    first = gw.client.get(f"/v1/jobs/{job_id}", headers=gw.h("read"))
+    etag = first.headers["etag"]
+    assert first.status_code == 200 and first.headers["cache-control"] == "private, no-cache"
+    again = gw.client.get(f"/v1/jobs/{job_id}", headers=gw.h("read", **{"If-None-Match": etag}))
+    assert again.status_code == 304 and again.content == b"" and again.headers["etag"] == etag
+    assert gw.client.get(f"/v1/jobs/{job_id}", headers=gw.h(
+        "read", **{"If-None-Match": f'"other", W/{etag}'})).status_code == 304
+    with transaction(gw.client.app.state.db) as db:  # the worker reports progress
+        jobs.report_progress(db.get(Job, job_id), "stage1", 0.75, "frame 6 of 8")
+    changed = gw.client.get(f"/v1/jobs/{job_id}", headers=gw.h("read", **{"If-None-Match": etag}))
+    assert changed.status_code == 200 and changed.headers["etag"] != etag
+    assert changed.json()["stages"]["stage1"]["message"] == "frame 6 of 8"
+    # another tenant's key, with the tag, still gets 404
+    assert gw.client.get("/v1/jobs/nope", headers=gw.h(
+        "read", **{"If-None-Match": etag})).status_code == 404
+
+
+def test_the_job_list_answers_304_until_a_job_changes_or_is_added(gateway):
+    gw = gateway
+    (job_id,) = _jobs(gw, ["queued"])
+    etag = gw.client.get("/v1/jobs", headers=gw.h("read")).headers["etag"]
+    cond = gw.h("read", **{"If-None-Match": etag})
+    assert gw.client.get("/v1/jobs", headers=cond).status_code == 304
+    assert gw.client.get("/v1/jobs", params={"state": "queued"}, headers=cond).status_code == 200
+    _jobs(gw, ["failed"])
+    r = gw.client.get("/v1/jobs", headers=cond)
+    assert r.status_code == 200 and r.json()["total"] == 2
+    etag = r.headers["etag"]
+    gw.client.post(f"/v1/jobs/{job_id}/cancel", headers=gw.h())
+    assert gw.client.get("/v1/jobs", headers=gw.h(
+        "read", **{"If-None-Match": etag})).status_code == 200
