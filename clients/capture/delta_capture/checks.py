@@ -126,6 +126,8 @@ def assess(n_frames: int, estimates: list[FrameEstimate], coverage: Coverage,
     elif several > MOST * n:
         found.append(Finding(WARN, "several-people",
                              f"other people in view in {several} of {len(estimates)} frames"))
+    if any(f.level == REFUSE and f.code in ("no-person", "several-people") for f in found):
+        return tuple(found)  # which person the rest would be about is unclear
     if with_subject:
         for edge in ("bottom", "top", "left", "right"):
             cut = sum(edge in e.cut_off for e in with_subject)
@@ -135,8 +137,6 @@ def assess(n_frames: int, estimates: list[FrameEstimate], coverage: Coverage,
                                      f"{len(with_subject)} frames (step back, or move to the "
                                      "middle)"))
     unseen = [r for r in REGIONS if coverage.count(r) == 0]
-    if any(f.level == REFUSE and f.code in ("no-person", "several-people") for f in found):
-        return tuple(found)  # no coverage to speak of
     if with_subject and len(unseen) > len(REGIONS) / 2:
         found.append(Finding(REFUSE, "not-seen",
                              f"most of the body was never seen: {', '.join(unseen)} (turn "

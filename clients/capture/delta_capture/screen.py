@@ -250,7 +250,7 @@ class KioskScreen:
 
         self._server = ThreadingHTTPServer((host, port), Handler)
         self._server.daemon_threads = True
-        self._thread = threading.Thread(target=self._server.serve_forever,
+        self._thread = threading.Thread(target=self._server.serve_forever, args=(0.1,),
                                         name="delta-capture-screen", daemon=True)
         self._thread.start()
 

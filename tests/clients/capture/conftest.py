@@ -46,14 +46,14 @@ def turn(degrees: float, frames: int, **person) -> list[tuple[mq.Person, ...]]:
 @pytest.fixture(scope="session")
 def recordings(tmp_path_factory) -> dict[str, Path]:
     """Mannequin recordings by name, all turning at 30 degrees/s: ``full`` (a full turn, 15
-    degrees a frame), ``half`` (half a turn, 30 degrees a frame), ``feet`` (a full turn 1.3 m
+    degrees a frame), ``half`` (half a turn, 22.5 degrees a frame), ``feet`` (a full turn 1.3 m
     from the sensor: feet and head cut off) and ``two`` (a full turn with a second person
     beside), 45 degrees a frame."""
     root = tmp_path_factory.mktemp("mannequin")
     other = mq.Person(x_m=0.95, distance_m=2.6, arms="against")
     return {
         "full": write_mannequin(root / "full", turn(360, 25)),
-        "half": write_mannequin(root / "half", turn(180, 7), step_ms=1000.0),
+        "half": write_mannequin(root / "half", turn(180, 9), step_ms=750.0),
         "feet": write_mannequin(root / "feet", turn(360, 9, distance_m=1.3), step_ms=1500.0),
         "two": write_mannequin(root / "two", [s + (other,) for s in turn(360, 9)],
                                step_ms=1500.0),

@@ -20,7 +20,10 @@ from tests.services.conftest import Service, write_recording
 
 pytestmark = pytest.mark.integration
 
-NO_WAITS = ("--step-out", "0", "--countdown", "0")
+#: No waits, the protocol's timed prompts, and no checks before upload (the recordings
+#: here are a box in front of a wall, or three frames: tests/clients/capture/test_checks.py
+#: has the checks).
+NO_WAITS = ("--step-out", "0", "--countdown", "0", "--guidance", "timed", "--no-checks")
 
 
 def capture(*args: str, spool: Path, **popen) -> subprocess.Popen:
