@@ -76,6 +76,7 @@ nav:
       - Capture guide: capture.md
       - Recording format: recording-format.md
       - HTTP API guide: api.md
+      - Webhooks: webhooks.md
       - Python SDK: sdk.md
       - Dashboard: dashboard.md
       - Avatars and formats: avatars.md

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import logging
 import time
+from functools import cache
 
 import httpx
 from celery import Celery, shared_task, signals
@@ -55,6 +56,12 @@ def _on_worker_init(sender=None, **_) -> None:
         install(sender.app)
 
 
+@cache
+def _client() -> httpx.Client:
+    """This process's HTTP client (its connections and TLS set-up reused); no redirects."""
+    return httpx.Client(follow_redirects=False)
+
+
 def post(outgoing: webhooks.Outgoing, timeout_s: float) -> tuple[int | None, str | None, int]:
     """POST ``outgoing``'s body, signed now; returns the answer's status code (None: none),
     the error (None: a 2xx) and the milliseconds it took."""
@@ -68,8 +75,8 @@ def post(outgoing: webhooks.Outgoing, timeout_s: float) -> tuple[int | None, str
     t0 = time.monotonic()
     status, error = None, None
     try:
-        answer = httpx.post(outgoing.url, content=outgoing.body, headers=headers,
-                            timeout=timeout_s, follow_redirects=False)
+        answer = _client().post(outgoing.url, content=outgoing.body, headers=headers,
+                                timeout=timeout_s)
         status = answer.status_code
         if not 200 <= status < 300:
             error = f"HTTP {status}: {answer.text[:ANSWER_CHARS]}".rstrip(": ")

@@ -307,3 +307,21 @@ def test_deleting_an_endpoint_cancels_its_pending_deliveries(factory):
         assert db.get(WebhookDelivery, delivery_id).state == "cancelled"
         rows, attempts, events, total = webhooks.deliveries(db, endpoint_id, "t1")
         assert total == 1 and rows[0].id == delivery_id  # the log stays readable
+
+
+def test_the_receivers_copy_in_the_docs_verifies_like_the_service():
+    from pathlib import Path
+
+    text = (Path(__file__).parents[2] / "docs" / "webhooks.md").read_text()
+    block = next(b.split("\n", 1)[1] for b in text.split("```python")[1:]
+                 if "def verify_signature" in b).split("```")[0]
+    copied: dict = {}
+    exec(compile(block, "docs/webhooks.md", "exec"), copied)  # noqa: S102 (our own docs)
+    header = webhooks.signature_header(SECRET, BODY)
+    copied["verify_signature"](SECRET, header, BODY)
+    for secret, body in (("whsec_another", BODY), (SECRET, BODY + b" ")):
+        with pytest.raises(ValueError, match="no signature matches"):
+            copied["verify_signature"](secret, header, body)
+    stale = webhooks.signature_header(SECRET, BODY, timestamp=int(time.time()) - 301)
+    with pytest.raises(ValueError, match="tolerance"):
+        copied["verify_signature"](SECRET, stale, BODY)
