@@ -20,6 +20,7 @@ from delta_recording import MANIFEST_NAME, parse_manifest
 from PIL import Image
 
 from delta_capture.guidance import (
+    DEFAULT_SETTINGS,
     REGIONS,
     Coverage,
     FrameEstimate,
@@ -151,7 +152,7 @@ def _read_depth_m(path: Path, unit_m: float) -> np.ndarray:
         return np.asarray(image).astype(np.float32) * unit_m
 
 
-def check_recording(folder: Path, settings: GuidanceSettings = GuidanceSettings()
+def check_recording(folder: Path, settings: GuidanceSettings = DEFAULT_SETTINGS
                     ) -> CheckReport:
     """Check the recording folder ``folder`` (read as the replay device reads it)."""
     folder = Path(folder)

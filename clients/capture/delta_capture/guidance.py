@@ -99,6 +99,9 @@ class GuidanceSettings:
     max_turn_deg_s: float = 60.0
 
 
+DEFAULT_SETTINGS = GuidanceSettings()
+
+
 @dataclass(frozen=True)
 class Body:
     """One person in a strided frame: ``mask`` (h, w) bool, ``pixels``, ``centre_px`` (u, v)
@@ -249,9 +252,10 @@ def find_people(depth_m: np.ndarray, mask: np.ndarray, intr: Intrinsics, stride:
                 ) -> tuple[list[Body], int]:
     """Persons in a strided depth image (h, w) metres with foreground ``mask``, best subject
     first, and the number of crowds: groups of a person's height but wider than one person
-    (people side by side whose arms touch). Surfaces (largest first) join a group when their image boxes come within
-    ``JOIN_PX`` of its box and their mean depths within ``ATTACH_M`` (a body split where a
-    hand or a thigh hides part of it); a group of a person's size is a person."""
+    (people side by side whose arms touch). Surfaces (largest first) join a group when their
+    image boxes come within ``JOIN_PX`` of its box and their mean depths within ``ATTACH_M``
+    (a body split where a hand or a thigh hides part of it); a group of a person's size is a
+    person."""
     labels, count = components(mask, depth_m)
     if count == 0:
         return [], 0
@@ -371,7 +375,7 @@ def cut_edges(body: Body, size: tuple[int, int], margin: float) -> tuple[str, ..
 
 
 def estimate_frame(depth_m: np.ndarray, background_m: np.ndarray | None, intr: Intrinsics,
-                   settings: GuidanceSettings = GuidanceSettings()) -> FrameEstimate:
+                   settings: GuidanceSettings = DEFAULT_SETTINGS) -> FrameEstimate:
     """The estimate of one depth frame (H, W) metres (0: not measured) against the
     background shot (H, W) metres (None: none), both full size; ``intr`` the depth camera's.
     """
@@ -404,7 +408,7 @@ def facing_side(yaw_deg: float) -> str:
 
 
 def update_coverage(coverage: Coverage, estimate: FrameEstimate, t_s: float,
-                    settings: GuidanceSettings = GuidanceSettings()) -> Coverage:
+                    settings: GuidanceSettings = DEFAULT_SETTINGS) -> Coverage:
     """The coverage after one more estimate at ``t_s`` seconds. A frame adds to it when one
     subject is found at a usable distance (within 0.5 m of the good range): its yaw follows
     the shoulder axis (a change of less than a quarter turn since the last estimate: the
@@ -467,7 +471,7 @@ DONE = Instruction("done", "Done, thank you. You can step away.")
 
 
 def instruct(estimate: FrameEstimate, coverage: Coverage,
-             settings: GuidanceSettings = GuidanceSettings()) -> Instruction:
+             settings: GuidanceSettings = DEFAULT_SETTINGS) -> Instruction:
     """The one instruction that matters most now: done when every region is seen; else
     find the person, one person only, in view (feet, head, sides), distance, arms, then the
     turn (slower when too fast), and last the arms seen apart from the body."""

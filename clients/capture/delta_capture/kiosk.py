@@ -23,7 +23,7 @@ from delta_capture import protocol
 from delta_capture.controls import RESTART, STOP, Controls
 from delta_capture.devices import Device, Frame
 from delta_capture.errors import DeviceError
-from delta_capture.guidance import REGIONS, Guide, GuidanceSettings
+from delta_capture.guidance import REGIONS, GuidanceSettings, Guide
 from delta_capture.screen import KioskScreen, preview_image
 
 #: JPEG quality of the kiosk's colour images: smaller uploads than the format's default 95
