@@ -15,10 +15,13 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def _run(args: argparse.Namespace) -> int:
     from delta_cli.common import load_settings
+    from services.logs import install_celery_context
     from services.queue import create_celery
     from services.worker.settings import WorkerSettings
 
     settings = load_settings(WorkerSettings)
+    install_celery_context(settings.log_format, settings.log_level)
     celery = create_celery(settings)
-    celery.Beat(loglevel="INFO", schedule=str(settings.data_dir / "beat-schedule")).run()
+    celery.Beat(loglevel=settings.log_level,
+                schedule=str(settings.data_dir / "beat-schedule")).run()
     return 0

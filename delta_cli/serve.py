@@ -6,6 +6,9 @@ upgrade``; nothing to do when a deployment's one-shot step did it already).
 With ``DELTA_EMBEDDED_WORKER`` on (the default) a ``delta worker`` process and the scheduler
 of periodic tasks (``delta beat``: retention) start beside the gateway and stop with it, so one
 command runs the whole service on one machine.
+
+Logging is ``services.logs``'s (``DELTA_LOG_FORMAT``, ``DELTA_LOG_LEVEL``, ``DELTA_ACCESS_LOG``);
+``--demo`` turns the access log off, so that the demo's progress lines stand out.
 """
 
 from __future__ import annotations
@@ -38,8 +41,11 @@ def _run(args: argparse.Namespace) -> int:
     from services.api.app import create_app
     from services.api.settings import ApiSettings
     from services.db import make_engine, upgrade
+    from services.logs import configure_logging
 
     settings = load_settings(ApiSettings)
+    access_log = settings.access_log and not args.demo  # the demo's lines stay readable
+    configure_logging(settings.log_format, settings.log_level, access_log=access_log)
     engine = make_engine(settings.database_url)  # the start-up step: the schema to the head
     try:
         upgrade(engine)
@@ -63,7 +69,8 @@ def _run(args: argparse.Namespace) -> int:
     # stopped below (and _die_with_parent covers a gateway that is killed outright)
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))
     try:
-        uvicorn.run(create_app(settings), host=host, port=port, log_level="info")
+        uvicorn.run(create_app(settings), host=host, port=port, log_config=None,
+                    log_level=settings.log_level.lower(), access_log=access_log)
     finally:
         for proc in helpers:
             proc.terminate()

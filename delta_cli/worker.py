@@ -15,6 +15,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 def _run(args: argparse.Namespace) -> int:
     from delta_cli.common import load_settings
     from delta_core.errors import ConfigError
+    from services.logs import install_celery_context
     from services.queue import QUEUES, create_celery
     from services.worker.settings import WorkerSettings
 
@@ -23,9 +24,10 @@ def _run(args: argparse.Namespace) -> int:
     unknown = sorted(set(queues) - set(QUEUES))
     if unknown:
         raise ConfigError(f"unknown queue(s) {', '.join(unknown)} (known: {', '.join(QUEUES)})")
+    install_celery_context(settings.log_format, settings.log_level)  # its lines carry job ids
     celery = create_celery(settings)
     # prefork even for one job at a time: Celery enforces the stage time limit only there
-    celery.worker_main(["worker", "--loglevel=INFO", "-Q", ",".join(queues),
+    celery.worker_main(["worker", f"--loglevel={settings.log_level}", "-Q", ",".join(queues),
                         f"--concurrency={args.concurrency or settings.concurrency}",
                         "--pool=prefork", "--without-gossip", "--without-mingle"])
     return 0
