@@ -48,7 +48,9 @@ def test_no_alignments_before_stage_2(tmp_path):
 @pytest.mark.slow
 def test_stage2_driver_writes_the_avatar_so_far_and_its_parts_agree(female_model, tmp_path):
     """``run_stage("stage2")`` on a short recording from stage-1 files of its true poses
-    (the mean of the first shape components only): what later stages and exports read.
+    (the mean of the first shape components only), fitting 3 keyframes of its 4 frames: what
+    later stages and exports read, every frame with a pose (the other one stage 1's, its
+    alignment the posed personalised model).
 
     The service's stage 2, per round a part per run of frames then the step over all of
     them (each reading and writing the work folder as a worker would), gives the same
@@ -67,23 +69,29 @@ def test_stage2_driver_writes_the_avatar_so_far_and_its_parts_agree(female_model
         stage2_part,
         stage2_split,
     )
+    from delta_core.stages.posed import posed_model
     from delta_core.synth.generate import SynthSpec, generate
     from tests.delta_core.conftest import truth_work_folder
 
-    spec = SynthSpec(motion="static8", frames=3, sex="female", seed=3, color_size=(96, 54),
+    spec = SynthSpec(motion="static8", frames=4, sex="female", seed=3, color_size=(96, 54),
                      texture_size=256)
     recording = generate(tmp_path / "rec", spec, female_model)
     work, parts = tmp_path / "work", tmp_path / "parts"
     truth = truth_work_folder(female_model, recording, work, beta_error=0.3,
                               stages=("stage1",))
     shutil.copytree(work, parts)
-    stats = run_stage("stage2", recording, work)
+    stats = run_stage("stage2", recording, work, keyframes=3)
 
     z = latest_result(work)
     assert z.stage == "stage2" and load_stats(work, "stage2") == stats
-    assert stats["frames_used"] == 3
+    assert stats["frames_used"] == 4 and len(stats["keyframes"]) == 3
     n_v = female_model.fine.template.shape[0]
-    assert z.alignments.shape == (3, n_v, 3) and z.offsets.shape == (n_v, 3)
+    assert z.alignments.shape == (4, n_v, 3) and z.offsets.shape == (n_v, 3)
+    (other,) = [k for k, i in enumerate(z.frames) if int(i) not in stats["keyframes"]]
+    assert np.array_equal(z.theta[other], truth.theta[other].astype(np.float32))
+    posed = posed_model(female_model, z.beta, z.beta_head, z.offsets, z.theta[[other]],
+                        z.trans[[other]])
+    np.testing.assert_allclose(z.alignments[other], np.asarray(posed)[0], atol=1e-5)
     for key in ("beta", "beta_head", "frames", "t_ms"):
         assert np.array_equal(getattr(z, key), getattr(truth, key))  # carried over from stage 1
     assert z.theta.shape == truth.theta.shape and z.joints.shape == truth.joints.shape
@@ -99,7 +107,7 @@ def test_stage2_driver_writes_the_avatar_so_far_and_its_parts_agree(female_model
     gltf = pygltflib.GLTF2.load_from_bytes(export_avatar(work, "glb"))
     assert gltf.materials[0].pbrMetallicRoughness.baseColorTexture is not None
 
-    info = begin_stage2_steps(recording, parts)
+    info = begin_stage2_steps(recording, parts, keyframes=3)
     split = stage2_split(info["frames"], 2)
     assert info == {"frames": 3, "rounds": 3} and split == [[0, 1], [2]]
     for rnd in range(info["rounds"]):
