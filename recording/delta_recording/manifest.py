@@ -1,11 +1,15 @@
 """The manifest ``recording.json`` (``docs/recording-format.md``): its schema, the path rules,
 and parsing (:func:`parse_manifest`, :meth:`ManifestHead.parse`), which names the field that
-breaks a rule."""
+breaks a rule. JSON text is first checked against :class:`ManifestLimits` in one pass that
+builds nothing (:func:`check_bounds`), so an oversized manifest is refused before it costs
+memory."""
 
 from __future__ import annotations
 
 import json
 import math
+import re
+from dataclasses import dataclass
 from pathlib import PurePosixPath
 from typing import Annotated, Any, Literal, Self
 
@@ -116,6 +120,90 @@ class FrameEntry(ImagePair):
     t_ms: Finite
 
 
+@dataclass(frozen=True)
+class ManifestLimits:
+    """What a manifest may hold before it is decoded (:func:`check_bounds`): JSON is cheap to
+    send and dear to decode (a 57 MiB list of frames costs over a gigabyte as Python objects),
+    so these are checked on the text first, in one pass that stops at the first excess.
+
+    ``max_items``: entries of one list (``frames`` among them; an archive holds at most 20,000
+    files, two per frame), ``max_members``: keys of one object, ``max_depth``: lists and
+    objects inside one another, ``max_string``: bytes of one string (paths, names),
+    ``max_values``: JSON values in all."""
+
+    max_items: int = 10_000
+    max_members: int = 1_000
+    max_depth: int = 16
+    max_string: int = 4_096
+    max_values: int = 1_000_000
+
+
+DEFAULT_LIMITS = ManifestLimits()
+#: A string (escapes kept whole), or one structural character.
+_TOKEN = re.compile(rb'"[^"\\]*(?:\\.[^"\\]*)*"|[\[\]{},:]', re.DOTALL)
+
+
+def _where(path: list[str | int]) -> str:
+    out = ""
+    for part in path:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else part)
+    return out or "the manifest"
+
+
+def check_bounds(data: bytes | str, limits: ManifestLimits = DEFAULT_LIMITS,
+                 label: str = MANIFEST_NAME) -> None:
+    """Refuse JSON text that holds more than ``limits`` allow, before it is decoded:
+    :class:`RecordingFormatError` naming the place (``frames: more than 10000 entries``).
+
+    One pass over the text's strings and structural characters, nothing built: time linear
+    in the text, memory constant. Text that is not JSON passes here and is refused by the
+    decoder."""
+    raw = data.encode("utf-8", "surrogatepass") if isinstance(data, str) else data
+    if raw.count(b",") >= limits.max_values:  # counted in C: the cheapest refusal first
+        raise RecordingFormatError(f"{label}: more than {limits.max_values} JSON values")
+    # per open list or object: [is_object, entries so far, key or index of the current one]
+    stack: list[list] = []
+    expect_key = False
+    for match in _TOKEN.finditer(raw):
+        token = match.group()
+        kind = token[:1]
+        if kind == b'"':
+            if len(token) - 2 > limits.max_string:
+                path = [*(f[2] for f in stack)]
+                raise RecordingFormatError(f"{label}: {_where(path)}: a string longer than "
+                                           f"{limits.max_string} bytes")
+            if expect_key and stack:
+                stack[-1][2] = token[1:-1].decode("utf-8", "replace")
+                expect_key = False
+        elif kind in (b"{", b"["):
+            if len(stack) >= limits.max_depth:
+                path = [f[2] for f in stack]
+                raise RecordingFormatError(f"{label}: {_where(path)}: nested deeper than "
+                                           f"{limits.max_depth} lists and objects")
+            is_object = kind == b"{"
+            stack.append([is_object, 0, None if is_object else 0])
+            expect_key = is_object
+        elif kind in (b"}", b"]"):
+            if stack:
+                stack.pop()
+            expect_key = False
+        elif kind == b"," and stack:
+            top = stack[-1]
+            top[1] += 1
+            if top[0]:
+                expect_key = True
+                if top[1] >= limits.max_members:
+                    path = [f[2] for f in stack[:-1]]
+                    raise RecordingFormatError(f"{label}: {_where(path)}: more than "
+                                               f"{limits.max_members} keys")
+            else:
+                top[2] = top[1]
+                if top[1] >= limits.max_items:
+                    path = [f[2] for f in stack[:-1]]
+                    raise RecordingFormatError(f"{label}: {_where(path)}: more than "
+                                               f"{limits.max_items} entries")
+
+
 def _error_line(err: ValidationError) -> str:
     first = err.errors(include_url=False)[0]
     where = ".".join(str(part) for part in first["loc"])
@@ -165,6 +253,7 @@ class ManifestHead(_Open):
         Raises :class:`RecordingFormatError` only, as ``"<label>: <field>: <rule>"``.
         """
         if not isinstance(data, dict):
+            check_bounds(data, DEFAULT_LIMITS, label)
             try:
                 data = json.loads(data)
             except (ValueError, RecursionError) as exc:  # JSONDecodeError, UnicodeDecodeError

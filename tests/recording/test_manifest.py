@@ -158,3 +158,74 @@ def test_relative_path_rules():
     for bad in ("", "/abs", "a/../b", "a\\b", "a\x00b", "D:x"):
         with pytest.raises(ValueError, match="path"):
             relative_path(bad)
+
+
+# --- bounds checked before decoding (#31, defect 4: the manifest bomb) ----------------------
+
+FRAME = b'{"index": 0, "t_ms": 0.0, "depth": "frames/0_depth.png", "color": "frames/0_c.jpg"}'
+
+
+def _with_frames(n: int) -> bytes:
+    text = json.dumps({k: v for k, v in VALID.items() if k != "frames"})
+    return text[:-1].encode() + b', "frames": [' + b", ".join([FRAME] * n) + b"]}"
+
+
+def _refused_cheaply(data: bytes, traced: bool = True) -> str:
+    """The refusal of ``data``, checked to take under two seconds and (``traced``) to allocate
+    (Python objects, beyond the text itself) less than a megabyte."""
+    import time
+    import tracemalloc
+
+    t0 = time.monotonic()
+    with pytest.raises(RecordingFormatError) as refused:
+        parse_manifest(data)
+    seconds = time.monotonic() - t0
+    if not traced:
+        assert seconds < 2.0, seconds
+        return str(refused.value)
+    tracemalloc.start()
+    try:
+        with pytest.raises(RecordingFormatError):
+            parse_manifest(data)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert seconds < 2.0 and peak < 1 << 20, (seconds, peak)
+    return str(refused.value)
+
+
+def test_a_57_mib_manifest_is_refused_before_it_is_decoded():
+    bomb = _with_frames(700_000)  # 57 MiB: under the 64 MiB cap on the file
+    assert 56 << 20 < len(bomb) < 64 << 20
+    assert "more than 1000000 JSON values" in _refused_cheaply(bomb)
+
+
+def test_more_frames_than_an_archive_can_hold_are_refused_naming_the_list():
+    from delta_recording.manifest import check_bounds
+
+    check_bounds(_with_frames(10_000))
+    message = _refused_cheaply(_with_frames(10_001), traced=False)  # tracing: seconds
+    assert message == "recording.json: frames: more than 10000 entries"
+
+
+@pytest.mark.parametrize(("data", "message"), [
+    (b'{"format": "delta-recording", "version": 1, "x": ' + b"[" * 17 + b"]" * 17 + b"}",
+     "recording.json: x[0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]: nested deeper than 16"),
+    (b'{"format": "delta-recording", "device": {"kind": "' + b"k" * 5000 + b'"}}',
+     "recording.json: device.kind: a string longer than 4096 bytes"),
+    (b'{"format": "delta-recording", "device": {' + b", ".join(
+        b'"k%d": 1' % i for i in range(1001)) + b"}}",
+     "recording.json: device: more than 1000 keys"),
+])
+def test_nesting_strings_and_keys_are_bounded_naming_the_place(data, message):
+    assert _refused_cheaply(data).startswith(message)
+
+
+def test_bounds_read_strings_whole_escapes_included():
+    from delta_recording.manifest import ManifestLimits, check_bounds
+
+    tricky = json.dumps({"a": 'x"], [[[{"', "b": "\\\\", "c": [[1, 2]]}).encode()
+    check_bounds(tricky, ManifestLimits(max_depth=3, max_items=2))
+    with pytest.raises(RecordingFormatError, match=r"c\[0\]: more than 1 entries"):
+        check_bounds(tricky, ManifestLimits(max_items=1))
+    check_bounds(json.dumps(VALID))  # text as str too

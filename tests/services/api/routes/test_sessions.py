@@ -264,3 +264,29 @@ def test_a_retried_job_keeps_its_plan(tmp_path, recording_tar, sent):
         _run(gw, job["id"])
         done = gw.client.get(f"/v1/jobs/{job['id']}", headers=gw.h("read")).json()
         assert done["state"] == "succeeded" and "stage3" not in done["stages"]
+
+
+@pytest.mark.slow  # building and uploading 57 MiB: a few seconds; the refusal well under one
+def test_a_manifest_bomb_is_rejected_at_finalise_cheaply_with_its_reason(gateway, tmp_path):
+    """#31, defect 4: a 57 MiB manifest (700,000 frames) under the 64 MiB cap."""
+    import tarfile
+    import time
+
+    frame = b'{"index": 0, "t_ms": 0, "depth": "d.png", "color": "c.png"}, '
+    manifest = b'{"format": "delta-recording", "version": 1, "frames": [' + frame * 985_000
+    manifest = manifest[:-2] + b"]}"
+    assert 56 << 20 < len(manifest) < 64 << 20
+    archive = tmp_path / "bomb.tar"
+    with tarfile.open(archive, "w") as tar:
+        info = tarfile.TarInfo("recording.json")
+        info.size = len(manifest)
+        tar.addfile(info, io.BytesIO(manifest))
+    gw = gateway
+    sid = _session(gw)
+    assert _put(gw, sid, archive.read_bytes()).status_code == 200
+    t0 = time.monotonic()
+    r = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h())
+    assert r.status_code == 422 and "more than 1000000 JSON values" in r.json()["detail"]
+    assert time.monotonic() - t0 < 5
+    s = gw.client.get(f"/v1/sessions/{sid}", headers=gw.h("read")).json()
+    assert s["state"] == "rejected" and "JSON values" in s["error"]
