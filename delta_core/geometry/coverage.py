@@ -66,6 +66,10 @@ class CoverageSettings:
     min_frames: int = 2
 
 
+#: The default settings.
+DEFAULT_COVERAGE = CoverageSettings()
+
+
 @dataclass(frozen=True)
 class FrameCoverage:
     """One frame: ``seen (V,)`` bool and ``incidence (V,)`` float32, the cos between normal
