@@ -51,6 +51,7 @@ from delta_core.geometry.person import BY_BACKGROUND, SubjectMasks, find_subject
 from delta_core.geometry.sensor_checks import SensorCheck, check_intrinsics
 from delta_core.io.images import read_texture, write_color
 from delta_core.io.model_file import load_model
+from delta_core.io.quality import read_quality, write_quality
 from delta_core.io.recording import Recording, open_recording
 from delta_core.io.work_folder import (
     STAGES,
@@ -119,8 +120,12 @@ def run_stage(stage: str, recording_dir: Path, work_dir: Path, *, sex: str | Non
         raise FitError(f"{stage} needs the result of {missing[0]} in {work_dir}")
     work_dir.mkdir(parents=True, exist_ok=True)
     if stage == "stage2":
-        return _stage2(recording_dir, work_dir, progress, full_resolution, keyframes)
-    return {"stage1": _stage1, "stage3": _stage3}[stage](recording_dir, work_dir, sex, progress)
+        stats = _stage2(recording_dir, work_dir, progress, full_resolution, keyframes)
+    else:
+        stats = {"stage1": _stage1, "stage3": _stage3}[stage](recording_dir, work_dir, sex,
+                                                              progress)
+    write_quality(recording_dir, work_dir)  # quality.json, coverage.png of this stage
+    return stats
 
 
 def stage2_settings(full_resolution: bool | None = None) -> Stage2Settings:
@@ -457,6 +462,7 @@ def stage2_merge(recording_dir: Path, work_dir: Path, rnd: int, n_parts: int) ->
     stats = _write_stage2(work_dir, inputs, result, keyframes,
                           {"merge_s": time.perf_counter() - started})
     remove_stage2_steps(work_dir)
+    write_quality(recording_dir, work_dir)
     return stats
 
 
@@ -671,7 +677,8 @@ def write_outputs(work_dir: Path, out_dir: Path) -> dict[str, Path]:
            "beta_head": None if avatar.beta_head is None else avatar.beta_head.tolist(),
            "measurements_m": measure_avatar(model, avatar),
            "stages": {s: {k: v for k, v in st.items() if k != "fits"} for s, st in stages.items()},
-           "fits": {s: st.get("fits") for s, st in stages.items()}}
+           "fits": {s: st.get("fits") for s, st in stages.items()},
+           "quality": read_quality(work_dir)}
     paths["json"].write_text(json.dumps(doc, indent=1))
     paths["poses"].write_text(json.dumps(poses_document(work_dir)))
     return paths
