@@ -19,7 +19,7 @@ from fastapi.staticfiles import StaticFiles
 from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 
 from delta_core import __version__
-from services.api import problems
+from services.api import idempotency, problems
 from services.api.deps import KeyCache
 from services.api.metrics import Metrics, MetricsMiddleware
 from services.api.ratelimit import make_buckets
@@ -103,6 +103,7 @@ def create_app(settings: ApiSettings | None = None) -> FastAPI:
         app.include_router(module.router)
     app.include_router(webhooks.router)
 
+    app.add_middleware(idempotency.Idempotency)
     problems.install(app)  # after the other middleware: the request id wraps them all
     install_publish_context()
     _docs(app)
@@ -158,5 +159,5 @@ def _openapi(app: FastAPI) -> dict:
 
         spec = get_openapi(title=app.title, version=app.version, description=app.description,
                            routes=app.routes)
-        app.openapi_schema = problems.declare_problems(spec)
+        app.openapi_schema = problems.declare_problems(idempotency.declare(spec))
     return app.openapi_schema

@@ -22,6 +22,7 @@ from services.models import (
     AuditEvent,
     Avatar,
     Base,
+    IdempotencyRecord,
     Job,
     OutboxMessage,
     ScanSession,
@@ -108,6 +109,10 @@ def test_a_database_made_by_create_all_is_adopted_with_its_rows(engine):
         db.flush()
         db.add(WebhookAttempt(delivery_id="d1", attempt=1, at=T0, status_code=200,
                               duration_ms=12))
+        db.add(IdempotencyRecord(scope="s" * 64, key="k-1", fingerprint="f" * 64,
+                                 method="POST", path="/v1/sessions", status=201,
+                                 headers={"content-type": "application/json"}, body="{}",
+                                 created_at=T0, expires_at=T0))
     before = snapshot(engine, Base.metadata)
     assert all(before.values())
     assert upgrade(engine) == (None, head_revision())
@@ -119,7 +124,7 @@ def test_a_database_made_by_create_all_is_adopted_with_its_rows(engine):
 LATER_COLUMNS = ("tenant_id", "recording_deleted_at", "plan")
 #: Tables made after the others.
 LATER_TABLES = ("tenants", "stage_parts", "audit_events", "outbox", "webhook_endpoints",
-                "webhook_events", "webhook_deliveries", "webhook_attempts")
+                "webhook_events", "webhook_deliveries", "webhook_attempts", "idempotency_keys")
 
 
 def _before_tenants() -> sa.MetaData:

@@ -42,6 +42,10 @@ def _error(r: httpx.Response) -> DeltaClientError:
                             retry_after.isdigit() else None)
 
 
+def _idempotency(key: str | None) -> dict[str, str]:
+    return {"Idempotency-Key": key} if key else {}
+
+
 def _checked(r: httpx.Response) -> httpx.Response:
     if r.status_code >= 400:
         r.read()
@@ -87,10 +91,15 @@ class DeltaClient:
         """``GET /healthz``: ``{"status": "ok", "version": ...}``."""
         return self._call("GET", "/healthz").json()
 
-    def create_session(self, label: str | None = None, subject_sex: str | None = None) -> str:
-        """A new scan session's id (``subject_sex`` female/male, absent: from the recording)."""
+    def create_session(self, label: str | None = None, subject_sex: str | None = None, *,
+                       idempotency_key: str | None = None) -> str:
+        """A new scan session's id (``subject_sex`` female/male, absent: from the recording).
+
+        With an ``idempotency_key`` (e.g. a UUID made once per intended session), calling again
+        with the same key and arguments after a lost answer returns the same session."""
         body = {"label": label, "subject_sex": subject_sex}
-        return self._call("POST", "/v1/sessions", json=body).json()["id"]
+        return self._call("POST", "/v1/sessions", json=body,
+                          headers=_idempotency(idempotency_key)).json()["id"]
 
     def session(self, session_id: str) -> Session:
         return Session.of(self._call("GET", f"/v1/sessions/{session_id}").json())
@@ -125,13 +134,16 @@ class DeltaClient:
         r = self._call("HEAD", upload_url, headers={"Tus-Resumable": "1.0.0"})
         return int(r.headers["upload-offset"])
 
-    def finalise(self, session_id: str, until: str | None = None) -> Job:
+    def finalise(self, session_id: str, until: str | None = None, *,
+                 idempotency_key: str | None = None) -> Job:
         """Validate the uploaded recording and queue its job, which runs the reconstruction
         stages up to ``until`` (stage1, stage2 or stage3), then the export; None: the
         service's default, capped at the tenant's maximum. A stage beyond the tenant's
-        maximum is refused (``DeltaClientError``, status 403)."""
+        maximum is refused (``DeltaClientError``, status 403). With an ``idempotency_key``,
+        a repeated call answers the job of the first instead of 409."""
         body = {"json": {"until": until}} if until is not None else {}
-        return Job.of(self._call("POST", f"/v1/sessions/{session_id}/finalise", **body).json())
+        return Job.of(self._call("POST", f"/v1/sessions/{session_id}/finalise",
+                                 headers=_idempotency(idempotency_key), **body).json())
 
     # --- jobs -----------------------------------------------------------------------------
 

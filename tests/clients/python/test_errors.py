@@ -47,3 +47,17 @@ def test_older_bodies_and_plain_text_still_make_errors():
     err = _refusal(httpx.Response(502, text="Bad Gateway"))
     assert err.detail == "Bad Gateway" and err.body == {} and err.retryable
     assert err.request_id is None and err.retry_after_s is None
+
+
+def test_creates_send_the_idempotency_key_only_when_given():
+    sent = []
+
+    def handler(request: httpx.Request) -> httpx.Response:
+        sent.append(request.headers.get("idempotency-key"))
+        return httpx.Response(201, json={"id": "s1"})
+
+    with DeltaClient("http://delta.test", "dk_secret",
+                     transport=httpx.MockTransport(handler)) as api:
+        assert api.create_session(idempotency_key="k-1") == "s1"
+        assert api.create_session() == "s1"
+    assert sent == ["k-1", None]
