@@ -81,14 +81,26 @@ def refuse_recording(db: Session, session: ScanSession, reason: str) -> None:
     db.commit()
 
 
-def reject_recording(db: Session, store: ObjectStore, session: ScanSession, reason: str) -> None:
-    """The stored recording of ``session`` failed validation: delete it and mark the session
-    ``rejected`` with ``reason``; committed."""
-    if session.recording_key:
-        store.delete(session.recording_key)
-    session.recording_key, session.recording_bytes = None, None
-    session.state, session.error = "rejected", reason
+def reject_recording(db: Session, store: ObjectStore, session: ScanSession, key: str,
+                     version: str | None, reason: str) -> bool:
+    """The stored recording ``key`` of ``session`` failed validation: delete it and mark the
+    session ``rejected`` with ``reason``; committed. Only if it is still the recording that
+    was validated (``version``, ``ObjectStore.version``, read before validating) and still
+    the session's: a newer one uploaded meanwhile (under the same key) is left alone and
+    False returned."""
+    db.rollback()  # read the session afresh: a concurrent upload may have committed
+    if store.version(key) != version:
+        return False
+    claimed = cast(CursorResult, db.execute(update(ScanSession).where(
+        ScanSession.id == session.id, ScanSession.state == "uploaded",
+        ScanSession.recording_key == key).values(
+        recording_key=None, recording_bytes=None, state="rejected", error=reason)))
+    if claimed.rowcount != 1:
+        db.rollback()
+        return False
+    store.delete(key)
     db.commit()
+    return True
 
 
 def validate_stored(store: ObjectStore, key: str) -> int:
@@ -131,10 +143,14 @@ def finalise_session(db: Session, store: ObjectStore, session: ScanSession, plan
         raise Conflict(f"the recording was rejected ({session.error}); upload another")
     if session.state != "uploaded" or not session.recording_key:
         raise Conflict("no complete recording uploaded yet")
+    key = session.recording_key
+    version = store.version(key)
     try:
-        validate_stored(store, session.recording_key)
+        validate_stored(store, key)
     except RecordingError as exc:
-        reject_recording(db, store, session, str(exc))
+        if not reject_recording(db, store, session, key, version, str(exc)):
+            raise Conflict("a newer recording was uploaded while this one was validated "
+                           f"(which failed: {exc}); finalise again") from None
         raise
     claimed = cast(CursorResult, db.execute(update(ScanSession).where(
         ScanSession.id == session.id, ScanSession.state == "uploaded",

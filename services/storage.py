@@ -66,6 +66,7 @@ class ObjectStore(Protocol):
     def put_file(self, key: str, src: BinaryIO) -> int: ...
     def open(self, key: str) -> BinaryIO: ...
     def exists(self, key: str) -> bool: ...
+    def version(self, key: str) -> str | None: ...
     def delete(self, key: str) -> bool: ...
     def delete_prefix(self, prefix: str) -> int: ...
     def list(self, prefix: str) -> Iterator[str]: ...
@@ -109,6 +110,15 @@ class LocalStore:
 
     def exists(self, key: str) -> bool:
         return self.local_path(key).is_file()
+
+    def version(self, key: str) -> str | None:
+        """What tells this object from one written later under the same key (its file,
+        size and modification time); None when there is none."""
+        try:
+            st = self.local_path(key).stat()
+        except FileNotFoundError:
+            return None
+        return f"{st.st_ino}-{st.st_size}-{st.st_mtime_ns}"
 
     def delete(self, key: str) -> bool:
         """Remove one object; False when there was none."""
@@ -193,6 +203,18 @@ class S3Store:
             return True
         except ClientError:
             return False
+
+    def version(self, key: str) -> str | None:
+        """What tells this object from one written later under the same key (its ETag and
+        time); None when there is none."""
+        from botocore.exceptions import ClientError
+
+        try:
+            with _reachable(self.bucket):
+                head = self.client.head_object(Bucket=self.bucket, Key=self._k(key))
+        except ClientError:
+            return None
+        return f"{head.get('ETag')}-{head.get('LastModified')}"
 
     def delete(self, key: str) -> bool:
         """Remove one object; False when there was none."""

@@ -105,3 +105,13 @@ def test_a_local_store_has_files_and_s3_has_urls(tmp_path):
     assert s3.presign("a/rec.tar", 60) == "https://s3/bucket/delta/a/rec.tar?expires=60"
     copy = local_copy(s3, "a/rec.tar", tmp_path / "tmp")
     assert copy == tmp_path / "tmp" / "rec.tar" and copy.read_bytes() == b"bucket/delta/a/rec.tar"
+
+
+def test_an_objects_version_changes_when_the_key_is_written_again(tmp_path):
+    store = LocalStore(tmp_path)
+    assert store.version("a/b") is None
+    store.put_file("a/b", io.BytesIO(b"first"))
+    first = store.version("a/b")
+    assert first and store.version("a/b") == first
+    store.put_file("a/b", io.BytesIO(b"first"))  # the same bytes, a later object
+    assert store.version("a/b") not in (None, first)

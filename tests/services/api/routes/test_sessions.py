@@ -290,3 +290,33 @@ def test_a_manifest_bomb_is_rejected_at_finalise_cheaply_with_its_reason(gateway
     assert time.monotonic() - t0 < 5
     s = gw.client.get(f"/v1/sessions/{sid}", headers=gw.h("read")).json()
     assert s["state"] == "rejected" and "JSON values" in s["error"]
+
+
+def test_a_rejection_never_deletes_a_newer_recording_uploaded_during_validation(
+        gateway, recording_tar, monkeypatch):
+    """The finalise of a bad recording validates it while a good one is uploaded under the
+    same key: the good one stays, the session is not rejected, the finalise answers 409."""
+    from delta_core.errors import RecordingError
+    from services import sessions
+    from services.db import transaction
+
+    gw, store = gateway, gateway.client.app.state.storage
+    sid = _session(gw)
+    good = recording_tar.read_bytes()
+    assert _put(gw, sid, good[: len(good) // 2]).status_code == 200  # cut short: invalid
+
+    def validate_while_a_new_one_arrives(store_, key):
+        with transaction(gw.client.app.state.db) as db:  # the concurrent PUT, committed
+            session = sessions.load_session(db, sid, "default")
+            sessions.store_recording(store_, session, recording_tar)
+        raise RecordingError("recording.tar: truncated")
+
+    monkeypatch.setattr(sessions, "validate_stored", validate_while_a_new_one_arrives)
+    r = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h())
+    assert r.status_code == 409 and "newer recording" in r.json()["detail"], r.text
+    assert store.open(f"{PREFIX}/{sid}/recording.tar").read() == good
+    s = gw.client.get(f"/v1/sessions/{sid}", headers=gw.h("read")).json()
+    assert s["state"] == "uploaded" and s["recording_bytes"] == len(good)
+    monkeypatch.undo()
+    r = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h())
+    assert r.status_code == 202, r.text  # the newer one is finalised
