@@ -120,12 +120,51 @@ class JobList(BaseModel):
     offset: int
 
 
+class MeasurementErrorPublic(BaseModel):
+    """How far one measurement can be trusted."""
+
+    typical_mm: float = Field(description="Expected absolute error (mm).")
+    interval_90_mm: list[float] = Field(description="[-e, +e] (mm): the true value lies "
+                                        "within the measured one +/- e nine times in ten.")
+    coverage: float = Field(description="Share (0-1) of the regions it depends on that the "
+                            "recording saw well.")
+    regions: list[str]
+
+
+class RegionQualityPublic(BaseModel):
+    """What the recording saw of one body region."""
+
+    covered: float = Field(description="Share of its area seen at a good angle in enough "
+                           "frames.")
+    seen: float = Field(description="Share of its area seen at all.")
+    mean_frames: float = Field(description="Frames a point of it was seen in, on average.")
+    confidence: float = Field(description="0-1: coverage, lowered by a loose fit.")
+
+
+class QualityPublic(BaseModel):
+    """The quality estimate of an avatar: expected errors, coverage per body region and
+    whether to record again (see the docs, "How far to trust an avatar")."""
+
+    model_config = ConfigDict(extra="allow")
+    stage: str = Field(description="The stage it was estimated after.")
+    rescan_advised: bool
+    reasons: list[str] = Field(description="Why to record again, in words for the person "
+                               "scanned; empty when there is no need.")
+    measurements: dict[str, MeasurementErrorPublic]
+    regions: dict[str, RegionQualityPublic]
+    fit: dict[str, Any] = Field(description="Frames fitted and the fit's residuals.")
+    arm_abduction_deg: float | None = Field(None, description="Median angle of the upper "
+                                            "arms from the trunk.")
+
+
 class AvatarPublic(BaseModel):
     id: str
     job_id: str
     session_id: str
     created_at: datetime
     measurements: dict[str, Any]
+    quality: QualityPublic | None = Field(None, description="How far to trust the avatar; "
+                                          "null for avatars made before it was estimated.")
     downloads: dict[str, str] = Field(description="Format -> download path.")
 
 

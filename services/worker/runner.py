@@ -239,7 +239,8 @@ def run_stage(ctx: WorkerContext, job_id: str, stage: str, claim: jobs.Claim) ->
             paths = core.write_outputs(work, work / "avatar")
             doc = json.loads(paths["json"].read_text())
             note["stats"] = {"glb_bytes": paths["glb"].stat().st_size,
-                             "measurements": doc.get("measurements_m", {})}
+                             "measurements": doc.get("measurements_m", {}),
+                             "quality": doc.get("quality")}
         else:
             note["stats"] = core.run_stage(stage, recording, work, sex=claim.sex,
                                            progress=report)

@@ -83,10 +83,14 @@ def load_avatar(db, avatar_id: str, tenant_id: str) -> Avatar:
 
 
 def _public(avatar: Avatar) -> AvatarPublic:
+    quality = (avatar.stats or {}).get("export", {}).get("quality")
     return AvatarPublic(id=avatar.id, job_id=avatar.job_id, session_id=avatar.session_id,
                         created_at=avatar.created_at, measurements=avatar.measurements,
+                        quality=quality,
                         downloads={**{s: f"/v1/avatars/{avatar.id}.{s}" for s in FORMATS},
-                                   "poses": f"/v1/avatars/{avatar.id}/poses"})
+                                   "poses": f"/v1/avatars/{avatar.id}/poses",
+                                   **({"coverage": f"/v1/avatars/{avatar.id}/coverage.png"}
+                                      if quality else {})})
 
 
 #: Scopes that may have an export made (any key that downloads gets one already made).
@@ -215,3 +219,20 @@ def get_poses(avatar_id: IdPath, db: DbDep, store: StorageDep, settings: Setting
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"avatar {avatar_id!r} has no poses")
     _audited(db, caller, avatar, "poses")
     return _send(store, key, "application/json", f"poses-{avatar.id}.json", settings)
+
+
+@router.get("/{avatar_id}/coverage.png", summary="The coverage map: what the recording saw "
+            "of the body, in the model's UV layout.", response_class=Response,
+            description="An RGBA PNG over the avatar's texture layout: green where the body "
+            "was seen well in enough frames, yellow where seen but not enough, red where never "
+            "seen; transparent outside the UV charts (to lay over the texture).",
+            responses={200: {"content": {"image/png": {}}}})
+def get_coverage(avatar_id: IdPath, db: DbDep, store: StorageDep, settings: SettingsDep,
+                 caller: DownloadKey) -> Response:
+    avatar = load_avatar(db, avatar_id, caller.tenant_id)
+    key = f"{avatar.work_prefix}/coverage.png"
+    if not store.exists(key):
+        raise HTTPException(status.HTTP_404_NOT_FOUND,
+                            f"avatar {avatar_id!r} has no coverage map")
+    _audited(db, caller, avatar, "coverage")
+    return _send(store, key, "image/png", f"coverage-{avatar.id}.png", settings)

@@ -184,3 +184,32 @@ def test_an_export_asked_for_while_the_broker_is_down_answers_503(gateway, monke
     assert r.status_code == 503 and r.headers["retry-after"]
     assert not list(gw.client.app.state.storage.list(f"{WORK}/exports"))  # no marker left
 
+
+
+def test_the_quality_estimate_and_its_coverage_map(gateway):
+    from delta_core.geometry.coverage import REGIONS
+    from delta_core.quality import estimate_quality
+
+    gw = gateway
+    aid = _avatar(gw)
+    meta = gw.client.get(f"/v1/avatars/{aid}", headers=gw.h("read")).json()
+    assert meta["quality"] is None and "coverage" not in meta["downloads"]
+    regions = {n: {"covered": 0.0 if n == "torso_back" else 0.9, "seen": 0.0
+                   if n == "torso_back" else 0.9, "mean_frames": 3.0, "area_m2": 0.1}
+               for n in REGIONS}
+    fits = [{"index": i, "residual_mm": 2.7, "inlier_ratio": 0.999} for i in range(8)]
+    quality = estimate_quality("stage1", regions, {"stage1": {"frames": 8, "frames_used": 8,
+                                                              "fits": fits}}, 45.0)
+    with transaction(gw.client.app.state.db) as db:
+        db.get(Avatar, aid).stats = {"export": {"quality": quality}}
+    meta = gw.client.get(f"/v1/avatars/{aid}", headers=gw.h("read")).json()
+    assert meta["quality"]["rescan_advised"] is True
+    assert "the back was never seen" in meta["quality"]["reasons"]
+    assert meta["quality"]["measurements"]["waist_girth"]["interval_90_mm"][1] > 0
+    assert meta["downloads"]["coverage"] == f"/v1/avatars/{aid}/coverage.png"
+    url = meta["downloads"]["coverage"]
+    assert gw.client.get(url, headers=gw.h("read")).status_code == 404
+    gw.client.app.state.storage.put_file(f"{WORK}/coverage.png", io.BytesIO(b"\x89PNG map"))
+    r = gw.client.get(url, headers=gw.h("read"))
+    assert r.status_code == 200 and r.content.startswith(b"\x89PNG")
+    assert r.headers["content-type"] == "image/png"
