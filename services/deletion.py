@@ -1,5 +1,6 @@
 """Deleting personal data: a session (recording, jobs, stage outputs, avatars, exports, partial
-uploads), an avatar, a session's raw recording, or a whole tenant.
+uploads, the webhook events about its jobs), an avatar (and those events), a session's raw
+recording, or a whole tenant (its webhook endpoints too).
 
 Objects go first, rows after (in the caller's transaction): when storage fails midway the rows
 are still there and the deletion can be asked for again. A job still queued or running is
@@ -13,7 +14,7 @@ from pathlib import Path
 from sqlalchemy import delete, select, update
 from sqlalchemy.orm import Session
 
-from services import audit, jobs
+from services import audit, jobs, webhooks
 from services.models import (
     ApiKey,
     Avatar,
@@ -42,6 +43,7 @@ def delete_avatar(db: Session, store: ObjectStore, avatar: Avatar, key: ApiKey |
     if not avatar.work_prefix.startswith(f"{job_prefix(avatar.tenant_id, avatar.job_id)}/"):
         removed += store.delete_prefix(avatar.work_prefix)  # laid out before tenants
     db.execute(update(Job).where(Job.id == avatar.job_id).values(avatar_id=None))
+    webhooks.forget_job(db, avatar.job_id)
     audit.record(db, avatar.tenant_id, key, "avatar.delete", "avatar", avatar.id,
                  session_id=avatar.session_id, objects=removed, reason=reason)
     db.delete(avatar)
@@ -78,6 +80,7 @@ def delete_session(db: Session, store: ObjectStore, session: ScanSession, spool:
     db.flush()
     for job in db.scalars(select(Job).where(Job.session_id == session.id)):
         db.execute(delete(StagePart).where(StagePart.job_id == job.id))
+        webhooks.forget_job(db, job.id)
         db.delete(job)
     audit.record(db, session.tenant_id, key, "session.delete", "session", session.id,
                  objects=removed, reason=reason)
@@ -101,5 +104,6 @@ def purge_tenant(db: Session, store: ObjectStore, tenant: Tenant, spool: Path,
                                    .where(ScanSession.tenant_id == tenant.id))):
         removed += delete_session(db, store, session, spool, key, reason="tenant purge")
     removed += store.delete_prefix(tenant_prefix(tenant.id))
+    webhooks.forget_tenant(db, tenant.id)
     audit.record(db, tenant.id, key, "tenant.purge", "tenant", tenant.id, objects=removed)
     return removed

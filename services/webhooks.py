@@ -36,7 +36,7 @@ from datetime import datetime, timedelta
 from typing import Any
 from urllib.parse import urlsplit
 
-from sqlalchemy import event, func, or_, select, update
+from sqlalchemy import delete, event, func, or_, select, update
 from sqlalchemy.orm import Session, object_session
 
 from delta_core.errors import DeltaError
@@ -365,6 +365,8 @@ def claim(db: Session, delivery_id: str, hold_s: float) -> Outgoing | float | No
         delivery.last_error = "the endpoint was deleted"
         return None
     ev = db.get(WebhookEvent, delivery.event_id)
+    if ev is None:  # deleted meanwhile (services.deletion)
+        return None
     return Outgoing(delivery.id, delivery.attempts + 1, endpoint.url, endpoint.secret, ev.id,
                     ev.type, encode(ev.payload))
 
@@ -377,6 +379,8 @@ def record_attempt(db: Session, delivery_id: str, attempt: int, status_code: int
     fails. Returns when the next attempt is due (None: no more)."""
     now = utcnow()
     delivery = db.get(WebhookDelivery, delivery_id, populate_existing=True)
+    if delivery is None:  # its event was deleted while the attempt ran (services.deletion)
+        return None
     ok = error is None
     retry_at = None
     if not ok and attempt < max_attempts and delivery.state == "pending":
@@ -403,3 +407,32 @@ def due(db: Session, grace_s: float = 0.0, limit: int = 100) -> list[str]:
         WebhookDelivery.next_attempt_at <= now - timedelta(seconds=grace_s),
         or_(WebhookDelivery.claimed_until.is_(None), WebhookDelivery.claimed_until < now))
         .order_by(WebhookDelivery.next_attempt_at).limit(limit)))
+
+
+# --- deleting personal data ------------------------------------------------------------------
+
+
+def forget_job(db: Session, job_id: str) -> int:
+    """Delete the events about a job (their payloads hold its summary and the avatar's
+    measurements) with their deliveries and attempts, when its avatar or session is deleted.
+    Returns the events deleted."""
+    return _forget(db, select(WebhookEvent.id).where(WebhookEvent.job_id == job_id))
+
+
+def forget_tenant(db: Session, tenant_id: str) -> int:
+    """Delete every webhook row of a tenant: its events, deliveries, attempts and endpoints
+    (their secrets with them), as a purge does. Returns the events deleted."""
+    n = _forget(db, select(WebhookEvent.id).where(WebhookEvent.tenant_id == tenant_id))
+    db.execute(delete(WebhookEndpoint).where(WebhookEndpoint.tenant_id == tenant_id))
+    return n
+
+
+def _forget(db: Session, event_ids) -> int:
+    ids = list(db.scalars(event_ids))
+    if not ids:
+        return 0
+    deliveries = select(WebhookDelivery.id).where(WebhookDelivery.event_id.in_(ids))
+    db.execute(delete(WebhookAttempt).where(WebhookAttempt.delivery_id.in_(deliveries)))
+    db.execute(delete(WebhookDelivery).where(WebhookDelivery.event_id.in_(ids)))
+    db.execute(delete(WebhookEvent).where(WebhookEvent.id.in_(ids)))
+    return len(ids)

@@ -325,3 +325,28 @@ def test_the_receivers_copy_in_the_docs_verifies_like_the_service():
     stale = webhooks.signature_header(SECRET, BODY, timestamp=int(time.time()) - 301)
     with pytest.raises(ValueError, match="tolerance"):
         copied["verify_signature"](SECRET, stale, BODY)
+
+
+def test_deleting_a_session_or_purging_a_tenant_deletes_its_webhook_rows(factory, tmp_path):
+    from services.deletion import delete_session, purge_tenant
+    from services.models import ScanSession, Tenant
+    from services.settings import ServiceSettings
+    from services.storage import open_storage
+
+    store = open_storage(ServiceSettings(env="test", secret_key="s", data_dir=tmp_path / "d"))
+    delivery_id = _one_delivery(factory)
+    with transaction(factory) as db:
+        outgoing = webhooks.claim(db, delivery_id, hold_s=60)
+    with transaction(factory) as db:
+        delete_session(db, store, db.get(ScanSession, "s1"), tmp_path / "spool")
+    with transaction(factory) as db:  # an attempt that was running meanwhile records nothing
+        assert webhooks.record_attempt(db, delivery_id, outgoing.attempt, 200, None, 5, 3, 1,
+                                       1) is None
+    with factory() as db:
+        for table in (WebhookEvent, WebhookDelivery, WebhookAttempt):
+            assert db.scalar(select(func.count()).select_from(table)) == 0
+        assert db.scalar(select(func.count()).select_from(WebhookEndpoint)) == 1
+    with transaction(factory) as db:
+        purge_tenant(db, store, db.get(Tenant, "t1"), tmp_path / "spool")
+    with factory() as db:
+        assert db.scalar(select(func.count()).select_from(WebhookEndpoint)) == 0
