@@ -118,8 +118,62 @@ class JobList(_Readable):
 
 
 @dataclass(frozen=True)
+class MeasurementError(_Readable):
+    """How far one measurement can be trusted: ``typical_mm`` its expected absolute error,
+    ``interval_90_mm`` ``(-e, +e)`` (the true value lies within the measured one ± e nine
+    times in ten), ``coverage`` (0-1) of the body ``regions`` it depends on."""
+
+    typical_mm: float
+    interval_90_mm: tuple[float, float]
+    coverage: float
+    regions: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class RegionQuality(_Readable):
+    """What the recording saw of one body region (shares of its area, 0-1): ``covered`` at a
+    good angle in enough frames, ``seen`` at all; ``mean_frames`` frames a point was seen in;
+    ``confidence`` 0-1."""
+
+    covered: float
+    seen: float
+    mean_frames: float
+    confidence: float
+
+
+@dataclass(frozen=True)
+class Quality(_Readable):
+    """The avatar's quality estimate: whether to record again (``rescan_advised``, with
+    ``reasons`` in words for the person scanned), per measurement its expected error, per
+    body region its coverage, and ``fit`` (frames fitted, residuals) after ``stage``."""
+
+    stage: str
+    rescan_advised: bool
+    reasons: tuple[str, ...]
+    measurements: dict[str, MeasurementError]
+    regions: dict[str, RegionQuality]
+    fit: dict[str, Any]
+    arm_abduction_deg: float | None = None
+
+    @classmethod
+    def of(cls, body: dict[str, Any]) -> Quality:
+        return cls(
+            stage=body["stage"], rescan_advised=bool(body["rescan_advised"]),
+            reasons=tuple(body.get("reasons") or ()),
+            measurements={name: MeasurementError(m["typical_mm"], tuple(m["interval_90_mm"]),
+                                                 m["coverage"], tuple(m.get("regions") or ()))
+                          for name, m in (body.get("measurements") or {}).items()},
+            regions={name: RegionQuality(r["covered"], r["seen"], r["mean_frames"],
+                                         r["confidence"])
+                     for name, r in (body.get("regions") or {}).items()},
+            fit=body.get("fit") or {}, arm_abduction_deg=body.get("arm_abduction_deg"))
+
+
+@dataclass(frozen=True)
 class Avatar(_Readable):
-    """A finished avatar: body ``measurements`` (metres) and ``downloads`` (format -> path)."""
+    """A finished avatar: body ``measurements`` (metres), ``downloads`` (format -> path; the
+    coverage map under ``coverage``) and the ``quality`` estimate (None for avatars made
+    before it was estimated)."""
 
     id: str
     job_id: str
@@ -127,13 +181,16 @@ class Avatar(_Readable):
     created_at: datetime | None
     measurements: dict[str, Any]
     downloads: dict[str, str]
+    quality: Quality | None = None
 
     @classmethod
     def of(cls, body: dict[str, Any]) -> Avatar:
+        quality = body.get("quality")
         return cls(id=body["id"], job_id=body["job_id"], session_id=body["session_id"],
                    created_at=_time(body.get("created_at")),
                    measurements=body.get("measurements") or {},
-                   downloads=body.get("downloads") or {})
+                   downloads=body.get("downloads") or {},
+                   quality=Quality.of(quality) if quality else None)
 
 
 @dataclass(frozen=True)

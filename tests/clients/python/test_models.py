@@ -26,3 +26,25 @@ def test_job_from_json_typed_and_subscriptable():
     err = JobFailed(job)
     assert "j1 failed: FitError: no person" in str(err) and err.job is job
 
+
+
+def test_avatar_quality_is_typed():
+    from delta_client.models import Avatar
+
+    body = {"id": "a1", "job_id": "j1", "session_id": "s1",
+            "created_at": "2026-01-02T03:04:00+00:00", "measurements": {},
+            "downloads": {"coverage": "/v1/avatars/a1/coverage.png"},
+            "quality": {"stage": "stage1", "rescan_advised": True,
+                        "reasons": ["the back was never seen"],
+                        "measurements": {"waist_girth": {
+                            "typical_mm": 30.0, "interval_90_mm": [-54.0, 54.0],
+                            "coverage": 0.6, "regions": ["torso_front", "torso_back"]}},
+                        "regions": {"torso_back": {"covered": 0.0, "seen": 0.0,
+                                                   "mean_frames": 0.0, "confidence": 0.0}},
+                        "fit": {"frames": 8}, "arm_abduction_deg": 44.0}}
+    avatar = Avatar.of(body)
+    q = avatar.quality
+    assert q.rescan_advised and q.reasons == ("the back was never seen",)
+    assert q.measurements["waist_girth"].interval_90_mm == (-54.0, 54.0)
+    assert q.regions["torso_back"].seen == 0.0 and q["stage"] == "stage1"
+    assert Avatar.of({**body, "quality": None}).quality is None
