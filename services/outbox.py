@@ -16,13 +16,15 @@ from __future__ import annotations
 
 from datetime import timedelta
 
-from sqlalchemy import or_, select, update
+from sqlalchemy import delete, or_, select, update
 from sqlalchemy.orm import Session
 
 from services.models import FINAL_JOB_STATES, Job, OutboxMessage, utcnow
 
 #: How long a sender holds a message it is sending; after that the sweeper may take it.
 CLAIM_S = 30.0
+#: Sent messages are kept this long (to see what was sent when), then pruned by the sweeper.
+KEEP_SENT_S = 86400.0
 
 
 def add(db: Session, job_id: str, stages: list[str]) -> OutboxMessage:
@@ -85,3 +87,13 @@ def unsent_of(db: Session, job_id: str) -> list[OutboxMessage]:
     return list(db.scalars(select(OutboxMessage).where(
         OutboxMessage.job_id == job_id, OutboxMessage.sent_at.is_(None))
         .order_by(OutboxMessage.id)))
+
+
+def prune(db: Session, older_than_s: float = KEEP_SENT_S) -> int:
+    """Delete messages sent (or dropped) more than ``older_than_s`` ago; returns how many."""
+    cutoff = utcnow() - timedelta(seconds=older_than_s)
+    done = db.execute(delete(OutboxMessage).where(OutboxMessage.sent_at.is_not(None),
+                                                  OutboxMessage.sent_at < cutoff)
+                      .execution_options(synchronize_session=False))
+    return done.rowcount
+

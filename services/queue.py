@@ -167,12 +167,15 @@ def send_queued(db: Session, celery: Celery, message_id: int, job_id: str,
 def sweep_outbox(factory: sessionmaker[Session], celery: Celery,
                  retry_policy: dict | None = None) -> dict[str, int]:
     """Send every outbox message that is unsent and held by nobody (``outbox.claim``), oldest
-    first; one whose job is final or gone is dropped unsent. Stops at the first failure (the
-    broker is down: the rest would fail too). Run by beat (``delta.outbox``) and as the
-    gateway starts. Returns how many were sent, dropped, and failed (0 or 1)."""
+    first; one whose job is final or gone is dropped unsent; those sent a day ago are pruned.
+    Stops at the first failure (the broker is down: the rest would fail too). Run by beat
+    (``delta.outbox``) and as the gateway starts. Returns how many were sent, dropped, and
+    failed (0 or 1)."""
     done = {"sent": 0, "dropped": 0, "failed": 0}
     with factory() as db:
         ids = outbox.pending(db)
+        outbox.prune(db)
+        db.commit()
     for message_id in ids:
         with factory() as db:
             message = outbox.claim(db, message_id)

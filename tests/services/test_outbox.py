@@ -117,3 +117,9 @@ def test_a_held_message_is_not_swept_until_its_claim_lapses(tmp_path):
         assert outbox.claim(db, held).attempts == 2
     with factory() as db:  # the second sweeper gets nothing
         assert outbox.claim(db, held) is None
+    with transaction(factory) as db:
+        outbox.mark_sent(db, held)
+    with transaction(factory) as db:
+        assert outbox.prune(db) == 0  # sent just now: kept a day
+        assert outbox.prune(db, older_than_s=-1) == 1
+
