@@ -3,6 +3,7 @@ handed to the capture loop through one thread-safe queue."""
 
 from __future__ import annotations
 
+import os
 import queue
 import select
 import sys
@@ -72,8 +73,15 @@ class TerminalKeys:
         fd = self.stream.fileno()
         while not self._stop.is_set():
             ready, _, _ = select.select([fd], [], [], 0.1)
-            if ready:
-                key = self.stream.read(1).lower()
+            if not ready:
+                continue
+            try:
+                keys = os.read(fd, 64)  # from the descriptor: the stream's buffer would hide
+            except OSError:  # keys from select
+                return
+            if not keys:
+                return  # end of input
+            for key in keys.decode(errors="ignore").lower():
                 if key in KEYS:
                     self.controls.request(KEYS[key])
 

@@ -61,12 +61,13 @@ def _figure() -> str:
     the trunk seen from above with the sensor at the bottom (front, left, back, right)."""
     # Top view: the person faces the sensor (down); their left is on the screen's right.
     arcs = {"front": 90.0, "left": 0.0, "back": 270.0, "right": 180.0}
+    labels = {"front": (100, 452), "left": (172, 376), "back": (100, 314),
+              "right": (28, 376)}
     ring = "".join(
         f'<path class="region ring" data-region="{name}" d="{_arc(100, 372, 42, c - 42, c + 42)}"/>'
-        f'<text x="{100 + 64 * math.cos(math.radians(c)):.0f}" '
-        f'y="{376 + 60 * math.sin(math.radians(c)):.0f}">{name}</text>'
+        f'<text x="{labels[name][0]}" y="{labels[name][1]}">{name}</text>'
         for name, c in arcs.items())
-    return f"""<svg id="figure" viewBox="0 0 200 440" role="img" aria-label="coverage">
+    return f"""<svg id="figure" viewBox="0 0 200 460" role="img" aria-label="coverage">
 <circle class="region" data-region="head" cx="100" cy="28" r="18"/>
 <rect class="region" data-region="trunk" x="74" y="50" width="52" height="92" rx="10"/>
 <polygon class="region" data-region="arms" points="72,54 62,54 28,140 38,146"/>
@@ -74,7 +75,7 @@ def _figure() -> str:
 <rect class="region" data-region="legs" x="76" y="146" width="22" height="118" rx="8"/>
 <rect class="region" data-region="legs" x="102" y="146" width="22" height="118" rx="8"/>
 <ellipse class="outline" cx="100" cy="372" rx="26" ry="17"/>
-<rect class="sensor" x="88" y="424" width="24" height="8"/>
+<rect class="sensor" x="88" y="426" width="24" height="8"/>
 {ring}
 </svg>"""
 
