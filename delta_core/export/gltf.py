@@ -13,10 +13,10 @@ with the texture as ``baseColorTexture`` and the normal map as ``normalTexture``
 PNG, JPEG or WebP (``EXT_texture_webp``). ``mesh.extras`` goes to ``asset.extras``.
 
 ``compression="quantize"`` stores the vertex attributes as integers (``KHR_mesh_quantization``):
-positions as 16-bit integers on a uniform grid (26 µm for a 1.7 m body) whose scale and
-offset are folded into the inverse bind matrices (a skinned mesh ignores its node's
-transform), normals and tangents as normalised bytes, UVs as normalised 16-bit integers (when
-they lie in [0, 1]), weights as normalised bytes summing to 255.
+normals and tangents as normalised bytes, UVs as normalised 16-bit integers (when they lie in
+[0, 1]), weights as normalised bytes summing to 255. Positions stay float32: a skinned mesh
+ignores its node's transform, so their dequantisation would have to be folded into the
+inverse bind matrices, and Blender's importer then builds a wrong rest pose from them.
 """
 
 from __future__ import annotations
@@ -83,13 +83,13 @@ def write_glb(mesh: RiggedMesh, *, animation: Animation | None = None,
                          f"{', '.join(TEXTURE_FORMATS)}")
     names = _node_names(mesh.joint_names, rig)
     builder = _Builder(texture_format)
-    primitive, dequantize = _primitive(builder, mesh, texture_size, compression == "quantize")
+    primitive = _primitive(builder, mesh, texture_size, compression == "quantize")
     n_joints = len(mesh.joint_names)
     frames = bone_frames(mesh.joints, mesh.parents)
     nodes = _joint_nodes(mesh, frames, names)
     nodes.append(gl.Node(name="avatar", mesh=0, skin=0))
     roots = [j for j, p in enumerate(mesh.parents) if p == -1]
-    ibm = inverse_bind_matrices(mesh.joints, frames) @ dequantize
+    ibm = inverse_bind_matrices(mesh.joints, frames)
     gltf = gl.GLTF2(
         asset=gl.Asset(version="2.0", generator=f"Delta {__version__}",
                        extras=_jsonable({"units": "metres", **mesh.extras,
@@ -162,9 +162,7 @@ def split_uv_seams(faces: np.ndarray, uv_faces: np.ndarray
 
 
 def _primitive(builder: _Builder, mesh: RiggedMesh, texture_size: int | None,
-               quantize: bool) -> tuple[gl.Primitive, np.ndarray]:
-    """The mesh's primitive and the (4, 4) matrix that maps its stored positions to metres
-    (identity unless ``quantize``)."""
+               quantize: bool) -> gl.Primitive:
     vertex_index, uv_index, faces = split_uv_seams(mesh.faces, mesh.uv_faces)
     positions = mesh.vertices[vertex_index].astype(np.float32)
     normals = vertex_normals(mesh.vertices, mesh.faces)[vertex_index]
@@ -174,12 +172,10 @@ def _primitive(builder: _Builder, mesh: RiggedMesh, texture_size: int | None,
         joints = joints.astype(np.uint8)
     tangents = (vertex_tangents(positions, normals, uvs, faces)
                 if mesh.normal_map is not None else None)
-    dequantize = np.eye(4)
     vertex = {"target": gl.ARRAY_BUFFER}
     if quantize:
-        stored, dequantize = quantized_positions(positions)
         attributes = gl.Attributes(
-            POSITION=builder.accessor(stored, "VEC3", bounds=True, **vertex),
+            POSITION=builder.accessor(positions, "VEC3", bounds=True, **vertex),
             NORMAL=builder.accessor(normalised_bytes(normals), "VEC3", normalized=True,
                                     **vertex),
             WEIGHTS_0=builder.accessor(byte_weights(weights[vertex_index]), "VEC4",
@@ -208,23 +204,7 @@ def _primitive(builder: _Builder, mesh: RiggedMesh, texture_size: int | None,
                                target=gl.ELEMENT_ARRAY_BUFFER)
     material = _material(builder, mesh, texture_size)
     return gl.Primitive(attributes=attributes, indices=indices, material=material,
-                        mode=gl.TRIANGLES), dequantize
-
-
-def quantized_positions(positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(N, 4) int16 grid positions (the 4th column padding, for 4-byte alignment) of (N, 3)
-    metres, and the (4, 4) matrix from grid to metres: one scale for all axes (so normals stay
-    normals under it) and the box's centre."""
-    positions = np.asarray(positions, np.float64)
-    lo, hi = positions.min(axis=0), positions.max(axis=0)
-    centre = 0.5 * (lo + hi)
-    scale = max(float((hi - lo).max()) / 65534.0, 1e-9)
-    grid = np.zeros((len(positions), 4), np.int16)
-    grid[:, :3] = np.clip(np.rint((positions - centre) / scale), -32767, 32767)
-    matrix = np.eye(4)
-    matrix[:3, :3] *= scale
-    matrix[:3, 3] = centre
-    return grid, matrix
+                        mode=gl.TRIANGLES)
 
 
 def normalised_bytes(vectors: np.ndarray) -> np.ndarray:

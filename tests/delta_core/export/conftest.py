@@ -171,3 +171,25 @@ def gltf_validate(tmp_path_factory: pytest.TempPathFactory) -> Callable[[bytes],
         return json.loads(run.stdout)[0]
 
     return validate
+
+
+def _tilted_walk(model, frames: int = 3):
+    """The rest pose turning about the body's up axis and walking 20 cm along +X, seen by a
+    camera tilted by 6° from 2.2 m (the model's y-up frame of the camera)."""
+    from delta_core.export.avatar import FittedAvatar
+
+    theta = np.zeros((frames, len(model.joint_names), 3))
+    tilt = Rotation.from_euler("x", 6, degrees=True)
+    theta[:, 0] = [(tilt * Rotation.from_euler("y", 30 + 20 * t, degrees=True)).as_rotvec()
+                   for t in range(frames)]
+    walk = np.linspace(0.0, 0.2, frames)[:, None] * [1.0, 0.0, 0.0]
+    trans = tilt.apply(walk) + [0.3, -0.75, -2.2]
+    return FittedAvatar(beta=np.array([0.5, -0.3]), beta_head=None, offsets=None,
+                        theta=theta, trans=trans, fps=15.0)
+
+
+@pytest.fixture(scope="session")
+def tilted_walk() -> Callable[..., object]:
+    """``tilted_walk(model, frames=3)``: a :class:`~delta_core.export.avatar.FittedAvatar` in
+    the rest pose, turning and walking 20 cm, seen by a camera tilted by 6° from 2.2 m."""
+    return _tilted_walk

@@ -102,23 +102,9 @@ def test_measure_avatar(model, avatar):
     assert 1.4 < values["height"] < 2.0 and 0.5 < values["waist_girth"] < values["hip_girth"]
 
 
-def _tilted_walk(model, frames: int = 3) -> FittedAvatar:
-    """The rest pose turning about the body's up axis and walking 20 cm along +X, seen by a
-    camera tilted by 6° from 2.2 m (the model's y-up frame of the camera)."""
-    from scipy.spatial.transform import Rotation
-
-    theta = np.zeros((frames, len(model.joint_names), 3))
-    tilt = Rotation.from_euler("x", 6, degrees=True)
-    theta[:, 0] = [(tilt * Rotation.from_euler("y", 30 + 20 * t, degrees=True)).as_rotvec()
-                   for t in range(frames)]
-    walk = np.linspace(0.0, 0.2, frames)[:, None] * [1.0, 0.0, 0.0]
-    trans = tilt.apply(walk) + [0.3, -0.75, -2.2]
-    return FittedAvatar(beta=np.array([0.5, -0.3]), beta_head=None, offsets=None,
-                        theta=theta, trans=trans, fps=15.0)
-
-
-def test_animation_stands_on_the_floor_at_the_origin_facing_z(model, gltf_validate, skin_glb):
-    walker = _tilted_walk(model)
+def test_animation_stands_on_the_floor_at_the_origin_facing_z(model, gltf_validate, skin_glb,
+                                                               tilted_walk):
+    walker = tilted_walk(model)
     glb = export_avatar(model, walker, animation=True)
     assert gltf_validate(glb)["issues"]["numErrors"] == 0
     bind = skin_glb(glb, None)

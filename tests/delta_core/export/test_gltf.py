@@ -167,7 +167,7 @@ def test_quantized_file_skins_like_the_float_one_and_is_smaller(make_arm, skin_g
     plain = write_glb(mesh, animation=bend_animation(shift=(0.1, 0.2, 0.0)))
     small = write_glb(mesh, animation=bend_animation(shift=(0.1, 0.2, 0.0)),
                       compression="quantize")
-    np.testing.assert_allclose(skin_glb(small, None), skin_glb(plain, None), atol=1e-5)
+    np.testing.assert_allclose(skin_glb(small, None), skin_glb(plain, None), atol=1e-6)
     for frame in (2, 4):  # bent: byte weights (within 1/510 each) move blended points a bit
         np.testing.assert_allclose(skin_glb(small, frame), skin_glb(plain, frame), atol=2e-4)
     gltf = gl.GLTF2.load_from_bytes(small)
@@ -179,7 +179,7 @@ def test_quantized_file_skins_like_the_float_one_and_is_smaller(make_arm, skin_g
     vertex_bytes = sum(gltf.bufferViews[gltf.accessors[a].bufferView].byteLength
                        for a in (attributes.POSITION, attributes.NORMAL, attributes.TANGENT,
                                  attributes.TEXCOORD_0, attributes.WEIGHTS_0))
-    assert vertex_bytes == gltf.accessors[attributes.POSITION].count * (8 + 4 + 4 + 4 + 4)
+    assert vertex_bytes == gltf.accessors[attributes.POSITION].count * (12 + 4 + 4 + 4 + 4)
     assert len(small) < 0.7 * len(plain)
 
 
