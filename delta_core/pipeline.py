@@ -335,6 +335,8 @@ def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
         "mean_residual_mm": float(np.nanmean([f.residual_mm for f in result.fits])),
         "mean_inlier_ratio": float(np.mean([f.inlier_ratio for f in result.fits])),
         "reinitialised_frames": [f.index for f in result.fits if f.reinitialised],
+        "still": result.still, "frames_used_indices": [int(i) for i in result.frames],
+        "joint_confidence": np.round(result.confidence, 3).tolist(),
         "fitted_stature_m": _fitted_stature_m(_model(sex_used), result.beta,
                                               result.beta_head),
         **subject_stats,
@@ -644,10 +646,14 @@ def alignment_sequence(work_dir: Path) -> bytes:
 
 def poses_document(work_dir: Path) -> dict:
     """``poses.json``: per frame, named and all model joints in depth-camera coordinates (m),
-    plus the pose parameters."""
+    plus the pose parameters and each joint's confidence (stage 1's share of its limb's
+    vertices seen)."""
     result = latest_result(work_dir)
     stats = load_stats(work_dir, result.stage)
     names = list(load_model(stats["sex"]).joint_names)
+    stage1 = load_stats(work_dir, "stage1")
+    confidence = dict(zip(stage1["frames_used_indices"], stage1["joint_confidence"],
+                          strict=True)) if "joint_confidence" in stage1 else {}
     frames = []
     for k, index in enumerate(result.frames):
         joints = result.joints[k]
@@ -658,10 +664,11 @@ def poses_document(work_dir: Path) -> dict:
             "joints_m": joints.round(5).tolist(),
             "theta": result.theta[k].round(6).tolist(),
             "trans_m": result.trans[k].round(5).tolist(),
+            **({"confidence": confidence[int(index)]} if int(index) in confidence else {}),
         })
     return {"frame": "depth camera (x right, y down, z forward), metres",
             "joint_names": names, "named_joints": NAMED_JOINTS, "fps": stats["fps"],
-            "frames": frames}
+            "still": stage1.get("still", False), "frames": frames}
 
 
 def write_outputs(work_dir: Path, out_dir: Path) -> dict[str, Path]:
@@ -676,7 +683,8 @@ def write_outputs(work_dir: Path, out_dir: Path) -> dict[str, Path]:
            "beta": avatar.beta.tolist(),
            "beta_head": None if avatar.beta_head is None else avatar.beta_head.tolist(),
            "measurements_m": measure_avatar(model, avatar),
-           "stages": {s: {k: v for k, v in st.items() if k != "fits"} for s, st in stages.items()},
+           "stages": {s: {k: v for k, v in st.items() if k not in ("fits", "joint_confidence")}
+                      for s, st in stages.items()},
            "fits": {s: st.get("fits") for s, st in stages.items()},
            "quality": read_quality(work_dir)}
     paths["json"].write_text(json.dumps(doc, indent=1))

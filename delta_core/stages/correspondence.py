@@ -72,6 +72,18 @@ def visible_faces(vertices: np.ndarray, faces: np.ndarray, grid: PinholeGrid) ->
     return np.unique(hit.astype(np.int64))
 
 
+def visible_vertices(vertices: np.ndarray, faces: np.ndarray,
+                     tolerance_m: float = 0.01) -> np.ndarray:
+    """(V,) bool: the vertices (camera frame, metres) that the mesh does not hide from a
+    camera at the origin: the ray towards each first meets the mesh within ``tolerance_m`` of
+    it. Per vertex, unlike :func:`visible_faces`, so small triangles no pixel ray hits count."""
+    dist = np.linalg.norm(vertices, axis=1)
+    d = vertices / np.maximum(dist, 1e-9)[:, None]
+    rays = np.concatenate([np.zeros_like(d), d], axis=1).astype(np.float32)
+    hit = _scene(vertices, faces).cast_rays(o3d.core.Tensor(rays))["t_hit"].numpy()
+    return hit >= dist - tolerance_m
+
+
 def match(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray,
           grid: PinholeGrid | None, *, background: cKDTree | None = None,
           max_distance: float = 0.25, visible_only: bool = True,

@@ -17,7 +17,11 @@ from the previous one. An interval whose new frame loses its points or whose res
 limb caught in a wrong place while hidden) is fitted again from the limbs at the prior's mean
 pose and, if that does not help, from freshly screened facings; the candidate that explains
 the points best is kept. The output is the mean of the fine shape coefficients over intervals
-and, per frame, the mean of its (up to three) pose estimates.
+and, per frame, the mean of its (up to three) pose estimates; then the limbs the camera did not
+see are put right from the frames that saw them (:mod:`delta_core.stages.unseen`): a subject
+who stood still and turned gets one pose shared by all frames (only the body's orientation and
+position per frame), anyone else's hidden joints are interpolated between the frames that see
+them. Each joint of each frame has a confidence: the share of its limb's vertices seen.
 
 Poses: ``theta (J,3)`` axis-angles of the model's joints (``theta[0]`` the body's orientation
 relative to upright-facing-the-sensor); ``trans (3,)`` in the depth camera's frame, metres:
@@ -70,8 +74,18 @@ from delta_core.stages.correspondence import (
     no_matches,
     pad,
     visible_faces,
+    visible_vertices,
 )
-from delta_core.stages.posed import camera_joints
+from delta_core.stages.posed import camera_joints, posed_model
+from delta_core.stages.unseen import (
+    interpolate_unseen,
+    is_still,
+    joint_confidence,
+    limb_vertices,
+    moved_root,
+    rigid_fit,
+    shared_pose,
+)
 
 Progress = Callable[[float, str], None]
 
@@ -125,6 +139,15 @@ class Stage1Settings:
     #: yaws (rad) tried for each frame of the first interval, and a re-initialised one
     facings: tuple[float, ...] = tuple(k * np.pi / 4 for k in range(8))
     facing_rounds: int = 3         # correspondence rounds of each facing trial
+    #: a visible model vertex within this of a data point counts as seen (joint confidence)
+    seen_m: float = 0.03
+    #: a joint whose limb has a smaller share of its vertices seen in a frame is hidden there:
+    #: its rotation is interpolated between the frames that see it
+    hidden_share: float = 0.25
+    #: the subject stood still when every joint seen (share >= still_share) in two or more
+    #: frames stays within still_spread_deg of its mean rotation; then all frames share a pose
+    still_share: float = 0.5
+    still_spread_deg: float = 12.0
     seed: int = 0
 
 
@@ -143,7 +166,9 @@ class FrameFit:
 class Stage1Result:
     """Shape ``beta (20,)``, ``beta_head (20,)``; per used frame ``theta (T,J,3)``, ``trans
     (T,3)``, camera-frame ``joints (T,J,3)``; ``frames`` the used frame indices; ``skipped``
-    the frames with too few points; ``fits`` per-frame statistics; ``timings`` seconds."""
+    the frames with too few points; ``fits`` per-frame statistics; ``timings`` seconds;
+    ``confidence (T,J)`` the share of each joint's limb vertices seen in each frame; ``still``
+    whether the subject stood still (one pose shared by all frames)."""
 
     beta: np.ndarray
     beta_head: np.ndarray
@@ -154,6 +179,8 @@ class Stage1Result:
     skipped: tuple[int, ...]
     fits: tuple[FrameFit, ...]
     timings: dict[str, float] = field(default_factory=dict)
+    confidence: np.ndarray | None = None
+    still: bool = False
 
 
 @jax.tree_util.register_dataclass
@@ -478,10 +505,70 @@ def run_stage1(model: DeltaModel, clouds: Sequence[FrameCloud], frame_indices: S
     beta, beta_head = shape[: settings.fine.n_shape], shape[settings.fine.n_shape:]
     thetas, transes = zip(*(_average_poses(estimates[i]) for i in usable), strict=True)
     theta, trans = np.stack(thetas).astype(np.float32), np.stack(transes).astype(np.float32)
+    t0 = time.perf_counter()
+    seen, facing = _seen_vertices(model, beta, beta_head, theta, trans,
+                                  [trees[i][1] for i in usable], settings)
+    limbs_of = limb_vertices(np.asarray(model.fine.skin_weights), model.fine.parents)
+    confidence = joint_confidence(seen, limbs_of, facing)
+    limbs = [int(j) for j in free if j != 0]
+    still = is_still(theta, confidence, limbs, min_share=settings.still_share,
+                     max_spread_deg=settings.still_spread_deg)
+    if still:
+        shared = shared_pose(theta, confidence).astype(np.float32)
+        theta, trans = _realigned(model, beta, beta_head, theta, shared, trans, seen)
+    else:
+        theta = interpolate_unseen(theta, confidence,
+                                   np.asarray([frame_indices[i] for i in usable], np.float64),
+                                   min_share=settings.hidden_share).astype(np.float32)
+    timings["unseen_s"] = time.perf_counter() - t0
     joints = camera_joints(model, beta, beta_head, None, theta, trans)
     return Stage1Result(beta.astype(np.float32), beta_head.astype(np.float32), theta, trans,
                         joints, tuple(frame_indices[i] for i in usable), skipped,
-                        tuple(fits[i] for i in usable), timings)
+                        tuple(fits[i] for i in usable), timings,
+                        confidence.astype(np.float32), still)
+
+
+def _realigned(model: DeltaModel, beta, beta_head, theta, shared, trans, seen
+               ) -> tuple[np.ndarray, np.ndarray]:
+    """The ``shared (T,J,3)`` pose with each frame's root rotation and translation moved so
+    that its seen vertices (``seen (T,V)``) lie where the frame's own fit ``theta``,
+    ``trans`` put them (which explains that frame's points): one body pose for all frames,
+    only the body's orientation and position per frame."""
+    own = np.asarray(posed_model(model, beta, beta_head, None, theta, trans), np.float64)
+    moved = np.asarray(posed_model(model, beta, beta_head, None, shared, trans), np.float64)
+    rest = rest_vertices(model.fine, jnp.asarray(beta), jnp.asarray(beta_head))
+    root_joint = np.asarray(pose_vertices(model.fine, rest, jnp.zeros_like(jnp.asarray(
+        theta[0])), jnp.zeros(3))[1][0], np.float64)
+    out_theta, out_trans = shared.copy(), np.asarray(trans, np.float64).copy()
+    for t in range(len(theta)):
+        w = seen[t].astype(np.float64)
+        if w.sum() < 100:  # too little seen to tell: align the whole body
+            w = np.ones_like(w)
+        r, d = rigid_fit(moved[t], own[t], w)
+        out_theta[t, 0], out_trans[t] = moved_root(shared[t, 0], out_trans[t], r, d,
+                                                   root_joint, MODEL_TO_CAMERA)
+    return out_theta.astype(np.float32), out_trans.astype(np.float32)
+
+
+def _seen_vertices(model: DeltaModel, beta, beta_head, theta, trans, data_trees,
+                   settings: Stage1Settings) -> tuple[np.ndarray, np.ndarray]:
+    """(T,V) bool each: the fine model's vertices seen in each frame (facing the camera, not
+    hidden by the body, within ``settings.seen_m`` of a data point) and those facing it."""
+    faces = np.asarray(model.fine.faces)
+    verts = np.asarray(posed_model(model, beta, beta_head, None, theta, trans))
+    seen = np.zeros(verts.shape[:2], bool)
+    facing = np.zeros(verts.shape[:2], bool)
+    for t, tree in enumerate(data_trees):
+        v = verts[t]
+        normals = np.zeros_like(v)
+        cross = np.cross(v[faces[:, 1]] - v[faces[:, 0]], v[faces[:, 2]] - v[faces[:, 0]])
+        for k in range(3):
+            np.add.at(normals, faces[:, k], cross)
+        facing[t] = np.einsum("vi,vi->v", normals, v) < 0  # camera at the origin
+        visible = np.flatnonzero(facing[t] & visible_vertices(v, faces))
+        near = tree.query(v[visible], distance_upper_bound=settings.seen_m)[0]
+        seen[t, visible[np.isfinite(near)]] = True
+    return seen, facing
 
 
 def _coarse_then_fine(coarse, fine, params, cl, tr, grid, settings, rng, rounds):
