@@ -1,9 +1,13 @@
 """Latency of job-status polling (``GET /v1/jobs/{id}``) with many concurrent pollers, each
 polling one of ``--jobs`` real queued jobs every ``--interval`` seconds like a dashboard.
 
-Target on the 2-core development machine: p99 < 50 ms with 200 pollers.
+Target on the 2-core development machine: p99 < 50 ms with 200 pollers. With
+``--conditional`` each poller sends the ETag of its last answer as If-None-Match, as a dashboard
+should, and an unchanged job answers 304 without a body. The gateway's settings come from the
+environment: ``DELTA_DATABASE_URL`` and ``DELTA_BROKER_URL`` for PostgreSQL and Redis.
 
     .venv/bin/python benchmarks/service_polling.py [--pollers 200] [--interval 1] [--seconds 20]
+        [--conditional]
 """
 
 from __future__ import annotations
@@ -13,6 +17,7 @@ import asyncio
 import os
 import random
 import statistics
+from collections import Counter
 import tempfile
 import time
 from pathlib import Path
@@ -49,19 +54,23 @@ class Poller:
     """One keep-alive HTTP/1.1 connection speaking just enough HTTP for GET: a light client,
     so that the figures measure the gateway rather than the client's own CPU."""
 
-    def __init__(self, host: str, port: int, path: str, key: str):
+    def __init__(self, host: str, port: int, path: str, key: str, conditional: bool = False):
         self.addr, self.request = (host, port), (
-            f"GET {path} HTTP/1.1\r\nHost: {host}\r\nX-API-Key: {key}\r\n\r\n").encode()
+            f"GET {path} HTTP/1.1\r\nHost: {host}\r\nX-API-Key: {key}\r\n").encode()
+        self.conditional, self.etag = conditional, b""
 
     async def open(self) -> None:
         self.reader, self.writer = await asyncio.open_connection(*self.addr)
 
     async def get(self) -> int:
-        self.writer.write(self.request)
+        match = b"If-None-Match: " + self.etag + b"\r\n" if self.etag else b""
+        self.writer.write(self.request + match + b"\r\n")
         head = await self.reader.readuntil(b"\r\n\r\n")
-        length = next(int(line.split(b":")[1]) for line in head.split(b"\r\n")
-                      if line.lower().startswith(b"content-length:"))
-        await self.reader.readexactly(length)
+        fields = dict(line.split(b":", 1) for line in head.split(b"\r\n")[1:] if b":" in line)
+        fields = {k.strip().lower(): v.strip() for k, v in fields.items()}
+        await self.reader.readexactly(int(fields.get(b"content-length", b"0")))
+        if self.conditional and b"etag" in fields:
+            self.etag = fields[b"etag"]
         return int(head.split(b" ", 2)[1])
 
     async def run(self, interval: float, until: float, out: list[float],
@@ -71,16 +80,16 @@ class Poller:
             t0 = time.perf_counter()
             code = await self.get()
             out.append(time.perf_counter() - t0)
-            if code != 200:
+            if code not in (200, 304):
                 errors.append(code)
             await asyncio.sleep(interval)
 
 
 async def run(base: str, key: str, job_ids: list[str], pollers: int, interval: float,
-              seconds: float, server: psutil.Process) -> None:
+              seconds: float, server: psutil.Process, conditional: bool = False) -> None:
     url = urlparse(base)
-    clients = [Poller(url.hostname, url.port, f"/v1/jobs/{job_ids[i % len(job_ids)]}", key)
-               for i in range(pollers)]
+    clients = [Poller(url.hostname, url.port, f"/v1/jobs/{job_ids[i % len(job_ids)]}", key,
+                      conditional) for i in range(pollers)]
     for c in clients:  # connect one by one, check each answers
         await c.open()
         assert await c.get() == 200
@@ -95,8 +104,9 @@ async def run(base: str, key: str, job_ids: list[str], pollers: int, interval: f
     q = statistics.quantiles(lat, n=100)
     server_ms = (cpu1.user + cpu1.system - cpu0.user - cpu0.system) / len(lat) * 1e3
     client_ms = (own1.user + own1.system - own0.user - own0.system) / len(lat) * 1e3
-    print(f"{pollers} pollers every {interval:g} s, {len(lat)} requests in {seconds:.0f} s "
-          f"({len(lat) / seconds:.0f}/s), {len(errors)} errors: p50 {q[49] * 1e3:.1f} ms, "
+    kind = "conditional pollers" if conditional else "pollers"
+    print(f"{pollers} {kind} every {interval:g} s, {len(lat)} requests in {seconds:.0f} s "
+          f"({len(lat) / seconds:.0f}/s), {len(errors)} errors {dict(Counter(errors))}: p50 {q[49] * 1e3:.1f} ms, "
           f"p99 {q[98] * 1e3:.1f} ms, max {max(lat) * 1e3:.1f} ms; CPU per request: gateway "
           f"{server_ms:.2f} ms, this client {client_ms:.2f} ms; load average "
           f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores", flush=True)
@@ -108,6 +118,8 @@ def main() -> None:
     ap.add_argument("--interval", type=float, default=1.0)
     ap.add_argument("--jobs", type=int, default=20)
     ap.add_argument("--seconds", type=float, default=20)
+    ap.add_argument("--conditional", action="store_true",
+                    help="send If-None-Match with the last ETag (304 when unchanged)")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory(prefix="delta-bench-") as tmp:
         gw = Gateway(Path(tmp) / "data", DELTA_RATE_LIMIT_PER_S="100000",
@@ -116,7 +128,7 @@ def main() -> None:
             key = gw.key("read")
             job_ids = queued_jobs(gw, gw.key("upload"), args.jobs)
             asyncio.run(run(gw.base, key, job_ids, args.pollers, args.interval, args.seconds,
-                            psutil.Process(gw.proc.pid)))
+                            psutil.Process(gw.proc.pid), args.conditional))
         finally:
             gw.stop()
 

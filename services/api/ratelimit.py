@@ -1,7 +1,9 @@
 """Per-key rate limits: a token bucket of ``burst`` requests refilled at ``rate_per_s``.
 
-Shared by every gateway process in Redis (one atomic Lua script) when the broker is Redis,
-kept in this process's memory otherwise. A Redis outage lets requests through.
+Shared by every gateway process in Redis (one atomic Lua script, timed by Redis's own clock,
+so that requests that reach Redis out of order or from gateways whose clocks differ never
+drain a bucket) when the broker is Redis, kept in this process's memory otherwise. A Redis
+outage lets requests through.
 
 Each decision says what the client may do next, sent as the IETF draft's
 (draft-ietf-httpapi-ratelimit-headers) separate fields on every response of a rate-limited
@@ -22,14 +24,18 @@ from dataclasses import dataclass
 log = logging.getLogger(__name__)
 
 _LUA = """
-local rate, burst, now = tonumber(ARGV[1]), tonumber(ARGV[2]), tonumber(ARGV[3])
+local rate, burst = tonumber(ARGV[1]), tonumber(ARGV[2])
+local clock = redis.call('TIME')
+local now = tonumber(clock[1]) + tonumber(clock[2]) / 1e6
 local t = redis.call('HMGET', KEYS[1], 'tokens', 'ts')
-local tokens = math.min(burst, (tonumber(t[1]) or burst) + (now - (tonumber(t[2]) or now)) * rate)
+local last = math.min(now, tonumber(t[2]) or now)
+local tokens = math.min(burst, (tonumber(t[1]) or burst) + (now - last) * rate)
 local allowed = 0
 if tokens >= 1 then tokens = tokens - 1; allowed = 1 end
-redis.call('HSET', KEYS[1], 'tokens', tokens, 'ts', now)
+redis.call('HSET', KEYS[1], 'tokens', string.format('%.6f', tokens),
+           'ts', string.format('%.6f', now))
 redis.call('EXPIRE', KEYS[1], math.ceil(burst / rate) + 1)
-return {allowed, tostring(tokens)}
+return {allowed, string.format('%.6f', tokens)}
 """
 
 
@@ -102,8 +108,12 @@ class RedisBuckets:
         import redis.asyncio
 
         self.rate, self.burst = rate_per_s, burst
-        self._redis = redis.asyncio.Redis.from_url(redis_url, socket_timeout=0.5,
-                                                   socket_connect_timeout=0.5)
+        # a bounded pool that waits for a free connection (up to the socket timeout) rather
+        # than failing (and letting the request through) when many requests come at once
+        pool = redis.asyncio.BlockingConnectionPool.from_url(
+            redis_url, max_connections=64, timeout=0.5, socket_timeout=0.5,
+            socket_connect_timeout=0.5)
+        self._redis = redis.asyncio.Redis(connection_pool=pool)
         self._script = self._redis.register_script(_LUA)
 
     async def allow(self, key: str) -> Decision:
@@ -111,7 +121,7 @@ class RedisBuckets:
 
         try:
             allowed, tokens = await self._script(keys=[f"delta:ratelimit:{key}"],
-                                                 args=[self.rate, self.burst, time.time()])
+                                                 args=[self.rate, self.burst])
         except redis.RedisError as exc:
             log.warning("rate limit not enforced, Redis unreachable: %s", exc)
             return Decision(True, self.burst, self.rate, None)
