@@ -95,13 +95,13 @@ def _wait_for(check, timeout_s: float, what: str, svc: Service | None = None):
 
 @pytest.fixture()
 def worker(env, tmp_path) -> Iterator[Service]:
-    """A real ``delta worker`` on the export queue (where deliveries go) and the SQLite
-    broker of ``env``."""
+    """A real ``delta worker`` on the export queue (where deliveries go) and stage1's, on the
+    SQLite broker of ``env``."""
     from services.queue import create_celery, declare_queues
 
     declare_queues(create_celery(_settings(env)))  # as delta serve does before its worker
     svc = Service(env, tmp_path / "procs")
-    svc._spawn("worker", "worker", "--queues", "export")
+    svc._spawn("worker", "worker", "--queues", "stage1,export")
     yield svc
     svc.stop()
 
@@ -163,6 +163,30 @@ def test_a_delivery_answered_500_is_retried_and_both_attempts_are_logged(env, wo
     assert one["error"].startswith("HTTP 500") and one["next_retry_at"] is not None
     assert two["error"] is None and two["next_retry_at"] is None
     assert one["duration_ms"] >= 0 and two["duration_ms"] >= 0
+
+
+@pytest.mark.slow
+def test_a_job_failing_on_the_worker_is_sent_by_that_worker(env, worker):
+    """No beat runs here: the worker's own transaction queues the delivery as it commits."""
+    from services.models import ScanSession
+    from services.queue import create_celery, stage_signature
+
+    factory = job_database(_settings(env).database_url)
+    with transaction(factory) as db:
+        db.add(ScanSession(id="s2", tenant_id="t1", state="finalised", recording_key=None))
+        db.flush()
+        db.add(Job(id="j2", tenant_id="t1", session_id="s2", plan=["stage1", "export"]))
+    with Receiver([]) as receiver:
+        with transaction(factory) as db:
+            receiver.secret = webhooks.create_endpoint(db, "t1", receiver.url,
+                                                       ["job.failed"]).secret
+        stage_signature(create_celery(_settings(env)), "stage1", "j2").apply_async()
+        _wait_for(lambda: receiver.received, 45, "no job.failed arrived", worker)
+    (got,) = receiver.received
+    assert got["error"] is None
+    event = json.loads(got["body"])
+    assert event["type"] == "job.failed" and event["data"]["job"]["id"] == "j2"
+    assert "recording was deleted" in event["data"]["error"]
 
 
 def test_an_endpoint_that_answers_too_late_fails_the_attempt(env, tmp_path):
