@@ -1,5 +1,6 @@
 """Tables of the job database: tenants, API keys, scan sessions, uploads, jobs and the parts
-of their stages, the outbox of messages to the broker, avatars and the audit log.
+of their stages, the outbox of messages to the broker, avatars, the audit log, and webhook
+endpoints with their events, deliveries and attempts.
 
 Every key and every row made through it belongs to one tenant (``tenant_id``); the gateway
 filters every read by it. Ids are random hex strings (tenant ids are chosen slugs); times are

@@ -28,6 +28,7 @@ from __future__ import annotations
 import hashlib
 import hmac
 import json
+import logging
 import secrets
 import time
 from collections.abc import Callable, Iterable
@@ -62,6 +63,7 @@ MAX_URL_LENGTH = 2000
 #: Delivery states: waiting for (another) attempt, delivered (a 2xx), given up after the last
 #: attempt, or dropped because its endpoint was deleted.
 DELIVERY_STATES = ("pending", "succeeded", "failed", "cancelled")
+log = logging.getLogger(__name__)
 #: What ``db.info`` holds under this key: ids of deliveries added in the open transaction.
 _PENDING = "delta.webhook_deliveries"
 
@@ -312,11 +314,8 @@ def _after_commit(db: Session) -> None:
         try:
             _dispatcher(list(ids))
         except Exception:  # the broker is down: the sweeper sends them later
-            import logging
-
-            logging.getLogger(__name__).warning(
-                "webhook deliveries %s not queued; the sweeper sends them", ids,
-                exc_info=True)
+            log.warning("webhook deliveries %s not queued; the sweeper sends them", ids,
+                        exc_info=True)
 
 
 @event.listens_for(Session, "after_rollback")
