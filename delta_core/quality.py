@@ -9,9 +9,12 @@ The error model (:class:`ErrorModel`): the measurement ``m`` depends on the body
 :data:`MEASUREMENT_REGIONS` ``[m]``; ``c`` is the area-weighted share of those regions seen at
 a good incidence in enough frames (the regions' ``covered``). Its expected absolute error is
 
-    typical_mm = base_mm[m] · (1 + coverage_slope · (1 − c)) · max(1, residual / residual_ref)
+    typical_mm = base_mm[m] · (1 + coverage_slope · max(0, 1 − c / full[m]))
+                 · max(1, residual / residual_ref)
 
-with ``residual`` the median per-frame fit residual of stage 1 (mm), and the true value lies
+with ``full[m]`` the coverage a complete turn in front of the sensor gives (eight views 45°
+apart: the top of the head, the soles and the insides of the limbs stay unseen even then),
+``residual`` the median per-frame fit residual of stage 1 (mm), and the true value lies
 within ``± z90 · typical_mm`` of the measured one nine times in ten. The constants come from
 stage 1 on ``delta synth`` recordings against their ground truth (the table and the command
 are in the docs' "How far to trust an avatar"); they were measured on stage 1 and are kept
@@ -61,6 +64,12 @@ REGION_WORDS = {
 }
 
 
+def _default_full() -> dict[str, float]:
+    return {"height": 0.77, "neck_girth": 0.68, "shoulder_width": 0.84, "chest_girth": 0.92,
+            "underbust_girth": 0.92, "waist_girth": 0.92, "hip_girth": 0.92,
+            "thigh_girth": 0.83, "arm_length": 0.67, "inside_leg": 0.88}
+
+
 def _default_base_mm() -> dict[str, float]:
     return {"height": 6.0, "neck_girth": 8.0, "shoulder_width": 6.0, "chest_girth": 12.0,
             "underbust_girth": 12.0, "waist_girth": 12.0, "hip_girth": 12.0,
@@ -73,6 +82,7 @@ class ErrorModel:
     they were fitted to)."""
 
     base_mm: Mapping[str, float] = field(default_factory=_default_base_mm)
+    full_coverage: Mapping[str, float] = field(default_factory=_default_full)
     coverage_slope: float = 4.0
     residual_ref_mm: float = 4.0
     z90: float = 1.8
@@ -112,7 +122,8 @@ def expected_errors(regions: Mapping[str, Mapping[str, float]], residual_mm: flo
     out = {}
     for name, base in model.base_mm.items():
         c = measurement_coverage(regions, name)
-        typical = base * (1.0 + model.coverage_slope * (1.0 - c)) * fit
+        deficit = max(0.0, 1.0 - c / max(model.full_coverage.get(name, 1.0), 1e-6))
+        typical = base * (1.0 + model.coverage_slope * deficit) * fit
         half = model.z90 * typical
         out[name] = {"typical_mm": round(typical, 1),
                      "interval_90_mm": [round(-half, 1), round(half, 1)],
@@ -213,8 +224,9 @@ def estimate_quality(stage: str, regions: Mapping[str, Mapping[str, float]],
                     for name, r in regions.items()},
         "fit": {**fit, "later_stages": later},
         "arm_abduction_deg": None if abduction_deg is None else round(abduction_deg, 1),
-        "error_model": "typical_mm = base_mm * (1 + coverage_slope * (1 - coverage)) * "
-                       "max(1, residual / residual_ref); interval = +/- z90 * typical_mm "
+        "error_model": "typical_mm = base_mm * (1 + coverage_slope * max(0, 1 - coverage / "
+                       "full_coverage)) * max(1, residual / residual_ref); interval = +/- z90 "
+                       "* typical_mm "
                        "(calibrated on stage 1; see the docs, How far to trust an avatar)",
         "map": {"file": "coverage.png", "layout": "the model's UV layout (v up, row 0 at v = 1)",
                 "colours": "green: seen well in enough frames; yellow: seen, not enough; red: "

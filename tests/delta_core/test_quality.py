@@ -44,7 +44,7 @@ def shares(covered: float, **override: float) -> dict[str, dict]:
 
 def test_intervals_widen_as_coverage_falls():
     widths = []
-    for c in (1.0, 0.8, 0.5, 0.2, 0.0):
+    for c in (0.6, 0.45, 0.3, 0.15, 0.0):  # below what a complete turn covers
         errors = expected_errors(shares(c), 2.7)
         assert set(errors) == set(MEASUREMENT_REGIONS)
         widths.append([errors[m]["interval_90_mm"][1] for m in sorted(errors)])
