@@ -119,6 +119,25 @@ function measurementsPanel(measurements) {
           h("td", {}, typeof v === "number" ? centimetres(v) : String(v)))))));
 }
 
+function qualityPanel(api, avatarId, quality) {
+  const rows = Object.entries(quality.measurements ?? {});
+  const img = h("img", { id: "coverage-map", alt: "The coverage map in the avatar's texture layout: green seen well, yellow seen too little, red never seen." });
+  api.blob(`/v1/avatars/${avatarId}/coverage.png`).then((blob) => { img.src = URL.createObjectURL(blob); }, () => img.remove());
+  return h("section", { class: "panel", "aria-labelledby": "quality-title" },
+    h("h2", { id: "quality-title" }, "How far to trust it"),
+    quality.rescan_advised
+      ? h("div", { id: "rescan", role: "status" }, h("p", {}, h("strong", {}, "A new recording is advised:")),
+        h("ul", {}, (quality.reasons ?? []).map((r) => h("li", {}, r))))
+      : h("p", { id: "rescan" }, "No need to record again."),
+    h("table", { id: "expected-errors" },
+      h("thead", {}, h("tr", {}, h("th", { scope: "col" }, "Measure"), h("th", { scope: "col" }, "± (9 in 10)"),
+        h("th", { scope: "col" }, "Seen"))),
+      h("tbody", {}, rows.map(([k, e]) => h("tr", {}, h("th", { scope: "row" }, words(k)),
+        h("td", {}, `${(e.interval_90_mm[1] / 10).toFixed(1)} cm`),
+        h("td", {}, `${Math.round(100 * e.coverage)} %`))))),
+    img);
+}
+
 const SCALAR = (v) => typeof v === "number" || typeof v === "string" || typeof v === "boolean";
 const cell = (v) => (typeof v === "number" ? (Number.isInteger(v) ? String(v) : v.toFixed(3)) : String(v));
 
@@ -264,6 +283,7 @@ export function jobView(api, root, jobId, can, announce) {
       try {
         const avatar = await api.json(`/v1/avatars/${job.avatar_id}`);
         side.append(measurementsPanel(avatar.measurements));
+        if (avatar.quality) side.append(qualityPanel(api, job.avatar_id, avatar.quality));
       } catch (err) {
         side.append(h("p", { class: "error" }, err.message));
       }
