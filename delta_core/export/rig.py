@@ -29,9 +29,8 @@ def bone_tails(joints: np.ndarray, parents: tuple[int, ...]) -> np.ndarray:
     """(J,) for each joint the child its bone points to, or -1 for a leaf.
 
     Among the children not coincident with the joint, the one that continues the incoming
-    bone (parent to joint) most straightly; for a joint whose incoming bone has no length
-    (the root, or a joint at its parent's head) the one most aligned with up (+Y), unless it
-    has a single child.
+    bone (the nearest ancestor to the joint, skipping ancestors at the joint's own head) most
+    straightly, or the one most aligned with up (+Y) for the root.
     """
     joints = np.asarray(joints, np.float64)
     tails = np.full(len(parents), -1)
