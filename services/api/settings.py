@@ -23,8 +23,11 @@ class ApiSettings(ServiceSettings):
         "displacement map.")
     upload_expiry_h: int = Field(
         72, ge=1, description="Hours an incomplete resumable upload is kept.")
-    rate_limit_per_s: float = Field(50.0, gt=0, description="Requests per second per API key.")
-    rate_limit_burst: int = Field(500, ge=1, description="Requests a key may make at once.")
+    rate_limit_per_s: float = Field(
+        200.0, gt=0, description="Requests per second per API key: 200 lets one key poll 200 "
+        "jobs once a second (a dashboard wall); each response says what is left "
+        "(RateLimit-Remaining).")
+    rate_limit_burst: int = Field(1000, ge=1, description="Requests a key may make at once.")
     embedded_worker: bool = Field(
         True, description="delta serve also starts one stage worker beside the gateway.")
     download_ttl_s: int = Field(300, ge=1, description="Lifetime of presigned download URLs.")

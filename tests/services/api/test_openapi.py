@@ -78,3 +78,15 @@ def test_every_operation_declares_its_errors_as_problems(gateway):
                 if int(code) >= 400:
                     assert set(response["content"]) == {"application/problem+json"}, (
                         method, path, code)
+
+
+def test_the_api_docs_pages_load_their_files_from_the_gateway(gateway):
+    c = gateway.client
+    for page, files in (("/docs", ("swagger-ui-bundle.js", "swagger-ui.css")),
+                        ("/redoc", ("redoc.standalone.js",))):
+        html = c.get(page).text
+        assert "cdn." not in html and "https://" not in html, page
+        for name in files:
+            assert f"/static/docs/{name}" in html
+            r = c.get(f"/static/docs/{name}")
+            assert r.status_code == 200 and len(r.content) > 10_000, name
