@@ -243,6 +243,8 @@ def declare_problems(spec: dict) -> dict:
                     for name, header in RATELIMIT_HEADERS.items():
                         headers.setdefault(name, header)
                 if status < 400:
+                    if response.get("content") == {"application/json": {"schema": {}}}:
+                        del response["content"]  # a Response without a body (tus)
                     continue
                 response["description"] = DESCRIPTIONS.get(status, f"HTTP {status}")
                 response["content"] = {PROBLEM_JSON: {"schema": PROBLEM_REF}}

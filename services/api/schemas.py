@@ -8,6 +8,7 @@ from typing import Annotated, Any, Literal
 from fastapi import Path
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
+from services.api import examples
 from services.jobs import plan_of
 from services.models import Job
 
@@ -39,14 +40,16 @@ Stage = Literal["stage1", "stage2", "stage3"]
 
 
 class SessionCreate(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid",
+                              json_schema_extra={"examples": [examples.SESSION_CREATE]})
     subject_sex: Literal["female", "male"] | None = Field(
         None, description="Body-model shape space; absent: taken from the recording.")
     label: Text | None = Field(None, max_length=200, description="Free text, e.g. a kiosk id.")
 
 
 class SessionPublic(BaseModel):
-    model_config = ConfigDict(from_attributes=True)
+    model_config = ConfigDict(from_attributes=True,
+                              json_schema_extra={"examples": [examples.SESSION_PUBLIC]})
     id: str
     state: Literal["open", "uploaded", "finalised", "rejected"] = Field(
         description="rejected: the stored recording failed validation and was deleted; "
@@ -65,7 +68,7 @@ class SessionPublic(BaseModel):
 class JobCreate(BaseModel):
     """How far the job of a finalised session goes; no body: the deployment's default."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(json_schema_extra={"examples": [examples.JOB_CREATE]}, extra="forbid")
     until: Stage | None = Field(
         None, description="The last reconstruction stage to run, then the export; absent or "
         "null: the deployment's default (DELTA_UNTIL_STAGE), capped at the tenant's "
@@ -73,6 +76,7 @@ class JobCreate(BaseModel):
 
 
 class StagePublic(BaseModel):
+    model_config = ConfigDict(json_schema_extra={"examples": [examples.STAGE_PUBLIC]})
     state: Literal["running", "done", "failed", "cancelled"]
     progress: float = Field(ge=0, le=1)
     message: str = ""
@@ -83,6 +87,7 @@ class StagePublic(BaseModel):
 
 
 class JobPublic(BaseModel):
+    model_config = ConfigDict(json_schema_extra={"examples": [examples.JOB_PUBLIC]})
     id: str
     session_id: str
     state: Literal["queued", "running", "succeeded", "failed", "cancelled"]
@@ -114,6 +119,7 @@ class JobPublic(BaseModel):
 
 
 class JobList(BaseModel):
+    model_config = ConfigDict(json_schema_extra={"examples": [examples.JOB_LIST]})
     items: list[JobPublic]
     total: int
     limit: int
@@ -158,6 +164,7 @@ class QualityPublic(BaseModel):
 
 
 class AvatarPublic(BaseModel):
+    model_config = ConfigDict(json_schema_extra={"examples": [examples.AVATAR_PUBLIC]})
     id: str
     job_id: str
     session_id: str
@@ -172,7 +179,8 @@ class TenantSettings(BaseModel):
     """Privacy settings of a tenant; absent fields are left as they are (null clears only a
     retention period: ``name`` and ``anonymise_faces`` cannot be null)."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid",
+                              json_schema_extra={"examples": [examples.TENANT_SETTINGS]})
     name: Text = Field(None, min_length=1, max_length=200)  # type: ignore[assignment]
     recording_retention_days: int | None = Field(
         None, ge=1, description="Delete raw recordings this many days after their session "
@@ -187,6 +195,7 @@ class TenantSettings(BaseModel):
 class TenantOperatorSettings(TenantSettings):
     """A tenant's settings as the operator changes them: its privacy settings and its
     limits."""
+    model_config = ConfigDict(json_schema_extra={"examples": [examples.TENANT_OPERATOR_SETTINGS]})
 
     max_stage: Stage | None = Field(
         None, description="The last reconstruction stage the tenant's jobs may run; a "
@@ -195,12 +204,14 @@ class TenantOperatorSettings(TenantSettings):
 
 
 class TenantCreate(TenantOperatorSettings):
+    model_config = ConfigDict(json_schema_extra={"examples": [examples.TENANT_CREATE]})
     id: str = Field(pattern=r"^[a-z0-9][a-z0-9-]{0,39}$",
                     description="A slug; also the tenant's storage prefix.")
 
 
 class TenantPublic(BaseModel):
-    model_config = ConfigDict(from_attributes=True)
+    model_config = ConfigDict(from_attributes=True,
+                              json_schema_extra={"examples": [examples.TENANT_PUBLIC]})
     id: str
     name: str
     recording_retention_days: int | None
@@ -213,12 +224,14 @@ class TenantPublic(BaseModel):
 
 
 class PurgePublic(BaseModel):
+    model_config = ConfigDict(json_schema_extra={"examples": [examples.PURGE_PUBLIC]})
     tenant: TenantPublic
     objects_removed: int = Field(description="Stored objects deleted.")
 
 
 class AuditEventPublic(BaseModel):
-    model_config = ConfigDict(from_attributes=True)
+    model_config = ConfigDict(from_attributes=True,
+                              json_schema_extra={"examples": [examples.AUDIT_EVENT_PUBLIC]})
     id: int
     at: datetime
     tenant_id: str
@@ -231,6 +244,7 @@ class AuditEventPublic(BaseModel):
 
 
 class AuditList(BaseModel):
+    model_config = ConfigDict(json_schema_extra={"examples": [examples.AUDIT_LIST]})
     items: list[AuditEventPublic]
     total: int
     limit: int

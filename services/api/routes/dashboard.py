@@ -12,7 +12,7 @@ from pathlib import Path
 
 from fastapi import APIRouter, HTTPException, status
 from fastapi.responses import FileResponse, RedirectResponse
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, ConfigDict, Field
 
 from services.api.deps import ReadKey
 from services.api.schemas import ErrorPublic
@@ -28,6 +28,9 @@ router = APIRouter()
 
 
 class KeyPublic(BaseModel):
+    model_config = ConfigDict(json_schema_extra={"examples": [
+        {"id": "3e8a1f09", "name": "kiosk-3", "tenant_id": "gym-3",
+         "scopes": ["read", "upload"]}]})
     id: str
     name: str
     tenant_id: str

@@ -22,14 +22,21 @@ router = APIRouter(prefix="/v1/keys", tags=["keys"],
                               404: {"model": ErrorPublic}, 429: {"model": ErrorPublic}})
 
 
+KEY_EXAMPLE = {"id": "3e8a1f09", "tenant_id": "gym-3", "name": "kiosk-3",
+               "scopes": "upload,read", "created_at": "2026-12-21T10:00:00Z",
+               "revoked_at": None}
+
+
 class KeyCreate(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [
+        {"name": "kiosk-3", "scopes": ["upload", "read"]}]})
     name: Text = Field(min_length=1, max_length=200, description="Who uses it, e.g. kiosk-3.")
     scopes: list[Literal["upload", "read", "admin"]] = Field(min_length=1)
 
 
 class ApiKeyPublic(BaseModel):
-    model_config = ConfigDict(from_attributes=True)
+    model_config = ConfigDict(from_attributes=True,
+                              json_schema_extra={"examples": [KEY_EXAMPLE]})
     id: str
     tenant_id: str
     name: str
@@ -39,6 +46,8 @@ class ApiKeyPublic(BaseModel):
 
 
 class NewApiKey(ApiKeyPublic):
+    model_config = ConfigDict(json_schema_extra={"examples": [
+        {**KEY_EXAMPLE, "key": "dk_3e8a1f09_Zx4d9Qm2Lr7Tn1Vb8Kc5Hy3Wp6Js0Fg"}]})
     key: str = Field(description="The key itself: shown this once, stored only hashed.")
 
 

@@ -1,0 +1,155 @@
+"""Examples of the request and response bodies (``services.api.schemas``), shown in the
+OpenAPI and checked against their models by the tests."""
+
+from __future__ import annotations
+
+SESSION_CREATE = {"subject_sex": "female", "label": "kiosk-3"}
+SESSION_PUBLIC = {
+    "id": "5f2c9e1a7b3d4c60",
+    "state": "uploaded",
+    "subject_sex": "female",
+    "label": "kiosk-3",
+    "error": None,
+    "recording_bytes": 48213504,
+    "recording_deleted_at": None,
+    "created_at": "2026-12-21T10:00:00Z",
+    "updated_at": "2026-12-21T10:00:00Z",
+}
+JOB_CREATE = {"until": "stage2"}
+STAGE_PUBLIC = {
+    "state": "running",
+    "progress": 0.5,
+    "message": "frame 4 of 8",
+    "started_at": "2026-12-21T10:00:00Z",
+    "finished_at": None,
+    "seconds": None,
+    "stats": {},
+}
+JOB_PUBLIC = {
+    "id": "9a41be07c2d35f18",
+    "session_id": "5f2c9e1a7b3d4c60",
+    "state": "running",
+    "plan": ["stage1", "export"],
+    "current_stage": "stage1",
+    "progress": 0.25,
+    "stages": {
+        "stage1": {
+            "state": "running",
+            "progress": 0.5,
+            "message": "frame 4 of 8",
+            "started_at": "2026-12-21T10:00:00Z",
+            "finished_at": None,
+            "seconds": None,
+            "stats": {},
+        }
+    },
+    "error": None,
+    "attempts": 1,
+    "avatar_id": None,
+    "created_at": "2026-12-21T10:00:00Z",
+    "updated_at": "2026-12-21T10:00:00Z",
+    "finished_at": None,
+}
+JOB_LIST = {
+    "items": [
+        {
+            "id": "9a41be07c2d35f18",
+            "session_id": "5f2c9e1a7b3d4c60",
+            "state": "running",
+            "plan": ["stage1", "export"],
+            "current_stage": "stage1",
+            "progress": 0.25,
+            "stages": {
+                "stage1": {
+                    "state": "running",
+                    "progress": 0.5,
+                    "message": "frame 4 of 8",
+                    "started_at": "2026-12-21T10:00:00Z",
+                    "finished_at": None,
+                    "seconds": None,
+                    "stats": {},
+                }
+            },
+            "error": None,
+            "attempts": 1,
+            "avatar_id": None,
+            "created_at": "2026-12-21T10:00:00Z",
+            "updated_at": "2026-12-21T10:00:00Z",
+            "finished_at": None,
+        }
+    ],
+    "total": 1,
+    "limit": 50,
+    "offset": 0,
+}
+AVATAR_PUBLIC = {
+    "id": "c07d2e9f41a85b36",
+    "job_id": "9a41be07c2d35f18",
+    "session_id": "5f2c9e1a7b3d4c60",
+    "created_at": "2026-12-21T10:00:00Z",
+    "measurements": {"height_m": 1.68, "chest_m": 0.91, "waist_m": 0.74, "hips_m": 0.98},
+    "downloads": {
+        "glb": "/v1/avatars/c07d2e9f41a85b36.glb",
+        "obj.zip": "/v1/avatars/c07d2e9f41a85b36.obj.zip",
+        "ply": "/v1/avatars/c07d2e9f41a85b36.ply",
+        "poses": "/v1/avatars/c07d2e9f41a85b36/poses",
+    },
+}
+TENANT_SETTINGS = {"recording_retention_days": 30, "anonymise_faces": True}
+TENANT_OPERATOR_SETTINGS = {"recording_retention_days": 30, "max_stage": "stage2"}
+TENANT_CREATE = {
+    "id": "gym-3",
+    "name": "Gym 3",
+    "recording_retention_days": 30,
+    "max_stage": "stage2",
+}
+TENANT_PUBLIC = {
+    "id": "gym-3",
+    "name": "Gym 3",
+    "recording_retention_days": 30,
+    "avatar_retention_days": None,
+    "anonymise_faces": True,
+    "max_stage": "stage2",
+    "created_at": "2026-12-21T10:00:00Z",
+    "disabled_at": None,
+}
+PURGE_PUBLIC = {
+    "tenant": {
+        "id": "gym-3",
+        "name": "Gym 3",
+        "recording_retention_days": 30,
+        "avatar_retention_days": None,
+        "anonymise_faces": True,
+        "max_stage": "stage2",
+        "created_at": "2026-12-21T10:00:00Z",
+        "disabled_at": "2026-12-21T10:00:00Z",
+    },
+    "objects_removed": 17,
+}
+AUDIT_EVENT_PUBLIC = {
+    "id": 42,
+    "at": "2026-12-21T10:00:00Z",
+    "tenant_id": "gym-3",
+    "key_id": "3e8a1f09",
+    "action": "avatar.download",
+    "object_kind": "avatar",
+    "object_id": "c07d2e9f41a85b36",
+    "detail": {"format": "glb"},
+}
+AUDIT_LIST = {
+    "items": [
+        {
+            "id": 42,
+            "at": "2026-12-21T10:00:00Z",
+            "tenant_id": "gym-3",
+            "key_id": "3e8a1f09",
+            "action": "avatar.download",
+            "object_kind": "avatar",
+            "object_id": "c07d2e9f41a85b36",
+            "detail": {"format": "glb"},
+        }
+    ],
+    "total": 1,
+    "limit": 100,
+    "offset": 0,
+}
