@@ -183,8 +183,11 @@ def rescan_reasons(regions: Mapping[str, Mapping[str, float]], fit: Mapping,
         reasons.append(f"the arms were against the body (about {abduction_deg:.0f}° from "
                        "it; hold them a little away, as in an A)")
     used, total = fit["frames_used"], max(fit["frames"], 1)
-    if used < rules.min_frames_used or used / total < rules.min_fitted_share:
+    if used / total < rules.min_fitted_share:
         reasons.append(f"few frames could be fitted ({used} of {fit['frames']})")
+    elif used < rules.min_frames_used:
+        reasons.append(f"the recording holds too few frames ({fit['frames']}; turn slowly "
+                       "all the way round)")
     residual = fit["median_residual_mm"]
     if not np.isfinite(residual) or residual > rules.max_residual_mm:
         reasons.append(f"the body model does not explain the depth well (the fit is "
