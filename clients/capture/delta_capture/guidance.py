@@ -8,11 +8,12 @@ made to run several times a second on a kiosk's 2-core CPU:
 2. The foreground is what lies in front of the background shot by more than
    ``FOREGROUND_M`` plus ``FOREGROUND_REL`` of its depth.
 3. The foreground splits into surfaces connected on the image (4-neighbours whose depths
-   differ by less than ``SURFACE_STEP_M`` plus ``SURFACE_STEP_REL`` of the depth); each
-   surface of a person's size (``BODY_HEIGHT_M``, ``BODY_WIDTH_M``, ``BODY_RANGE_M``) is a
-   person, with the smaller surfaces within its box and ``ATTACH_M`` of its depth (an arm
-   seen apart from the trunk). The subject is the person nearest the middle of the view and
-   the camera, as in the service.
+   differ by less than ``SURFACE_STEP_M`` plus ``SURFACE_STEP_REL`` of the depth).
+   Surfaces whose image boxes touch (``JOIN_PX``) at about the same depth (``ATTACH_M``)
+   form a group (a body split where a hand or a thigh hides part of it); a group of a
+   person's size (``BODY_HEIGHT_M``, ``BODY_WIDTH_M``, ``BODY_RANGE_M``) is a person, one of
+   a person's height but wider is people side by side. The subject is the person nearest the
+   middle of the view and the camera, as in the service.
 4. The subject's orientation about the vertical comes from the principal axis of its chest
    band's points seen from above (the shoulder line, arms included): an axis, known up to a
    half turn, followed from estimate to estimate, so a person who starts facing the sensor
@@ -546,8 +547,6 @@ class Guide:
     coverage: Coverage = field(default_factory=Coverage)
     steady: Steady = field(default_factory=Steady)
     estimate: FrameEstimate | None = None
-    depth_m: np.ndarray | None = None
-    estimates: int = 0
     _last_t_s: float | None = None
 
     def due(self, t_s: float) -> bool:
@@ -562,8 +561,7 @@ class Guide:
         estimate = estimate_frame(depth_m, self.background_m, self.intrinsics, self.settings)
         self.coverage = update_coverage(self.coverage, estimate, t_s, self.settings)
         self.steady = self.steady.update(instruct(estimate, self.coverage, self.settings))
-        self.estimate, self.depth_m = estimate, depth_m
-        self.estimates += 1
+        self.estimate = estimate
         return estimate
 
     @property
@@ -573,9 +571,3 @@ class Guide:
     @property
     def complete(self) -> bool:
         return self.coverage.complete(self.settings.frames_per_region)
-
-    def reset(self) -> None:
-        """Forget the coverage (a restarted recording)."""
-        self.coverage, self.steady, self.estimate, self._last_t_s = Coverage(), Steady(), \
-            None, None
-        self.estimates = 0
