@@ -89,7 +89,8 @@ def test_dummy_device_streams_into_a_recording_the_core_accepts(tmp_path):
     spool = tmp_path / "spool"
     run = subprocess.run([sys.executable, "-c", CLI_WITHOUT_SHUTDOWN, "--device", "openni2",
                           "Dummy", "--no-upload", "--spool", str(spool), "--duration", "1",
-                          "--step-out", "0", "--countdown", "0", "--sex", "male"],
+                          "--step-out", "0", "--countdown", "0", "--sex", "male",
+                          "--no-checks"],  # the driver's pattern holds no person
                          capture_output=True, text=True, timeout=120, cwd=tmp_path)
     assert run.returncode == 0, run.stdout + run.stderr
     assert "openni2 (OpenNI 2.2.0, Dummy): depth 320x240, colour 320x240, 30 fps" in run.stdout
