@@ -22,7 +22,7 @@ from delta_recording import RecordingWriter
 from delta_capture import protocol
 from delta_capture.controls import RESTART, STOP, Controls
 from delta_capture.devices import Device, Frame
-from delta_capture.errors import DeviceError
+from delta_capture.errors import CaptureError, DeviceError
 from delta_capture.guidance import REGIONS, GuidanceSettings, Guide
 from delta_capture.screen import KioskScreen, preview_image
 
@@ -177,6 +177,8 @@ def _record(device: Device, out: Path, settings: CaptureSettings, background: Fr
                                **_live_state(guide, elapsed_s, settings.duration_s, frames))
             if guide.complete:
                 break
+        if frames == 0 and ended == "stopped":
+            raise CaptureError("the recording was stopped before its first frame")
         if frames == 0:
             raise DeviceError("the device delivered no frames")
     say(f"{protocol.DONE} ({frames} frames, {elapsed_s:.1f} s, {ended})")

@@ -216,3 +216,16 @@ def test_the_operator_restarts_and_the_recording_starts_again(recordings):
     assert _frames(out) >= 12  # recorded anew, from the frame after the restart
     with pytest.raises(ValueError, match="unknown action"):
         controls.request("pause")
+
+
+def test_a_stop_before_the_first_frame_says_so(recordings, tmp_path):
+    from delta_capture.errors import CaptureError
+
+    controls = Controls()
+    controls.request(STOP)
+    t = FakeTime()
+    with pytest.raises(CaptureError, match="stopped before its first frame"):
+        capture(ReplayDevice(recordings["half"], clock=t.clock, sleep=t.sleep),
+                tmp_path / "out", CaptureSettings(step_out_s=0, countdown_s=0,
+                                                  guidance="live"),
+                say=lambda _: None, sleep=t.sleep, controls=controls)
