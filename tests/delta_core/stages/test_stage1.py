@@ -86,11 +86,22 @@ def test_recovers_shape_and_pose_of_a_clean_model_recording(male_model, clean_tu
     assert all(f.inlier_ratio > 0.9 for f in result.fits)
     assert np.isfinite(result.theta).all()
 
+    # the subject stands still and turns: recognised, one body pose for all frames
+    assert result.still
+    free = [k for k, n in enumerate(names) if n not in FROZEN_JOINTS and k]
+    assert np.allclose(result.theta[:, free], result.theta[:1, free])
+    assert result.confidence.shape == (6, len(names))
+    assert ((result.confidence >= 0) & (result.confidence <= 1)).all()
+    # the stature of the known body (its rest surface's height)
+    stature_error = np.ptp(fit_rest[:, 1]) - np.ptp(true_rest[:, 1])
+    assert abs(stature_error) < STATURE_M, stature_error
+
 
 # Measured on this recording: per-frame body-joint means 5-9 mm, worst joint 20 mm, mean
 # rest-shape vertex error 18 mm (before each frame's facing was screened on its own: worst
 # joint 329 mm, a far leg crossed over the near one). The bounds guard against regressions.
 JOINT_MEAN_M, JOINT_MAX_M, SHAPE_MEAN_M = 0.02, 0.06, 0.03
+STATURE_M = 0.008
 
 
 def _matches(distances_m: np.ndarray) -> Correspondences:

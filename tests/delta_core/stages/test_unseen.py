@@ -91,3 +91,34 @@ def test_a_limb_hidden_for_several_frames_keeps_its_pose_between_the_frames_that
     confidence[8:, 5] = 0.0
     held = interpolate_unseen(theta, confidence, times)
     assert np.allclose(held[3:, 5], theta[2, 5])
+
+
+def test_a_rigid_motion_of_the_posed_body_is_carried_by_its_root(female_model):
+    """``rigid_fit`` recovers a rigid motion, and ``moved_root`` turns it into the root
+    rotation and translation that pose the body there."""
+    import jax.numpy as jnp
+
+    from delta_core.model import pose_vertices, rest_vertices
+    from delta_core.objectives.surface import MODEL_TO_CAMERA
+    from delta_core.stages.unseen import moved_root, rigid_fit
+
+    fine = female_model.fine
+    rng = np.random.default_rng(4)
+    rest = rest_vertices(fine, jnp.zeros(fine.shape_dirs.shape[-1]))
+    theta = rng.normal(scale=0.2, size=(len(fine.parents), 3))
+    trans = np.array([0.1, -0.2, 2.5])
+
+    def camera(th, tr):
+        v = np.asarray(pose_vertices(fine, rest, jnp.asarray(th, jnp.float32), jnp.zeros(3))[0])
+        return v @ MODEL_TO_CAMERA.T + tr
+
+    before = camera(theta, trans)
+    r = Rotation.from_rotvec([0.1, 0.7, -0.2]).as_matrix()
+    t = np.array([0.3, 0.05, -0.4])
+    r_fit, t_fit = rigid_fit(before, before @ r.T + t, np.ones(len(before)))
+    assert np.allclose(r_fit, r, atol=1e-5) and np.allclose(t_fit, t, atol=1e-4)
+    root_joint = np.asarray(pose_vertices(fine, rest, jnp.zeros((len(fine.parents), 3)),
+                                          jnp.zeros(3))[1][0])
+    moved = theta.copy()
+    moved[0], new_trans = moved_root(theta[0], trans, r, t, root_joint, MODEL_TO_CAMERA)
+    assert np.abs(camera(moved, new_trans) - (before @ r.T + t)).max() < 1e-4
