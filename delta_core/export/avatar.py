@@ -10,6 +10,7 @@ into a :class:`FittedAvatar`. Invalid options raise :class:`ExportOptionError` (
 
 from __future__ import annotations
 
+import importlib.util
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -40,8 +41,10 @@ DELIVERY_PRESETS = {"web": {"compression": "quantize", "texture_format": "webp",
                             "texture_size": 1024}}
 #: Encodings asked for by name that this build cannot write, and why.
 UNAVAILABLE_COMPRESSIONS = {
-    "draco": "Draco (KHR_draco_mesh_compression) needs the DracoPy library, not installed",
     "meshopt": "meshopt (EXT_meshopt_compression) needs a meshoptimizer encoder, not installed"}
+if importlib.util.find_spec("DracoPy") is None:
+    UNAVAILABLE_COMPRESSIONS["draco"] = ("Draco (KHR_draco_mesh_compression) needs the DracoPy "
+                                         "library, not installed")
 UNAVAILABLE_TEXTURE_FORMATS = {
     "ktx2": "KTX2 (KHR_texture_basisu) needs a Basis Universal encoder (libktx), not installed"}
 
@@ -89,7 +92,8 @@ def export_avatar(model: DeltaModel, avatar: FittedAvatar, fmt: str = "glb", *, 
         (:mod:`delta_core.export.displaced`); needs stage 3's map.
     in_place: the animation's root keeps its place on the floor (no horizontal root motion).
     rig: name the joints after a retarget preset (mixamo, unity, unreal, vrm; GLB only).
-    compression: "none" or "quantize" (``KHR_mesh_quantization``; GLB only).
+    compression: "none", "quantize" (``KHR_mesh_quantization``) or "draco"
+        (``KHR_draco_mesh_compression``, needs DracoPy); GLB only.
     texture_format: "png", "jpeg" or "webp" (``EXT_texture_webp``; GLB only).
     preset: "web": quantized, WebP, 1024² textures (options given explicitly win).
     """

@@ -17,6 +17,10 @@ normals and tangents as normalised bytes, UVs as normalised 16-bit integers (whe
 [0, 1]), weights as normalised bytes summing to 255. Positions stay float32: a skinned mesh
 ignores its node's transform, so their dequantisation would have to be folded into the
 inverse bind matrices, and Blender's importer then builds a wrong rest pose from them.
+``compression="draco"`` stores the primitive as one Draco stream (``KHR_draco_mesh_compression``,
+encoded by DracoPy, which may reorder the vertices): positions on a 14-bit grid, normals
+10-bit, UVs 12-bit, joints, byte weights (as for ``quantize``) and float tangents as generic
+attributes.
 """
 
 from __future__ import annotations
@@ -48,11 +52,14 @@ from delta_core.export.tangents import vertex_normals, vertex_tangents
 ROUGHNESS = 0.8
 INFLUENCES = 4
 #: Vertex-attribute encodings of :func:`write_glb`.
-COMPRESSIONS = ("none", "quantize")
+COMPRESSIONS = ("none", "quantize", "draco")
 #: Texture encodings of :func:`write_glb`.
 TEXTURE_FORMATS = tuple(IMAGE_FORMATS)
 QUANTIZATION = "KHR_mesh_quantization"
 WEBP = "EXT_texture_webp"
+DRACO = "KHR_draco_mesh_compression"
+#: Draco quantisation bits: positions, normals, texture coordinates.
+DRACO_BITS = (14, 10, 12)
 
 
 def write_glb(mesh: RiggedMesh, *, animation: Animation | None = None,
@@ -83,7 +90,8 @@ def write_glb(mesh: RiggedMesh, *, animation: Animation | None = None,
                          f"{', '.join(TEXTURE_FORMATS)}")
     names = _node_names(mesh.joint_names, rig)
     builder = _Builder(texture_format)
-    primitive = _primitive(builder, mesh, texture_size, compression == "quantize")
+    primitive = (_draco_primitive(builder, mesh, texture_size) if compression == "draco"
+                 else _primitive(builder, mesh, texture_size, compression == "quantize"))
     n_joints = len(mesh.joint_names)
     frames = bone_frames(mesh.joints, mesh.parents)
     nodes = _joint_nodes(mesh, frames, names)
@@ -205,6 +213,55 @@ def _primitive(builder: _Builder, mesh: RiggedMesh, texture_size: int | None,
     material = _material(builder, mesh, texture_size)
     return gl.Primitive(attributes=attributes, indices=indices, material=material,
                         mode=gl.TRIANGLES)
+
+
+def _draco_primitive(builder: _Builder, mesh: RiggedMesh, texture_size: int | None
+                     ) -> gl.Primitive:
+    """The mesh's primitive as one Draco stream; its accessors have no buffer view."""
+    import DracoPy  # optional: only this encoding needs it
+
+    vertex_index, uv_index, faces = split_uv_seams(mesh.faces, mesh.uv_faces)
+    positions = mesh.vertices[vertex_index].astype(np.float64)
+    normals = vertex_normals(mesh.vertices, mesh.faces)[vertex_index].astype(np.float64)
+    uvs = mesh.uvs[uv_index].astype(np.float32)
+    joints, weights = strongest_influences(mesh.skin_weights)
+    joints = joints[vertex_index]
+    if len(mesh.joint_names) <= 256:
+        joints = joints.astype(np.uint8)
+    generic = {0: joints, 1: byte_weights(weights[vertex_index])}
+    if mesh.normal_map is not None:
+        generic[2] = vertex_tangents(positions.astype(np.float32), normals.astype(np.float32),
+                                     uvs, faces).astype(np.float32)
+    bits = dict(zip(("quantization_bits", "normal_quantization_bits",
+                     "tex_coord_quantization_bits"), DRACO_BITS, strict=True))
+    stream = DracoPy.encode(positions, faces.astype(np.uint32), compression_level=7,
+                            preserve_order=False, normals=normals,
+                            tex_coord=_gltf_uvs(uvs).astype(np.float64),
+                            generic_attributes=generic, **bits)
+    decoded = DracoPy.decode(stream)
+    ids = {a["attribute_type"]: a["unique_id"] for a in decoded.attributes
+           if a["attribute_type"] != 4}  # 0 position, 1 normal, 3 texture coordinates
+    count = len(decoded.points)
+    points = np.asarray(decoded.points)
+    attributes = gl.Attributes(
+        POSITION=builder.bare_accessor(count, gl.FLOAT, "VEC3", points.min(axis=0),
+                                       points.max(axis=0)),
+        NORMAL=builder.bare_accessor(count, gl.FLOAT, "VEC3"),
+        TEXCOORD_0=builder.bare_accessor(count, gl.FLOAT, "VEC2"),
+        JOINTS_0=builder.bare_accessor(count, _COMPONENT[joints.dtype], "VEC4"),
+        WEIGHTS_0=builder.bare_accessor(count, gl.UNSIGNED_BYTE, "VEC4", normalized=True))
+    semantic_ids = {"POSITION": ids[0], "NORMAL": ids[1], "TEXCOORD_0": ids[3],
+                    "JOINTS_0": 0, "WEIGHTS_0": 1}
+    if 2 in generic:
+        attributes.TANGENT = builder.bare_accessor(count, gl.FLOAT, "VEC4")
+        semantic_ids["TANGENT"] = 2
+    index_type = gl.UNSIGNED_SHORT if count < 65535 else gl.UNSIGNED_INT
+    indices = builder.bare_accessor(np.asarray(decoded.faces).size, index_type, "SCALAR")
+    builder.extensions_required.add(DRACO)
+    return gl.Primitive(attributes=attributes, indices=indices,
+                        material=_material(builder, mesh, texture_size), mode=gl.TRIANGLES,
+                        extensions={DRACO: {"bufferView": builder.view(stream),
+                                            "attributes": semantic_ids}})
 
 
 def normalised_bytes(vectors: np.ndarray) -> np.ndarray:
@@ -343,6 +400,16 @@ class _Builder:
         if bounds:
             accessor.min = [float(x) for x in flat[:, :width].min(axis=0)]
             accessor.max = [float(x) for x in flat[:, :width].max(axis=0)]
+        self.accessors.append(accessor)
+        return len(self.accessors) - 1
+
+    def bare_accessor(self, count: int, component: int, kind: str, lo=None, hi=None,
+                      normalized: bool = False) -> int:
+        """An accessor without a buffer view (its data are in a compressed stream)."""
+        accessor = gl.Accessor(componentType=component, count=count, type=kind,
+                               byteOffset=None, normalized=normalized)
+        if lo is not None:
+            accessor.min, accessor.max = [float(x) for x in lo], [float(x) for x in hi]
         self.accessors.append(accessor)
         return len(self.accessors) - 1
 

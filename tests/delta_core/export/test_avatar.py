@@ -174,7 +174,7 @@ def test_web_preset_is_small_and_valid(model, avatar, gltf_validate):
 
 
 @pytest.mark.parametrize("options, message", [
-    (dict(compression="draco"), "needs the DracoPy"), (dict(compression="meshopt"), "meshopt"),
+    (dict(compression="meshopt"), "meshopt"),
     (dict(texture_format="ktx2"), "Basis Universal"), (dict(rig="fbx"), "unknown rig"),
     (dict(in_place=True), "add animation"), (dict(fmt="obj", rig="mixamo"), "GLB files only"),
     (dict(preset="tiny"), "unknown preset")])

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import importlib.util
 import io
 
 import numpy as np
 import pygltflib as gl
 import pytest
 import trimesh
+from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
 from delta_core.export.gltf import byte_weights, split_uv_seams, strongest_influences, write_glb
@@ -144,7 +146,12 @@ def test_strongest_influences_of_few_joints_pads_with_zero_weights():
 
 
 
-@pytest.mark.parametrize("compression", ["none", "quantize"])
+HAS_DRACO = importlib.util.find_spec("DracoPy") is not None
+DRACO = pytest.param("draco", marks=pytest.mark.skipif(not HAS_DRACO,
+                                                       reason="DracoPy is not installed"))
+
+
+@pytest.mark.parametrize("compression", ["none", "quantize", DRACO])
 @pytest.mark.parametrize("texture_format", ["png", "jpeg", "webp"])
 def test_every_delivery_option_passes_the_khronos_validator(make_arm, gltf_validate,
                                                             compression, texture_format):
@@ -153,6 +160,10 @@ def test_every_delivery_option_passes_the_khronos_validator(make_arm, gltf_valid
     report = gltf_validate(glb)
     assert report["issues"]["numErrors"] == 0, report["issues"]["messages"]
     assert report["issues"]["numWarnings"] == 0, report["issues"]["messages"]
+    # the validator cannot decode a Draco stream, and says so (an info)
+    unchecked = {m["message"] for m in report["issues"]["messages"]
+                 if m["code"] == "UNSUPPORTED_EXTENSION"}
+    assert bool(unchecked) == (compression == "draco"), unchecked
     mimes = {r["mimeType"] for r in report["info"]["resources"] if "image" in r}
     assert mimes == {f"image/{texture_format}"}
     gltf = gl.GLTF2.load_from_bytes(glb)
@@ -196,3 +207,41 @@ def test_unknown_encodings_are_refused(make_arm):
         write_glb(make_arm(), compression="zip")
     with pytest.raises(ValueError, match="unknown texture format"):
         write_glb(make_arm(), texture_format="gif")
+
+
+@pytest.mark.skipif(not HAS_DRACO, reason="DracoPy is not installed")
+def test_draco_stream_decodes_to_the_mesh(make_arm, read_accessor):
+    import DracoPy
+
+    mesh = make_arm(rings=40, segments=24)
+    plain = gl.GLTF2.load_from_bytes(write_glb(mesh))
+    glb = write_glb(mesh, compression="draco")
+    gltf = gl.GLTF2.load_from_bytes(glb)
+    prim = gltf.meshes[0].primitives[0]
+    draco = prim.extensions["KHR_draco_mesh_compression"]
+    view = gltf.bufferViews[draco["bufferView"]]
+    decoded = DracoPy.decode(gltf.binary_blob()[view.byteOffset:view.byteOffset
+                                                 + view.byteLength])
+    by_id = {a["unique_id"]: np.asarray(a["data"]) for a in decoded.attributes}
+    ids = draco["attributes"]
+    want = plain.meshes[0].primitives[0].attributes
+    # Draco may reorder the vertices: match each decoded one to the nearest original (by
+    # position and UV: seam vertices share a position)
+    original = np.hstack([read_accessor(plain, want.POSITION),
+                          read_accessor(plain, want.TEXCOORD_0)])
+    _, match = cKDTree(original).query(np.hstack([by_id[ids["POSITION"]],
+                                                 by_id[ids["TEXCOORD_0"]]]))
+    np.testing.assert_allclose(by_id[ids["POSITION"]], original[match, :3],
+                               atol=1e-4)  # 14-bit grid over 0.6 m
+    joints = read_accessor(plain, want.JOINTS_0)
+    np.testing.assert_array_equal(by_id[ids["JOINTS_0"]], joints[match])
+    np.testing.assert_allclose(by_id[ids["WEIGHTS_0"]] / 255.0,
+                               read_accessor(plain, want.WEIGHTS_0)[match], atol=1 / 255)
+    np.testing.assert_allclose(by_id[ids["TEXCOORD_0"]],
+                               read_accessor(plain, want.TEXCOORD_0)[match], atol=1e-3)
+    faces = np.asarray(decoded.faces)
+    assert gltf.accessors[prim.indices].count == faces.size == (
+        plain.accessors[plain.meshes[0].primitives[0].indices].count)
+    assert gltf.accessors[prim.attributes.POSITION].bufferView is None
+    assert gltf.accessors[prim.attributes.POSITION].count == len(decoded.points)
+    assert len(glb) < 0.6 * len(b"".join(plain.save_to_bytes()))
