@@ -1,6 +1,7 @@
 """``delta export RESULT --out FILE``: an avatar file from a reconstruction's results, with the
 download options (format, level of detail, texture size and format, pose, animation on the
-floor or in place, retarget names, quantized attributes, the ``web`` preset).
+floor or in place, retarget names, quantized or Draco-compressed attributes, the ``web``
+preset).
 
 RESULT is the folder ``delta reconstruct --out`` wrote (its ``work`` folder holds the stages'
 results) or that work folder itself.
@@ -31,8 +32,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="with --animation: no horizontal root motion")
     p.add_argument("--rig", choices=("mixamo", "unity", "unreal", "vrm"),
                    help="GLB: name the joints after a retarget preset")
-    p.add_argument("--compression", choices=("none", "quantize"),
-                   help="GLB vertex attributes: none (float) or quantize (KHR_mesh_quantization)")
+    p.add_argument("--compression", choices=("none", "quantize", "draco"),
+                   help="GLB vertex attributes: none (float), quantize (KHR_mesh_quantization) "
+                   "or draco (KHR_draco_mesh_compression, needs DracoPy)")
     p.add_argument("--texture-format", choices=("png", "jpeg", "webp"),
                    help="GLB textures (default png; webp uses EXT_texture_webp)")
     p.add_argument("--preset", choices=("web",),
