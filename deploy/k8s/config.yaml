@@ -37,8 +37,8 @@ data:
   # the Ingress's proxy-body-size (gateway.yaml) must allow this
   DELTA_MAX_UPLOAD_MB: "2048"
   DELTA_UPLOAD_EXPIRY_H: "72"
-  DELTA_RATE_LIMIT_PER_S: "50"
-  DELTA_RATE_LIMIT_BURST: "500"
+  DELTA_RATE_LIMIT_PER_S: "200"
+  DELTA_RATE_LIMIT_BURST: "1000"
   DELTA_DOWNLOAD_TTL_S: "300"
   DELTA_CORS_ORIGINS: "[]"
 ---
