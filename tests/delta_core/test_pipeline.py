@@ -172,3 +172,16 @@ def test_stage2_keyframes_follow_the_turn_and_the_setting(monkeypatch):
     assert stage2_keyframes(stats, s1, count=0) == list(range(n))
     monkeypatch.setenv("DELTA_STAGE2_KEYFRAMES", "all")
     assert stage2_keyframes(stats, s1) == list(range(n))
+
+
+@pytest.mark.unit
+def test_stage3_fuses_the_keyframes_unless_told_all(monkeypatch):
+    from types import SimpleNamespace
+
+    from delta_core.pipeline import _stage3_frames
+
+    s2 = SimpleNamespace(frames=np.array([3, 5, 8, 13, 21]))
+    assert _stage3_frames({"keyframes": [5, 21]}, s2) == [1, 4]
+    assert _stage3_frames({}, s2) == [0, 1, 2, 3, 4]  # a stage 2 from before keyframes
+    monkeypatch.setenv("DELTA_STAGE3_FRAMES", "all")
+    assert _stage3_frames({"keyframes": [5, 21]}, s2) == [0, 1, 2, 3, 4]
