@@ -148,6 +148,10 @@ def main() -> int:
           f"z90={fitted.z90}")
     print(f"in-sample: {report(runs, areas, fitted)}; with the shipped constants: "
           f"{report(runs, areas, ErrorModel())}")
+    if len(runs) > 2:  # leave one run out: fitted on the others, checked on it
+        held = [report([r], areas, fit([o for o in runs if o is not r], areas)) for r in runs]
+        inside = sum(h["inside_90"] * h["n"] for h in held) / sum(h["n"] for h in held)
+        print(f"leave-one-run-out: {inside:.0%} of the true errors inside the 90 % intervals")
     if args.json:
         args.json.write_text(json.dumps({"runs": runs, "fit": {
             "base_mm": dict(fitted.base_mm), "full_coverage": dict(fitted.full_coverage),

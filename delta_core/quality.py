@@ -64,16 +64,18 @@ REGION_WORDS = {
 }
 
 
+#: From benchmarks/quality_calibration.py on seven `delta synth` runs (docs: How far to trust
+#: an avatar): the coverage an eight-view turn gives, and the mean absolute error there.
 def _default_full() -> dict[str, float]:
-    return {"height": 0.77, "neck_girth": 0.68, "shoulder_width": 0.84, "chest_girth": 0.92,
+    return {"height": 0.8, "neck_girth": 0.68, "shoulder_width": 0.84, "chest_girth": 0.92,
             "underbust_girth": 0.92, "waist_girth": 0.92, "hip_girth": 0.92,
-            "thigh_girth": 0.83, "arm_length": 0.67, "inside_leg": 0.88}
+            "thigh_girth": 0.86, "arm_length": 0.69, "inside_leg": 0.89}
 
 
 def _default_base_mm() -> dict[str, float]:
-    return {"height": 6.0, "neck_girth": 8.0, "shoulder_width": 6.0, "chest_girth": 12.0,
-            "underbust_girth": 12.0, "waist_girth": 12.0, "hip_girth": 12.0,
-            "thigh_girth": 8.0, "arm_length": 8.0, "inside_leg": 8.0}
+    return {"height": 5.2, "neck_girth": 4.2, "shoulder_width": 9.5, "chest_girth": 9.3,
+            "underbust_girth": 50.6, "waist_girth": 25.1, "hip_girth": 27.4,
+            "thigh_girth": 19.8, "arm_length": 11.2, "inside_leg": 11.0}
 
 
 @dataclass(frozen=True)
@@ -83,9 +85,9 @@ class ErrorModel:
 
     base_mm: Mapping[str, float] = field(default_factory=_default_base_mm)
     full_coverage: Mapping[str, float] = field(default_factory=_default_full)
-    coverage_slope: float = 4.0
+    coverage_slope: float = 0.58
     residual_ref_mm: float = 4.0
-    z90: float = 1.8
+    z90: float = 2.35
 
 
 @dataclass(frozen=True)
