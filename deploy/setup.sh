@@ -71,6 +71,8 @@ fi
 case "$MODE" in
   install) say "done; run \`.venv/bin/delta --help\`" ;;
   run) exec .venv/bin/delta serve --demo "$@" ;;
-  test) exec .venv/bin/python -m pytest "$@" ;;
+  # the whole suite on two pytest-xdist workers, each test file on one worker (its module
+  # fixtures made once); DELTA_TEST_WORKERS=0 runs it in one process; arguments go to pytest
+  test) exec .venv/bin/python -m pytest -n "${DELTA_TEST_WORKERS:-2}" --dist loadfile "$@" ;;
   *) die "unknown mode '$MODE' (use: run, test or nothing)" ;;
 esac

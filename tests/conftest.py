@@ -33,8 +33,13 @@ def free_port() -> int:
     """A TCP port nothing listens on, below the kernel's ephemeral range and not handed out
     before in this run. (A port the kernel picked for ``bind(0)`` is ephemeral: between
     closing the probe and a server binding it, any outgoing connection may take it as its
-    local port — SeaweedFS once failed to start that way.)"""
+    local port — SeaweedFS once failed to start that way.) Under pytest-xdist each worker
+    draws from its own slice of that range, so two workers never race for one port."""
     low, high = 15000, max(_ephemeral_low(), 15001)
+    workers = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
+    worker = int(os.environ.get("PYTEST_XDIST_WORKER", "gw0").removeprefix("gw") or 0)
+    width = (high - low) // max(workers, 1)
+    low, high = low + worker * width, low + (worker + 1) * width
     rng = random.Random()
     for _ in range(1000):
         port = rng.randrange(low, high)

@@ -219,8 +219,12 @@ class OpenNI2Device:
         yield from self._frames()
 
     def close(self) -> None:
-        """Stop and destroy the streams, then close the device (OpenNI2 crashes destroying a
-        stream of a closed device)."""
+        """Release the last frame (the reading generator holds it), stop and destroy the
+        streams, then close the device (OpenNI2 crashes destroying a stream of a closed
+        device, or a frame of a destroyed stream)."""
+        if self._stream is not None:
+            self._stream.close()
+            self._stream = None
         for stream in (self._depth, self._color):
             self._try(stream.stop)
             self._try(stream.close)
