@@ -80,6 +80,7 @@ nav:
       - Python SDK: sdk.md
       - Dashboard: dashboard.md
       - Avatars and formats: avatars.md
+      - How far to trust an avatar: quality.md
   - Operations:
       - Deployment: operations/deployment.md
       - Configuration: reference/settings.md
