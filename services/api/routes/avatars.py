@@ -12,7 +12,7 @@ faces blurred unless a request sets ``anonymise_face=false``. Every download is 
 
 from __future__ import annotations
 
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, HTTPException, Query, Request, Response, status
 from fastapi.responses import FileResponse, JSONResponse, RedirectResponse
@@ -62,6 +62,18 @@ class ExportOptions(BaseModel):
     anonymise_face: bool | None = Field(
         None, description="Blur the face region of the texture and use the mean face shape "
         "(default: the tenant's anonymise_faces setting).")
+    in_place: bool | None = Field(None, description="With animation: the root keeps its "
+                                  "place on the floor (no horizontal root motion).")
+    rig: Literal["mixamo", "unity", "unreal", "vrm"] | None = Field(
+        None, description="Name the joints after a retarget preset (GLB).")
+    compression: Literal["none", "quantize", "draco"] | None = Field(
+        None, description="Vertex encoding (GLB): quantize (KHR_mesh_quantization) or draco "
+        "(KHR_draco_mesh_compression).")
+    texture_format: Literal["png", "jpeg", "webp"] | None = Field(
+        None, description="Texture encoding (GLB); webp uses EXT_texture_webp.")
+    preset: Literal["web"] | None = Field(
+        None, description="web: quantized, WebP, 1024-pixel textures (options given "
+        "explicitly win).")
 
     def export_kwargs(self, anonymise_default: bool = False) -> dict[str, Any]:
         """Options for ``export_avatar``; ``anonymise_face`` only when it is on."""

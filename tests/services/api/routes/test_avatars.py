@@ -143,6 +143,26 @@ def test_an_export_is_made_by_a_worker_once_per_option_set_and_then_served(
     assert [a[2] for a in export_queue] == [{"lod": 2}, {"lod": 1}]
 
 
+def test_engine_and_delivery_options_reach_the_export_and_bad_ones_answer_422(
+        gateway, export_queue):
+    gw = gateway
+    aid = _avatar(gw)
+    url = f"/v1/avatars/{aid}.glb"
+    options = {"animation": "true", "in_place": "true", "rig": "mixamo",
+               "compression": "quantize", "texture_format": "webp"}
+    assert gw.client.get(url, params=options, headers=gw.h("admin")).status_code == 202
+    assert gw.client.get(url, params={"preset": "web"}, headers=gw.h("admin")).status_code \
+        == 202
+    assert [a[2] for a in export_queue] == [
+        {"animation": True, "in_place": True, "rig": "mixamo", "compression": "quantize",
+         "texture_format": "webp"}, {"preset": "web"}]
+    for name, value in (("rig", "biped"), ("compression", "zip"), ("texture_format", "gif"),
+                        ("preset", "print")):
+        r = gw.client.get(url, params={name: value}, headers=gw.h("admin"))
+        assert r.status_code == 422 and name in r.json()["detail"], r.text
+    assert len(export_queue) == 2
+
+
 def test_a_read_key_gets_exports_already_made_but_cannot_have_one_made(
         gateway, export_queue):
     gw = gateway
