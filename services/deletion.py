@@ -1,6 +1,6 @@
 """Deleting personal data: a session (recording, jobs, stage outputs, avatars, exports, partial
-uploads, the webhook events about its jobs), an avatar (and those events), a session's raw
-recording, or a whole tenant (its webhook endpoints too).
+uploads, the webhook events and outbox messages about its jobs), an avatar (and those events),
+a session's raw recording, or a whole tenant (its webhook endpoints too).
 
 Objects go first, rows after (in the caller's transaction): when storage fails midway the rows
 are still there and the deletion can be asked for again. A job still queued or running is
@@ -14,7 +14,7 @@ from pathlib import Path
 from sqlalchemy import delete, select, update
 from sqlalchemy.orm import Session
 
-from services import audit, jobs, webhooks
+from services import audit, jobs, outbox, webhooks
 from services.models import (
     ApiKey,
     Avatar,
@@ -81,6 +81,7 @@ def delete_session(db: Session, store: ObjectStore, session: ScanSession, spool:
     for job in db.scalars(select(Job).where(Job.session_id == session.id)):
         db.execute(delete(StagePart).where(StagePart.job_id == job.id))
         webhooks.forget_job(db, job.id)
+        outbox.forget_job(db, job.id)
         db.delete(job)
     audit.record(db, session.tenant_id, key, "session.delete", "session", session.id,
                  objects=removed, reason=reason)

@@ -89,6 +89,12 @@ def unsent_of(db: Session, job_id: str) -> list[OutboxMessage]:
         .order_by(OutboxMessage.id)))
 
 
+def forget_job(db: Session, job_id: str) -> None:
+    """Delete the job's messages, sent or not (the job's rows are being deleted)."""
+    db.execute(delete(OutboxMessage).where(OutboxMessage.job_id == job_id)
+               .execution_options(synchronize_session=False))
+
+
 def prune(db: Session, older_than_s: float = KEEP_SENT_S) -> int:
     """Delete messages sent (or dropped) more than ``older_than_s`` ago; returns how many."""
     cutoff = utcnow() - timedelta(seconds=older_than_s)

@@ -218,6 +218,10 @@ class Service:
     def worker(self) -> subprocess.Popen:
         return self._spawn("worker", "worker")
 
+    def beat(self) -> subprocess.Popen:
+        """``delta beat``: the periodic sweeps (outbox, lost workers, retention)."""
+        return self._spawn("beat", "beat")
+
     def kill(self, proc: subprocess.Popen) -> None:
         """SIGKILL ``proc`` and its children (a prefork worker's pool)."""
         os.killpg(proc.pid, signal.SIGKILL)

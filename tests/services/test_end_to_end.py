@@ -200,8 +200,9 @@ def test_redis_and_s3_end_to_end_with_killed_workers_and_stage2_in_parts(
         assert len(parts["steps"]) == 1 + len(rounds) * (len(parts["split"]) + 1)
         names = work_folder(seaweedfs, job_id)
         assert names == ["avatar/avatar.glb", "avatar/avatar.json", "avatar/poses.json",
-                         "stage1.json", "stage1.npz", "stage2.json", "stage2.npz",
-                         "subject.npz", "texture.png", "texture_stage1.png"], names
+                         "coverage.png", "quality.json", "stage1.json", "stage1.npz",
+                         "stage2.json", "stage2.npz", "subject.npz", "texture.png",
+                         "texture_stage1.png"], names
     finally:
         svc.stop()
 
@@ -253,41 +254,39 @@ def test_upload_cut_at_half_resumes_after_a_gateway_restart(service_env, tmp_pat
         svc.stop()
 
 
-def test_redis_restart_loses_no_job(service_env, tmp_path, recording_tar, redis_server):
-    """Broker down: finalise answers 503 with JSON and the job is kept as failed; once Redis is
-    back (same data), a retry reaches the same worker, which reconnected by itself."""
+def test_a_redis_outage_delays_a_job_and_loses_none(service_env, tmp_path, recording_tar,
+                                                    redis_server):
+    """Broker down: finalise answers 202 with the job queued (the transactional outbox holds
+    its message) and /readyz 503; once Redis is back (same data), beat's outbox sweep sends it
+    and the worker, which reconnected by itself, runs it: one attempt, nothing to retry."""
     service_env.update(DELTA_BROKER_URL=redis_server.url, DELTA_EMBEDDED_WORKER="false")
     svc = Service(service_env, tmp_path / "svc")
     try:
         svc.serve()
         svc.worker()
+        svc.beat()
         key = svc.key("upload")
         h = {"X-API-Key": key}
 
-        def finalised(expect: int) -> httpx.Response:
+        def finalised() -> dict:
             sid = httpx.post(svc.base + "/v1/sessions", json={}, headers=h).json()["id"]
             httpx.put(f"{svc.base}/v1/sessions/{sid}/recording",
                       content=recording_tar.read_bytes(), headers=h).raise_for_status()
             r = httpx.post(f"{svc.base}/v1/sessions/{sid}/finalise", headers=h, timeout=60)
-            assert r.status_code == expect, r.text
-            return r
+            assert r.status_code == 202, r.text
+            return r.json()
 
-        first = wait_running(svc, finalised(202).json()["id"])
+        first = wait_running(svc, finalised()["id"])
         assert first["stages"], first  # the worker took it
         httpx.post(f"{svc.base}/v1/jobs/{first['id']}/cancel", headers=h)  # free the worker
         redis_server.stop()
-        down = finalised(503)
-        assert "broker unreachable" in down.json()["detail"]
+        down = finalised()
+        assert down["state"] == "queued" and down["error"] is None, down
         assert httpx.get(svc.base + "/readyz").status_code == 503
-        failed = httpx.get(f"{svc.base}/v1/jobs",
-                           params={"state": "failed"}, headers=h).json()["items"]
-        stuck = next(j for j in failed if "broker unreachable" in (j["error"] or ""))
         redis_server.start()
         _wait_ready(svc.base)
-        r = httpx.post(f"{svc.base}/v1/jobs/{stuck['id']}/retry", headers=h)
-        assert r.status_code == 202, r.text
-        again = wait_running(svc, stuck["id"])
-        assert again["stages"] and again["attempts"] == 2, (again, svc.logs())
+        again = wait_running(svc, down["id"])
+        assert again["stages"] and again["attempts"] == 1, (again, svc.logs())
     finally:
         svc.stop()
 

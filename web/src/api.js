@@ -82,12 +82,27 @@ export class Api {
     });
   }
 
+  /** GET a file the gateway may still be making: while it answers 202 (an export a worker
+   *  makes), ask again after its Retry-After (0.5-10 s), for at most maxWaitS seconds. */
+  async file(path, { signal, maxWaitS = 600, sleep = waitSeconds } = {}) {
+    const deadline = Date.now() + maxWaitS * 1000;
+    for (;;) {
+      const response = await this.request(path, { signal });
+      if (response.status !== 202) return response;
+      if (Date.now() >= deadline) {
+        throw new ApiError(202, "The file is still being made. Try again in a few minutes.");
+      }
+      const after = Number(response.headers.get("Retry-After"));
+      await sleep(Math.min(Math.max(Number.isFinite(after) && after > 0 ? after : 2, 0.5), 10));
+    }
+  }
+
   async blob(path, options) {
-    return (await this.request(path, options)).blob();
+    return (await this.file(path, options)).blob();
   }
 
   async arrayBuffer(path, options) {
-    return (await this.request(path, options)).arrayBuffer();
+    return (await this.file(path, options)).arrayBuffer();
   }
 
   /** Server-sent events over fetch (EventSource cannot send the key): calls onEvent(name,
@@ -114,6 +129,10 @@ export class Api {
       }
     }
   }
+}
+
+function waitSeconds(s) {
+  return new Promise((resolve) => setTimeout(resolve, s * 1000));
 }
 
 /** Save a Blob as a file through a temporary link. */

@@ -1,7 +1,7 @@
 // Unit tests of the dashboard's words and numbers (node --test).
 import assert from "node:assert/strict";
 import { test } from "node:test";
-import { plainHttpError } from "../src/api.js";
+import { Api, plainHttpError } from "../src/api.js";
 import { duration, jobProblem, stageRemaining, statName } from "../src/format.js";
 
 const job = (fields) => ({ state: "running", plan: ["stage1", "export"], stages: {},
@@ -46,4 +46,24 @@ test("statistic names carry their units", () => {
   assert.equal(statName("mean_residual_mm"), "Mean residual (mm)");
   assert.equal(statName("load_s"), "Load (s)");
   assert.equal(statName("frames_used"), "Frames used");
+});
+
+test("a file still being made (202) is asked for again after its Retry-After", async () => {
+  const answers = [[202, { "Retry-After": "3" }], [202, {}], [200, {}]];
+  const asked = [];
+  globalThis.fetch = async (path) => {
+    asked.push(path);
+    const [status, headers] = answers.shift();
+    return new Response(status === 200 ? "glTF" : null, { status, headers });
+  };
+  const waits = [];
+  const api = new Api("key");
+  const body = await api.file("/v1/avatars/a.glb?animation=true", {
+    sleep: async (s) => waits.push(s) });
+  assert.equal(await body.text(), "glTF");
+  assert.deepEqual(waits, [3, 2]);
+  assert.equal(asked.length, 3);
+  answers.push([202, {}]);
+  await assert.rejects(api.file("/x", { maxWaitS: 0, sleep: async () => {} }),
+                       /still being made/);
 });
