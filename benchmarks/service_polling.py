@@ -17,9 +17,9 @@ import asyncio
 import os
 import random
 import statistics
-from collections import Counter
 import tempfile
 import time
+from collections import Counter
 from pathlib import Path
 from urllib.parse import urlparse
 
@@ -106,7 +106,8 @@ async def run(base: str, key: str, job_ids: list[str], pollers: int, interval: f
     client_ms = (own1.user + own1.system - own0.user - own0.system) / len(lat) * 1e3
     kind = "conditional pollers" if conditional else "pollers"
     print(f"{pollers} {kind} every {interval:g} s, {len(lat)} requests in {seconds:.0f} s "
-          f"({len(lat) / seconds:.0f}/s), {len(errors)} errors {dict(Counter(errors))}: p50 {q[49] * 1e3:.1f} ms, "
+          f"({len(lat) / seconds:.0f}/s), {len(errors)} errors {dict(Counter(errors))}: "
+          f"p50 {q[49] * 1e3:.1f} ms, "
           f"p99 {q[98] * 1e3:.1f} ms, max {max(lat) * 1e3:.1f} ms; CPU per request: gateway "
           f"{server_ms:.2f} ms, this client {client_ms:.2f} ms; load average "
           f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores", flush=True)
