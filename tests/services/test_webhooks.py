@@ -77,8 +77,9 @@ def test_a_timestamp_changed_after_signing_fails():
         verify_signature(SECRET, moved, BODY)
 
 
-@pytest.mark.parametrize("header", ["", "v1=abc", "t=abc,v1=abc", f"t={int(time.time())}"])
+@pytest.mark.parametrize("header", ["", "v1=abc", "t=abc,v1=abc", "t=NOW"])
 def test_a_malformed_header_fails(header):
+    header = header.replace("NOW", str(int(time.time())))  # ids stay the same for every worker
     with pytest.raises(ValueError, match="malformed"):
         verify_signature(SECRET, header, BODY)
 
