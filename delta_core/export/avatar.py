@@ -168,24 +168,23 @@ def _maps(model: DeltaModel, avatar: FittedAvatar, size: int | None,
     return texture, normal_map
 
 
+def _check_choice(what: str, value: str | None, offered: tuple[str, ...],
+                  unavailable: dict[str, str]) -> None:
+    """``value`` (None: the default) is one of ``offered``; one this build cannot write is
+    refused with the reason ``unavailable`` gives."""
+    if value in unavailable:
+        raise ExportOptionError(f"{what} {value!r} is not offered here: {unavailable[value]}; "
+                                f"use {', '.join(offered)}")
+    if value is not None and value not in offered:
+        raise ExportOptionError(f"unknown {what} {value!r}: use {', '.join(offered)}")
+
+
 def _check_delivery(fmt: str, animation: bool, in_place: bool, rig: str | None,
                     compression: str | None, texture_format: str | None) -> None:
     if in_place and not animation:
         raise ExportOptionError("in_place is an option of the animation: add animation")
-    if compression in UNAVAILABLE_COMPRESSIONS:
-        raise ExportOptionError(f"compression {compression!r} is not offered here: "
-                                f"{UNAVAILABLE_COMPRESSIONS[compression]}; use "
-                                f"{', '.join(COMPRESSIONS)}")
-    if compression is not None and compression not in COMPRESSIONS:
-        raise ExportOptionError(f"unknown compression {compression!r}: use "
-                                f"{', '.join(COMPRESSIONS)}")
-    if texture_format in UNAVAILABLE_TEXTURE_FORMATS:
-        raise ExportOptionError(f"texture format {texture_format!r} is not offered here: "
-                                f"{UNAVAILABLE_TEXTURE_FORMATS[texture_format]}; use "
-                                f"{', '.join(TEXTURE_FORMATS)}")
-    if texture_format is not None and texture_format not in TEXTURE_FORMATS:
-        raise ExportOptionError(f"unknown texture format {texture_format!r}: use "
-                                f"{', '.join(TEXTURE_FORMATS)}")
+    _check_choice("compression", compression, COMPRESSIONS, UNAVAILABLE_COMPRESSIONS)
+    _check_choice("texture format", texture_format, TEXTURE_FORMATS, UNAVAILABLE_TEXTURE_FORMATS)
     if rig is not None and rig not in PRESETS:
         raise ExportOptionError(f"unknown rig preset {rig!r}: use {', '.join(PRESETS)}")
     given = [name for name, value in (("rig", rig), ("compression", compression),
