@@ -14,17 +14,21 @@ before the broker would redeliver it; the outbox sweeper ``delta.outbox`` every
 ``WEBHOOK_SWEEP_EVERY_S``. Webhook deliveries (``delta.webhook``) go to the ``export`` queue
 too (``services.worker.webhooks``).
 
-A job's stages reach the broker through the transactional outbox (``services.outbox``):
-``queue_job`` records the message with the job, commits, then sends it; when the broker is
-down the job stays ``queued`` and ``sweep_outbox`` (beat, and the gateway as it starts) sends
-it once the broker is back.
+A job's stages reach the broker through the transactional outbox (``services.outbox``), one
+stage at a time: ``queue_job`` (the gateway's finalise and retry) records the message with the
+job, commits, then sends its first stage; the worker that finishes a stage records the message
+of the stages left in the transaction that records the stage's end (``hold_next``) and sends
+it after the commit (``send_held``), and so does the lease sweeper when it sends a lost stage
+again. When the broker is down the message stays in the outbox (the job ``queued``, or
+``running`` between two stages) and ``sweep_outbox`` (beat, and the gateway as it starts)
+sends it once the broker is back: an outage delays a job and never fails it.
 """
 
 from __future__ import annotations
 
 import logging
 
-from celery import Celery, chain
+from celery import Celery
 from kombu import Exchange, Queue
 from sqlalchemy.orm import Session, sessionmaker
 
@@ -39,6 +43,10 @@ QUEUES = ("stage1", "stage2", "stage3", "export")
 #: The gateway gives up publishing after about a second: its caller gets a 503 instead.
 GATEWAY_RETRY = {"max_retries": 2, "interval_start": 0.2, "interval_step": 0.3,
                  "interval_max": 0.5}
+#: A worker queueing a job's next stage gives up after about 4 s: the message stays in the
+#: outbox, whose sweeper sends it once the broker is back.
+WORKER_RETRY = {"max_retries": 4, "interval_start": 0.5, "interval_step": 0.5,
+                "interval_max": 1.5}
 #: How often beat sends ``delta.reclaim``; one not started by then is dropped (the next one
 #: comes).
 RECLAIM_EVERY_S = 30.0
@@ -92,7 +100,7 @@ def create_celery(settings: ServiceSettings | None = None) -> Celery:
         accept_content=["json"],
         broker_connection_retry_on_startup=True,
         broker_connection_max_retries=None,
-        # a worker publishing the next stage of a chain rides out a broker restart (~1 min)
+        # a worker publishing stage 2's parts or merges rides out a broker restart (~1 min)
         task_publish_retry_policy={"max_retries": 30, "interval_start": 0.5,
                                    "interval_step": 0.5, "interval_max": 2.0},
     )
@@ -120,9 +128,10 @@ def stage_signature(celery: Celery, stage: str, job_id: str):
 
 def send_job(celery: Celery, job_id: str, stages: list[str],
              retry_policy: dict | None = None) -> None:
-    """Queue ``stages`` of a job as one chain: each stage starts when the one before is done.
-    Publishing gives up after ``retry_policy`` (default: the gateway's, about a second)."""
-    chain(*(stage_signature(celery, s, job_id) for s in stages)).apply_async(
+    """Queue the first of a job's remaining ``stages``; the worker that finishes it queues the
+    rest (``hold_next``, ``send_held``). Publishing gives up after ``retry_policy`` (default:
+    the gateway's, about a second)."""
+    stage_signature(celery, stages[0], job_id).apply_async(
         retry_policy=retry_policy or GATEWAY_RETRY)
 
 
@@ -144,6 +153,28 @@ def queue_job(db: Session, celery: Celery, job: Job, stages: list[str]) -> bool:
     message = outbox.add(db, job.id, stages)
     db.commit()
     return send_queued(db, celery, message.id, job.id, stages)
+
+
+def hold_next(db: Session, job_id: str, stages: list[str]) -> tuple[int, list[str]] | None:
+    """In the caller's transaction (the one that records a stage's end, or a lost stage):
+    the outbox message of the job's ``stages`` still to run, held by the caller, who sends
+    it after the commit (``send_held``); None when no stage is left."""
+    if not stages:
+        return None
+    return outbox.add(db, job_id, stages).id, list(stages)
+
+
+def send_held(factory: sessionmaker[Session], celery: Celery, job_id: str,
+              held: tuple[int, list[str]] | None, retry_policy: dict | None = None) -> bool:
+    """Send a message ``hold_next`` recorded (now committed), trying for ``retry_policy``
+    (default ``WORKER_RETRY``, about 4 s); when the broker stays unreachable the message is
+    released for the sweeper and False returned: the job waits, it does not fail."""
+    if held is None:
+        return True
+    message_id, stages = held
+    with factory() as db:
+        return send_queued(db, celery, message_id, job_id, stages,
+                           retry_policy or WORKER_RETRY)
 
 
 def send_queued(db: Session, celery: Celery, message_id: int, job_id: str,

@@ -13,8 +13,12 @@ Stage 2 runs in parts when ``stage2_frames_per_part`` is set: ``delta.stage2`` p
 0 and sends one ``delta.stage2_part`` per run of frames (any free stage-2 worker takes one);
 the part that completes a round sends ``delta.stage2_merge`` (shape, head poses, texture over
 all frames), which sends the next round's parts, and after the last round finishes the stage
-and sends the job's remaining stages. Each step is recorded once (``StagePart``) and is safe
+and queues the job's remaining stages. Each step is recorded once (``StagePart``) and is safe
 to deliver twice.
+
+A finished stage queues the next through the transactional outbox (``services.queue.hold_next``
+in the transaction that records its end, ``send_held`` after the commit): a broker that is down
+at the end of a stage delays the job until the outbox sweeper sends it, and never fails it.
 """
 
 from __future__ import annotations
@@ -110,11 +114,17 @@ def _guarded(task, ctx: WorkerContext, job_id: str, stage: str, run: Callable[[]
         raise
 
 
-def _finish(ctx: WorkerContext, job_id: str, stage: str, seconds: float, stats: dict) -> None:
+def _finish(task, ctx: WorkerContext, job_id: str, stage: str, seconds: float,
+            stats: dict) -> None:
+    """Record the stage's end and, in the same transaction, the outbox message of the stages
+    left (``queue.hold_next``); send it after the commit. A broker outage leaves it to the
+    outbox sweeper: the job waits, it never fails for it."""
     with transaction(ctx.db) as db:
         done = jobs.complete_stage(db, job_id, stage, seconds, stats)
+        held = queue.hold_next(db, job_id, jobs.remaining_of(db, job_id)) if done else None
     if not done:  # cancelled meanwhile
         raise Ignore()
+    queue.send_held(ctx.db, task.app, job_id, held)
 
 
 def run_stage_task(task, job_id: str, stage: str) -> None:
@@ -137,7 +147,7 @@ def run_stage_task(task, job_id: str, stage: str) -> None:
     t0 = time.monotonic()
     stats = _guarded(task, ctx, job_id, stage,
                      lambda: runner.run_stage(ctx, job_id, stage, claim), whole_stage=True)
-    _finish(ctx, job_id, stage, time.monotonic() - t0, stats)
+    _finish(task, ctx, job_id, stage, time.monotonic() - t0, stats)
 
 
 # --- stage 2 in parts ---------------------------------------------------------------------
@@ -202,10 +212,9 @@ def run_stage2_merge(task, job_id: str, rnd: int, run: str) -> None:
         if job is None:
             raise Ignore()
         finished = jobs.stage_done(job, STAGE)
-        prefix, remaining = job_work_prefix(job.tenant_id, job_id), jobs.remaining_stages(job)
-    if finished:  # delivered again after the stage finished
+        prefix = job_work_prefix(job.tenant_id, job_id)
+    if finished:  # delivered again after the stage finished: its end queued the rest
         runner.drop_steps(ctx, prefix)
-        _send_remaining(task, job_id, remaining)
         return
     parts = _running_parts(ctx, job_id, run)
     n_parts, last = len(parts.record["split"]), rnd + 1 == parts.record["rounds"]
@@ -219,15 +228,14 @@ def run_stage2_merge(task, job_id: str, rnd: int, run: str) -> None:
         runner.drop_round(ctx, parts.work_prefix, rnd, n_parts)
         _send_parts(task, job_id, run, rnd + 1, n_parts)
         return
-    with transaction(ctx.db) as db:
+    with transaction(ctx.db) as db:  # the stage's end and the message of the stages left
         done = jobs.complete_parts(db, job_id, STAGE, parts.record, stats,
                                    ctx.settings.stage2_frames_per_part)
+        held = queue.hold_next(db, job_id, jobs.remaining_of(db, job_id)) if done else None
     if not done:  # cancelled meanwhile
         raise Ignore()
     runner.drop_steps(ctx, parts.work_prefix)
-    with ctx.db() as db:
-        remaining = jobs.remaining_of(db, job_id)
-    _send_remaining(task, job_id, remaining)
+    queue.send_held(ctx.db, task.app, job_id, held)
 
 
 def _worker_name(task) -> str:
@@ -242,12 +250,6 @@ def _send(task, name: str, *args) -> None:
 def _send_parts(task, job_id: str, run: str, rnd: int, n_parts: int) -> None:
     for k in range(n_parts):
         _send(task, "delta.stage2_part", job_id, rnd, k, run)
-
-
-def _send_remaining(task, job_id: str, stages: list[str]) -> None:
-    if stages:
-        queue.send_job(task.app, job_id, stages,
-                       retry_policy=task.app.conf.task_publish_retry_policy)
 
 
 def _stage_task(stage: str):
@@ -318,12 +320,11 @@ def reclaim(self) -> dict:
         lost = jobs.lost_stages(db, runner.LEASE_S)
     done: dict[str, list[str]] = {"resent": [], "failed": []}
     for job_id, stage in lost:
-        with transaction(ctx.db) as db:  # sent before the commit: a failed send is retried
+        with transaction(ctx.db) as db:  # the loss and the message sending it again, at once
             outcome, stages = jobs.reclaim_stage(db, job_id, stage, runner.LEASE_S,
                                                  runner.MAX_WORKER_LOST)
-            if outcome == "resend":
-                queue.send_job(self.app, job_id, stages,
-                               retry_policy=self.app.conf.task_publish_retry_policy)
+            held = queue.hold_next(db, job_id, stages) if outcome == "resend" else None
+        queue.send_held(ctx.db, self.app, job_id, held)
         if outcome == "resend":
             done["resent"].append(job_id)
             log.warning("job %s: the worker running %s was lost; %s sent again", job_id,

@@ -66,7 +66,7 @@ def test_a_finalise_during_a_broker_outage_is_queued_and_sent_once_redis_is_back
         assert sweep_outbox(app.state.db, app.state.celery) == {"sent": 1, "dropped": 0,
                                                                  "failed": 0}
         assert _queued(redis_server.url, "stage1") == [
-            {"task": "delta.stage1", "args": [job["id"]], "chain": ["delta.export"]}]
+            {"task": "delta.stage1", "args": [job["id"]], "chain": []}]
         # swept again (beat, a restarted gateway): sent once only
         assert sweep_outbox(app.state.db, app.state.celery)["sent"] == 0
         assert len(_queued(redis_server.url, "stage1")) == 1

@@ -11,7 +11,27 @@ from services.models import Job, ScanSession, Tenant
 from services.worker import runner, tasks
 
 pytestmark = pytest.mark.unit
-TASK = SimpleNamespace(request=SimpleNamespace(retries=0))
+
+
+class _Broker:
+    """A Celery app's sending side: records ``(task, args, queue)``, or raises ``down`` (a
+    broker outage) while it is set."""
+
+    def __init__(self):
+        self.sent: list[tuple[str, tuple, str]] = []
+        self.down: Exception | None = None
+        self.conf = SimpleNamespace(task_publish_retry_policy={"max_retries": 1})
+
+    def signature(self, name, args, immutable, queue):
+        def apply_async(retry_policy=None):
+            if self.down is not None:
+                raise self.down
+            self.sent.append((name, tuple(args), queue))
+
+        return SimpleNamespace(apply_async=apply_async)
+
+
+TASK = SimpleNamespace(request=SimpleNamespace(retries=0), app=_Broker())
 
 
 @pytest.fixture()
@@ -242,6 +262,7 @@ class _Retrying:
         self.request = SimpleNamespace(retries=retries, hostname="w",
                                        kwargs={"transient": transient} if transient else {})
         self.retried: dict | None = None
+        self.app = _Broker()
 
     def retry(self, exc=None, countdown=None, kwargs=None, max_retries=5):
         from celery.exceptions import Retry
@@ -343,3 +364,58 @@ def test_waits_for_a_busy_stage_do_not_use_up_the_retries_of_storage_outages(ctx
         tasks.run_stage_task(last, "j1", "stage1")
     assert _job(ctx).state == "failed" and "unreachable" in _job(ctx).error
     assert fits == ["stage1"]  # the kept fit was tried again, not refitted
+
+
+# --- the next stage is queued through the outbox (#31: worker-side publishes) --------------
+
+
+@pytest.fixture()
+def one_stage_fit(ctx, monkeypatch):
+    """Job j1 planned ``stage1, export``; stage 1 a fit that writes its result."""
+    from delta_core import pipeline
+
+    def run_stage(stage, recording, work, sex=None, progress=None):
+        (work / "stage1.npz").write_bytes(b"the fitted body")
+        return {"stage": stage, "frames": 2}
+
+    monkeypatch.setattr(pipeline, "run_stage", run_stage)
+    with transaction(ctx.db) as db:
+        db.get(Job, "j1").plan = ["stage1", "export"]
+    return ctx
+
+
+def test_a_finished_stage_queues_the_next_one_through_the_outbox(one_stage_fit):
+    from services import outbox
+    from services.models import OutboxMessage
+
+    task = SimpleNamespace(request=SimpleNamespace(retries=0, hostname="w"), app=_Broker())
+    tasks.run_stage_task(task, "j1", "stage1")
+    assert task.app.sent == [("delta.export", ("j1",), "export")]
+    with one_stage_fit.db() as db:
+        (message,) = db.query(OutboxMessage).all()
+        assert message.job_id == "j1" and message.stages == ["export"]
+        assert message.sent_at is not None and outbox.unsent_of(db, "j1") == []
+
+
+def test_a_broker_outage_at_a_stages_end_leaves_the_next_stage_in_the_outbox(
+        one_stage_fit, monkeypatch):
+    """Redis down as stage 1 ends: the stage is done, the job still running (not failed) and
+    the export's message waits in the outbox; the sweeper sends it once the broker is back."""
+    from services import outbox
+    from services.queue import sweep_outbox
+
+    monkeypatch.setattr("services.queue.WORKER_RETRY", {"max_retries": 0})
+    task = SimpleNamespace(request=SimpleNamespace(retries=0, hostname="w"), app=_Broker())
+    task.app.down = ConnectionError("Error 111 connecting to 127.0.0.1:6379. Refused.")
+    tasks.run_stage_task(task, "j1", "stage1")
+    job = _job(one_stage_fit)
+    assert job.state == "running" and job.error is None
+    assert job.stages["stage1"]["state"] == "done" and task.app.sent == []
+    with one_stage_fit.db() as db:
+        (message,) = outbox.unsent_of(db, "j1")
+        assert message.stages == ["export"] and "broker unreachable" in message.error
+    assert sweep_outbox(one_stage_fit.db, task.app)["failed"] == 1  # still down: kept
+    task.app.down = None
+    assert sweep_outbox(one_stage_fit.db, task.app)["sent"] == 1
+    assert task.app.sent == [("delta.export", ("j1",), "export")]
+    assert sweep_outbox(one_stage_fit.db, task.app)["sent"] == 0  # once
