@@ -1,23 +1,20 @@
 """What the deployment tests read: the resolved compose file, the Kubernetes manifests, and the
-settings class each kind of container runs with; and a throw-away PostgreSQL server."""
+settings class each kind of container runs with."""
 
 from __future__ import annotations
 
 import json
 import os
-import secrets
-import shutil
 import subprocess
 import sys
-import tempfile
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
 import yaml
 
-from tests.conftest import free_port
+# the throw-away PostgreSQL server (fixtures ``postgres_server``, ``postgres_url``) is in
+# tests/conftest.py; its helpers are importable from here too
+from tests.conftest import PG_BIN, fresh_database, postgres_cluster  # noqa: F401
 
 REPO = Path(__file__).resolve().parents[2]
 BIN = Path(sys.executable).parent
@@ -124,71 +121,3 @@ def probe_status(tmp_path_factory):
     client = TestClient(create_app(settings))
     return lambda path: client.get(path).status_code
 
-
-# --- a real PostgreSQL (what docker-compose.yml and deploy/k8s run) ------------------------
-
-#: The newest PostgreSQL server Debian's ``postgresql`` package installed, if any.
-PG_BIN = max(Path("/usr/lib/postgresql").glob("*/bin"), default=Path("/absent"),
-             key=lambda p: int(p.parent.name) if p.parent.name.isdigit() else 0)
-
-
-def _as_postgres(*cmd: str) -> list[str]:
-    """Run as the ``postgres`` system user when root (PostgreSQL refuses to run as root)."""
-    if os.geteuid() != 0:
-        return list(cmd)
-    # util-linux's runuser is in /usr/sbin, which a minimal PATH may lack
-    runuser = shutil.which("runuser") or shutil.which("runuser", path="/usr/sbin:/sbin")
-    return [runuser or "runuser", "-u", "postgres", "--", *cmd]
-
-
-@contextmanager
-def postgres_cluster() -> Iterator[str]:
-    """A throw-away PostgreSQL cluster on a free loopback port; yields the SQLAlchemy URL of
-    its ``postgres`` database (skips the test when PostgreSQL is not installed)."""
-    if not (PG_BIN / "initdb").exists():
-        pytest.skip("PostgreSQL is not installed (deploy/setup.sh test installs it)")
-    folder = Path(tempfile.mkdtemp(prefix="delta-pg-"))  # not under pytest's 0700 folders
-    data, port = folder / "data", free_port()
-    if os.geteuid() == 0:
-        shutil.chown(folder, "postgres")
-    try:
-        subprocess.run(_as_postgres(str(PG_BIN / "initdb"), "-D", str(data), "-U", "delta",
-                                    "--auth=trust", "-E", "UTF8"),
-                       check=True, capture_output=True, timeout=120)
-        subprocess.run(_as_postgres(str(PG_BIN / "pg_ctl"), "-D", str(data), "-w", "-t", "60",
-                                    "-l", str(folder / "log"), "-o",
-                                    f"-p {port} -k {folder} -c listen_addresses=127.0.0.1",
-                                    "start"), check=True, capture_output=True, timeout=90)
-        yield f"postgresql+psycopg://delta@127.0.0.1:{port}/postgres"
-    finally:
-        subprocess.run(_as_postgres(str(PG_BIN / "pg_ctl"), "-D", str(data), "-m", "immediate",
-                                    "stop"), capture_output=True, timeout=60)
-        shutil.rmtree(folder, ignore_errors=True)
-
-
-def fresh_database(server_url: str) -> str:
-    """The URL of a new, empty database on the server of ``server_url``."""
-    from sqlalchemy import create_engine
-    from sqlalchemy.engine import make_url
-
-    name = f"delta_{secrets.token_hex(6)}"
-    engine = create_engine(server_url, isolation_level="AUTOCOMMIT")
-    try:
-        with engine.connect() as conn:
-            conn.exec_driver_sql(f"CREATE DATABASE {name}")
-    finally:
-        engine.dispose()
-    return make_url(server_url).set(database=name).render_as_string(hide_password=False)
-
-
-@pytest.fixture(scope="session")
-def postgres_server() -> Iterator[str]:
-    """One PostgreSQL cluster for the session (see ``postgres_cluster``)."""
-    with postgres_cluster() as url:
-        yield url
-
-
-@pytest.fixture()
-def postgres_url(postgres_server: str) -> str:
-    """A new, empty database of the session's PostgreSQL cluster."""
-    return fresh_database(postgres_server)

@@ -1,5 +1,8 @@
-"""Fixtures of the service tests: a tiny valid recording built by code, and real server
-processes (redis-server, SeaweedFS, ``delta serve``, ``delta worker``)."""
+"""Fixtures of the service tests: a tiny valid recording built by code, real server processes
+(redis-server, SeaweedFS, ``delta serve``, ``delta worker``), and the job database of each
+test: SQLite, or with ``DELTA_TEST_DATABASE=postgresql`` a fresh PostgreSQL database
+(``tests.conftest.test_database``) that every gateway, worker and seeded job database of the
+test uses."""
 
 from __future__ import annotations
 
@@ -19,7 +22,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tests.conftest import free_port, wait_http
+from tests.conftest import TEST_DATABASE, free_port, wait_http
+
+
+@pytest.fixture(autouse=True)
+def _job_database_dimension(on_test_database: str | None) -> str | None:
+    """Every service test on the database ``DELTA_TEST_DATABASE`` names (``DELTA_DATABASE_URL``
+    is set for PostgreSQL)."""
+    return on_test_database
 
 
 def write_recording(folder: Path, frames: int = 2, size: tuple[int, int] = (64, 48)) -> Path:
@@ -47,10 +57,13 @@ def write_recording(folder: Path, frames: int = 2, size: tuple[int, int] = (64, 
 
 def job_database(url: str, **session_fields):
     """A session factory over the database at ``url`` (upgraded to the models' schema) holding
-    tenant t1 and its finalised session s1."""
+    tenant t1 and its finalised session s1. Under ``DELTA_TEST_DATABASE=postgresql`` a SQLite
+    ``url`` stands for the test's database: its PostgreSQL one."""
     from services.db import init_db, make_engine, session_factory, transaction, upgrade
     from services.models import ScanSession, Tenant
 
+    if TEST_DATABASE == "postgresql" and url.startswith("sqlite"):
+        url = os.environ["DELTA_DATABASE_URL"]  # set by _job_database_dimension
     engine = make_engine(url)
     if engine.dialect.name != "sqlite":
         upgrade(engine)  # `delta db upgrade`
@@ -246,10 +259,11 @@ class Service:
 
 
 @pytest.fixture()
-def service_env(tmp_path: Path) -> dict[str, str]:
-    """Environment of service processes whose state is in ``tmp_path``; the body-model assets,
-    model files and JAX's compilation cache are linked from this machine's data folder (what
-    ``delta setup`` made), so workers reuse compiled solvers."""
+def service_env(tmp_path: Path, on_test_database: str | None) -> dict[str, str]:
+    """Environment of service processes whose state is in ``tmp_path`` (the job database too,
+    or the test's PostgreSQL database under ``DELTA_TEST_DATABASE=postgresql``); the
+    body-model assets, model files and JAX's compilation cache are linked from this machine's
+    data folder (what ``delta setup`` made), so workers reuse compiled solvers."""
     from delta_core.settings import CoreSettings
 
     real, data = CoreSettings(), tmp_path / "data"

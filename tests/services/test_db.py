@@ -34,7 +34,7 @@ from services.models import (
     WebhookEndpoint,
     WebhookEvent,
 )
-from tests.deploy.conftest import fresh_database, postgres_server  # noqa: F401
+from tests.conftest import fresh_database
 
 T0 = datetime(2026, 1, 2, 3, 4, 5, tzinfo=UTC)
 
