@@ -42,13 +42,15 @@ def _run(args: argparse.Namespace) -> int:
         duration_s = (m.frames[-1].t_ms - m.frames[0].t_ms) / 1000.0
         sex = m.subject.sex or "not given"
         print(f"recording: {args.recording}")
-        print(f"format:    {m.format} v{m.version}, device {m.device.kind}"
+        print(f"format:    {m.format} v{m.version}.{m.minor_version}, device {m.device.kind}"
               f"{f' ({m.device.driver})' if m.device.driver else ''}, subject sex {sex}")
         print(f"frames:    {len(rec)} over {duration_s:.2f} s (declared {m.fps:g} fps), "
               f"{len(m.background)} background shot(s), ground truth "
               f"{'yes' if rec.ground_truth_dir() else 'no'}")
+        colour = (f"colour {m.color.width}x{m.color.height}" if m.has_color
+                  else "no colour (the avatar will be untextured)")
         print(f"depth:     {m.depth.width}x{m.depth.height}, {m.depth.unit_m * 1000:g} mm units; "
-              f"colour {m.color.width}x{m.color.height}")
+              f"{colour}")
         intr = m.depth.intrinsics
         frames = np.stack([depth for _, depth, _ in rec.frames(color=False)])
         found = find_subject(frames, rec.background_depth_m(), intr)

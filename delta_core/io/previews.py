@@ -56,6 +56,12 @@ def recording_sheet(rec: Recording, frames: int, tile_width: int | None = None) 
     measured = np.concatenate([d[d > 0].ravel() for d in depths])
     near, far = (float(measured.min()), float(measured.max())) if measured.size else (0.0, 1.0)
     width = tile_width or depths[0].shape[1]
-    tiles = [(thumbnail(colorize_depth(d, near, far), width), thumbnail(rec.color(int(i)), width))
-             for d, i in zip(depths, picks, strict=True)]
+    def colour(i: int, depth_tile: np.ndarray) -> np.ndarray:  # black without colour
+        image = rec.color(i)
+        return np.zeros_like(depth_tile) if image is None else thumbnail(image, width)
+
+    tiles = []
+    for d, i in zip(depths, picks, strict=True):
+        tile = thumbnail(colorize_depth(d, near, far), width)
+        tiles.append((tile, colour(int(i), tile)))
     return contact_sheet(tiles)

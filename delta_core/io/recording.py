@@ -82,7 +82,12 @@ class Manifest(delta_recording.Manifest):
 
     @property
     def rig(self) -> StereoRig:
-        """The two cameras as the geometry code takes them."""
+        """The two cameras as the geometry code takes them. Without colour the depth camera
+        stands in for the colour camera (nothing reads colour then: no texture is made)."""
+        if not self.has_color:
+            return StereoRig(depth=self.depth.intrinsics, color=self.depth.intrinsics,
+                             color_size=self.depth_size, rotation=np.eye(3),
+                             translation_m=np.zeros(3))
         return StereoRig(
             depth=self.depth.intrinsics,
             color=self.color.intrinsics,
@@ -167,9 +172,10 @@ class Recording:
         """Depth of frame ``i``: (H, W) float32 metres along the optical axis, 0 = none."""
         return self._depth(self.manifest.frames[i].depth)
 
-    def color(self, i: int) -> np.ndarray:
-        """Colour of frame ``i``: (Hc, Wc, 3) uint8 sRGB."""
-        return self._color(self.manifest.frames[i].color)
+    def color(self, i: int) -> np.ndarray | None:
+        """Colour of frame ``i``: (Hc, Wc, 3) uint8 sRGB; None in a recording without colour."""
+        name = self.manifest.frames[i].color
+        return None if name is None else self._color(name)
 
     def frames(self, *, color: bool = True,
                prefetch: int = 2) -> Iterator[tuple[int, np.ndarray, np.ndarray | None]]:
@@ -193,8 +199,11 @@ class Recording:
             while pending:
                 yield pending.popleft().result()
 
-    def background_depth_m(self) -> np.ndarray:
-        """(H, W) float32 metres: per-pixel median of the measured background values, 0 = none."""
+    def background_depth_m(self) -> np.ndarray | None:
+        """(H, W) float32 metres: per-pixel median of the measured background values, 0 = none;
+        None in a recording without a background shot."""
+        if not self.manifest.has_background:
+            return None
         if self._background_depth is None:
             stack = np.stack([self._depth(b.depth) for b in self.manifest.background])
             if len(stack) == 1:
@@ -207,8 +216,11 @@ class Recording:
                 self._background_depth = np.nan_to_num(median, nan=0.0).astype(np.float32)
         return self._background_depth
 
-    def background_color(self) -> np.ndarray:
-        """(Hc, Wc, 3) uint8: per-pixel median of the background colour images."""
+    def background_color(self) -> np.ndarray | None:
+        """(Hc, Wc, 3) uint8: per-pixel median of the background colour images; None without
+        colour or without a background shot."""
+        if not (self.manifest.has_color and self.manifest.has_background):
+            return None
         if self._background_color is None:
             stack = [self._color(b.color) for b in self.manifest.background]
             self._background_color = stack[0] if len(stack) == 1 else np.median(
@@ -241,7 +253,7 @@ def _load(root: Path) -> Manifest:
     pairs = [(f"background[{k}]", b) for k, b in enumerate(manifest.background)]
     pairs += [(f"frames[{k}]", f) for k, f in enumerate(manifest.frames)]
     for where, pair in pairs:
-        for name in (pair.depth, pair.color):
+        for name in pair.images:
             path = _inside(root, name, name)
             if not path.is_file():
                 raise RecordingError(f"{name}: missing image listed in {where}")
@@ -289,11 +301,13 @@ def validate_recording(rec: Recording, *, decode: bool = False) -> None:
     for pair in [*m.background, *m.frames]:
         depth_header = images.read_header(rec.path(pair.depth), pair.depth)
         images.check_depth_header(depth_header, m.depth_size, pair.depth)
-        color_header = images.read_header(rec.path(pair.color), pair.color)
-        images.check_color_header(color_header, m.color_size, pair.color)
+        if pair.color is not None:
+            color_header = images.read_header(rec.path(pair.color), pair.color)
+            images.check_color_header(color_header, m.color_size, pair.color)
         if decode:
             rec._depth(pair.depth)
-            rec._color(pair.color)
+            if pair.color is not None:
+                rec._color(pair.color)
 
 
 def pack_recording(folder: Path, archive: Path) -> Path:

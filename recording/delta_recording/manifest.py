@@ -29,6 +29,10 @@ from delta_recording.errors import RecordingFormatError
 
 FORMAT = "delta-recording"
 VERSION = 1
+#: The newest minor version this code knows: 1 lets a recording go without a background shot
+#: and without colour. A minor version only adds what a manifest may leave out or hold, so a
+#: newer one is read with what this code knows (its unknown keys ignored).
+MINOR_VERSION = 1
 MANIFEST_NAME = "recording.json"
 GROUND_TRUTH_DIR = "ground_truth"
 #: Largest image side a manifest may declare, in pixels (refused before any decoding).
@@ -107,10 +111,16 @@ RelativePath = Annotated[str, AfterValidator(relative_path)]
 
 
 class ImagePair(_Open):
-    """One depth and one colour image, paths relative to the recording's root."""
+    """One depth and one colour image, paths relative to the recording's root; ``color`` is
+    None (absent) in a recording without colour."""
 
     depth: RelativePath
-    color: RelativePath
+    color: RelativePath | None = None
+
+    @property
+    def images(self) -> tuple[str, ...]:
+        """The paths the pair names."""
+        return (self.depth,) if self.color is None else (self.depth, self.color)
 
 
 class FrameEntry(ImagePair):
@@ -217,12 +227,13 @@ class ManifestHead(_Open):
 
     format: str
     version: int
+    minor_version: Annotated[int, Field(ge=0)] = 0
     device: Device
     subject: Subject = Field(default_factory=Subject)
     fps: Annotated[float, Field(gt=0, allow_inf_nan=False)]
     depth: DepthStream
-    color: ColorStream
-    depth_to_color: DepthToColor
+    color: ColorStream | None = None
+    depth_to_color: DepthToColor | None = None
 
     @field_validator("subject", mode="before")
     @classmethod
@@ -244,6 +255,21 @@ class ManifestHead(_Open):
         if value < 1:
             raise ValueError(f"version {value} does not exist")
         return value
+
+    @model_validator(mode="after")
+    def _streams(self) -> Self:
+        if self.color is None:
+            if self.minor_version < 1:
+                raise ValueError("color: missing (a recording without colour needs "
+                                 "minor_version 1)")
+        elif self.depth_to_color is None:
+            raise ValueError("depth_to_color: missing (the recording has a colour stream)")
+        return self
+
+    @property
+    def has_color(self) -> bool:
+        """Whether the recording has colour images (a colour stream)."""
+        return self.color is not None
 
     @classmethod
     def parse(cls, data: bytes | str | dict[str, Any], label: str = MANIFEST_NAME) -> Self:
@@ -279,15 +305,16 @@ class ManifestHead(_Open):
         return self.depth.width, self.depth.height
 
     @property
-    def color_size(self) -> tuple[int, int]:
-        """(width, height) of the colour images."""
-        return self.color.width, self.color.height
+    def color_size(self) -> tuple[int, int] | None:
+        """(width, height) of the colour images; None without colour."""
+        return None if self.color is None else (self.color.width, self.color.height)
 
 
 class Manifest(ManifestHead):
-    """``recording.json``: the head plus >= 1 background shot and >= 1 frame in time order."""
+    """``recording.json``: the head plus background shots (>= 1 before minor version 1) and
+    >= 1 frame in time order, each naming a colour image exactly when there is colour."""
 
-    background: Annotated[list[ImagePair], Field(min_length=1)]
+    background: list[ImagePair] = Field(default_factory=list)
     frames: Annotated[list[FrameEntry], Field(min_length=1)]
 
     @model_validator(mode="after")
@@ -301,15 +328,28 @@ class Manifest(ManifestHead):
             if pos and frame.t_ms < self.frames[pos - 1].t_ms:
                 raise ValueError(f"frames[{pos}]: t_ms {frame.t_ms} decreases (frames must be in "
                                  "time order)")
+        if not self.background and self.minor_version < 1:
+            raise ValueError("background: no background shot (a recording without one needs "
+                             "minor_version 1)")
         for pos, pair in enumerate([*self.background, *self.frames]):
-            for name in (pair.depth, pair.color):
+            where = f"frames[{pos - len(self.background)}]" if pos >= len(
+                self.background) else f"background[{pos}]"
+            if self.has_color and pair.color is None:
+                raise ValueError(f"{where}: color: missing (the recording has a colour stream)")
+            if not self.has_color and pair.color is not None:
+                raise ValueError(f"{where}: color: {pair.color!r} listed, but the recording "
+                                 f"has no colour stream")
+            for name in pair.images:
                 key = PurePosixPath(name).as_posix()
                 if key in seen_file:
-                    where = f"frames[{pos - len(self.background)}]" if pos >= len(
-                        self.background) else f"background[{pos}]"
                     raise ValueError(f"{where}: image {name!r} is listed twice")
                 seen_file.add(key)
         return self
+
+    @property
+    def has_background(self) -> bool:
+        """Whether the recording has a background shot."""
+        return bool(self.background)
 
 
 def parse_manifest(data: bytes | str | dict[str, Any], label: str = MANIFEST_NAME) -> Manifest:

@@ -19,6 +19,7 @@ from delta_recording.manifest import (
     FORMAT,
     GROUND_TRUTH_DIR,
     MANIFEST_NAME,
+    MINOR_VERSION,
     VERSION,
     ManifestHead,
     parse_manifest,
@@ -33,13 +34,15 @@ IN_FLIGHT = 8
 class RecordingWriter:
     """Write a recording into the folder ``root`` (created; must be empty).
 
-    ``head`` is the manifest without ``background`` and ``frames``: a dict (``format`` and
-    ``version`` may be left out; image lists absent or empty) or another recording's
-    manifest. Depth images come as (H, W) uint16 raw units of ``depth.unit_m``, as sensors
-    deliver them, or as floating-point metres, quantised (NaN, <= 0: none); colour as
-    (Hc, Wc, 3) uint8 sRGB, saved as JPEG (``color_suffix=".jpg"``, of ``jpeg_quality``) or
-    PNG (``".png"``). Arrays are copied, so a caller may reuse its buffers. As a context
-    manager, the manifest is written only when the block succeeds.
+    ``head`` is the manifest without ``background`` and ``frames``: a dict (``format``,
+    ``version`` and ``minor_version`` may be left out: this code's are written; image lists
+    absent or empty) or another recording's manifest; without ``color`` (and
+    ``depth_to_color``) the recording has no colour. Depth images come as (H, W) uint16 raw
+    units of ``depth.unit_m``, as sensors deliver them, or as floating-point metres, quantised
+    (NaN, <= 0: none); colour, exactly when the head has a colour stream, as (Hc, Wc, 3) uint8
+    sRGB, saved as JPEG (``color_suffix=".jpg"``, of ``jpeg_quality``) or PNG (``".png"``).
+    Background shots are optional. Arrays are copied, so a caller may reuse its buffers. As a
+    context manager, the manifest is written only when the block succeeds.
     """
 
     def __init__(self, root: Path, head: dict[str, Any] | BaseModel, *,
@@ -50,15 +53,14 @@ class RecordingWriter:
             fields = dict(head)
             if fields.pop("background", None) or fields.pop("frames", None):
                 raise ValueError("the head must not list background or frames")
-        self.head = ManifestHead.parse({"format": FORMAT, "version": VERSION, **fields},
-                                       "manifest")
+        self.head = ManifestHead.parse({"format": FORMAT, **fields, "version": VERSION,
+                                        "minor_version": MINOR_VERSION}, "manifest")
         if color_suffix not in (".jpg", ".png"):
             raise ValueError(f"color_suffix must be .jpg or .png, not {color_suffix!r}")
         self.root = Path(root)
         if self.root.exists() and any(self.root.iterdir()):
             raise RecordingFormatError(f"{self.root}: output folder exists and is not empty")
-        (self.root / "background").mkdir(parents=True, exist_ok=True)
-        (self.root / "frames").mkdir(exist_ok=True)
+        (self.root / "frames").mkdir(parents=True, exist_ok=True)
         self._suffix = color_suffix
         self._jpeg_quality = jpeg_quality
         self._background: list[dict[str, str]] = []
@@ -87,7 +89,14 @@ class RecordingWriter:
         raise ValueError(f"depth must be uint16 raw units or floating-point metres, not "
                          f"{depth.dtype}")
 
-    def _rgb(self, color: np.ndarray) -> np.ndarray:
+    def _rgb(self, color: np.ndarray | None) -> np.ndarray | None:
+        if not self.head.has_color:
+            if color is not None:
+                raise ValueError("the recording has no colour stream: pass no colour image")
+            return None
+        if color is None:
+            raise ValueError("the recording has a colour stream: every image pair needs its "
+                             "colour image")
         color = np.asarray(color)
         width, height = self.head.color_size
         if color.shape != (height, width, 3) or color.dtype != np.uint8:
@@ -101,32 +110,35 @@ class RecordingWriter:
             self._pending.popleft().result()
 
     def _write_pair(self, depth_name: str, color_name: str, depth: np.ndarray,
-                    color: np.ndarray) -> None:
+                    color: np.ndarray | None) -> dict[str, str]:
+        """Queue the pair's images; returns the paths written (no colour: depth only)."""
         raw, rgb = self._raw_depth(depth), self._rgb(color)
         self._wait(IN_FLIGHT - 2)
         self._pending.append(self._pool.submit(images.write_depth, self.root / depth_name, raw))
+        if rgb is None:
+            return {"depth": depth_name}
         self._pending.append(self._pool.submit(images.write_color, self.root / color_name, rgb,
                                                self._jpeg_quality))
+        return {"depth": depth_name, "color": color_name}
 
-    def add_background(self, depth: np.ndarray, color: np.ndarray) -> None:
-        """Add a shot of the empty scene (several make a per-pixel median)."""
+    def add_background(self, depth: np.ndarray, color: np.ndarray | None = None) -> None:
+        """Add a shot of the empty scene (several make a per-pixel median); ``color`` exactly
+        when the recording has colour."""
         k = len(self._background)
         tag = "" if k == 0 else f"_{k:03d}"
-        pair = {"depth": f"background/depth{tag}.png",
-                "color": f"background/color{tag}{self._suffix}"}
-        self._write_pair(pair["depth"], pair["color"], depth, color)
-        self._background.append(pair)
+        (self.root / "background").mkdir(exist_ok=True)
+        self._background.append(self._write_pair(
+            f"background/depth{tag}.png", f"background/color{tag}{self._suffix}", depth, color))
 
-    def add_frame(self, t_ms: float, depth: np.ndarray, color: np.ndarray) -> int:
-        """Add the next frame at ``t_ms`` (finite, non-decreasing); returns its index."""
+    def add_frame(self, t_ms: float, depth: np.ndarray, color: np.ndarray | None = None) -> int:
+        """Add the next frame at ``t_ms`` (finite, non-decreasing); ``color`` exactly when the
+        recording has colour; returns its index."""
         if not math.isfinite(t_ms) or (self._frames and t_ms < self._frames[-1]["t_ms"]):
             raise ValueError(f"t_ms {t_ms} must be finite and non-decreasing")
         index = len(self._frames)
-        depth_name = f"frames/{index:06d}_depth.png"
-        color_name = f"frames/{index:06d}_color{self._suffix}"
-        self._write_pair(depth_name, color_name, depth, color)
-        self._frames.append({"index": index, "t_ms": float(t_ms), "depth": depth_name,
-                             "color": color_name})
+        pair = self._write_pair(f"frames/{index:06d}_depth.png",
+                                f"frames/{index:06d}_color{self._suffix}", depth, color)
+        self._frames.append({"index": index, "t_ms": float(t_ms), **pair})
         return index
 
     def ground_truth_path(self, name: str) -> Path:
@@ -139,14 +151,14 @@ class RecordingWriter:
     def close(self) -> Path:
         """Wait for the images, check the manifest and write it atomically; returns the root.
 
-        A manifest refused here (no background shot, no frame) is not written, and the
-        writer stays open for what is missing.
+        A manifest refused here (no frame) is not written, and the writer stays open for what
+        is missing.
         """
         self._wait(0)
         manifest = parse_manifest({**self.head.model_dump(), "background": self._background,
                                    "frames": self._frames})
         tmp = self.root / (MANIFEST_NAME + ".partial")
-        tmp.write_text(manifest.model_dump_json(indent=1))
+        tmp.write_text(manifest.model_dump_json(indent=1, exclude_none=True))
         os.replace(tmp, self.root / MANIFEST_NAME)
         self._pool.shutdown()
         return self.root

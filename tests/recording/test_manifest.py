@@ -82,7 +82,7 @@ def test_a_head_is_a_manifest_without_image_lists():
     assert type(parsed) is ManifestHead and parsed.fps == 30.0
     with pytest.raises(RecordingFormatError, match=r"^head: fps: Field required"):
         ManifestHead.parse({k: v for k, v in head.items() if k != "fps"}, "head")
-    with pytest.raises(RecordingFormatError, match=r"^recording\.json: background: Field "
+    with pytest.raises(RecordingFormatError, match=r"^recording\.json: frames: Field "
                                                    "required"):
         parse_manifest(head)
 
@@ -108,7 +108,10 @@ REFUSALS = [
      r"depth_to_color\.rotation: rotation must be a proper rotation matrix"),
     ("depth_to_color.translation_m", [0, 0], r"depth_to_color\.translation_m: List should "
                                              r"have at least 3 items"),
-    ("background", [], r"background: List should have at least 1 item"),
+    ("background", [], r"background: no background shot \(a recording without one needs "
+                       r"minor_version 1\)"),
+    ("color", ..., r"color: missing \(a recording without colour needs minor_version 1\)"),
+    ("minor_version", -1, r"minor_version: Input should be greater than or equal to 0"),
     ("frames", [], r"frames: List should have at least 1 item"),
     ("frames.1.index", 0, r"frames\[1\]: frame index 0 is listed twice"),
     ("frames.1.index", -1, r"frames\.1\.index: Input should be greater than or equal to 0"),
@@ -132,6 +135,48 @@ def test_refusals_name_the_field_and_the_rule(path, value, message):
     with pytest.raises(RecordingFormatError, match=r"^recording\.json: .*" + message) as exc:
         parse_manifest(json.dumps(changed(path, value)))
     assert "\n" not in str(exc.value)
+
+
+def without_colour(data: dict) -> dict:
+    """``data`` with no colour stream and no colour images."""
+    data = {k: v for k, v in copy.deepcopy(data).items() if k not in ("color", "depth_to_color")}
+    for pair in [*data.get("background", []), *data["frames"]]:
+        pair.pop("color")
+    return data
+
+
+def test_minor_version_1_allows_no_background_shot_and_no_colour():
+    """Format 1.1: the background shot and colour are optional; 1.0 manifests stay valid."""
+    assert parse_manifest(VALID).minor_version == 0 and parse_manifest(VALID).has_background
+    bare = {**without_colour(VALID), "minor_version": 1}
+    del bare["background"]
+    m = parse_manifest(json.dumps(bare))
+    assert not m.has_color and not m.has_background and m.color_size is None
+    assert m.color is None and m.depth_to_color is None
+    assert [f.images for f in m.frames] == [("frames/000000_depth.png",),
+                                            ("frames/000001_depth.png",)]
+    assert parse_manifest(m.model_dump_json()) == m
+    assert parse_manifest({**bare, "minor_version": 7}).minor_version == 7  # newer: read
+    no_shot = {**changed("background", []), "minor_version": 1}
+    assert parse_manifest(no_shot).has_color and not parse_manifest(no_shot).has_background
+
+
+@pytest.mark.parametrize(("data", "message"), [
+    ({**without_colour(VALID), "minor_version": 0},
+     r"color: missing \(a recording without colour needs minor_version 1\)"),
+    ({**changed("depth_to_color", ...), "minor_version": 1},
+     r"depth_to_color: missing \(the recording has a colour stream\)"),
+    ({**changed("frames.1.color", ...), "minor_version": 1},
+     r"frames\[1\]: color: missing \(the recording has a colour stream\)"),
+    ({**without_colour(VALID), "minor_version": 1,
+      "background": [{"depth": "background/depth.png", "color": "background/color.jpg"}]},
+     r"background\[0\]: color: 'background/color\.jpg' listed, but the recording has no "
+     r"colour stream"),
+], ids=["no-colour-in-1.0", "no-depth-to-color", "a-frame-without-colour",
+        "colour-without-a-stream"])
+def test_colour_is_all_or_nothing(data, message):
+    with pytest.raises(RecordingFormatError, match=r"^recording\.json: " + message):
+        parse_manifest(data)
 
 
 def test_several_problems_are_counted_in_one_line():

@@ -106,12 +106,12 @@ def test_refuses_wrong_images_and_time_going_back(tmp_path, head):
 def test_a_refused_manifest_is_not_written_and_the_writer_stays_open(tmp_path, head):
     rng = np.random.default_rng(0)
     w = RecordingWriter(tmp_path / "rec", head)
-    w.add_frame(0.0, *raw_frame(rng))
-    with pytest.raises(RecordingFormatError, match=r"^recording\.json: background: List "
+    w.add_background(*raw_frame(rng))
+    with pytest.raises(RecordingFormatError, match=r"^recording\.json: frames: List "
                                                    "should have at least 1 item"):
         w.close()
     assert not (tmp_path / "rec" / "recording.json").exists()
-    w.add_background(*raw_frame(rng))
+    w.add_frame(0.0, *raw_frame(rng))
     root = w.close()
     manifest = json.loads((root / "recording.json").read_text())
     assert len(manifest["background"]) == 1 and len(manifest["frames"]) == 1
@@ -187,3 +187,30 @@ def test_jpeg_quality_is_the_writers_choice(tmp_path, head):
             w.add_frame(0.0, depth, color)
         sizes[quality] = (tmp_path / f"q{quality}" / "frames" / "000000_color.jpg").stat().st_size
     assert sizes[60] < sizes[95]
+
+
+def test_a_depth_only_recording_without_a_background_shot_reads_back(tmp_path, head):
+    """Format 1.1: no colour stream and no background shot; the reader gives no colour and no
+    shot, and every image is checked."""
+    from delta_core.io.recording import open_recording, validate_recording
+
+    bare = {k: v for k, v in head.items() if k not in ("color", "depth_to_color")}
+    rng = np.random.default_rng(2)
+    made = [raw_frame(rng)[0] for _ in range(3)]
+    with RecordingWriter(tmp_path / "rec", bare) as w:
+        with pytest.raises(ValueError, match="has no colour stream"):
+            w.add_frame(0.0, made[0], np.zeros((HC, WC, 3), np.uint8))
+        for k, depth in enumerate(made):
+            w.add_frame(33.3 * k, depth)
+    written = json.loads((tmp_path / "rec" / "recording.json").read_text())
+    assert written["minor_version"] == 1 and written["background"] == []
+    assert "color" not in written and all("color" not in f for f in written["frames"])
+    assert not (tmp_path / "rec" / "background").exists()
+    with open_recording(pack_tar(tmp_path / "rec", tmp_path / "rec.tar")) as rec:
+        validate_recording(rec, decode=True)
+        m = rec.manifest
+        assert not m.has_color and not m.has_background
+        assert rec.color(1) is None and rec.background_depth_m() is None
+        assert rec.background_color() is None
+        np.testing.assert_array_equal(rec.depth_m(2), made[2] * np.float32(0.0001))
+        assert m.rig.color_size == m.depth_size  # the depth camera stands in

@@ -110,8 +110,8 @@ def test_writer_quantises_and_refuses_misuse(tmp_path):
         w.add_frame(5.0, depth, np.zeros((HC, WC, 3), np.uint8))
     with pytest.raises(ValueError, match="depth must be"):
         w.add_frame(20.0, depth[:-1], np.zeros((HC, WC, 3), np.uint8))
-    with pytest.raises(RecordingError, match="background"):
-        w.close()  # no background shot yet
+    with pytest.raises(ValueError, match="every image pair needs its colour image"):
+        w.add_background(depth)  # the recording has colour
     w.add_background(depth, np.zeros((HC, WC, 3), np.uint8))
     root = w.close()
     with open_recording(root) as rec:
