@@ -605,27 +605,32 @@ def _stage3_frames(stage2: dict, s2: Stage2Result) -> list[int]:
 
 # --- what a work folder gives ---------------------------------------------------------------
 
-def load_fitted(work_dir: Path) -> tuple[DeltaModel, FittedAvatar, dict]:
+def load_fitted(work_dir: Path, stage: str | None = None
+                ) -> tuple[DeltaModel, FittedAvatar, dict]:
     """The model and :class:`~delta_core.export.avatar.FittedAvatar` of a work folder's last
-    completed stage, and that stage's statistics.
+    completed stage (or of ``stage``), and that stage's statistics. The texture is stage 2's:
+    a stage-1 avatar has none, even in a folder where stage 2 ran since.
 
     Poses are converted to the model's y-up frame (translation ``MODEL_TO_CAMERAᵀ t``)."""
-    result = latest_result(work_dir)
+    result = latest_result(work_dir, stage)
     stats = load_stats(work_dir, result.stage)
     texture_path = work_dir / "texture.png"
+    textured = isinstance(result, Stage2Result) and texture_path.is_file()
     avatar = FittedAvatar(
         beta=result.beta, beta_head=result.beta_head,
         offsets=result.offsets if isinstance(result, Stage2Result) else None,
         theta=result.theta, trans=result.trans @ MODEL_TO_CAMERA, fps=float(stats["fps"]),
-        texture=read_texture(texture_path) if texture_path.is_file() else None,
+        texture=read_texture(texture_path) if textured else None,
         displacement=result.displacement if isinstance(result, Stage3Result) else None)
     return load_model(stats["sex"]), avatar, stats
 
 
-def export_avatar(work_dir: Path, fmt: str = "glb", **options) -> bytes:
-    """The avatar of a work folder as a file's bytes (options of
-    :func:`delta_core.export.avatar.export_avatar`: lod, texture_size, pose, animation)."""
-    model, avatar, _ = load_fitted(work_dir)
+def export_avatar(work_dir: Path, fmt: str = "glb", *, stage: str | None = None,
+                  **options) -> bytes:
+    """The avatar of a work folder (its last completed stage, or ``stage``) as a file's bytes
+    (options of :func:`delta_core.export.avatar.export_avatar`: lod, texture_size, pose,
+    animation)."""
+    model, avatar, _ = load_fitted(work_dir, stage)
     return avatar_bytes(model, avatar, fmt, **options)
 
 
@@ -644,11 +649,11 @@ def alignment_sequence(work_dir: Path) -> bytes:
     return buf.getvalue()
 
 
-def poses_document(work_dir: Path) -> dict:
-    """``poses.json``: per frame, named and all model joints in depth-camera coordinates (m),
-    plus the pose parameters and each joint's confidence (stage 1's share of its limb's
-    vertices seen)."""
-    result = latest_result(work_dir)
+def poses_document(work_dir: Path, stage: str | None = None) -> dict:
+    """``poses.json`` (of the last completed stage, or ``stage``): per frame, named and all
+    model joints in depth-camera coordinates (m), plus the pose parameters and each joint's
+    confidence (stage 1's share of its limb's vertices seen)."""
+    result = latest_result(work_dir, stage)
     stats = load_stats(work_dir, result.stage)
     names = list(load_model(stats["sex"]).joint_names)
     stage1 = load_stats(work_dir, "stage1")
@@ -671,14 +676,18 @@ def poses_document(work_dir: Path) -> dict:
             "still": stage1.get("still", False), "frames": frames}
 
 
-def write_outputs(work_dir: Path, out_dir: Path) -> dict[str, Path]:
-    """``avatar.glb`` (rigged, A-pose), ``avatar.json`` and ``poses.json`` into ``out_dir``."""
-    model, avatar, stats = load_fitted(work_dir)
+def write_outputs(work_dir: Path, out_dir: Path, stage: str | None = None
+                  ) -> dict[str, Path]:
+    """``avatar.glb`` (rigged, A-pose), ``avatar.json`` and ``poses.json`` of the last
+    completed stage (or of ``stage`` and the ones before it) into ``out_dir``."""
+    model, avatar, stats = load_fitted(work_dir, stage)
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = {"glb": out_dir / "avatar.glb", "json": out_dir / "avatar.json",
              "poses": out_dir / "poses.json"}
-    paths["glb"].write_bytes(export_avatar(work_dir, "glb"))
-    stages = {s: load_stats(work_dir, s) for s in completed_stages(work_dir)}
+    paths["glb"].write_bytes(export_avatar(work_dir, "glb", stage=stage))
+    everything = completed_stages(work_dir)
+    done = everything if stage is None else everything[:everything.index(stage) + 1]
+    stages = {s: load_stats(work_dir, s) for s in done}
     doc = {"sex": stats["sex"], "model_version": model.meta.get("version"),
            "beta": avatar.beta.tolist(),
            "beta_head": None if avatar.beta_head is None else avatar.beta_head.tolist(),
@@ -686,7 +695,7 @@ def write_outputs(work_dir: Path, out_dir: Path) -> dict[str, Path]:
            "stages": {s: {k: v for k, v in st.items() if k not in ("fits", "joint_confidence")}
                       for s, st in stages.items()},
            "fits": {s: st.get("fits") for s, st in stages.items()},
-           "quality": read_quality(work_dir)}
+           "quality": read_quality(work_dir) if done == everything else None}  # the latest's
     paths["json"].write_text(json.dumps(doc, indent=1))
-    paths["poses"].write_text(json.dumps(poses_document(work_dir)))
+    paths["poses"].write_text(json.dumps(poses_document(work_dir, stage)))
     return paths

@@ -1,6 +1,7 @@
-"""Avatar exports other than the export stage's GLB (other formats, export options): made by a
+"""Avatar exports other than the published GLBs (other formats, export options): made by a
 worker on the ``export`` queue (``delta.export_file``), kept in storage under a key derived
-from the option set, so each set is made once and every later request is a redirect.
+from the option set and the stage whose avatar it is (the worker is sent the options with
+``stage``), so each set is made once and every later request is a redirect.
 
 Beside an export being made lies a marker object ``<key>.pending`` (JSON): ``requested_at``
 while a worker makes it, or ``error`` when it cannot be made (options the avatar cannot
@@ -23,10 +24,12 @@ from services.storage import ObjectStore, StorageError
 STALE_S = 600.0
 
 
-def export_key(work_prefix: str, fmt: str, suffix: str, options: dict[str, Any]) -> str:
-    """The key of the export of ``fmt`` with ``options`` (the same set: the same key)."""
-    digest = hashlib.sha256(json.dumps([fmt, options], sort_keys=True).encode()).hexdigest()
-    return f"{work_prefix}/exports/{digest[:16]}.{suffix}"
+def export_key(work_prefix: str, fmt: str, suffix: str, options: dict[str, Any],
+               stage: str) -> str:
+    """The key of the export of ``fmt`` with ``options`` of ``stage``'s avatar (the same
+    set and stage: the same key; a job publishes an avatar per stage)."""
+    digest = hashlib.sha256(json.dumps([fmt, options, stage], sort_keys=True).encode())
+    return f"{work_prefix}/exports/{stage}-{digest.hexdigest()[:16]}.{suffix}"
 
 
 def _marker(key: str) -> str:

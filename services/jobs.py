@@ -10,6 +10,12 @@ those taking a database session and a job id read and write in the caller's tran
 A stage runs in parts (stage 2 with ``stage2_frames_per_part``): per round, one step per run
 of frames, then one over all frames (``MERGE_PART``); each finished step is one ``StagePart``
 row, so a step delivered twice is recorded once.
+
+Progressive delivery: each reconstruction stage but the plan's last publishes its avatar when
+it finishes (its task writes ``avatar/<stage>/``: ``avatar.glb``, ``avatar.json``,
+``poses.json``, and notes it under ``avatar`` in the stage's statistics); the export
+publishes the last one (``avatar/``). The job's ``Avatar`` row exists from the first
+publication on and names the best published so far (``stage_avatars``, ``choose_avatar``).
 """
 
 from __future__ import annotations
@@ -36,6 +42,7 @@ from services.models import (
 from services.tenants import job_work_prefix
 
 PIPELINE = ("stage1", "stage2", "stage3", "export")
+RECONSTRUCTION = PIPELINE[:-1]
 
 
 def load_job(db: Session, job_id: str, tenant_id: str) -> Job:
@@ -54,6 +61,63 @@ def plan_until(last_stage: str) -> list[str]:
 
 def plan_of(job: Job) -> list[str]:
     return list(job.plan or PIPELINE)
+
+
+def publishes(plan: list[str], stage: str) -> bool:
+    """Whether ``stage``'s own task publishes its avatar: a reconstruction stage with a later
+    one in ``plan`` (the last one's avatar is the export's)."""
+    stages = [s for s in plan if s in RECONSTRUCTION]
+    return stage in stages[:-1]
+
+
+@dataclass(frozen=True)
+class StageAvatar:
+    """One published avatar of a job: the ``stage`` it comes from, the keys of its GLB and
+    ``poses.json``, its ``measurements`` (metres) and ``quality`` estimate (None when it has
+    none)."""
+
+    stage: str
+    glb_key: str
+    poses_key: str
+    measurements: dict[str, Any]
+    quality: dict[str, Any] | None
+
+    @classmethod
+    def in_folder(cls, stage: str, folder: str, note: dict[str, Any]) -> StageAvatar:
+        """The avatar whose files lie in ``folder``, from what the job recorded of it."""
+        return cls(stage, f"{folder}/avatar.glb", f"{folder}/poses.json",
+                   note.get("measurements") or {}, note.get("quality"))
+
+
+def stage_avatars(stats: dict[str, dict[str, Any]], work_prefix: str
+                  ) -> dict[str, StageAvatar]:
+    """The avatars published so far, oldest stage first, from every stage's statistics
+    (``{stage: stats}``, as ``Avatar.stats`` holds them): each reconstruction stage whose
+    statistics carry ``avatar`` (``avatar/<stage>/``), and the export's (``avatar/``), of
+    the stage its statistics name (avatars exported before they named one: the last
+    reconstruction stage with statistics)."""
+    found = {}
+    for stage in RECONSTRUCTION:
+        note = (stats.get(stage) or {}).get("avatar")
+        if isinstance(note, dict):
+            found[stage] = StageAvatar.in_folder(stage, f"{work_prefix}/avatar/{stage}", note)
+    export = stats.get("export") or {}
+    if set(export) - set(LOST_STATS):  # done (a lost worker's record alone is not)
+        ran = [s for s in RECONSTRUCTION if stats.get(s)] or ["stage1"]
+        stage = export.get("stage") if export.get("stage") in RECONSTRUCTION else ran[-1]
+        found[stage] = StageAvatar.in_folder(stage, f"{work_prefix}/avatar", export)
+    return {s: found[s] for s in RECONSTRUCTION if s in found}
+
+
+def choose_avatar(published: dict[str, StageAvatar], stage: str | None = None) -> StageAvatar:
+    """The avatar of ``stage``, or with None the best published (the latest stage's);
+    ``NotFound`` naming what is published when there is no such one."""
+    if stage is None and published:
+        return published[list(published)[-1]]
+    if stage in published:
+        return published[stage]
+    have = ", ".join(published) or "none yet"
+    raise NotFound(f"no {stage or 'published'} avatar (published stages: {have})")
 
 
 def _set_stage(job: Job, stage: str, **fields: Any) -> None:
@@ -183,6 +247,7 @@ class Claim:
     work_prefix: str = ""
     recording_key: str | None = None
     sex: str | None = None
+    publish: bool = False  # the stage publishes its avatar (``publishes``)
 
 
 def lock_job(db: Session, job_id: str, tenant_id: str | None = None) -> Job | None:
@@ -224,7 +289,7 @@ def claim_stage(db: Session, job_id: str, stage: str, stale_s: float) -> Claim:
     if stage == "export" or session.recording_key:
         start_stage(job, stage)
         return Claim("run", job_work_prefix(job.tenant_id, job.id), session.recording_key,
-                     session.subject_sex)
+                     session.subject_sex, publishes(plan_of(job), stage))
     fail(job, stage, f"{stage}: the session's recording was deleted (retention or request); "
          "upload it again in a new session")
     return Claim("stop")
@@ -262,38 +327,47 @@ def record_retrying(db: Session, job_id: str, stage: str, in_s: float, message: 
 
 def complete_stage(db: Session, job_id: str, stage: str, seconds: float,
                    stats: dict[str, Any]) -> bool:
-    """``finish_stage``, and after the export the job's avatar (``save_avatar``); False,
-    writing nothing, when the job is gone or final (cancelled meanwhile: no avatar). The row
-    is locked first (``live_job``): a cancel is either seen here or answered 409."""
+    """``finish_stage``, and after the export or a stage that published its avatar (its
+    statistics carry ``avatar``) the job's avatar (``save_avatar``); False, writing nothing,
+    when the job is gone or final (cancelled meanwhile: nothing published). The row is
+    locked first (``live_job``): a cancel is either seen here or answered 409."""
     job = live_job(db, job_id)
     if job is None:
         return False
+    if stage == "export":  # the avatar of the plan's last reconstruction stage
+        stats = {"stage": [s for s in plan_of(job) if s in RECONSTRUCTION][-1], **stats}
     finish_stage(job, stage, seconds, stats)
-    if stage == "export":
-        save_avatar(db, job)
+    if stage == "export" or isinstance(stats.get("avatar"), dict):
+        save_avatar(db, job, ready=stage == "export")
     return True
 
 
-def save_avatar(db: Session, job: Job) -> Avatar:
-    """The avatar of an exported ``job`` (made once, updated by a re-run): its GLB in the work
-    folder, every stage's statistics and the first measurements among them. ``Conflict`` for
-    a cancelled (or otherwise final but not succeeded) job: it gets no avatar."""
-    if job.state != "succeeded":
+def save_avatar(db: Session, job: Job, ready: bool = True) -> Avatar:
+    """The avatar of ``job`` (made at its first publication, updated by each later one and by
+    a re-run): every stage's statistics, and the GLB and measurements of the best avatar
+    published (``stage_avatars``). ``ready``: the job's last avatar (the export's), told to
+    webhooks as ``avatar.ready``. ``Conflict`` for a cancelled or failed job, or one that
+    published nothing."""
+    if job.state not in ("running", "succeeded"):
         raise Conflict(f"job {job.id} is {job.state}: no avatar")
+    prefix = job_work_prefix(job.tenant_id, job.id)
+    all_stats = {s: r.get("stats", {}) for s, r in job.stages.items()}
+    published = stage_avatars(all_stats, prefix)
+    if not published:
+        raise Conflict(f"job {job.id} has published no avatar")
+    best = choose_avatar(published)
     avatar = db.scalar(select(Avatar).where(Avatar.job_id == job.id))
     if avatar is None:
         avatar = Avatar(job_id=job.id, session_id=job.session_id, tenant_id=job.tenant_id)
         db.add(avatar)
-    prefix = job_work_prefix(job.tenant_id, job.id)
-    avatar.glb_key = f"{prefix}/avatar/avatar.glb"
+    avatar.glb_key = best.glb_key
     avatar.work_prefix = prefix
-    all_stats = {s: r.get("stats", {}) for s, r in job.stages.items()}
     avatar.stats = all_stats
-    avatar.measurements = next((st["measurements"] for st in all_stats.values()
-                                if isinstance(st.get("measurements"), dict)), {})
+    avatar.measurements = best.measurements
     db.flush()
     job.avatar_id = avatar.id
-    webhooks.emit_for_job(job, "avatar.ready", avatar=webhooks.avatar_summary(avatar))
+    if ready:
+        webhooks.emit_for_job(job, "avatar.ready", avatar=webhooks.avatar_summary(avatar))
     return avatar
 
 
@@ -334,6 +408,7 @@ class Parts:
     record: dict[str, Any]
     work_prefix: str
     recording_key: str
+    publish: bool = False  # the stage publishes its avatar (``publishes``)
 
 
 def running_parts(db: Session, job_id: str, stage: str, run: str) -> Parts | None:
@@ -348,7 +423,8 @@ def running_parts(db: Session, job_id: str, stage: str, run: str) -> Parts | Non
     if not session.recording_key:
         fail(job, stage, f"{stage}: the session's recording was deleted")
         return None
-    return Parts(record, job_work_prefix(job.tenant_id, job_id), session.recording_key)
+    return Parts(record, job_work_prefix(job.tenant_id, job_id), session.recording_key,
+                 publishes(plan_of(job), stage))
 
 
 def step_done(db: Session, job_id: str, stage: str, rnd: int, part: int) -> bool:

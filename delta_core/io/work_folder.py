@@ -149,9 +149,16 @@ def completed_stages(work_dir: Path) -> list[str]:
     return [s for s in STAGES if stats_path(work_dir, s).is_file()]
 
 
-def latest_result(work_dir: Path) -> Stage1Result | Stage2Result | Stage3Result:
-    """The result of the last completed stage that wrote one."""
+def latest_result(work_dir: Path, stage: str | None = None
+                  ) -> Stage1Result | Stage2Result | Stage3Result:
+    """The result of the last completed stage that wrote one; with ``stage``, that stage's
+    (``FitError`` when it is not completed)."""
     done = [s for s in completed_stages(work_dir) if RESULTS[s].path(work_dir).is_file()]
+    if stage is not None:
+        if stage not in done:
+            raise FitError(f"{work_dir} holds no {stage} result (completed: "
+                           f"{', '.join(done) or 'none'})")
+        return RESULTS[stage].load(work_dir)
     if not done:
         raise FitError(f"{work_dir} holds no stage result (stage1.npz, stage1.json)")
     return RESULTS[done[-1]].load(work_dir)

@@ -88,6 +88,8 @@ AVATAR_PUBLIC = {
     "session_id": "5f2c9e1a7b3d4c60",
     "created_at": "2026-12-21T10:00:00Z",
     "measurements": {"height_m": 1.68, "chest_m": 0.91, "waist_m": 0.74, "hips_m": 0.98},
+    "stage": "stage3",
+    "stages": ["stage1", "stage2", "stage3"],
     "downloads": {
         "glb": "/v1/avatars/c07d2e9f41a85b36.glb",
         "obj.zip": "/v1/avatars/c07d2e9f41a85b36.obj.zip",

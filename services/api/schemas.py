@@ -172,6 +172,12 @@ class AvatarPublic(BaseModel):
     measurements: dict[str, Any]
     quality: QualityPublic | None = Field(None, description="How far to trust the avatar; "
                                           "null for avatars made before it was estimated.")
+    stage: Stage = Field("stage1", description="The stage the avatar comes from: the best "
+                         "published so far (its job publishes one after each stage; "
+                         "measurements, quality and downloads are this one's).")
+    stages: list[Stage] = Field(default_factory=list, description="The stages whose avatar "
+                                "is published, oldest first; any of them downloads with "
+                                "`?stage=`.")
     downloads: dict[str, str] = Field(description="Format -> download path.")
 
 

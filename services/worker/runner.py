@@ -236,15 +236,24 @@ def run_stage(ctx: WorkerContext, job_id: str, stage: str, claim: jobs.Claim) ->
     with workspace(ctx, job_id, stage, claim.work_prefix, recording_key,
                    note) as (work, recording):
         if stage == "export":  # avatar/{avatar.glb, avatar.json, poses.json}
-            paths = core.write_outputs(work, work / "avatar")
-            doc = json.loads(paths["json"].read_text())
-            note["stats"] = {"glb_bytes": paths["glb"].stat().st_size,
-                             "measurements": doc.get("measurements_m", {}),
-                             "quality": doc.get("quality")}
+            note["stats"] = published(core, work, "avatar")
         else:
             note["stats"] = core.run_stage(stage, recording, work, sex=claim.sex,
                                            progress=report)
+            if claim.publish:
+                note["stats"]["avatar"] = published(core, work, f"avatar/{stage}", stage)
     return note["stats"]
+
+
+def published(core: ModuleType, work: Path, folder: str, stage: str | None = None) -> dict:
+    """Write the avatar of ``stage`` (None: the latest) into ``work/<folder>`` (``avatar.glb``,
+    ``avatar.json``, ``poses.json``); returns what the job records of it: ``glb_bytes``,
+    ``measurements``, ``quality`` and the ``stage`` it comes from."""
+    paths = core.write_outputs(work, work / folder, stage)
+    doc = json.loads(paths["json"].read_text())
+    return {"stage": stage or list(doc["stages"])[-1],
+            "glb_bytes": paths["glb"].stat().st_size,
+            "measurements": doc.get("measurements_m", {}), "quality": doc.get("quality")}
 
 
 def export_file(ctx: WorkerContext, work_prefix: str, fmt: str, options: dict, key: str) -> int:
@@ -285,11 +294,15 @@ def run_stage2_part(ctx: WorkerContext, job_id: str, parts: jobs.Parts, rnd: int
 
 def run_stage2_merge(ctx: WorkerContext, job_id: str, parts: jobs.Parts, rnd: int
                      ) -> dict | None:
-    """Round ``rnd``'s step over all frames; the stage's statistics after the last round."""
+    """Round ``rnd``'s step over all frames; the stage's statistics after the last round
+    (with its avatar published when ``parts.publish``, as ``run_stage`` does)."""
     core = load_pipeline()
     with workspace(ctx, job_id, f"stage2-{rnd}-merge", parts.work_prefix,
                    parts.recording_key) as (work, rec):
-        return core.stage2_merge(rec, work, rnd, len(parts.record["split"]))
+        stats = core.stage2_merge(rec, work, rnd, len(parts.record["split"]))
+        if stats is not None and parts.publish:
+            stats["avatar"] = published(core, work, "avatar/stage2", "stage2")
+        return stats
 
 
 def drop_round(ctx: WorkerContext, prefix: str, rnd: int, n_parts: int) -> None:

@@ -185,3 +185,40 @@ def test_stage3_fuses_the_keyframes_unless_told_all(monkeypatch):
     assert _stage3_frames({}, s2) == [0, 1, 2, 3, 4]  # a stage 2 from before keyframes
     monkeypatch.setenv("DELTA_STAGE3_FRAMES", "all")
     assert _stage3_frames({"keyframes": [5, 21]}, s2) == [0, 1, 2, 3, 4]
+
+
+@pytest.mark.unit
+def test_an_earlier_stages_avatar_is_exported_from_its_own_result(female_model, tmp_path):
+    """A job publishes an avatar per stage: stage 1's stays exportable after stage 2 ran
+    (its own poses, and no texture: the texture is stage 2's)."""
+    import pygltflib
+
+    from delta_core.io.images import write_color
+    from delta_core.io.work_folder import Stage1Result
+    from delta_core.pipeline import export_avatar, poses_document
+
+    work = tmp_path / "work"
+    work.mkdir()
+    n_v, n_j = len(female_model.fine.template), len(female_model.joint_names)
+    common = {"beta": np.zeros(20), "beta_head": np.zeros(20), "theta": np.zeros((1, n_j, 3)),
+              "frames": np.array([3]), "t_ms": np.array([100.0])}
+    Stage1Result(trans=np.zeros((1, 3)), joints=np.zeros((1, n_j, 3)), **common).save(work)
+    save_stats(work, "stage1", {"sex": "female", "fps": 30.0})
+    with pytest.raises(FitError, match="no stage2 result .completed: stage1"):
+        latest_result(work, "stage2")
+    Stage2Result(trans=np.ones((1, 3)), joints=np.ones((1, n_j, 3)),
+                 offsets=np.zeros((n_v, 3)), alignments=np.zeros((1, n_v, 3)),
+                 **common).save(work)
+    save_stats(work, "stage2", {"sex": "female", "fps": 30.0})
+    write_color(work / "texture.png", np.full((64, 64, 3), 128, np.uint8))
+    assert latest_result(work).stage == "stage2"
+    assert latest_result(work, "stage1").stage == "stage1"
+    assert poses_document(work, "stage1")["frames"][0]["trans_m"] == [0.0, 0.0, 0.0]
+    assert poses_document(work)["frames"][0]["trans_m"] == [1.0, 1.0, 1.0]
+
+    def textured(glb: bytes) -> bool:
+        gltf = pygltflib.GLTF2.load_from_bytes(glb)
+        return gltf.materials[0].pbrMetallicRoughness.baseColorTexture is not None
+
+    assert textured(export_avatar(work, "glb"))
+    assert not textured(export_avatar(work, "glb", stage="stage1"))

@@ -90,7 +90,8 @@ def _row(factory, kind, key):
 
 def test_a_stage_is_claimed_once_while_its_worker_lives(db):
     claim = _in(db, jobs.claim_stage, "j1", "stage1", 20.0)
-    assert claim == jobs.Claim("run", "tenants/t1/jobs/j1/work", "r.tar", "female")
+    assert claim == jobs.Claim("run", "tenants/t1/jobs/j1/work", "r.tar", "female",
+                               publish=True)  # the full plan: stage 1 publishes its avatar
     assert _row(db, Job, "j1").stages["stage1"]["state"] == "running"
     assert _in(db, jobs.claim_stage, "j1", "stage1", 20.0).outcome == "busy"
     assert _in(db, jobs.claim_stage, "j1", "stage1", 0.0).outcome == "run"  # its worker died
@@ -186,3 +187,71 @@ def test_a_succeeded_job_cannot_be_cancelled(db):
     with pytest.raises(Conflict, match="already succeeded"):
         _in(db, jobs.cancel_job, "j1", "t1")
     assert _row(db, Job, "j1").state == "succeeded"
+
+
+# --- progressive delivery: an avatar per stage ----------------------------------------------
+
+
+def test_each_stage_but_the_plans_last_publishes_its_own_avatar():
+    assert [s for s in jobs.PIPELINE if jobs.publishes(list(jobs.PIPELINE), s)] == [
+        "stage1", "stage2"]  # stage 3's avatar is the export's
+    assert not jobs.publishes(jobs.plan_until("stage1"), "stage1")
+    assert jobs.publishes(jobs.plan_until("stage2"), "stage1")
+    assert not jobs.publishes(jobs.plan_until("stage2"), "stage2")
+    assert not jobs.publishes(jobs.plan_until("stage3"), "export")
+
+
+def test_the_best_published_avatar_is_the_latest_stages_and_earlier_ones_stay_by_name():
+    w = "tenants/t1/jobs/j1/work"
+    one = {"avatar": {"measurements": {"height_m": 1.6}, "quality": None}}
+    assert jobs.stage_avatars({}, w) == {}
+    with pytest.raises(jobs.NotFound, match="published stages: none yet"):
+        jobs.choose_avatar({})
+    published = jobs.stage_avatars({"stage1": one, "stage2": {"frames": 4}}, w)
+    assert list(published) == ["stage1"]  # stage 2 ran but did not publish (the plan's last)
+    best = jobs.choose_avatar(published)
+    assert best == jobs.StageAvatar("stage1", f"{w}/avatar/stage1/avatar.glb",
+                                    f"{w}/avatar/stage1/poses.json", {"height_m": 1.6}, None)
+    export = {"stage": "stage3", "glb_bytes": 9, "measurements": {"height_m": 1.7}}
+    published = jobs.stage_avatars({"export": export, "stage1": one, "stage3": {},
+                                    "stage2": one}, w)
+    assert list(published) == ["stage1", "stage2", "stage3"]
+    best = jobs.choose_avatar(published)
+    assert best.stage == "stage3" and best.glb_key == f"{w}/avatar/avatar.glb"
+    assert best.measurements == {"height_m": 1.7}
+    assert jobs.choose_avatar(published, "stage1").glb_key == f"{w}/avatar/stage1/avatar.glb"
+    with pytest.raises(jobs.NotFound, match="no stage3 avatar .published stages: stage1"):
+        jobs.choose_avatar(jobs.stage_avatars({"stage1": one}, w), "stage3")
+    # an export recorded before it named its stage: the last stage that ran
+    old = jobs.stage_avatars({"stage1": {"frames": 4}, "stage2": {"frames": 4},
+                              "export": {"glb_bytes": 9}}, w)
+    assert list(old) == ["stage2"]
+    # a lost export worker's record alone is no avatar
+    assert jobs.stage_avatars({"stage1": {"frames": 4},
+                               "export": {"worker_lost_at": ["t"], "attempts": 2}}, w) == {}
+
+
+def test_a_running_jobs_avatar_appears_after_stage_1_and_follows_the_later_stages(db):
+    from services.models import Avatar
+
+    w = "tenants/t1/jobs/j1/work"
+    _in(db, jobs.claim_stage, "j1", "stage1", 20.0)
+    _in(db, jobs.complete_stage, "j1", "stage1", 1.0,
+        {"avatar": {"stage": "stage1", "measurements": {"height_m": 1.6}}})
+    job, avatar = _row(db, Job, "j1"), None
+    with db() as s:
+        (avatar,) = s.query(Avatar).all()
+    assert job.state == "running" and job.avatar_id == avatar.id
+    assert avatar.glb_key == f"{w}/avatar/stage1/avatar.glb"
+    assert avatar.measurements == {"height_m": 1.6}
+    for stage in ("stage2", "stage3"):  # stage 2 publishes nothing here: no avatar note
+        _in(db, jobs.claim_stage, "j1", stage, 20.0)
+        _in(db, jobs.complete_stage, "j1", stage, 1.0, {})
+    assert _row(db, Avatar, avatar.id).glb_key == f"{w}/avatar/stage1/avatar.glb"
+    _in(db, jobs.claim_stage, "j1", "export", 20.0)
+    _in(db, jobs.complete_stage, "j1", "export", 1.0,
+        {"stage": "stage3", "glb_bytes": 9, "measurements": {"height_m": 1.7}})
+    with db() as s:
+        (again,) = s.query(Avatar).all()
+    assert again.id == avatar.id and _row(db, Job, "j1").state == "succeeded"
+    assert again.glb_key == f"{w}/avatar/avatar.glb" and again.measurements["height_m"] == 1.7

@@ -6,12 +6,18 @@ are made by a worker on the ``export`` queue, once per option set, and kept unde
 from it (``services.exports``): the gateway answers 202 with ``Location`` to poll until it is
 there, then redirects. Having one made needs the upload or admin scope; one already made is
 there for any key that downloads.
+
+An avatar is published stage by stage while its job runs (``services.jobs``: ``stage_avatars``):
+every download and the measurements and poses serve the best stage published so far, or with
+``?stage=`` an earlier one by name; the response's ``Delta-Avatar-Stage`` says which, and its
+``ETag`` changes when a better stage lands.
 Only the caller's tenant's avatars exist here; a tenant whose ``anonymise_faces`` is on gets
 faces blurred unless a request sets ``anonymise_face=false``. Every download is audited.
 """
 
 from __future__ import annotations
 
+import hashlib
 from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, HTTPException, Query, Request, Response, status
@@ -19,7 +25,7 @@ from fastapi.responses import FileResponse, JSONResponse, RedirectResponse
 from pydantic import BaseModel, Field
 from sqlalchemy import select
 
-from services import audit, exports
+from services import audit, exports, jobs
 from services.api.deps import (
     AdminKey,
     CeleryDep,
@@ -28,10 +34,10 @@ from services.api.deps import (
     SettingsDep,
     StorageDep,
 )
-from services.api.schemas import AvatarPublic, ErrorPublic, IdPath
+from services.api.schemas import AvatarPublic, ErrorPublic, IdPath, Stage
 from services.deletion import delete_avatar as delete_avatar_data
-from services.errors import Unavailable
-from services.models import ApiKey, Avatar, Tenant
+from services.errors import NotFound, Unavailable
+from services.models import ApiKey, Avatar, Job, Tenant
 from services.queue import send_export
 from services.storage import ObjectStore
 
@@ -94,11 +100,35 @@ def load_avatar(db, avatar_id: str, tenant_id: str) -> Avatar:
     return avatar
 
 
+#: ``?stage=``: an earlier stage's avatar by name instead of the best so far.
+StageQuery = Annotated[Stage | None, Query(
+    description="The avatar of this stage (stage1, stage2, stage3) instead of the best one "
+    "published so far; 404 naming the published stages when it has none.")]
+
+
+def stage_avatar(avatar: Avatar, stage: str | None = None) -> jobs.StageAvatar:
+    """The avatar's published avatar of ``stage`` (None: the best so far); 404 naming the
+    published stages when there is none. A row without the statistics of its stages is its
+    GLB alone."""
+    published = jobs.stage_avatars(avatar.stats or {}, avatar.work_prefix)
+    if not published:
+        published = {"stage1": jobs.StageAvatar(
+            "stage1", avatar.glb_key, f"{avatar.work_prefix}/avatar/poses.json",
+            avatar.measurements or {}, None)}
+    try:
+        return jobs.choose_avatar(published, stage)
+    except NotFound as exc:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"avatar {avatar.id!r} has {exc}") \
+            from None
+
+
 def _public(avatar: Avatar) -> AvatarPublic:
-    quality = (avatar.stats or {}).get("export", {}).get("quality")
+    best = stage_avatar(avatar)
+    stages = list(jobs.stage_avatars(avatar.stats or {}, avatar.work_prefix)) or [best.stage]
+    quality = best.quality
     return AvatarPublic(id=avatar.id, job_id=avatar.job_id, session_id=avatar.session_id,
-                        created_at=avatar.created_at, measurements=avatar.measurements,
-                        quality=quality,
+                        created_at=avatar.created_at, measurements=best.measurements,
+                        quality=quality, stage=best.stage, stages=stages,
                         downloads={**{s: f"/v1/avatars/{avatar.id}.{s}" for s in FORMATS},
                                    "poses": f"/v1/avatars/{avatar.id}/poses",
                                    **({"coverage": f"/v1/avatars/{avatar.id}/coverage.png"}
@@ -142,21 +172,23 @@ def _export_pending(db, store: ObjectStore, celery, avatar: Avatar, fmt: str,
                         headers={"Location": location, "Retry-After": str(EXPORT_POLL_S)})
 
 
-def _download(avatar_id: str, suffix: str, options: ExportOptions,
+def _download(avatar_id: str, suffix: str, options: ExportOptions, stage: str | None,
               db, store, settings, celery, caller: ApiKey, request: Request) -> Response:
     avatar = load_avatar(db, avatar_id, caller.tenant_id)
+    chosen = stage_avatar(avatar, stage)
     fmt, media_type = FORMATS[suffix]
     tenant = db.get(Tenant, caller.tenant_id)
     kwargs = options.export_kwargs(anonymise_default=bool(tenant and tenant.anonymise_faces))
     if suffix == "glb" and not kwargs:
-        key = avatar.glb_key
+        key = chosen.glb_key
     else:
-        key = exports.export_key(avatar.work_prefix, fmt, suffix, kwargs)
+        key = exports.export_key(avatar.work_prefix, fmt, suffix, kwargs, chosen.stage)
         if not store.exists(key):
-            return _export_pending(db, store, celery, avatar, fmt, kwargs, key, caller,
-                                   request)
-    _audited(db, caller, avatar, suffix, **kwargs)
-    return _send(store, key, media_type, f"avatar-{avatar.id}.{suffix}", settings)
+            return _export_pending(db, store, celery, avatar, fmt,
+                                   {**kwargs, "stage": chosen.stage}, key, caller, request)
+    _audited(db, caller, avatar, suffix, stage=chosen.stage, **kwargs)
+    return _send(store, key, media_type, f"avatar-{avatar.id}.{suffix}", settings,
+                 chosen.stage)
 
 
 def _audited(db, caller: ApiKey, avatar: Avatar, what: str, **options: Any) -> None:
@@ -165,26 +197,41 @@ def _audited(db, caller: ApiKey, avatar: Avatar, what: str, **options: Any) -> N
     db.commit()
 
 
-def _send(store: ObjectStore, key: str, media_type: str, filename: str, settings) -> Response:
+def _send(store: ObjectStore, key: str, media_type: str, filename: str, settings,
+          stage: str | None = None) -> Response:
     """Redirect to a short-lived presigned URL where the store makes them (S3); else stream
-    the file (a local folder)."""
+    the file (a local folder). With the ``stage`` it comes from: ``Delta-Avatar-Stage``, and
+    an ``ETag`` of the stage and the stored object's version (a better stage: another)."""
+    headers = {}
+    if stage is not None:
+        headers[STAGE_HEADER] = stage
+        version = hashlib.sha256(f"{key}|{store.version(key)}".encode()).hexdigest()[:20]
+        headers["ETag"] = f'"{stage}-{version}"'
     url = store.presign(key, settings.download_ttl_s)
     if url is not None:
-        return RedirectResponse(url, status_code=307)
-    return FileResponse(store.local_path(key), media_type=media_type, filename=filename)
+        return RedirectResponse(url, status_code=307, headers=headers)
+    return FileResponse(store.local_path(key), media_type=media_type, filename=filename,
+                        headers=headers)
+
+
+#: The response header naming the stage a download comes from.
+STAGE_HEADER = "Delta-Avatar-Stage"
 
 
 def _format_route(suffix: str):
     def download(avatar_id: IdPath, options: Annotated[ExportOptions, Query()],
                  request: Request, db: DbDep, store: StorageDep, settings: SettingsDep,
-                 celery: CeleryDep, caller: DownloadKey) -> Response:
-        return _download(avatar_id, suffix, options, db, store, settings, celery, caller,
-                         request)
+                 celery: CeleryDep, caller: DownloadKey, stage: StageQuery = None) -> Response:
+        return _download(avatar_id, suffix, options, stage, db, store, settings, celery,
+                         caller, request)
 
     router.add_api_route(
         f"/{{avatar_id}}.{suffix}", download, methods=["GET"], response_class=Response,
         summary=f"Download the avatar as {suffix.upper()}.",
-        description="Streamed from a local store; a 307 redirect to a short-lived presigned "
+        description="The best avatar published so far (the job publishes one after each "
+        "stage), or `stage`'s; `Delta-Avatar-Stage` names it and the `ETag` changes when a "
+        "better stage lands. "
+        "Streamed from a local store; a 307 redirect to a short-lived presigned "
         "URL from S3. Another format or any export option: made once per option set by a "
         "worker and kept; until it is there the answer is 202 with `Location` (this URL) "
         "and `Retry-After` to poll. Having one made needs a key with the upload or admin "
@@ -210,27 +257,38 @@ def get_avatar(avatar_id: IdPath, db: DbDep, caller: DownloadKey) -> AvatarPubli
                "(the fitted body) from storage, then its row; answers when that is done. The "
                "session and its recording stay (DELETE the session to remove those).")
 def delete_avatar(avatar_id: IdPath, db: DbDep, store: StorageDep, caller: AdminKey) -> Response:
-    delete_avatar_data(db, store, load_avatar(db, avatar_id, caller.tenant_id), caller)
+    avatar = load_avatar(db, avatar_id, caller.tenant_id)
+    job = db.get(Job, avatar.job_id)
+    if job is not None and job.state in ("queued", "running"):
+        raise HTTPException(status.HTTP_409_CONFLICT,
+                            f"avatar {avatar_id!r} is still being made: its job {job.id} is "
+                            f"{job.state}; cancel the job first, or wait for it to end")
+    delete_avatar_data(db, store, avatar, caller)
     db.commit()
     return Response(status_code=204)
 
 
-@router.get("/{avatar_id}/measurements", summary="Body measurements of the avatar (metres).")
-def get_measurements(avatar_id: IdPath, db: DbDep, caller: DownloadKey) -> dict[str, Any]:
-    return load_avatar(db, avatar_id, caller.tenant_id).measurements
+@router.get("/{avatar_id}/measurements", summary="Body measurements of the avatar (metres).",
+            description="Of the best avatar published so far, or of `stage`'s.")
+def get_measurements(avatar_id: IdPath, db: DbDep, caller: DownloadKey,
+                     stage: StageQuery = None) -> dict[str, Any]:
+    return stage_avatar(load_avatar(db, avatar_id, caller.tenant_id), stage).measurements
 
 
 @router.get("/{avatar_id}/poses", summary="Per-frame poses: joints in depth-camera "
             "coordinates (metres) and pose parameters.", response_class=Response,
+            description="Of the best avatar published so far, or of `stage`'s.",
             responses={200: {"content": {"application/json": {}}}})
 def get_poses(avatar_id: IdPath, db: DbDep, store: StorageDep, settings: SettingsDep,
-              caller: DownloadKey) -> Response:
+              caller: DownloadKey, stage: StageQuery = None) -> Response:
     avatar = load_avatar(db, avatar_id, caller.tenant_id)
-    key = f"{avatar.work_prefix}/avatar/poses.json"
+    chosen = stage_avatar(avatar, stage)
+    key = chosen.poses_key
     if not store.exists(key):
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"avatar {avatar_id!r} has no poses")
-    _audited(db, caller, avatar, "poses")
-    return _send(store, key, "application/json", f"poses-{avatar.id}.json", settings)
+    _audited(db, caller, avatar, "poses", stage=chosen.stage)
+    return _send(store, key, "application/json", f"poses-{avatar.id}.json", settings,
+                 chosen.stage)
 
 
 @router.get("/{avatar_id}/coverage.png", summary="The coverage map: what the recording saw "

@@ -142,13 +142,33 @@ def _worker(app: _App, name: str):
     return SimpleNamespace(request=SimpleNamespace(retries=0, hostname=name), app=app)
 
 
+@pytest.fixture(autouse=True)
+def outputs(monkeypatch) -> list[tuple[str, str | None]]:
+    """The avatar a stage publishes (``write_outputs``: a job's stages before its plan's last
+    publish one, #24), written as a tiny file; the calls' folder and stage."""
+    from delta_core import pipeline
+
+    calls = []
+
+    def write_outputs(work, out, stage=None):
+        calls.append((out.relative_to(work).as_posix(), stage))
+        out.mkdir(parents=True)
+        (out / "avatar.glb").write_bytes(b"glTF")
+        (out / "avatar.json").write_text('{"stages": {"stage1": {}, "stage2": {}}, '
+                                         '"measurements_m": {"height_m": 1.6}}')
+        return {"glb": out / "avatar.glb", "json": out / "avatar.json"}
+
+    monkeypatch.setattr(pipeline, "write_outputs", write_outputs)
+    return calls
+
+
 @pytest.fixture()
-def in_parts(ctx, monkeypatch):
+def in_parts(ctx, monkeypatch, outputs):
     """Stage 2 in parts of two frames (three frames, two rounds), stage 1 done; the fitting
     steps replaced by ones that write their files and count their calls."""
     from delta_core import pipeline
 
-    calls = {"begin": 0, "part": [], "merge": []}
+    calls = {"begin": 0, "part": [], "merge": [], "outputs": outputs}
 
     def begin(rec, work):
         calls["begin"] += 1
@@ -228,6 +248,11 @@ def test_stage2_in_parts_spreads_the_frames_and_the_last_merge_sends_the_rest(ct
         (1, -1, "worker-b"), (1, 0, "worker-a"), (1, 1, "worker-a")]
     assert sent_jobs == [("j1", ["stage3", "export"])]
     assert list(ctx.store.list(prefix)) == []
+    # not the plan's last stage: stage 2 published its avatar, the job's avatar now
+    assert calls["outputs"] == [("avatar/stage2", "stage2")]
+    assert stats["avatar"] == {"stage": "stage2", "glb_bytes": 4, "quality": None,
+                               "measurements": {"height_m": 1.6}}
+    assert job.avatar_id and ctx.store.exists("tenants/t1/jobs/j1/work/avatar/stage2/avatar.glb")
     assert ctx.store.exists("tenants/t1/jobs/j1/work/stage2.json")
     assert calls["merge"] == [0, 1] and calls["begin"] == 1
     tasks.run_stage2_merge(b, "j1", 1, run)               # the last merge delivered again
@@ -336,7 +361,9 @@ def test_a_long_storage_outage_keeps_the_fit_and_its_retry_stores_it_without_fit
     assert ctx.store.open(RESULT).read() == b"the fitted body"
     job = _job(ctx)
     assert job.stages["stage1"]["state"] == "done"
-    assert job.stages["stage1"]["stats"] == {"stage": "stage1", "frames": 2}
+    stats = job.stages["stage1"]["stats"]  # with its published avatar, kept with the fit
+    assert {k: stats[k] for k in ("stage", "frames")} == {"stage": "stage1", "frames": 2}
+    assert stats["avatar"]["stage"] == "stage1" and job.avatar_id
     assert not kept.exists()
 
 

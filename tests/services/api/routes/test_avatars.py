@@ -130,7 +130,7 @@ def test_an_export_is_made_by_a_worker_once_per_option_set_and_then_served(
     assert r.status_code == 202 and time.monotonic() - t0 < 2  # nothing made here
     assert r.headers["location"] == f"{url}?lod=2" and r.headers["retry-after"]
     (args,) = export_queue
-    assert args[:3] == (aid, "ply", {"lod": 2})
+    assert args[:3] == (aid, "ply", {"lod": 2, "stage": "stage1"})
     # polled while it is being made: not sent again
     assert gw.client.get(url, params={"lod": 2}, headers=gw.h("admin")).status_code == 202
     assert len(export_queue) == 1
@@ -140,7 +140,8 @@ def test_an_export_is_made_by_a_worker_once_per_option_set_and_then_served(
     assert len(export_queue) == 1
     # another option set is another export
     assert gw.client.get(url, params={"lod": 1}, headers=gw.h("admin")).status_code == 202
-    assert [a[2] for a in export_queue] == [{"lod": 2}, {"lod": 1}]
+    assert [a[2] for a in export_queue] == [{"lod": 2, "stage": "stage1"},
+                                            {"lod": 1, "stage": "stage1"}]
 
 
 def test_engine_and_delivery_options_reach_the_export_and_bad_ones_answer_422(
@@ -155,7 +156,7 @@ def test_engine_and_delivery_options_reach_the_export_and_bad_ones_answer_422(
         == 202
     assert [a[2] for a in export_queue] == [
         {"animation": True, "in_place": True, "rig": "mixamo", "compression": "quantize",
-         "texture_format": "webp"}, {"preset": "web"}]
+         "texture_format": "webp", "stage": "stage1"}, {"preset": "web", "stage": "stage1"}]
     for name, value in (("rig", "biped"), ("compression", "zip"), ("texture_format", "gif"),
                         ("preset", "print")):
         r = gw.client.get(url, params={name: value}, headers=gw.h("admin"))
@@ -221,7 +222,7 @@ def test_the_quality_estimate_and_its_coverage_map(gateway):
     quality = estimate_quality("stage1", regions, {"stage1": {"frames": 8, "frames_used": 8,
                                                               "fits": fits}}, 45.0)
     with transaction(gw.client.app.state.db) as db:
-        db.get(Avatar, aid).stats = {"export": {"quality": quality}}
+        db.get(Avatar, aid).stats = {"export": {"glb_bytes": 9, "quality": quality}}
     meta = gw.client.get(f"/v1/avatars/{aid}", headers=gw.h("read")).json()
     assert meta["quality"]["rescan_advised"] is True
     assert "the back was never seen" in meta["quality"]["reasons"]
@@ -233,3 +234,78 @@ def test_the_quality_estimate_and_its_coverage_map(gateway):
     r = gw.client.get(url, headers=gw.h("read"))
     assert r.status_code == 200 and r.content.startswith(b"\x89PNG")
     assert r.headers["content-type"] == "image/png"
+
+
+# --- progressive delivery: an avatar per stage (#24) ----------------------------------------
+
+
+def _running_job(gw, plan: list[str]) -> None:
+    with transaction(gw.client.app.state.db) as db:
+        session = ScanSession(state="finalised", tenant_id="default", recording_key="r.tar")
+        db.add(session)
+        db.flush()
+        db.add(Job(id="j1", session_id=session.id, state="queued", stages={}, plan=plan,
+                   tenant_id="default"))
+
+
+def _publish(gw, stage: str, stats: dict, files: dict[str, bytes]) -> None:
+    """``stage`` of job j1 finishes as a worker records it, having stored ``files``."""
+    from services import jobs
+
+    for name, body in files.items():
+        gw.client.app.state.storage.put_file(f"{WORK}/{name}", io.BytesIO(body))
+    with transaction(gw.client.app.state.db) as db:
+        assert jobs.claim_stage(db, "j1", stage, 20.0).outcome == "run"
+    with transaction(gw.client.app.state.db) as db:
+        assert jobs.complete_stage(db, "j1", stage, 1.0, stats)
+
+
+def test_a_stages_avatar_is_served_until_a_better_one_lands_then_stays_by_name(
+        gateway, export_queue):
+    gw = gateway
+    _running_job(gw, ["stage1", "stage2", "export"])
+    _publish(gw, "stage1", {"frames": 4, "avatar": {"stage": "stage1", "glb_bytes": 12,
+                                                    "measurements": {"height_m": 1.6}}},
+             {"avatar/stage1/avatar.glb": b"glTF stage 1", "avatar/stage1/poses.json":
+              b'{"frames": [1]}'})
+    with gw.client.app.state.db() as db:
+        aid = db.get(Job, "j1").avatar_id
+    meta = gw.client.get(f"/v1/avatars/{aid}", headers=gw.h("read")).json()
+    assert (meta["stage"], meta["stages"], meta["measurements"]) == (
+        "stage1", ["stage1"], {"height_m": 1.6})
+    first = gw.client.get(f"/v1/avatars/{aid}.glb", headers=gw.h("read"))
+    assert first.content == b"glTF stage 1" and first.headers["delta-avatar-stage"] == "stage1"
+    r = gw.client.get(f"/v1/avatars/{aid}.glb", params={"stage": "stage2"},
+                      headers=gw.h("read"))
+    assert r.status_code == 404 and "published stages: stage1" in r.json()["detail"]
+    r = gw.client.get(f"/v1/avatars/{aid}.glb", params={"stage": "stage9"},
+                      headers=gw.h("read"))
+    assert r.status_code == 422 and "stage" in r.json()["detail"]
+    r = gw.client.delete(f"/v1/avatars/{aid}", headers=gw.h("admin"))
+    assert r.status_code == 409 and "cancel the job first" in r.json()["detail"]
+    # an export of the stage-1 avatar is made from stage 1's result
+    assert gw.client.get(f"/v1/avatars/{aid}.ply", headers=gw.h("admin")).status_code == 202
+
+    _publish(gw, "stage2", {"frames": 4}, {})
+    _publish(gw, "export", {"glb_bytes": 12, "measurements": {"height_m": 1.7}},
+             {"avatar/avatar.glb": b"glTF stage 2", "avatar/poses.json": b'{"frames": [2]}'})
+    meta = gw.client.get(f"/v1/avatars/{aid}", headers=gw.h("read")).json()
+    assert (meta["stage"], meta["stages"], meta["measurements"]) == (
+        "stage2", ["stage1", "stage2"], {"height_m": 1.7})
+    best = gw.client.get(f"/v1/avatars/{aid}.glb", headers=gw.h("read"))
+    assert best.content == b"glTF stage 2" and best.headers["delta-avatar-stage"] == "stage2"
+    assert best.headers["etag"] != first.headers["etag"]
+    again = gw.client.get(f"/v1/avatars/{aid}.glb", params={"stage": "stage1"},
+                          headers=gw.h("read"))
+    assert again.content == b"glTF stage 1" and again.headers["etag"] == first.headers["etag"]
+    assert gw.client.get(f"/v1/avatars/{aid}/measurements", params={"stage": "stage1"},
+                         headers=gw.h("read")).json() == {"height_m": 1.6}
+    assert gw.client.get(f"/v1/avatars/{aid}/poses", headers=gw.h("read")).json() == {
+        "frames": [2]}
+    assert gw.client.get(f"/v1/avatars/{aid}/poses", params={"stage": "stage1"},
+                         headers=gw.h("read")).json() == {"frames": [1]}
+    # exports are kept per stage: the best one's is another export than stage 1's
+    assert gw.client.get(f"/v1/avatars/{aid}.ply", headers=gw.h("admin")).status_code == 202
+    assert [(a[2], a[3].rsplit("/", 1)[1].split("-")[0]) for a in export_queue] == [
+        ({"stage": "stage1"}, "stage1"), ({"stage": "stage2"}, "stage2")]
+    assert gw.client.delete(f"/v1/avatars/{aid}", headers=gw.h("admin")).status_code == 204
