@@ -6,6 +6,7 @@ tenant, and answer a row of another tenant exactly like a missing one (404)."""
 
 from __future__ import annotations
 
+import asyncio
 import time
 from collections.abc import AsyncIterator, Awaitable, Callable
 from typing import Annotated
@@ -56,22 +57,47 @@ BEARER = HTTPBearer(auto_error=False, description="The same API key as a bearer 
 
 
 class KeyCache:
-    """Verified keys for ``ttl_s`` seconds, saving a database read per request; a revoked
-    key stops working within ``ttl_s``."""
+    """Verified keys for ``ttl_s`` seconds, saving a database read per request: a revoked key,
+    or a key of a disabled tenant, stops working within ``ttl_s``. Concurrent requests with
+    the same key while it is being verified wait for that one read."""
 
     def __init__(self, ttl_s: float = 5.0):
         self.ttl_s = ttl_s
         self._keys: dict[str, tuple[ApiKey | None, float]] = {}
+        self._reading: dict[str, asyncio.Future] = {}
 
     async def get(self, factory, presented: str) -> ApiKey | None:
-        now = time.monotonic()
-        hit = self._keys.get(presented)
-        if hit is not None and hit[1] > now:
-            return hit[0]
-        key = await run_in_threadpool(self._verify, factory, presented)
+        while True:
+            hit = self._keys.get(presented)
+            if hit is not None and hit[1] > time.monotonic():
+                return hit[0]
+            pending = self._reading.get(presented)
+            if pending is None:
+                return await self._read(factory, presented)
+            try:
+                return await asyncio.shield(pending)
+            except asyncio.CancelledError:
+                if not pending.cancelled():  # this request was cancelled, not the read
+                    raise
+
+    async def _read(self, factory, presented: str) -> ApiKey | None:
+        pending = self._reading[presented] = asyncio.get_running_loop().create_future()
+        try:
+            read_at = time.monotonic()
+            key = await run_in_threadpool(self._verify, factory, presented)
+        except Exception as exc:
+            pending.set_exception(exc)
+            pending.exception()  # retrieved: no warning when nobody else waited
+            raise
+        except BaseException:
+            pending.cancel()
+            raise
+        finally:
+            del self._reading[presented]
         if len(self._keys) > 10_000:
             self._keys.clear()
-        self._keys[presented] = (key, now + self.ttl_s)
+        self._keys[presented] = (key, read_at + self.ttl_s)
+        pending.set_result(key)
         return key
 
     @staticmethod
@@ -80,8 +106,22 @@ class KeyCache:
             return verify_key(db, presented)
 
 
-def require(*scopes: str) -> Callable[..., Awaitable[ApiKey]]:
-    """A dependency admitting a live key holding any of ``scopes`` (``admin`` holds all).
+async def charge(request: Request, key: ApiKey, cost: float = 1.0) -> None:
+    """Count a request of ``cost`` against the key's rate limit; 429 when refused. The
+    decision's RateLimit fields go on the response (``RequestContext``)."""
+    decision = await request.app.state.buckets.allow(key.id, cost)
+    request.state.ratelimit = decision
+    if not decision:
+        raise HTTPException(status.HTTP_429_TOO_MANY_REQUESTS,
+                            f"rate limit exceeded for this API key ({decision.burst} at "
+                            f"once, {decision.rate_per_s:g} a second); slow down",
+                            headers={"Retry-After": str(decision.retry_after_s)})
+
+
+def require(*scopes: str, charged: bool = True) -> Callable[..., Awaitable[ApiKey]]:
+    """A dependency admitting a live key holding any of ``scopes`` (``admin`` holds all),
+    counted against its rate limit (``charged=False``: the route calls ``charge`` itself,
+    once it knows what the request costs).
 
     Async: a cached key costs no thread hop and no database read."""
 
@@ -101,13 +141,8 @@ def require(*scopes: str) -> Callable[..., Awaitable[ApiKey]]:
         if not any(has_scope(key, s) for s in scopes):
             raise HTTPException(status.HTTP_403_FORBIDDEN,
                                 f"this API key lacks the scope {' or '.join(scopes)}")
-        decision = await request.app.state.buckets.allow(key.id)
-        request.state.ratelimit = decision  # its fields go on the response (RequestContext)
-        if not decision:
-            raise HTTPException(status.HTTP_429_TOO_MANY_REQUESTS,
-                                f"rate limit exceeded for this API key ({decision.burst} at "
-                                f"once, {decision.rate_per_s:g} a second); slow down",
-                                headers={"Retry-After": str(decision.retry_after_s)})
+        if charged:
+            await charge(request, key)
         return key
 
     return check
@@ -115,6 +150,8 @@ def require(*scopes: str) -> Callable[..., Awaitable[ApiKey]]:
 
 UploadKey = Annotated[ApiKey, Depends(require("upload"))]
 ReadKey = Annotated[ApiKey, Depends(require("read", "upload"))]
+#: A read key whose request the route charges itself (a 304 costs less: ``ratelimit``).
+PollKey = Annotated[ApiKey, Depends(require("read", "upload", charged=False))]
 DownloadKey = Annotated[ApiKey, Depends(require("read"))]
 AdminKey = Annotated[ApiKey, Depends(require("admin"))]
 OperatorKey = Annotated[ApiKey, Depends(require("operator"))]

@@ -2,8 +2,10 @@
 
 Shared by every gateway process in Redis (one atomic Lua script, timed by Redis's own clock,
 so that requests that reach Redis out of order or from gateways whose clocks differ never
-drain a bucket) when the broker is Redis, kept in this process's memory otherwise. A Redis
-outage lets requests through.
+drain a bucket) when the broker is Redis, kept in this process's memory otherwise. A process
+settles a key with Redis every ``RedisBuckets.SETTLE_S`` (50 ms) or 50 ms worth of the rate,
+whichever comes first, and decides the requests in between alone, so a busy key costs a round
+trip per 50 ms, not per request. A Redis outage lets requests through.
 
 Each decision says what the client may do next, sent as the IETF draft's
 (draft-ietf-httpapi-ratelimit-headers) separate fields on every response of a rate-limited
@@ -11,10 +13,17 @@ route: ``RateLimit-Limit`` (the burst: requests the key may make at once),
 ``RateLimit-Remaining`` (requests left now) and ``RateLimit-Reset`` (seconds until the bucket
 is full again), with ``RateLimit-Policy: <burst>;w=<seconds to refill it>``; a refusal (429)
 adds ``Retry-After``, the seconds until the next request is allowed.
+
+A request costs one token, except a conditional poll of a job answered 304 Not Modified, which
+costs ``NOT_MODIFIED_COST`` (a tenth): a dashboard wall that polls its jobs with
+``If-None-Match`` under one key is counted ten times more lightly than one that fetches every
+answer whole, so with the default 200 a second and a burst of 1,000 it may poll 2,000 jobs a
+second, and the limit still bounds what one key can make the gateway do.
 """
 
 from __future__ import annotations
 
+import asyncio
 import logging
 import math
 import threading
@@ -25,18 +34,25 @@ log = logging.getLogger(__name__)
 
 _LUA = """
 local rate, burst = tonumber(ARGV[1]), tonumber(ARGV[2])
+local cost, debt = tonumber(ARGV[3]), tonumber(ARGV[4])
 local clock = redis.call('TIME')
 local now = tonumber(clock[1]) + tonumber(clock[2]) / 1e6
 local t = redis.call('HMGET', KEYS[1], 'tokens', 'ts')
 local last = math.min(now, tonumber(t[2]) or now)
-local tokens = math.min(burst, (tonumber(t[1]) or burst) + (now - last) * rate)
+local tokens = math.min(burst, (tonumber(t[1]) or burst) + (now - last) * rate) - debt
 local allowed = 0
-if tokens >= 1 then tokens = tokens - 1; allowed = 1 end
+if tokens + 1e-9 >= cost then tokens = tokens - cost; allowed = 1 end
 redis.call('HSET', KEYS[1], 'tokens', string.format('%.6f', tokens),
            'ts', string.format('%.6f', now))
-redis.call('EXPIRE', KEYS[1], math.ceil(burst / rate) + 1)
+redis.call('EXPIRE', KEYS[1], math.ceil((burst - tokens) / rate) + 1)
 return {allowed, string.format('%.6f', tokens)}
 """
+
+
+#: Tokens a poll answered 304 Not Modified costs (one for any other request).
+NOT_MODIFIED_COST = 0.1
+#: Tenths added up are not quite whole: a bucket holding this much less than a cost suffices.
+_EPS = 1e-9
 
 
 @dataclass(frozen=True)
@@ -90,24 +106,48 @@ class MemoryBuckets:
         self._buckets: dict[str, tuple[float, float]] = {}
         self._lock = threading.Lock()
 
-    async def allow(self, key: str) -> Decision:
+    async def allow(self, key: str, cost: float = 1.0) -> Decision:
         now = time.monotonic()
         with self._lock:
             tokens, ts = self._buckets.get(key, (float(self.burst), now))
             tokens = min(self.burst, tokens + (now - ts) * self.rate)
-            allowed = tokens >= 1
-            tokens = tokens - 1 if allowed else tokens
+            allowed = tokens + _EPS >= cost
+            tokens = tokens - cost if allowed else tokens
             self._buckets[key] = (tokens, now)
         return Decision(allowed, self.burst, self.rate, tokens)
 
 
+@dataclass
+class _Seen:
+    """A key's bucket as this process knows it: what Redis held at ``at`` (monotonic), the
+    cost admitted here since and not yet sent to Redis (``pending``), and the cost on its way
+    there in round trips not yet answered (``sent``, ``settling`` of them)."""
+
+    tokens: float
+    at: float
+    pending: float = 0.0
+    sent: float = 0.0
+    settling: int = 0
+
+
 class RedisBuckets:
-    """Token buckets in Redis, shared by all gateway processes."""
+    """Token buckets in Redis, shared by all gateway processes.
+
+    A process settles a key with Redis (one round trip that charges what it admitted since)
+    when its view is older than ``SETTLE_S`` seconds or it has admitted ``allowance`` tokens
+    since (the rate's worth of ``SETTLE_S``, at least one); in between it decides alone, from
+    the bucket as Redis last held it, refilled since, less what it admitted. A busy key costs
+    a round trip per ``SETTLE_S`` (or per ``allowance``) rather than per request, and N
+    gateway processes together admit at most about N x ``allowance`` beyond the limit."""
+
+    #: Seconds a process decides a key's requests alone before asking Redis again.
+    SETTLE_S = 0.05
 
     def __init__(self, redis_url: str, rate_per_s: float, burst: int):
         import redis.asyncio
 
         self.rate, self.burst = rate_per_s, burst
+        self.allowance = max(1.0, rate_per_s * self.SETTLE_S)
         # a bounded pool that waits for a free connection (up to the socket timeout) rather
         # than failing (and letting the request through) when many requests come at once
         pool = redis.asyncio.BlockingConnectionPool.from_url(
@@ -115,16 +155,57 @@ class RedisBuckets:
             socket_connect_timeout=0.5)
         self._redis = redis.asyncio.Redis(connection_pool=pool)
         self._script = self._redis.register_script(_LUA)
+        self._seen: dict[str, _Seen] = {}
+        self._first: dict[str, asyncio.Future] = {}  # a key's first round trip, awaited
 
-    async def allow(self, key: str) -> Decision:
+    async def allow(self, key: str, cost: float = 1.0) -> Decision:
+        seen = self._seen.get(key)
+        if seen is None and key in self._first:
+            await asyncio.shield(self._first[key])
+            seen = self._seen.get(key)
+        now = time.monotonic()
+        if (seen is not None and seen.pending + cost <= self.allowance
+                and (now - seen.at < self.SETTLE_S or seen.settling)):
+            tokens = (min(self.burst, seen.tokens + (now - seen.at) * self.rate)
+                      - seen.pending - seen.sent)
+            allowed = tokens + _EPS >= cost
+            if allowed:
+                seen.pending += cost
+                tokens -= cost
+            return Decision(allowed, self.burst, self.rate, tokens)
+        return await self._settle(key, cost, seen)
+
+    async def _settle(self, key: str, cost: float, seen: _Seen | None) -> Decision:
         import redis
 
+        first = None
+        if seen is None:
+            first = self._first[key] = asyncio.get_running_loop().create_future()
+            seen = _Seen(float(self.burst), time.monotonic())
+        debt, seen.pending = seen.pending, 0.0
+        seen.sent += debt + cost
+        seen.settling += 1
         try:
             allowed, tokens = await self._script(keys=[f"delta:ratelimit:{key}"],
-                                                 args=[self.rate, self.burst])
-        except redis.RedisError as exc:
+                                                 args=[self.rate, self.burst, cost, debt])
+        except BaseException as exc:
+            seen.pending += debt  # charged at the next settlement
+            if not isinstance(exc, redis.RedisError):
+                raise
             log.warning("rate limit not enforced, Redis unreachable: %s", exc)
             return Decision(True, self.burst, self.rate, None)
+        else:
+            seen.tokens, seen.at = float(tokens), time.monotonic()
+            if first is not None:
+                if len(self._seen) > 10_000:
+                    self._seen.clear()
+                self._seen[key] = seen
+        finally:
+            seen.sent -= debt + cost
+            seen.settling -= 1
+            if first is not None:
+                del self._first[key]
+                first.set_result(None)
         return Decision(bool(allowed), self.burst, self.rate, float(tokens))
 
 

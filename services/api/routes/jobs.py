@@ -12,18 +12,21 @@ from __future__ import annotations
 
 import asyncio
 import hashlib
+import logging
 import threading
+import time
 from collections.abc import AsyncIterator
 from datetime import datetime
 from typing import Annotated, Literal
 
 from fastapi import APIRouter, Header, HTTPException, Query, Request, Response, status
 from fastapi.responses import StreamingResponse
-from sqlalchemy import func, select
+from sqlalchemy import event, func, select
 from starlette.concurrency import run_in_threadpool
 
 from services import jobs
-from services.api.deps import CeleryDep, DbDep, ReadKey, UploadKey
+from services.api.deps import CeleryDep, DbDep, PollKey, ReadKey, UploadKey, charge
+from services.api.ratelimit import NOT_MODIFIED_COST
 from services.api.schemas import MAX_OFFSET, ErrorPublic, IdPath, JobList, JobPublic, Text
 from services.errors import NotFound
 from services.models import FINAL_JOB_STATES, Job
@@ -32,6 +35,7 @@ from services.queue import queue_job
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"],
                    responses={401: {"model": ErrorPublic}, 403: {"model": ErrorPublic},
                               404: {"model": ErrorPublic}, 429: {"model": ErrorPublic}})
+log = logging.getLogger(__name__)
 EVENT_POLL_S = 0.5
 #: With no change for this long, the event stream sends a comment line (s).
 EVENT_KEEPALIVE_S = 15.0
@@ -66,32 +70,139 @@ def _not_modified(etag: str) -> Response:
 
 
 class JobSummaries:
-    """Each job's JSON as last answered, by job id, with the ``updated_at`` it was made from;
-    at most ``size`` jobs (all dropped when full)."""
+    """Each polled job's answer (its ETag and JSON) in this process, kept current without a
+    database read per poll.
 
-    def __init__(self, size: int = 10_000):
-        self.size = size
-        self._jobs: dict[str, tuple[str, datetime, str, bytes]] = {}
+    A refresher thread reads the ``updated_at`` of every job polled in the last ``KEEP_S``
+    seconds, all in one query every ``REFRESH_S`` seconds, and drops the answers of those
+    that changed or went; a commit of this process's sessions (``app.state.db``) that touches
+    a job drops its answer at once. An answer is used only while the refresher confirmed it
+    less than ``FRESH_S`` seconds ago (else the poll reads the database, as when the refresher
+    cannot), so it is never more than ``FRESH_S`` older than the job, whoever changed it.
+    At most ``size`` jobs (all dropped when full); the thread ends when nothing is polled."""
+
+    #: Seconds between the refresher's reads.
+    REFRESH_S = 0.25
+    #: The most an answer may lag behind its job (s).
+    FRESH_S = 1.0
+    #: A job not polled for this long is forgotten; with none left, the thread ends (s).
+    KEEP_S = 10.0
+    #: Jobs read per query.
+    CHUNK = 500
+
+    def __init__(self, factory, size: int = 10_000):
+        self.factory, self.size = factory, size
+        # job id -> [tenant id, updated_at, etag, body, confirmed at, last polled at]
+        self._jobs: dict[str, list] = {}
+        self._epoch = 0  # counts drops: an answer read before a drop is not kept
         self._lock = threading.Lock()
+        self._thread: threading.Thread | None = None
+        event.listen(factory, "after_flush", _note_changed_jobs)
+        event.listen(factory, "after_commit", self._drop_committed)
+        event.listen(factory, "after_soft_rollback", _forget_changed_jobs)
+
+    @property
+    def epoch(self) -> int:
+        return self._epoch
+
+    def fresh(self, job_id: str, tenant_id: str) -> tuple[str, bytes] | None:
+        """The job's (ETag, JSON) when confirmed within ``FRESH_S``; None: read it."""
+        hit = self._jobs.get(job_id)
+        if hit is None or hit[0] != tenant_id:
+            return None
+        now = time.monotonic()
+        if now - hit[4] > self.FRESH_S:
+            return None
+        hit[5] = now
+        return hit[2], hit[3]
 
     def get(self, job_id: str, tenant_id: str, updated_at: datetime) -> tuple[str, bytes] | None:
+        """The answer made from ``updated_at`` (read just now), however old its confirmation."""
         hit = self._jobs.get(job_id)
         if hit is None or hit[0] != tenant_id or hit[1] != updated_at:
             return None
         return hit[2], hit[3]
 
-    def put(self, job_id: str, tenant_id: str, updated_at: datetime, etag: str,
-            body: bytes) -> None:
+    def put(self, job_id: str, tenant_id: str, updated_at: datetime, etag: str, body: bytes,
+            read_at: float, epoch: int) -> None:
+        """Keep the answer of a job read at ``read_at`` (monotonic), unless a drop came after
+        ``epoch`` (the read may predate that change)."""
         with self._lock:
+            if epoch != self._epoch:
+                return
             if len(self._jobs) >= self.size:
                 self._jobs.clear()
-            self._jobs[job_id] = (tenant_id, updated_at, etag, body)
+            self._jobs[job_id] = [tenant_id, updated_at, etag, body, read_at, time.monotonic()]
+            if self._thread is None:
+                self._thread = threading.Thread(target=self._refresh, daemon=True,
+                                                name="delta-job-summaries")
+                self._thread.start()
+
+    def drop(self, job_ids) -> None:
+        with self._lock:
+            self._epoch += 1
+            for job_id in job_ids:
+                self._jobs.pop(job_id, None)
+
+    def _drop_committed(self, session) -> None:
+        changed = session.info.pop(_CHANGED, None)
+        if changed:
+            self.drop(changed)
+
+    def _refresh(self) -> None:
+        while True:
+            time.sleep(self.REFRESH_S)
+            now = time.monotonic()
+            with self._lock:
+                for job_id in [j for j, hit in self._jobs.items() if now - hit[5] > self.KEEP_S]:
+                    del self._jobs[job_id]
+                if not self._jobs:
+                    self._thread = None
+                    return
+                polled = {j: hit[1] for j, hit in self._jobs.items()}
+            try:
+                current = self._read(list(polled))
+            except Exception as exc:  # unreachable database: answers age, polls read it
+                log.warning("job answers not refreshed: %s", exc)
+                continue
+            with self._lock:
+                for job_id, seen in polled.items():
+                    hit = self._jobs.get(job_id)
+                    if hit is None:
+                        continue
+                    if current.get(job_id) != hit[1]:  # changed or deleted
+                        del self._jobs[job_id]
+                    elif hit[1] == seen:
+                        hit[4] = max(hit[4], now)
+
+    def _read(self, job_ids: list[str]) -> dict[str, datetime]:
+        out: dict[str, datetime] = {}
+        with self.factory() as db:
+            for i in range(0, len(job_ids), self.CHUNK):
+                out.update(db.execute(select(Job.id, Job.updated_at)
+                                      .where(Job.id.in_(job_ids[i:i + self.CHUNK]))).all())
+        return out
+
+
+#: ``Session.info`` entry: ids of the jobs the session's flushes changed since its commit.
+_CHANGED = "delta_changed_jobs"
+
+
+def _note_changed_jobs(session, _flush_context) -> None:
+    ids = {o.id for o in (*session.new, *session.dirty, *session.deleted)
+           if isinstance(o, Job) and o.id}
+    if ids:
+        session.info.setdefault(_CHANGED, set()).update(ids)
+
+
+def _forget_changed_jobs(session, _previous_transaction) -> None:
+    session.info.pop(_CHANGED, None)
 
 
 def _summaries(request: Request) -> JobSummaries:
     app = request.app
     if not hasattr(app.state, "job_summaries"):
-        app.state.job_summaries = JobSummaries()
+        app.state.job_summaries = JobSummaries(app.state.db)
     return app.state.job_summaries
 
 
@@ -128,33 +239,49 @@ def _job_public(factory, job_id: str, tenant_id: str) -> JobPublic:
 
 
 def _job_answer(factory, summaries: JobSummaries, job_id: str, tenant_id: str,
-                if_none_match: str | None) -> Response:
-    """The job's JSON, or 304; one read of ``updated_at`` when the job has not changed."""
+                if_none_match: str | None) -> tuple[str, bytes | None]:
+    """The job's (ETag, JSON), the JSON None when ``If-None-Match`` holds the tag; one read of
+    ``updated_at`` when the job's answer is known."""
+    read_at, epoch = time.monotonic(), summaries.epoch
     with factory() as db:
         updated_at = db.scalar(select(Job.updated_at).where(Job.id == job_id,
                                                             Job.tenant_id == tenant_id))
         if updated_at is None:
             raise NotFound(f"no job {job_id!r}")
-        etag = etag_of(job_id, updated_at.isoformat())
-        if matches(if_none_match, etag):
-            return _not_modified(etag)
         hit = summaries.get(job_id, tenant_id, updated_at)
         if hit is None:
+            etag = etag_of(job_id, updated_at.isoformat())
+            if matches(if_none_match, etag):
+                return etag, None
             job = jobs.load_job(db, job_id, tenant_id)
-            etag = etag_of(job_id, job.updated_at.isoformat())
-            hit = etag, JobPublic.of(job).model_dump_json().encode()
-            summaries.put(job_id, tenant_id, job.updated_at, *hit)
-    return Response(hit[1], media_type="application/json",
-                    headers={"ETag": hit[0], "Cache-Control": CACHE_CONTROL})
+            hit = etag_of(job_id, job.updated_at.isoformat()), \
+                JobPublic.of(job).model_dump_json().encode()
+            updated_at = job.updated_at
+    summaries.put(job_id, tenant_id, updated_at, *hit, read_at=read_at, epoch=epoch)
+    return hit if not matches(if_none_match, hit[0]) else (hit[0], None)
 
 
 @router.get("/{job_id}", summary="A job: state, current stage, per-stage progress and timings.",
             response_model=JobPublic, responses={200: {"headers": ETAG_HEADER}, **NOT_MODIFIED})
-async def get_job(job_id: IdPath, request: Request, key: ReadKey,
+async def get_job(job_id: IdPath, request: Request, key: PollKey,
                   if_none_match: IfNoneMatch = None) -> Response:
-    # async with one thread hop for the read: this is what dashboards poll
-    return await run_in_threadpool(_job_answer, request.app.state.db, _summaries(request),
-                                   job_id, key.tenant_id, if_none_match)
+    # what dashboards poll: a known answer costs no thread hop and no database read
+    summaries = _summaries(request)
+    hit = summaries.fresh(job_id, key.tenant_id)
+    if hit is not None:
+        etag, body = hit[0], None if matches(if_none_match, hit[0]) else hit[1]
+    else:
+        try:
+            etag, body = await run_in_threadpool(_job_answer, request.app.state.db, summaries,
+                                                 job_id, key.tenant_id, if_none_match)
+        except NotFound:
+            await charge(request, key)
+            raise
+    await charge(request, key, NOT_MODIFIED_COST if body is None else 1.0)
+    if body is None:
+        return _not_modified(etag)
+    return Response(body, media_type="application/json",
+                    headers={"ETag": etag, "Cache-Control": CACHE_CONTROL})
 
 
 @router.post("/{job_id}/cancel", summary="Cancel a queued or running job.",
