@@ -40,13 +40,14 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="large smooth fields beyond the shape space: belly, chest, buttocks, "
                         "thighs, hips, upper back and shoulders bulge by up to CM each, left "
                         "and right apart (0-8, default 0)")
-    scenes = p.add_argument_group(
-        "test scenes for finding the person (the recording format needs a background shot "
-        "and colour in every frame, so there is no --background none or --no-color)")
+    scenes = p.add_argument_group("test scenes for finding the person and for real captures")
     scenes.add_argument("--background", choices=BACKGROUNDS, default="clean",
                         help="clean: the empty room; empty: all zeros; stale: the room from "
-                             "another camera pose; occupied: the subject stands in it "
-                             "(default clean)")
+                             "another camera pose; occupied: the subject stands in it; none: "
+                             "no background shot (format 1.1) (default clean)")
+    scenes.add_argument("--no-color", dest="color", action="store_false",
+                        help="depth only: no colour stream and no colour images (format 1.1; "
+                             "the avatar is untextured)")
     scenes.add_argument("--people", type=int, default=1, metavar="N",
                         help="people in the room, the subject included (1-4, default 1)")
     scenes.add_argument("--ambiguous", action="store_true",
@@ -76,7 +77,7 @@ def _run(args: argparse.Namespace) -> int:
                      people=args.people, ambiguous=args.ambiguous,
                      held_object=args.held_object, cut_off=args.cut_off,
                      intrinsics=args.intrinsics, scale=args.scale,
-                     regional_cm=args.regional_cm)
+                     regional_cm=args.regional_cm, color=args.color)
     spec.check()
     t0 = time.monotonic()
     model = load_model(args.sex)

@@ -15,8 +15,7 @@ sub-sample rays: :data:`ROOM`, :data:`SUBJECT`, ``SUBJECT + k`` the k-th other p
 Test scenes for finding the person: a background shot that is empty, stale (the room from
 another camera pose) or occupied (the subject stands in it), other people in the room, a box
 held in front of the body, the head out of view, non-square depth pixels and a scaled-down
-(child-sized) body. The recording format needs a background shot and a colour image in every
-frame, so "no background shot" and "no colour" are not recordings it can hold.
+(child-sized) body; and, as format 1.1 allows, no background shot and no colour.
 """
 
 from __future__ import annotations
@@ -73,7 +72,8 @@ class SynthSpec:
     :data:`~delta_core.synth.scene.OTHER_SPOTS`); ``ambiguous``: two people equally far left
     and right of the view's centre; ``held_object``: a box in front of the body; ``cut_off``:
     the head out of view; ``intrinsics`` a key of :data:`~delta_core.synth.scene.DEPTH_CAMERAS`;
-    ``scale`` the subject's size (below 1: child-sized, outside the shape space).
+    ``scale`` the subject's size (below 1: child-sized, outside the shape space); ``color``
+    False: a depth-only recording (no colour stream; ``background="none"``: no shot).
     ``regional_cm``: the peak (cm) of the large regional fields beyond the shape space (belly,
     chest, buttocks, thighs, hips, upper back, shoulders; :data:`~delta_core.synth.subject.
     REGIONS`), added with or without ``clean``; 0 none.
@@ -96,6 +96,7 @@ class SynthSpec:
     intrinsics: str = "kinect-v2"
     scale: float = 1.0
     regional_cm: float = 0.0
+    color: bool = True
 
     @property
     def depth_intrinsics(self) -> Intrinsics:
@@ -164,24 +165,26 @@ def _intrinsics_dict(intr: Intrinsics) -> dict[str, float]:
 def manifest_head(spec: SynthSpec) -> dict:
     """``recording.json`` without the image lists."""
     kind = "clean" if spec.clean else "Kinect v2 ToF noise model"
+    colour = {"color": {"width": spec.color_size[0], "height": spec.color_size[1],
+                        "intrinsics": _intrinsics_dict(color_intrinsics(spec.color_size))},
+              "depth_to_color": {"rotation": np.eye(3).tolist(),
+                                 "translation_m": DEPTH_TO_COLOR_M.tolist()}}
     return {
         "format": "delta-recording",
         "version": 1,
+        "minor_version": 1,
         "device": {"kind": "synthetic", "driver": f"delta synth {__version__} (ray-cast, {kind})",
                    "serial": f"synth-seed-{spec.seed}", "emulates": "kinect-v2"},
         "subject": {"sex": spec.sex},
         "fps": 30.0,
         "depth": {"width": DEPTH_SIZE[0], "height": DEPTH_SIZE[1], "unit_m": spec.noise.unit_m,
                   "intrinsics": _intrinsics_dict(spec.depth_intrinsics)},
-        "color": {"width": spec.color_size[0], "height": spec.color_size[1],
-                  "intrinsics": _intrinsics_dict(color_intrinsics(spec.color_size))},
-        "depth_to_color": {"rotation": np.eye(3).tolist(),
-                           "translation_m": DEPTH_TO_COLOR_M.tolist()},
+        **(colour if spec.color else {}),
         "synth": {"motion": spec.motion, "seed": spec.seed, "clean": spec.clean,
                   "background": spec.background, "people": spec.people,
                   "ambiguous": spec.ambiguous, "held_object": spec.held_object,
                   "cut_off": spec.cut_off, "intrinsics": spec.intrinsics, "scale": spec.scale,
-                  "regional_cm": spec.regional_cm},
+                  "regional_cm": spec.regional_cm, "color": spec.color},
     }
 
 
@@ -494,11 +497,13 @@ def generate(out: Path, spec: SynthSpec, model, progress=None) -> Path:
     truth: list[dict] = []
     labels = []
     with RecordingWriter(Path(out), manifest_head(spec)) as writer:
-        writer.add_background(*_background(spec, studio, rng_background, actors(0)))
+        if spec.background != "none":
+            depth, color = _background(spec, studio, rng_background, actors(0))
+            writer.add_background(depth, color if spec.color else None)
         for i, (t_ms, theta, frame, rng) in enumerate(
                 zip(motion.t_ms, motion.theta, posed, frame_rngs, strict=True)):
             depth, color, frame_labels = render_frame(studio, spec, rng, actors(i))
-            index = writer.add_frame(float(t_ms), depth, color)
+            index = writer.add_frame(float(t_ms), depth, color if spec.color else None)
             labels.append(frame_labels)
             skin = np.concatenate([np.einsum("ab,jbc->jac", cam.rotation, frame.skin[:, :, :3]),
                                    (cam.apply(frame.skin[:, :, 3]))[:, :, None]], axis=2)

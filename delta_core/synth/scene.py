@@ -23,8 +23,8 @@ from delta_core.synth.render import TriMesh
 DEPTH_CAMERAS = {"kinect-v2": Intrinsics(fx=365.5, fy=365.5, cx=255.5, cy=211.5),
                  "nonsquare": Intrinsics(fx=365.5, fy=365.5 / 1.47, cx=255.5, cy=211.5)}
 #: Background shots: the empty room, all zeros, the room from another camera pose
-#: (``STALE_PLACEMENT``), the room with the subject in it.
-BACKGROUNDS = ("clean", "empty", "stale", "occupied")
+#: (``STALE_PLACEMENT``), the room with the subject in it, none (format 1.1).
+BACKGROUNDS = ("clean", "empty", "stale", "occupied", "none")
 
 
 @dataclass(frozen=True)

@@ -61,6 +61,25 @@ def test_synth_scene_options_reach_the_recording(female_model, tmp_path):
 def test_synth_refuses_impossible_scenes(tmp_path, capsys):
     assert main(["synth", str(tmp_path / "x"), "--ambiguous"]) == 1
     assert "--ambiguous places two people: give --people 2" in capsys.readouterr().err
-    with pytest.raises(SystemExit) as exc:  # the format holds no recording without a shot
-        main(["synth", str(tmp_path / "x"), "--background", "none"])
-    assert exc.value.code == 2 and "invalid choice: 'none'" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exc:
+        main(["synth", str(tmp_path / "x"), "--background", "nothing"])
+    assert exc.value.code == 2 and "invalid choice: 'nothing'" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_synth_writes_a_depth_only_recording_without_a_background_shot(female_model, tmp_path):
+    """``--background none --no-color``: a format-1.1 recording the reader opens, with no
+    colour images and no shot."""
+    from delta_core.io.recording import open_recording, validate_recording
+
+    out = tmp_path / "rec"
+    assert main(["synth", str(out), "--motion", "static8", "--frames", "1", "--color-size",
+                 "64x36", "--background", "none", "--no-color"]) == 0
+    assert sorted(p.name for p in (out / "frames").iterdir()) == ["000000_depth.png"]
+    assert not (out / "background").exists()
+    with open_recording(out) as rec:
+        validate_recording(rec, decode=True)
+        m = rec.manifest
+        assert (m.version, m.minor_version, m.has_color, m.has_background) == (1, 1, False,
+                                                                               False)
+        assert m.model_extra["synth"]["color"] is False and rec.depth_m(0).max() > 1.0
