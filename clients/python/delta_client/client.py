@@ -18,7 +18,7 @@ from typing import Any
 import httpx
 
 from delta_client.errors import DeltaClientError, JobFailed, ServerUnreachable
-from delta_client.models import Avatar, Job, JobList, Session, UploadResult
+from delta_client.models import STAGES, Avatar, Job, JobList, Session, UploadResult
 from delta_client.retry import DEFAULT_BACKOFF, Backoff
 from delta_client.tus import UploadJournal, upload_file
 
@@ -40,6 +40,13 @@ def _error(r: httpx.Response) -> DeltaClientError:
                             request_id=r.headers.get("x-request-id"),
                             retry_after_s=float(retry_after) if retry_after and
                             retry_after.isdigit() else None)
+
+
+def _stage(stage: str | None) -> dict[str, str]:
+    """``?stage=``: a stage's avatar by name (none: the best so far)."""
+    if stage is not None and stage not in STAGES:
+        raise ValueError(f"stage must be one of {', '.join(STAGES)}, not {stage!r}")
+    return {"stage": stage} if stage else {}
 
 
 def _idempotency(key: str | None) -> dict[str, str]:
@@ -182,16 +189,24 @@ class DeltaClient:
         except httpx.TransportError as exc:
             raise ServerUnreachable(self.base_url, exc) from None
 
-    def wait(self, job_id: str, *, timeout_s: float = 3600.0, poll_s: float = 0.5,
-             max_poll_s: float = 10.0, events: bool = False,
+    def wait(self, job_id: str, *, stage: str | None = None, timeout_s: float = 3600.0,
+             poll_s: float = 0.5, max_poll_s: float = 10.0, events: bool = False,
              on_update: Callable[[Job], None] | None = None) -> Job:
-        """Follow the job until it ends; returns it when it succeeded, raises
-        :class:`JobFailed` when it failed or was cancelled, ``TimeoutError`` after
-        ``timeout_s``.
+        """Follow the job until it ends, or with ``stage`` (stage1, stage2, stage3) until
+        that stage's avatar is published (``Job.avatar_stages``; download it with
+        ``download_avatar(job.avatar_id, ..., stage=stage)``) while later stages may still
+        run. Returns the job then; raises :class:`JobFailed` when it failed or was cancelled
+        first, ``ValueError`` when ``stage`` is not in the job's plan, ``TimeoutError``
+        after ``timeout_s``.
 
         Polls every ``poll_s`` seconds, backing off by 1.5x up to ``max_poll_s`` while nothing
         changes, or (``events``) listens to server-sent events, reconnecting when the stream
         drops. ``on_update(job)`` hears of every change."""
+        _stage(stage)
+
+        def reached(job: Job) -> bool:
+            return job.finished if stage is None else stage in job.avatar_stages
+
         deadline = time.monotonic() + timeout_s
         last: Job | None = None
         wait_s = poll_s
@@ -202,11 +217,11 @@ class DeltaClient:
                         if job != last and on_update:
                             on_update(job)
                         last = job
-                        if time.monotonic() > deadline:
+                        if reached(job) or time.monotonic() > deadline:
                             break
                 except ServerUnreachable:
                     pass
-                job = last if last and last.finished else self.job(job_id)
+                job = last if last and (last.finished or reached(last)) else self.job(job_id)
             else:
                 job = self.job(job_id)
                 if job != last:
@@ -216,12 +231,15 @@ class DeltaClient:
                 else:
                     wait_s = min(wait_s * 1.5, max_poll_s)
                 last = job
-            if job.finished:
-                if job.state != "succeeded":
-                    raise JobFailed(job)
+            if stage is not None and job.plan and stage not in job.plan:
+                raise ValueError(f"job {job_id} runs {', '.join(job.plan)}: no {stage}")
+            if reached(job) and (stage is not None or job.state == "succeeded"):
                 return job
+            if job.finished:
+                raise JobFailed(job)
             if time.monotonic() > deadline:
-                raise TimeoutError(f"job {job_id} not finished after {timeout_s:.0f} s")
+                what = f"{stage}'s avatar not published" if stage else "not finished"
+                raise TimeoutError(f"job {job_id} {what} after {timeout_s:.0f} s")
             time.sleep(min(wait_s, max(0.0, deadline - time.monotonic())))
 
     # --- avatars --------------------------------------------------------------------------
@@ -229,25 +247,31 @@ class DeltaClient:
     def avatar(self, avatar_id: str) -> Avatar:
         return Avatar.of(self._call("GET", f"/v1/avatars/{avatar_id}").json())
 
-    def measurements(self, avatar_id: str) -> dict[str, Any]:
-        """Body measurements of the avatar, in metres."""
-        return self._call("GET", f"/v1/avatars/{avatar_id}/measurements").json()
+    def measurements(self, avatar_id: str, stage: str | None = None) -> dict[str, Any]:
+        """Body measurements of the avatar (of ``stage``'s; None: the best so far), in
+        metres."""
+        return self._call("GET", f"/v1/avatars/{avatar_id}/measurements",
+                          params=_stage(stage)).json()
 
-    def poses(self, avatar_id: str) -> dict[str, Any]:
-        """Per-frame poses: joints in depth-camera coordinates (metres), pose parameters."""
-        with self._get_stored(f"/v1/avatars/{avatar_id}/poses", {}) as r:
+    def poses(self, avatar_id: str, stage: str | None = None) -> dict[str, Any]:
+        """Per-frame poses (of ``stage``'s avatar; None: the best so far): joints in
+        depth-camera coordinates (metres), pose parameters."""
+        with self._get_stored(f"/v1/avatars/{avatar_id}/poses", _stage(stage)) as r:
             return json.loads(r.read())
 
     def download_avatar(self, avatar_id: str, dest: Path, fmt: str = "glb", *,
-                        lod: int | None = None, texture_size: int | None = None,
-                        pose: str | int | None = None, animation: bool | None = None) -> Path:
-        """Save the avatar as ``fmt`` (glb, obj.zip, ply) to ``dest``, with export options:
-        ``lod`` 1 fine / 2 coarse, ``texture_size`` in pixels, ``pose`` a-pose, t-pose or a
-        frame index, ``animation`` the recorded motion (GLB). Follows presigned redirects
-        (without the API key); ``dest`` appears only once complete."""
+                        stage: str | None = None, lod: int | None = None,
+                        texture_size: int | None = None, pose: str | int | None = None,
+                        animation: bool | None = None) -> Path:
+        """Save the avatar as ``fmt`` (glb, obj.zip, ply) to ``dest``: the best one its job
+        has published so far, or ``stage``'s (stage1, stage2, stage3; 404 until that one is
+        published). Export options: ``lod`` 1 fine / 2 coarse, ``texture_size`` in pixels,
+        ``pose`` a-pose, t-pose or a frame index, ``animation`` the recorded motion (GLB).
+        Follows presigned redirects (without the API key); ``dest`` appears only once
+        complete."""
         if fmt not in FORMATS:
             raise ValueError(f"fmt must be one of {', '.join(FORMATS)}, not {fmt!r}")
-        options = {"lod": lod, "texture_size": texture_size, "pose": pose,
+        options = {**_stage(stage), "lod": lod, "texture_size": texture_size, "pose": pose,
                    "animation": None if animation is None else str(animation).lower()}
         params = {k: v for k, v in options.items() if v is not None}
         dest = Path(dest)

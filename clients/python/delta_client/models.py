@@ -11,6 +11,8 @@ from datetime import datetime
 from typing import Any
 
 FINAL_STATES = ("succeeded", "failed", "cancelled")
+#: The reconstruction stages, in order; each one's avatar is published when it is done.
+STAGES = ("stage1", "stage2", "stage3")
 
 
 def _time(value: str | None) -> datetime | None:
@@ -70,7 +72,8 @@ class Stage(_Readable):
 @dataclass(frozen=True)
 class Job(_Readable):
     """A reconstruction job: ``state`` queued, running, succeeded, failed or cancelled; the
-    stages of ``plan`` in order; ``avatar_id`` once it succeeded."""
+    stages of ``plan`` in order; ``avatar_id`` once its first stage's avatar is published
+    (``avatar_stages``)."""
 
     id: str
     session_id: str
@@ -89,6 +92,20 @@ class Job(_Readable):
     @property
     def finished(self) -> bool:
         return self.state in FINAL_STATES
+
+    @property
+    def avatar_stages(self) -> list[str]:
+        """The stages whose avatar the job has published, oldest first: each stage but the
+        plan's last publishes its own when it is done (its statistics note ``avatar``), the
+        export the last one's."""
+        def done(stage: str) -> bool:
+            return stage in self.stages and self.stages[stage].state == "done"
+
+        found = {s for s in STAGES if done(s) and "avatar" in self.stages[s].stats}
+        planned = [s for s in self.plan if s in STAGES]
+        if done("export") and planned:
+            found.add(planned[-1])
+        return [s for s in STAGES if s in found]
 
     @classmethod
     def of(cls, body: dict[str, Any]) -> Job:
@@ -171,9 +188,10 @@ class Quality(_Readable):
 
 @dataclass(frozen=True)
 class Avatar(_Readable):
-    """A finished avatar: body ``measurements`` (metres), ``downloads`` (format -> path; the
-    coverage map under ``coverage``) and the ``quality`` estimate (None for avatars made
-    before it was estimated)."""
+    """An avatar, the best one its job has published so far (``stage``; every published one
+    in ``stages``, oldest first, each downloadable by name): body ``measurements``
+    (metres), ``downloads`` (format -> path; the coverage map under ``coverage``) and the
+    ``quality`` estimate (None for avatars made before it was estimated)."""
 
     id: str
     job_id: str
@@ -182,6 +200,8 @@ class Avatar(_Readable):
     measurements: dict[str, Any]
     downloads: dict[str, str]
     quality: Quality | None = None
+    stage: str | None = None
+    stages: tuple[str, ...] = ()
 
     @classmethod
     def of(cls, body: dict[str, Any]) -> Avatar:
@@ -190,7 +210,8 @@ class Avatar(_Readable):
                    created_at=_time(body.get("created_at")),
                    measurements=body.get("measurements") or {},
                    downloads=body.get("downloads") or {},
-                   quality=Quality.of(quality) if quality else None)
+                   quality=Quality.of(quality) if quality else None,
+                   stage=body.get("stage"), stages=tuple(body.get("stages") or ()))
 
 
 @dataclass(frozen=True)

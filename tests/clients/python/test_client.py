@@ -83,3 +83,55 @@ def test_an_export_being_made_is_polled_until_it_is_there(tmp_path, monkeypatch)
                      transport=httpx.MockTransport(handler)) as api:
         dest = api.download_avatar("a1", tmp_path / "a.ply", fmt="ply", lod=2)
     assert dest.read_bytes() == b"ply made" and polls == [{"lod": "2"}] * 3
+
+
+def _job(state: str, stages: dict, plan=("stage1", "stage2", "stage3", "export"),
+         avatar_id: str | None = "a1") -> dict:
+    return {"id": "j1", "session_id": "s1", "state": state, "plan": list(plan),
+            "current_stage": None, "progress": 0.5, "stages": stages, "error": None,
+            "attempts": 1, "avatar_id": avatar_id, "created_at": None, "updated_at": None,
+            "finished_at": None}
+
+
+DONE1 = {"state": "done", "progress": 1.0, "stats": {"avatar": {"stage": "stage1"}}}
+RUNNING = {"state": "running", "progress": 0.3}
+
+
+def test_wait_for_a_stage_returns_once_its_avatar_is_published_and_it_downloads_by_name(
+        tmp_path):
+    answers = iter([_job("running", {"stage1": RUNNING}, avatar_id=None),
+                    _job("running", {"stage1": DONE1, "stage2": RUNNING})])
+    seen = []
+
+    def handler(request: httpx.Request) -> httpx.Response:
+        seen.append((request.url.path, dict(request.url.params)))
+        if request.url.path == "/v1/jobs/j1":
+            return httpx.Response(200, json=next(answers))
+        return httpx.Response(200, content=b"glTF stage 1")
+
+    with DeltaClient("http://delta.test", "dk_secret",
+                     transport=httpx.MockTransport(handler)) as api:
+        job = api.wait("j1", stage="stage1", poll_s=0.01)
+        assert job.state == "running" and job.avatar_stages == ["stage1"]
+        api.download_avatar(job.avatar_id, tmp_path / "preview.glb", stage="stage1")
+        with pytest.raises(ValueError, match="stage must be one of"):
+            api.wait("j1", stage="stage4")
+    assert (tmp_path / "preview.glb").read_bytes() == b"glTF stage 1"
+    assert seen[-1] == ("/v1/avatars/a1.glb", {"stage": "stage1"})
+
+
+def test_wait_for_a_stage_the_job_does_not_reach():
+    answers = iter([_job("running", {"stage1": RUNNING}, plan=("stage1", "export")),
+                    _job("failed", {"stage1": {"state": "failed", "progress": 0.4}})])
+
+    def handler(request: httpx.Request) -> httpx.Response:
+        return httpx.Response(200, json=next(answers))
+
+    from delta_client import JobFailed
+
+    with DeltaClient("http://delta.test", "dk_secret",
+                     transport=httpx.MockTransport(handler)) as api:
+        with pytest.raises(ValueError, match="runs stage1, export: no stage2"):
+            api.wait("j1", stage="stage2")
+        with pytest.raises(JobFailed):
+            api.wait("j1", stage="stage1", poll_s=0.01)

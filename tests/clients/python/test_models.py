@@ -48,3 +48,21 @@ def test_avatar_quality_is_typed():
     assert q.measurements["waist_girth"].interval_90_mm == (-54.0, 54.0)
     assert q.regions["torso_back"].seen == 0.0 and q["stage"] == "stage1"
     assert Avatar.of({**body, "quality": None}).quality is None
+
+
+def test_the_stages_a_job_has_published_an_avatar_of():
+    from delta_client import Job
+
+    def job(plan, stages):
+        return Job.of({"id": "j", "session_id": "s", "state": "running", "plan": plan,
+                       "stages": stages})
+
+    done = {"state": "done", "progress": 1.0}
+    published = {**done, "stats": {"avatar": {"stage": "stage1"}}}
+    full = ["stage1", "stage2", "stage3", "export"]
+    assert job(full, {"stage1": {"state": "running", "progress": 0.5}}).avatar_stages == []
+    assert job(full, {"stage1": published, "stage2": done}).avatar_stages == ["stage1"]
+    assert job(full, {"stage1": published, "stage2": published, "stage3": done,
+                      "export": done}).avatar_stages == ["stage1", "stage2", "stage3"]
+    assert job(["stage1", "export"], {"stage1": done, "export": done}).avatar_stages == [
+        "stage1"]
