@@ -30,23 +30,27 @@ from delta_core.export.normal_map import normal_map_from_displacement, uv_scale
 from delta_core.export.obj import write_obj_zip
 from delta_core.export.ply import write_ply
 from delta_core.export.retarget import PRESETS
+from delta_core.export.vrm import VrmMeta, glb_to_vrm
 from delta_core.model import DeltaModel
 
-FORMATS = ("glb", "obj", "ply")
+FORMATS = ("glb", "obj", "ply", "vrm")
 TEXTURE_SIZES = (512, 1024, 2048)
 NAMED_POSES = ("a-pose", "t-pose")
 SUBDIVISIONS = (0, 1, 2)
 #: Delivery presets: name -> the GLB options it stands for.
-DELIVERY_PRESETS = {"web": {"compression": "quantize", "texture_format": "webp",
+DELIVERY_PRESETS = {"web": {"compression": "meshopt", "texture_format": "ktx2",
                             "texture_size": 1024}}
-#: Encodings asked for by name that this build cannot write, and why.
+#: Encodings this build cannot write (their library is not installed), and why.
 UNAVAILABLE_COMPRESSIONS = {
-    "meshopt": "meshopt (EXT_meshopt_compression) needs a meshoptimizer encoder, not installed"}
-if importlib.util.find_spec("DracoPy") is None:
-    UNAVAILABLE_COMPRESSIONS["draco"] = ("Draco (KHR_draco_mesh_compression) needs the DracoPy "
-                                         "library, not installed")
-UNAVAILABLE_TEXTURE_FORMATS = {
-    "ktx2": "KTX2 (KHR_texture_basisu) needs a Basis Universal encoder (libktx), not installed"}
+    name: f"{what} needs the {library} library, not installed"
+    for name, what, library in (
+        ("draco", "Draco (KHR_draco_mesh_compression)", "DracoPy"),
+        ("meshopt", "meshopt (EXT_meshopt_compression)", "almeshopt"))
+    if importlib.util.find_spec(library) is None}
+UNAVAILABLE_TEXTURE_FORMATS = (
+    {} if importlib.util.find_spec("alktx2") is not None else
+    {"ktx2": "KTX2 (KHR_texture_basisu) needs the alktx2 library (a Basis Universal encoder), "
+             "not installed"})
 
 
 class ExportOptionError(DeltaError):
@@ -74,16 +78,19 @@ class FittedAvatar:
 
 
 def export_avatar(model: DeltaModel, avatar: FittedAvatar, fmt: str = "glb", *, lod: int = 1,
-                  texture_size: int | None = None, pose: str | int = "a-pose",
+                  texture_size: int | None = None, pose: str | int | None = None,
                   animation: bool = False, anonymise_face: bool = False,
                   subdivisions: int = 0, in_place: bool = False, rig: str | None = None,
                   compression: str | None = None, texture_format: str | None = None,
-                  preset: str | None = None) -> bytes:
+                  preset: str | None = None, vrm_meta: dict | None = None) -> bytes:
     """The avatar as a file's bytes.
 
-    fmt: "glb", "obj" (zip of OBJ + MTL + PNGs) or "ply" (vertex colours from the texture).
+    fmt: "glb", "obj" (zip of OBJ + MTL + PNGs), "ply" (vertex colours from the texture) or
+        "vrm" (VRM 1.0: a GLB in the T-pose with the ``VRMC_vrm`` humanoid and meta, see
+        :mod:`delta_core.export.vrm`).
     lod: 1 = fine mesh, 2 = coarse. texture_size: 512, 1024, 2048 or None (as fitted).
-    pose: "a-pose", "t-pose" or a frame index (that frame's body pose, baked in).
+    pose: "a-pose", "t-pose" or a frame index (that frame's body pose, baked in); default
+        a-pose, t-pose for VRM (its only pose).
     animation: add the recorded motion (GLB in the A-pose only).
     anonymise_face: blur the face region of the texture and give the body the model's mean
         face, without fine face detail (:mod:`delta_core.export.anonymise`).
@@ -92,11 +99,18 @@ def export_avatar(model: DeltaModel, avatar: FittedAvatar, fmt: str = "glb", *, 
         (:mod:`delta_core.export.displaced`); needs stage 3's map.
     in_place: the animation's root keeps its place on the floor (no horizontal root motion).
     rig: name the joints after a retarget preset (mixamo, unity, unreal, vrm; GLB only).
-    compression: "none", "quantize" (``KHR_mesh_quantization``) or "draco"
-        (``KHR_draco_mesh_compression``, needs DracoPy); GLB only.
-    texture_format: "png", "jpeg" or "webp" (``EXT_texture_webp``; GLB only).
-    preset: "web": quantized, WebP, 1024² textures (options given explicitly win).
+    compression: "none", "quantize" (``KHR_mesh_quantization``), "draco"
+        (``KHR_draco_mesh_compression``, needs DracoPy) or "meshopt" (``EXT_meshopt_compression``
+        over quantized attributes, needs almeshopt); GLB only.
+    texture_format: "png", "jpeg", "webp" (``EXT_texture_webp``) or "ktx2"
+        (``KHR_texture_basisu``, needs alktx2); GLB only.
+    preset: "web": meshopt, KTX2, 1024² textures (options given explicitly win).
+    vrm_meta: VRM only: :class:`~delta_core.export.vrm.VrmMeta` fields (name, authors,
+        license_url, avatar_permission, commercial_usage, ...); the rest take its defaults.
     """
+    meta = _vrm_meta(fmt, vrm_meta, pose, animation)
+    if pose is None:
+        pose = "t-pose" if fmt == "vrm" else "a-pose"
     if preset is not None:
         if preset not in DELIVERY_PRESETS:
             raise ExportOptionError(f"unknown preset {preset!r}: use "
@@ -122,6 +136,10 @@ def export_avatar(model: DeltaModel, avatar: FittedAvatar, fmt: str = "glb", *, 
         return write_obj_zip(mesh)
     if fmt == "ply":
         return write_ply(mesh)
+    if fmt == "vrm":
+        glb = write_glb(mesh, rig=rig or "vrm", compression=compression or "none",
+                        texture_format=texture_format or "png")
+        return glb_to_vrm(glb, mesh.joint_names, meta)
     motion = None
     if animation:
         motion = floor_animation(model, mesh, avatar.theta, avatar.trans, avatar.fps,
@@ -189,8 +207,35 @@ def _check_delivery(fmt: str, animation: bool, in_place: bool, rig: str | None,
         raise ExportOptionError(f"unknown rig preset {rig!r}: use {', '.join(PRESETS)}")
     given = [name for name, value in (("rig", rig), ("compression", compression),
                                       ("texture_format", texture_format)) if value is not None]
-    if given and fmt != "glb":
+    if given and fmt not in ("glb", "vrm"):
         raise ExportOptionError(f"{', '.join(given)} apply to GLB files only, not {fmt}")
+
+
+def _vrm_meta(fmt: str, fields: dict | None, pose, animation: bool) -> VrmMeta | None:
+    """The VRM meta of ``fields`` (None: the defaults); checks that the options go with VRM."""
+    if fmt != "vrm":
+        if fields:
+            raise ExportOptionError(f"VRM meta fields apply to VRM files only, not {fmt}")
+        return None
+    if pose not in (None, "t-pose"):
+        raise ExportOptionError(f"a VRM's rest pose is the T-pose, not {pose!r}")
+    if animation:
+        raise ExportOptionError("VRM files carry no animation: export a GLB for the motion")
+    known = set(VrmMeta.__dataclass_fields__)
+    unknown = sorted(set(fields or {}) - known)
+    if unknown:
+        raise ExportOptionError(f"unknown VRM meta fields {', '.join(unknown)}: use "
+                                f"{', '.join(sorted(known))}")
+    values = dict(fields or {})
+    for key in ("authors", "references"):
+        if isinstance(values.get(key), str):
+            values[key] = tuple(a.strip() for a in values[key].split(",") if a.strip())
+        elif key in values:
+            values[key] = tuple(values[key])
+    try:
+        return VrmMeta(**values)
+    except (TypeError, ValueError) as exc:
+        raise ExportOptionError(str(exc)) from None
 
 
 def _check_options(avatar: FittedAvatar, fmt: str, lod: int, texture_size: int | None,

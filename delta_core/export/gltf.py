@@ -10,7 +10,9 @@ the retarget presets (:mod:`delta_core.export.retarget`) and give its bone's len
 POSITION, NORMAL, TANGENT, TEXCOORD_0, JOINTS_0, WEIGHTS_0 (the four strongest influences,
 renormalised); vertices are split along UV seams. One PBR material (metallic 0, roughness 0.8)
 with the texture as ``baseColorTexture`` and the normal map as ``normalTexture``, embedded as
-PNG, JPEG or WebP (``EXT_texture_webp``). ``mesh.extras`` goes to ``asset.extras``.
+PNG, JPEG, WebP (``EXT_texture_webp``) or KTX2 (``KHR_texture_basisu``: Basis Universal with
+a full mipmap chain, ETC1S for the colour texture and UASTC with Zstandard supercompression for
+the normal map, encoded by alktx2). ``mesh.extras`` goes to ``asset.extras``.
 
 ``compression="quantize"`` stores the vertex attributes as integers (``KHR_mesh_quantization``):
 normals and tangents as normalised bytes, UVs as normalised 16-bit integers (when they lie in
@@ -20,12 +22,18 @@ inverse bind matrices, and Blender's importer then builds a wrong rest pose from
 ``compression="draco"`` stores the primitive as one Draco stream (``KHR_draco_mesh_compression``,
 encoded by DracoPy, which may reorder the vertices): positions on a 14-bit grid, normals
 10-bit, UVs 12-bit, joints, byte weights (as for ``quantize``) and float tangents as generic
-attributes.
+attributes. ``compression="meshopt"`` is what glTF-Transform's ``meshopt`` command makes, but
+for the positions: the vertices reordered for the GPU's vertex cache and fetch, the attributes
+quantized as for ``quantize`` (required ``KHR_mesh_quantization``), then every vertex, index,
+skin and animation buffer view compressed with meshoptimizer's codecs
+(``EXT_meshopt_compression``, required: the file's second buffer is the uncompressed data's
+fallback, which holds no bytes; encoded by almeshopt).
 """
 
 from __future__ import annotations
 
 import math
+import struct
 from typing import Any
 
 import numpy as np
@@ -34,7 +42,9 @@ import pygltflib as gl
 from delta_core import __version__
 from delta_core.export.images import (
     IMAGE_FORMATS,
+    KTX2_MIME,
     image_bytes,
+    ktx2_bytes,
     resized_colour,
     resized_normal_map,
 )
@@ -52,12 +62,14 @@ from delta_core.export.tangents import vertex_normals, vertex_tangents
 ROUGHNESS = 0.8
 INFLUENCES = 4
 #: Vertex-attribute encodings of :func:`write_glb`.
-COMPRESSIONS = ("none", "quantize", "draco")
+COMPRESSIONS = ("none", "quantize", "draco", "meshopt")
 #: Texture encodings of :func:`write_glb`.
-TEXTURE_FORMATS = tuple(IMAGE_FORMATS)
+TEXTURE_FORMATS = (*IMAGE_FORMATS, "ktx2")
 QUANTIZATION = "KHR_mesh_quantization"
 WEBP = "EXT_texture_webp"
 DRACO = "KHR_draco_mesh_compression"
+MESHOPT = "EXT_meshopt_compression"
+BASISU = "KHR_texture_basisu"
 #: Draco quantisation bits: positions, normals, texture coordinates.
 DRACO_BITS = (14, 10, 12)
 
@@ -73,8 +85,11 @@ def write_glb(mesh: RiggedMesh, *, animation: Animation | None = None,
         to keep them as they are.
     rig: None (Delta's joint names) or a retarget preset (:data:`~delta_core.export.retarget.
         PRESETS`) whose bone names the joint nodes take (unmapped joints keep Delta's).
-    compression: "none" (float attributes) or "quantize" (``KHR_mesh_quantization``).
-    texture_format: "png", "jpeg" or "webp" (``EXT_texture_webp``, required by the file).
+    compression: "none" (float attributes), "quantize" (``KHR_mesh_quantization``), "draco"
+        (``KHR_draco_mesh_compression``) or "meshopt" (``EXT_meshopt_compression`` over
+        quantized attributes).
+    texture_format: "png", "jpeg", "webp" (``EXT_texture_webp``) or "ktx2"
+        (``KHR_texture_basisu``); the last two are required by the file.
     """
     if animation is not None and animation.rotations.shape[1] != len(mesh.joint_names):
         raise ValueError(f"animation has {animation.rotations.shape[1]} joints, "
@@ -89,9 +104,11 @@ def write_glb(mesh: RiggedMesh, *, animation: Animation | None = None,
         raise ValueError(f"unknown texture format {texture_format!r}: use one of "
                          f"{', '.join(TEXTURE_FORMATS)}")
     names = _node_names(mesh.joint_names, rig)
-    builder = _Builder(texture_format)
+    builder = _Builder(texture_format, meshopt=compression == "meshopt")
     primitive = (_draco_primitive(builder, mesh, texture_size) if compression == "draco"
-                 else _primitive(builder, mesh, texture_size, compression == "quantize"))
+                 else _primitive(builder, mesh, texture_size,
+                                 quantize=compression in ("quantize", "meshopt"),
+                                 reorder=compression == "meshopt"))
     n_joints = len(mesh.joint_names)
     frames = bone_frames(mesh.joints, mesh.parents)
     nodes = _joint_nodes(mesh, frames, names)
@@ -116,8 +133,21 @@ def write_glb(mesh: RiggedMesh, *, animation: Animation | None = None,
     )
     if animation is not None:
         gltf.animations = [_animation(builder, mesh, animation, frames)]
-    builder.finish(gltf)
-    return b"".join(gltf.save_to_bytes())
+    blob = builder.finish(gltf)
+    return glb_bytes(gltf, blob)
+
+
+def glb_bytes(gltf: gl.GLTF2, blob: bytes) -> bytes:
+    """The GLB container of ``gltf``'s JSON and ``blob`` as its binary chunk (buffer 0), the
+    buffers as they are (pygltflib's own writer merges every buffer into the chunk, which
+    a meshopt fallback buffer must not be)."""
+    json_chunk = gltf.gltf_to_json(separators=(",", ":"), indent=None).encode("utf-8")
+    json_chunk += b" " * (-len(json_chunk) % 4)
+    blob = bytes(blob) + b"\0" * (-len(blob) % 4)
+    length = 12 + 8 + len(json_chunk) + 8 + len(blob)
+    return b"".join([b"glTF", struct.pack("<II", 2, length),
+                     struct.pack("<I", len(json_chunk)), b"JSON", json_chunk,
+                     struct.pack("<I", len(blob)), b"BIN\0", blob])
 
 
 def _node_names(joint_names: tuple[str, ...], rig: str | None) -> list[str]:
@@ -169,9 +199,31 @@ def split_uv_seams(faces: np.ndarray, uv_faces: np.ndarray
     return unique[:, 0], unique[:, 1], inverse.reshape(faces.shape).astype(np.int32)
 
 
+def reorder_for_gpu(faces: np.ndarray, n_vertices: int) -> tuple[np.ndarray, np.ndarray]:
+    """Triangles reordered for the vertex cache and vertices for fetch (meshoptimizer).
+
+    faces: (F, 3) indices into ``n_vertices`` vertices, each used. Returns the (F, 3) int32
+    faces over the new vertex order and (n_vertices,) ``order``: the old index of each new
+    vertex.
+    """
+    import almeshopt  # optional: only the meshopt encoding needs it
+
+    indices = almeshopt.optimize_vertex_cache(
+        np.ascontiguousarray(faces.ravel(), np.uint32), n_vertices)
+    remap, unique = almeshopt.optimize_vertex_fetch_remap(indices, n_vertices)
+    if unique != n_vertices:
+        raise ValueError(f"{n_vertices - unique} vertices are in no triangle")
+    order = np.empty(n_vertices, np.int64)
+    order[remap] = np.arange(n_vertices)
+    return remap[indices].reshape(faces.shape).astype(np.int32), order
+
+
 def _primitive(builder: _Builder, mesh: RiggedMesh, texture_size: int | None,
-               quantize: bool) -> gl.Primitive:
+               quantize: bool, reorder: bool = False) -> gl.Primitive:
     vertex_index, uv_index, faces = split_uv_seams(mesh.faces, mesh.uv_faces)
+    if reorder:
+        faces, order = reorder_for_gpu(faces, len(vertex_index))
+        vertex_index, uv_index = vertex_index[order], uv_index[order]
     positions = mesh.vertices[vertex_index].astype(np.float32)
     normals = vertex_normals(mesh.vertices, mesh.faces)[vertex_index]
     uvs = mesh.uvs[uv_index].astype(np.float32)
@@ -300,7 +352,7 @@ def _material(builder: _Builder, mesh: RiggedMesh, texture_size: int | None) -> 
         image = (mesh.normal_map if texture_size is None
                  else resized_normal_map(mesh.normal_map, texture_size))
         material.normalTexture = gl.NormalMaterialTexture(
-            index=builder.texture(image, "normal_map"))
+            index=builder.texture(image, "normal_map", colour=False))
     builder.materials.append(material)
     return len(builder.materials) - 1
 
@@ -367,7 +419,7 @@ _WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
 class _Builder:
     """Collects the binary chunk, buffer views, accessors, images and textures of one file."""
 
-    def __init__(self, image_format: str = "png") -> None:
+    def __init__(self, image_format: str = "png", meshopt: bool = False) -> None:
         self.blob = bytearray()
         self.views: list[gl.BufferView] = []
         self.accessors: list[gl.Accessor] = []
@@ -378,6 +430,9 @@ class _Builder:
                                     wrapS=gl.REPEAT, wrapT=gl.REPEAT)]
         self.image_format = image_format
         self.extensions_required: set[str] = set()
+        #: meshopt: buffer view -> (mode, element bytes, count) of the views to compress.
+        self.meshopt = meshopt
+        self.compress: dict[int, tuple[str, int, int]] = {}
 
     def view(self, data: bytes, target: int | None = None, stride: int | None = None) -> int:
         self.blob.extend(b"\0" * (-len(self.blob) % 4))
@@ -394,9 +449,14 @@ class _Builder:
         flat = array.reshape(len(array), -1)
         width = _WIDTH[kind]
         stride = flat.itemsize * flat.shape[1] if flat.shape[1] != width else None
-        accessor = gl.Accessor(bufferView=self.view(array.tobytes(), target, stride),
-                               componentType=_COMPONENT[array.dtype], count=len(array),
-                               type=kind, normalized=normalized)
+        view = self.view(array.tobytes(), target, stride)
+        accessor = gl.Accessor(bufferView=view, componentType=_COMPONENT[array.dtype],
+                               count=len(array), type=kind, normalized=normalized)
+        element = flat.itemsize * flat.shape[1]
+        if self.meshopt and target == gl.ELEMENT_ARRAY_BUFFER:
+            self.compress[view] = ("TRIANGLES", element, array.size)
+        elif self.meshopt and element % 4 == 0 and element <= 256:
+            self.compress[view] = ("ATTRIBUTES", element, len(array))
         if bounds:
             accessor.min = [float(x) for x in flat[:, :width].min(axis=0)]
             accessor.max = [float(x) for x in flat[:, :width].max(axis=0)]
@@ -413,23 +473,35 @@ class _Builder:
         self.accessors.append(accessor)
         return len(self.accessors) - 1
 
-    def texture(self, image: np.ndarray, name: str) -> int:
-        mime = IMAGE_FORMATS[self.image_format][1]
-        self.images.append(gl.Image(name=name, mimeType=mime,
-                                    bufferView=self.view(image_bytes(image,
-                                                                     self.image_format))))
+    def texture(self, image: np.ndarray, name: str, colour: bool = True) -> int:
+        """A texture of (H, W, 3) uint8 ``image``: sRGB colour, or linear data (``colour``
+        False: a normal map)."""
+        if self.image_format == "ktx2":
+            data, mime = ktx2_bytes(image, colour), KTX2_MIME
+        else:
+            data, mime = image_bytes(image, self.image_format), IMAGE_FORMATS[
+                self.image_format][1]
+        self.images.append(gl.Image(name=name, mimeType=mime, bufferView=self.view(data)))
         source = len(self.images) - 1
-        if self.image_format == "webp":
+        extension = {"webp": WEBP, "ktx2": BASISU}.get(self.image_format)
+        if extension is not None:
             self.textures.append(gl.Texture(name=name, sampler=0,
-                                            extensions={WEBP: {"source": source}}))
-            self.extensions_required.add(WEBP)
+                                            extensions={extension: {"source": source}}))
+            self.extensions_required.add(extension)
         else:
             self.textures.append(gl.Texture(name=name, sampler=0, source=source))
         return len(self.textures) - 1
 
-    def finish(self, gltf: gl.GLTF2) -> None:
+    def finish(self, gltf: gl.GLTF2) -> bytes:
+        """Put the views, accessors, images and buffers into ``gltf``; returns the binary
+        chunk."""
         self.blob.extend(b"\0" * (-len(self.blob) % 4))
+        fallback = self._meshopt_compress() if self.compress else None
         gltf.buffers = [gl.Buffer(byteLength=len(self.blob))]
+        if fallback is not None:
+            gltf.buffers.append(gl.Buffer(byteLength=fallback,
+                                          extensions={MESHOPT: {"fallback": True}}))
+            self.extensions_required.add(MESHOPT)
         gltf.bufferViews = self.views
         gltf.accessors = self.accessors
         gltf.materials = self.materials
@@ -438,7 +510,40 @@ class _Builder:
         if self.extensions_required:
             gltf.extensionsUsed = sorted(self.extensions_required)
             gltf.extensionsRequired = sorted(self.extensions_required)
-        gltf.set_binary_blob(bytes(self.blob))
+        return bytes(self.blob)
+
+    def _meshopt_compress(self) -> int:
+        """Compress the views of :attr:`compress` into a new binary chunk (version 0 of the
+        vertex codec, version 1 of the index codec, as ``EXT_meshopt_compression`` has
+        them); their buffer view moves to the fallback buffer 1. Returns its byte length."""
+        import almeshopt  # optional: only the meshopt encoding needs it
+
+        blob, fallback = bytearray(), 0
+        for k, view in enumerate(self.views):
+            data = bytes(self.blob[view.byteOffset:view.byteOffset + view.byteLength])
+            blob.extend(b"\0" * (-len(blob) % 4))
+            if k not in self.compress:
+                view.byteOffset = len(blob)
+                blob.extend(data)
+                continue
+            mode, element, count = self.compress[k]
+            if mode == "TRIANGLES":
+                indices = np.frombuffer(data, np.uint16 if element == 2 else np.uint32)
+                stream = almeshopt.encode_index_buffer(indices.astype(np.uint32),
+                                                       int(indices.max()) + 1)
+            else:
+                rows = np.frombuffer(data, np.uint8).reshape(count, element)
+                stream = almeshopt.encode_vertex_buffer(rows, level=2, version=0)
+            view.extensions = {MESHOPT: {"buffer": 0, "byteOffset": len(blob),
+                                         "byteLength": len(stream), "byteStride": element,
+                                         "count": count, "mode": mode}}
+            blob.extend(stream)
+            fallback += -fallback % 4
+            view.buffer, view.byteOffset = 1, fallback
+            fallback += view.byteLength
+        blob.extend(b"\0" * (-len(blob) % 4))
+        self.blob = blob
+        return fallback
 
 
 def _jsonable(value: Any) -> Any:

@@ -64,3 +64,28 @@ def resized_normal_map(normal_map: np.ndarray, size: int) -> np.ndarray:
 def encode_normals(normals: np.ndarray) -> np.ndarray:
     """(..., 3) unit vectors -> (..., 3) uint8 normal-map texels: ``round((n + 1) * 127.5)``."""
     return np.clip(np.rint((normals + 1.0) * 127.5), 0, 255).astype(np.uint8)
+
+
+#: MIME type of a KTX2 texture (``KHR_texture_basisu``).
+KTX2_MIME = "image/ktx2"
+#: Basis Universal settings of :func:`ktx2_bytes` (alktx2's quality 1-100, effort 0-10): ETC1S
+#: at quality 50 for colour (glTF-Transform's default, 128 of 255); UASTC with rate-distortion
+#: optimisation and Zstandard supercompression for data (normal maps: ETC1S blurs them).
+KTX2_COLOUR = {"codec": "etc1s", "quality": 50, "effort": 2}
+KTX2_DATA = {"codec": "uastc", "quality": 80, "effort": 1, "uastc_rdo_lambda": 1.0,
+             "zstd_supercompression_level": 18}
+
+
+def ktx2_bytes(image: np.ndarray, colour: bool = True) -> bytes:
+    """KTX2 file content (Basis Universal, a full mipmap chain, row 0 = top as glTF reads it)
+    of an (H, W, 3) uint8 RGB image: ETC1S in sRGB for a colour map, or UASTC, linear, for a
+    data map such as a normal map (``colour`` False). Encoded by alktx2, on one thread."""
+    import alktx2  # optional: only KTX2 textures need it
+
+    height, width = image.shape[:2]
+    rgba = np.concatenate([np.ascontiguousarray(image, np.uint8),
+                           np.full((height, width, 1), 255, np.uint8)], axis=-1)
+    settings = KTX2_COLOUR if colour else KTX2_DATA
+    return alktx2.encode_raw_rgba_to_ktx2(rgba.tobytes(), width, height, srgb=colour,
+                                          linear=not colour, mipmaps=True, threads=1,
+                                          check_for_alpha=True, **settings)

@@ -22,5 +22,5 @@ def test_missing_folder_and_unknown_choices(tmp_path, capsys):
     assert main(["export", str(tmp_path / "nothing"), "--out", str(tmp_path / "a.glb")]) == 1
     assert "no such folder" in capsys.readouterr().err
     with pytest.raises(SystemExit) as exit_:
-        main(["export", str(tmp_path), "--out", "a.glb", "--compression", "meshopt"])
+        main(["export", str(tmp_path), "--out", "a.glb", "--compression", "zip"])
     assert exit_.value.code == 2

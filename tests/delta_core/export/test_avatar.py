@@ -6,6 +6,7 @@ import io
 import zipfile
 from dataclasses import replace
 
+import alktx2
 import numpy as np
 import pygltflib as gl
 import pytest
@@ -168,14 +169,25 @@ def test_web_preset_is_small_and_valid(model, avatar, gltf_validate):
     web = export_avatar(model, avatar, preset="web", animation=True)
     report = gltf_validate(web)
     assert report["issues"]["numErrors"] == 0, report["issues"]["messages"]
-    assert {(r["image"]["width"], r["mimeType"]) for r in report["info"]["resources"]
-            if "image" in r} == {(1024, "image/webp")}
+    gltf = gl.GLTF2.load_from_bytes(web)
+    assert set(gltf.extensionsRequired) == {"EXT_meshopt_compression", "KHR_mesh_quantization",
+                                            "KHR_texture_basisu"}
+    blob = gltf.binary_blob()
+    for image in gltf.images:
+        view = gltf.bufferViews[image.bufferView]
+        info = alktx2.inspect_ktx2(blob[view.byteOffset:view.byteOffset + view.byteLength])
+        assert (image.mimeType, info["width"], info["height"]) == ("image/ktx2", 1024, 1024)
     assert len(web) < 0.6 * len(plain)
+    # options given explicitly win over the preset's
+    webp = gl.GLTF2.load_from_bytes(export_avatar(model, avatar, preset="web",
+                                                  texture_format="webp", texture_size=512))
+    assert set(webp.extensionsRequired) == {"EXT_meshopt_compression", "KHR_mesh_quantization",
+                                            "EXT_texture_webp"}
 
 
 @pytest.mark.parametrize("options, message", [
-    (dict(compression="meshopt"), "meshopt"),
-    (dict(texture_format="ktx2"), "Basis Universal"), (dict(rig="fbx"), "unknown rig"),
+    (dict(compression="zip"), "unknown compression"),
+    (dict(texture_format="gif"), "unknown texture format"), (dict(rig="fbx"), "unknown rig"),
     (dict(in_place=True), "add animation"), (dict(fmt="obj", rig="mixamo"), "GLB files only"),
     (dict(preset="tiny"), "unknown preset")])
 def test_bad_delivery_options_are_refused(model, avatar, options, message):

@@ -9,6 +9,7 @@ import numpy as np
 import pygltflib as gl
 import pytest
 import trimesh
+from PIL import Image
 from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
@@ -151,25 +152,37 @@ DRACO = pytest.param("draco", marks=pytest.mark.skipif(not HAS_DRACO,
                                                        reason="DracoPy is not installed"))
 
 
-@pytest.mark.parametrize("compression", ["none", "quantize", DRACO])
-@pytest.mark.parametrize("texture_format", ["png", "jpeg", "webp"])
+@pytest.mark.parametrize("compression", ["none", "quantize", DRACO, "meshopt"])
+@pytest.mark.parametrize("texture_format", ["png", "jpeg", "webp", "ktx2"])
 def test_every_delivery_option_passes_the_khronos_validator(make_arm, gltf_validate,
                                                             compression, texture_format):
     glb = write_glb(make_arm(), animation=bend_animation(), compression=compression,
                     texture_format=texture_format)
     report = gltf_validate(glb)
-    assert report["issues"]["numErrors"] == 0, report["issues"]["messages"]
-    assert report["issues"]["numWarnings"] == 0, report["issues"]["messages"]
-    # the validator cannot decode a Draco stream, and says so (an info)
-    unchecked = {m["message"] for m in report["issues"]["messages"]
+    messages = report["issues"]["messages"]
+    assert report["issues"]["numErrors"] == 0, messages
+    # the validator cannot decode a Draco or meshopt stream, nor read KTX2 (its released
+    # versions do not know KHR_texture_basisu), and says so (an info); of KTX2 images it
+    # also warns that it does not know their MIME type and format (the KTX2 test below
+    # checks them)
+    warnings = {(m["code"], m["pointer"].split("/")[1]) for m in messages if m["severity"] == 1}
+    assert warnings == ({("VALUE_NOT_IN_LIST", "images"), ("IMAGE_UNRECOGNIZED_FORMAT", "images")}
+                        if texture_format == "ktx2" else set()), messages
+    unchecked = {m["message"].rsplit(" ", 1)[-1] for m in messages
                  if m["code"] == "UNSUPPORTED_EXTENSION"}
-    assert bool(unchecked) == (compression == "draco"), unchecked
-    mimes = {r["mimeType"] for r in report["info"]["resources"] if "image" in r}
-    assert mimes == {f"image/{texture_format}"}
+    undecoded = {"draco": {"'KHR_draco_mesh_compression'."},
+                 "meshopt": {"'EXT_meshopt_compression'."}}.get(compression, set())
+    assert unchecked == undecoded | ({"'KHR_texture_basisu'."} if texture_format == "ktx2"
+                                     else set()), unchecked
+    mimes = {r["mimeType"] for r in report["info"]["resources"] if "mimeType" in r
+             and r["pointer"].startswith("/images")}
+    assert mimes == (set() if texture_format == "ktx2" else {f"image/{texture_format}"})
     gltf = gl.GLTF2.load_from_bytes(glb)
     required = set(gltf.extensionsRequired or [])
-    assert ("KHR_mesh_quantization" in required) == (compression == "quantize")
+    assert ("KHR_mesh_quantization" in required) == (compression in ("quantize", "meshopt"))
+    assert ("EXT_meshopt_compression" in required) == (compression == "meshopt")
     assert ("EXT_texture_webp" in required) == (texture_format == "webp")
+    assert ("KHR_texture_basisu" in required) == (texture_format == "ktx2")
 
 
 def test_quantized_file_skins_like_the_float_one_and_is_smaller(make_arm, skin_glb,
@@ -245,3 +258,84 @@ def test_draco_stream_decodes_to_the_mesh(make_arm, read_accessor):
     assert gltf.accessors[prim.attributes.POSITION].bufferView is None
     assert gltf.accessors[prim.attributes.POSITION].count == len(decoded.points)
     assert len(glb) < 0.6 * len(b"".join(plain.save_to_bytes()))
+
+
+def meshopt_decoded(glb: bytes) -> bytes:
+    """The GLB with every ``EXT_meshopt_compression`` view decoded (almeshopt) into the binary
+    chunk, the extension and the fallback buffer gone: what a loader sees."""
+    import almeshopt
+
+    gltf = gl.GLTF2.load_from_bytes(glb)
+    blob = bytearray(gltf.binary_blob())
+    for view in gltf.bufferViews:
+        ext = (view.extensions or {}).pop("EXT_meshopt_compression", None)
+        if ext is None:
+            continue
+        stream = bytes(blob[ext["byteOffset"]:ext["byteOffset"] + ext["byteLength"]])
+        if ext["mode"] == "TRIANGLES":
+            data = almeshopt.decode_index_buffer(stream, ext["count"]).astype(
+                np.uint16 if ext["byteStride"] == 2 else np.uint32).tobytes()
+        else:
+            data = almeshopt.decode_vertex_buffer(stream, ext["count"], ext["byteStride"],
+                                                  dtype=np.uint8).tobytes()
+        assert len(data) == view.byteLength
+        blob.extend(b"\0" * (-len(blob) % 4))
+        view.buffer, view.byteOffset = 0, len(blob)
+        blob.extend(data)
+    gltf.buffers = gltf.buffers[:1]
+    gltf.extensionsUsed.remove("EXT_meshopt_compression")
+    gltf.extensionsRequired.remove("EXT_meshopt_compression")
+    gltf.set_binary_blob(bytes(blob))
+    return b"".join(gltf.save_to_bytes())
+
+
+def test_meshopt_file_decodes_to_the_quantized_mesh_reordered_and_is_smaller(
+        make_arm, skin_glb, read_accessor):
+    mesh = make_arm(rings=60, segments=48)
+    animation = bend_animation(shift=(0.1, 0.2, 0.0))
+    quantized = write_glb(mesh, animation=animation, compression="quantize")
+    packed = write_glb(mesh, animation=animation, compression="meshopt")
+    gltf = gl.GLTF2.load_from_bytes(packed)
+    assert gltf.buffers[1].extensions == {"EXT_meshopt_compression": {"fallback": True}}
+    assert gltf.buffers[1].uri is None
+    decoded = meshopt_decoded(packed)
+    # the same skinned mesh in another vertex order: match the vertices by position and UV
+    plain, unpacked = gl.GLTF2.load_from_bytes(quantized), gl.GLTF2.load_from_bytes(decoded)
+    prim, other = plain.meshes[0].primitives[0], unpacked.meshes[0].primitives[0]
+    key = [np.hstack([read_accessor(g, p.attributes.POSITION), read_accessor(
+        g, p.attributes.TEXCOORD_0)]) for g, p in ((plain, prim), (unpacked, other))]
+    distance, match = cKDTree(key[0]).query(key[1])
+    assert distance.max() == 0 and len(set(match)) == len(match) == len(key[0])
+    for frame in (None, 2, 4):
+        np.testing.assert_array_equal(skin_glb(decoded, frame), skin_glb(quantized, frame)[match])
+    faces = {tuple(sorted(match[f])) for f in read_accessor(unpacked, other.indices).reshape(-1, 3)}
+    assert faces == {tuple(sorted(f)) for f in read_accessor(plain, prim.indices).reshape(-1, 3)}
+    assert len(packed) < 0.6 * len(quantized)
+
+
+def test_ktx2_textures_are_basis_universal_with_mipmaps_and_decode_close(make_arm):
+    import alktx2
+
+    mesh = make_arm()
+    gltf = gl.GLTF2.load_from_bytes(write_glb(mesh, texture_format="ktx2"))
+    blob = gltf.binary_blob()
+    material = gltf.materials[0]
+    slots = {"colour": (material.pbrMetallicRoughness.baseColorTexture.index, mesh.texture),
+             "normal": (material.normalTexture.index, mesh.normal_map)}
+    for slot, (texture, original) in slots.items():
+        source = gltf.textures[texture].extensions["KHR_texture_basisu"]["source"]
+        assert gltf.textures[texture].source is None
+        image = gltf.images[source]
+        assert image.mimeType == "image/ktx2"
+        view = gltf.bufferViews[image.bufferView]
+        data = blob[view.byteOffset:view.byteOffset + view.byteLength]
+        assert data[:12] == b"\xabKTX 20\xbb\r\n\x1a\n"
+        info = alktx2.inspect_ktx2(data)
+        height, width = original.shape[:2]
+        assert (info["width"], info["height"]) == (width, height)
+        assert info["levels"] == 1 + int(np.log2(max(width, height)))
+        assert info["is_srgb"] == (slot == "colour")
+        assert info["is_etc1s" if slot == "colour" else "is_uastc"]
+        png, _ = alktx2.decode_ktx2_to_bytes(data, format="png")
+        decoded = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), np.float64)
+        assert np.abs(decoded - original).mean() < (8 if slot == "colour" else 4)
