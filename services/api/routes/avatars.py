@@ -72,18 +72,43 @@ class ExportOptions(BaseModel):
                                   "place on the floor (no horizontal root motion).")
     rig: Literal["mixamo", "unity", "unreal", "vrm"] | None = Field(
         None, description="Name the joints after a retarget preset (GLB).")
-    compression: Literal["none", "quantize", "draco"] | None = Field(
-        None, description="Vertex encoding (GLB): quantize (KHR_mesh_quantization) or draco "
-        "(KHR_draco_mesh_compression).")
-    texture_format: Literal["png", "jpeg", "webp"] | None = Field(
-        None, description="Texture encoding (GLB); webp uses EXT_texture_webp.")
+    compression: Literal["none", "quantize", "draco", "meshopt"] | None = Field(
+        None, description="Vertex encoding (GLB): quantize (KHR_mesh_quantization), draco "
+        "(KHR_draco_mesh_compression) or meshopt (EXT_meshopt_compression).")
+    texture_format: Literal["png", "jpeg", "webp", "ktx2"] | None = Field(
+        None, description="Texture encoding (GLB); webp uses EXT_texture_webp, ktx2 "
+        "KHR_texture_basisu.")
     preset: Literal["web"] | None = Field(
-        None, description="web: quantized, WebP, 1024-pixel textures (options given "
+        None, description="web: meshopt, KTX2, 1024-pixel textures (options given "
         "explicitly win).")
 
+    vrm_name: Annotated[str | None, Field(min_length=1, max_length=200, description="VRM: the "
+                                          "avatar's name (default: Delta avatar).")] = None
+    vrm_authors: Annotated[str | None, Field(min_length=1, max_length=500, description="VRM: "
+                                             "comma-separated authors (default: Delta).")] = None
+    vrm_license_url: Annotated[str | None, Field(max_length=2000, description="VRM: the "
+                                                 "licence URL (default: the VRM Public "
+                                                 "License 1.0).")] = None
+    vrm_avatar_permission: Literal["onlyAuthor", "onlySeparatelyLicensedPerson",
+                                   "everyone"] | None = Field(
+        None, description="VRM: who may use the avatar (default onlyAuthor).")
+    vrm_commercial_usage: Literal["personalNonProfit", "personalProfit", "corporation"] | None \
+        = Field(None, description="VRM: commercial use allowed (default personalNonProfit).")
+    vrm_credit_notation: Literal["required", "unnecessary"] | None = Field(
+        None, description="VRM: credit the authors (default required).")
+    vrm_allow_redistribution: bool | None = Field(
+        None, description="VRM: others may redistribute the file (default false).")
+    vrm_modification: Literal["prohibited", "allowModification",
+                              "allowModificationRedistribution"] | None = Field(
+        None, description="VRM: others may modify it (default prohibited).")
+
     def export_kwargs(self, anonymise_default: bool = False) -> dict[str, Any]:
-        """Options for ``export_avatar``; ``anonymise_face`` only when it is on."""
+        """Options for ``export_avatar``; ``anonymise_face`` only when it is on; the VRM
+        meta fields as ``vrm_meta``."""
         kw = self.model_dump(exclude_none=True)
+        meta = {k[len("vrm_"):]: kw.pop(k) for k in list(kw) if k.startswith("vrm_")}
+        if meta:
+            kw["vrm_meta"] = meta
         if kw.pop("anonymise_face", anonymise_default):
             kw["anonymise_face"] = True
         if "pose" in kw and kw["pose"].isdigit():
@@ -122,6 +147,18 @@ def stage_avatar(avatar: Avatar, stage: str | None = None) -> jobs.StageAvatar:
             from None
 
 
+def avatar_notes(stats: dict, stage: str) -> dict:
+    """``textured`` and ``warnings`` of the avatar of ``stage`` from the job's statistics
+    (``{stage: stats}``): the warnings of that stage and the ones before it, once each (a
+    marginal fit, other people, no usable background shot, no colour); textured unless it is
+    stage 1's or stage 2 made no texture (a recording without colour)."""
+    done = jobs.RECONSTRUCTION[:jobs.RECONSTRUCTION.index(stage) + 1]
+    warnings = dict.fromkeys(w for s in done for w in (stats.get(s) or {}).get("warnings") or []
+                             if isinstance(w, str))
+    textured = stage != "stage1" and (stats.get("stage2") or {}).get("textured") is not False
+    return {"textured": textured, "warnings": list(warnings)}
+
+
 def _public(avatar: Avatar) -> AvatarPublic:
     best = stage_avatar(avatar)
     stages = list(jobs.stage_avatars(avatar.stats or {}, avatar.work_prefix)) or [best.stage]
@@ -129,6 +166,7 @@ def _public(avatar: Avatar) -> AvatarPublic:
     return AvatarPublic(id=avatar.id, job_id=avatar.job_id, session_id=avatar.session_id,
                         created_at=avatar.created_at, measurements=best.measurements,
                         quality=quality, stage=best.stage, stages=stages,
+                        **avatar_notes(avatar.stats or {}, best.stage),
                         downloads={**{s: f"/v1/avatars/{avatar.id}.{s}" for s in FORMATS},
                                    "poses": f"/v1/avatars/{avatar.id}/poses",
                                    **({"coverage": f"/v1/avatars/{avatar.id}/coverage.png"}
