@@ -47,7 +47,7 @@ router = APIRouter(prefix="/v1/avatars", tags=["avatars"],
 
 #: URL suffix -> (export format, media type).
 FORMATS = {"glb": ("glb", "model/gltf-binary"), "obj.zip": ("obj", "application/zip"),
-           "ply": ("ply", "application/octet-stream")}
+           "ply": ("ply", "application/octet-stream"), "vrm": ("vrm", "model/gltf-binary")}
 
 
 class ExportOptions(BaseModel):
