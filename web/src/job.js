@@ -1,12 +1,41 @@
 // The job page: live progress (server-sent events, polling as the fallback), cancel/retry,
 // then the avatar: viewer, measurements, stage timings and fit statistics, downloads, and a
-// preview of the input recording.
+// preview of the input recording. The avatar shows as soon as the job publishes one (after
+// stage 1 of a longer plan: an untextured preview), and the later stage's replaces it when
+// it lands, the viewer saying which it shows.
 import { saveBlob } from "./api.js";
 import { FINAL_STATES, STAGE_NAMES, STATE_WORDS, centimetres, duration, h, jobProblem,
   statName, words } from "./format.js";
 import { stageBars, timing } from "./jobs.js";
 
 const POLL_MS = [1000, 2000, 4000, 8000, 15000];
+const RECONSTRUCTION = ["stage1", "stage2", "stage3"];
+
+/** The stages whose avatar ``job`` has published, oldest first: each stage but the plan's
+ *  last publishes its own when done (its statistics note ``avatar``), the export the last
+ *  one's. */
+export function publishedStages(job) {
+  const done = (s) => job.stages?.[s]?.state === "done";
+  const planned = (job.plan ?? []).filter((s) => RECONSTRUCTION.includes(s));
+  const found = new Set(RECONSTRUCTION.filter((s) => done(s) && job.stages[s].stats?.avatar));
+  if (done("export") && planned.length) found.add(planned[planned.length - 1]);
+  return RECONSTRUCTION.filter((s) => found.has(s));
+}
+
+/** What the viewer shows of ``job``: the best published ``stage`` (null: none yet), whether
+ *  it is the job's last (``final``) and the note that says so. */
+export function shownAvatar(job) {
+  const stages = publishedStages(job);
+  if (!job.avatar_id || stages.length === 0) return { stage: null, final: false, note: "" };
+  const stage = stages[stages.length - 1];
+  const planned = (job.plan ?? []).filter((s) => RECONSTRUCTION.includes(s));
+  const last = planned[planned.length - 1] ?? stage;
+  const name = (s) => `${STAGE_NAMES[s] ?? s} (${s})`;
+  const final = stage === last && job.stages?.export?.state === "done";
+  if (final) return { stage, final, note: `The finished avatar, from ${name(stage)}.` };
+  const coming = FINAL_STATES.has(job.state) ? "" : ` The ${last === "stage3" ? "textured, detailed" : "later"} avatar of ${name(last)} replaces it when it is done.`;
+  return { stage, final, note: `A preview from ${name(stage)}, without the recorded motion.${coming}` };
+}
 
 function progressPanel(job, can, act) {
   const problem = jobProblem(job);
@@ -36,6 +65,7 @@ function progressPanel(job, can, act) {
 }
 
 function viewerPanel() {
+  const badge = h("span", { class: "badge", id: "viewer-stage" }, "");
   const canvas = h("canvas", { id: "avatar-canvas", tabindex: "0",
     "aria-label": "3D avatar. Drag or use the arrow keys to move the view, space to play or pause, comma and full stop to step frames." });
   const play = h("button", { type: "button", id: "play", disabled: true, "aria-pressed": "false" }, "Play");
@@ -46,7 +76,7 @@ function viewerPanel() {
   const reset = h("button", { type: "button", id: "reset-view" }, "Reset view");
   const note = h("p", { class: "muted", id: "viewer-note", role: "status" }, "Loading the avatar…");
   const section = h("section", { class: "panel viewer", "aria-labelledby": "viewer-title" },
-    h("h2", { id: "viewer-title" }, "Avatar"),
+    h("div", { class: "row" }, h("h2", { id: "viewer-title" }, "Avatar"), badge),
     h("div", { class: "canvas-box" }, canvas),
     h("div", { class: "controls" },
       play,
@@ -55,56 +85,63 @@ function viewerPanel() {
       h("label", {}, normal, " Normal map"),
       reset),
     note);
-  return { section, canvas, play, scrub, frameLabel, texture, normal, reset, note };
+  return { section, canvas, play, scrub, frameLabel, texture, normal, reset, note, badge };
 }
 
-async function startViewer(api, avatarId, ui) {
+/** The viewer in ``ui`` with its controls wired once; ``show(path, shown)`` loads a GLB into
+ *  it (replacing the one shown) and says which avatar it is. Null without WebGL. */
+async function startViewer(ui) {
   const { AvatarViewer } = await import("./viewer.js");
-  let viewer = null;
-  let info;
+  let viewer;
   try {
     viewer = new AvatarViewer(ui.canvas, (frame, frames) => {
       ui.scrub.value = String(frame);
       ui.frameLabel.textContent = `${frame + 1} / ${frames}`;
       ui.canvas.dataset.frame = String(frame);
     });
-    info = await viewer.load(await api.arrayBuffer(`/v1/avatars/${avatarId}.glb?animation=true`));
-  } catch (err) {  // no WebGL, or the GLB could not be made or read
+  } catch (err) {  // no WebGL
     ui.note.textContent = `The avatar cannot be shown here: ${err.message}. The downloads still work.`;
-    return viewer;
+    return null;
   }
   const setPlaying = (on) => {
     viewer.play(on);
     ui.play.textContent = on ? "Pause" : "Play";
     ui.play.setAttribute("aria-pressed", String(on));
   };
-  if (info.frames > 1) {
-    ui.play.disabled = false;
-    ui.scrub.disabled = false;
-    ui.scrub.max = String(info.frames - 1);
-    ui.play.addEventListener("click", () => setPlaying(!viewer.playing));
-    ui.scrub.addEventListener("input", () => {
+  ui.play.addEventListener("click", () => setPlaying(!viewer.playing));
+  ui.scrub.addEventListener("input", () => {
+    setPlaying(false);
+    viewer.seek(Number(ui.scrub.value));
+  });
+  ui.canvas.addEventListener("keydown", (e) => {
+    if (viewer.frames < 2) return;
+    if (e.key === " ") setPlaying(!viewer.playing);
+    else if (e.key === "," || e.key === ".") {
       setPlaying(false);
-      viewer.seek(Number(ui.scrub.value));
-    });
-    ui.canvas.addEventListener("keydown", (e) => {
-      if (e.key === " ") setPlaying(!viewer.playing);
-      else if (e.key === "," || e.key === ".") {
-        setPlaying(false);
-        viewer.seek(viewer.currentFrame() + (e.key === "," ? -1 : 1));
-      } else return;
-      e.preventDefault();
-    });
-  }
-  ui.texture.disabled = !info.texture;
-  ui.normal.disabled = !info.normalMap;
+      viewer.seek(viewer.currentFrame() + (e.key === "," ? -1 : 1));
+    } else return;
+    e.preventDefault();
+  });
   ui.texture.addEventListener("change", () => viewer.setTexture(ui.texture.checked));
   ui.normal.addEventListener("change", () => viewer.setNormalMap(ui.normal.checked));
   ui.reset.addEventListener("click", () => viewer.resetView());
-  const missing = [!info.texture && "texture", !info.normalMap && "normal map"].filter(Boolean);
-  ui.note.textContent = `${info.frames} frames of recorded motion.` +
-    (missing.length ? ` This avatar has no ${missing.join(" and no ")} yet (made by the later stages).` : "");
-  ui.canvas.dataset.ready = "true";
+  viewer.show = async (buffer, shown) => {
+    setPlaying(false);
+    const info = await viewer.load(buffer);
+    ui.play.disabled = ui.scrub.disabled = info.frames < 2;
+    ui.scrub.max = String(Math.max(info.frames - 1, 0));
+    ui.frameLabel.textContent = info.frames > 1 ? `1 / ${info.frames}` : "–";
+    ui.texture.checked = ui.normal.checked = true;
+    ui.texture.disabled = !info.texture;
+    ui.normal.disabled = !info.normalMap;
+    const missing = [!info.texture && "texture", !info.normalMap && "normal map"].filter(Boolean);
+    ui.note.textContent = `${shown.note} ` + (info.frames > 1 ? `${info.frames} frames of recorded motion.` : "") +
+      (missing.length ? ` This avatar has no ${missing.join(" and no ")}${shown.final ? "" : " yet (made by the later stages)"}.` : "");
+    ui.badge.textContent = shown.final ? `Final · ${shown.stage}` : `Preview · ${shown.stage}`;
+    ui.badge.dataset.stage = shown.stage;
+    ui.canvas.dataset.stage = shown.stage;
+    ui.canvas.dataset.ready = "true";
+  };
   return viewer;
 }
 
@@ -239,7 +276,10 @@ export function jobView(api, root, jobId, can, announce) {
   let stopped = false;
   let timer = null;
   let viewer = null;
+  let viewerUi = null;
+  let shownStage = null;  // the stage whose avatar the page shows, and whether it is the last
   let shownFinal = false;
+  let loads = 0;  // the latest avatar asked for: an older one that arrives late is dropped
   const top = h("div", { id: "job-progress" });
   const results = h("div", { class: "results" });
   const banner = h("p", { class: "error", role: "alert", hidden: true });
@@ -264,22 +304,35 @@ export function jobView(api, root, jobId, can, announce) {
     top.replaceChildren(progressPanel(job, can, act));
     if (focused) document.getElementById(focused)?.focus();
     if (changed) announce(`Job ${STATE_WORDS[job.state].toLowerCase()}`);
-    if (job.state === "succeeded" && job.avatar_id && !shownFinal) {
-      shownFinal = true;
-      showResults();
+    const shown = shownAvatar(job);
+    if (shown.stage && (shown.stage !== shownStage || (shown.final && !shownFinal))) {
+      shownStage = shown.stage;
+      shownFinal = shown.final;
+      if (!shown.final) announce(`A preview of the avatar (${shown.stage}) is ready`);
+      showResults(shown);
     }
   }
 
-  async function showResults() {
+  async function showResults(shown) {
+    const token = ++loads;
     const panels = [];
-    const viewerUi = can.read ? viewerPanel() : null;
+    if (can.read && !viewerUi) viewerUi = viewerPanel();
     if (viewerUi) panels.push(viewerUi.section);
     const side = h("div", { class: "side" });
     panels.push(side);
     results.replaceChildren(...panels);
     const frames = job.stages.stage1?.stats?.frames_used ?? 0;
     if (can.read) {
-      viewer = await startViewer(api, job.avatar_id, viewerUi);
+      if (!viewer) viewer = await startViewer(viewerUi);
+      // a preview is the stage's own GLB (no worker needed); the finished one has its motion
+      const query = shown.final ? `animation=true&stage=${shown.stage}` : `stage=${shown.stage}`;
+      if (viewer) {
+        api.arrayBuffer(`/v1/avatars/${job.avatar_id}.glb?${query}`).then(async (buffer) => {
+          if (token === loads && !stopped) await viewer.show(buffer, shown);
+        }).catch((err) => {  // the GLB could not be made or read
+          if (token === loads) viewerUi.note.textContent = `The avatar cannot be shown here: ${err.message}. The downloads still work.`;
+        });
+      }
       try {
         const avatar = await api.json(`/v1/avatars/${job.avatar_id}`);
         side.append(measurementsPanel(avatar.measurements));

@@ -1,5 +1,6 @@
 // The avatar viewer: a GLB in three.js with orbit controls, its recorded motion played by an
-// AnimationMixer (frame scrubber), texture and normal-map toggles. Draws only when something
+// AnimationMixer (frame scrubber), texture and normal-map toggles. Loading another GLB
+// replaces the one shown (a later stage's avatar swapped in). Draws only when something
 // changed or the motion plays.
 import {
   AnimationMixer, Box3, Clock, Color, DirectionalLight, HemisphereLight, PerspectiveCamera,
@@ -30,6 +31,7 @@ export class AvatarViewer {
     this.controls.listenToKeyEvents(canvas);  // arrow keys pan while the canvas has focus
     this.controls.addEventListener("change", () => this.invalidate());
     this.clock = new Clock();
+    this.root = null;
     this.mixer = null;
     this.action = null;
     this.frames = 0;
@@ -43,10 +45,13 @@ export class AvatarViewer {
     this.renderer.setAnimationLoop(() => this.tick());
   }
 
-  /** Show the GLB in ``buffer`` (ArrayBuffer); resolves with what it holds. */
+  /** Show the GLB in ``buffer`` (ArrayBuffer) instead of the one shown; resolves with what it
+   *  holds. */
   async load(buffer) {
     const gltf = await new GLTFLoader().parseAsync(buffer, "");
+    this.clear();
     const root = gltf.scene;
+    this.root = root;
     this.scene.add(root);
     root.traverse((node) => {
       if (!node.isMesh) return;
@@ -76,13 +81,35 @@ export class AvatarViewer {
     } else {
       box.setFromObject(root, true);
     }
-    this.frame(box);
+    if (!this.home) this.frame(box);  // a swapped-in avatar keeps the view the person has
     this.invalidate();
     return {
       frames: this.frames,
       texture: this.materials.some((m) => this.maps.get(m).map),
       normalMap: this.materials.some((m) => this.maps.get(m).normalMap),
     };
+  }
+
+  /** Remove the model shown and free its GPU resources. */
+  clear() {
+    if (!this.root) return;
+    this.scene.remove(this.root);
+    this.root.traverse((node) => {
+      if (!node.isMesh) return;
+      node.geometry.dispose();
+      for (const m of [node.material].flat()) {
+        const maps = this.maps.get(m) ?? {};
+        for (const t of [maps.map, maps.normalMap]) t?.dispose();
+        m.dispose();
+      }
+    });
+    this.mixer?.stopAllAction();
+    this.root = this.mixer = this.action = null;
+    this.frames = 0;
+    this.playing = false;
+    this.materials = [];
+    this.maps = new Map();
+    this.invalidate();
   }
 
   /** Put the camera on the +z side of ``box`` (the body wherever it moves), all of it in view. */
