@@ -178,6 +178,14 @@ class AvatarPublic(BaseModel):
     stages: list[Stage] = Field(default_factory=list, description="The stages whose avatar "
                                 "is published, oldest first; any of them downloads with "
                                 "`?stage=`.")
+    textured: bool = Field(True, description="Whether the avatar has a texture: false for "
+                           "stage 1's avatar and for one from a recording without colour "
+                           "(no placeholder texture is made).")
+    warnings: list[str] = Field(default_factory=list, description="What a person should know "
+                                "before trusting the avatar, in plain words: a marginal fit "
+                                "(the quality gate's warning), other people in view, no "
+                                "usable background shot, no colour; empty when there is "
+                                "nothing to say.")
     downloads: dict[str, str] = Field(description="Format -> download path.")
 
 

@@ -6,6 +6,7 @@
 import { saveBlob } from "./api.js";
 import { FINAL_STATES, STAGE_NAMES, STATE_WORDS, centimetres, duration, h, jobProblem,
   statName, words } from "./format.js";
+import { warningsPanel } from "./avatar.js";
 import { stageBars, timing } from "./jobs.js";
 
 const POLL_MS = [1000, 2000, 4000, 8000, 15000];
@@ -335,7 +336,7 @@ export function jobView(api, root, jobId, can, announce) {
       }
       try {
         const avatar = await api.json(`/v1/avatars/${job.avatar_id}`);
-        side.append(measurementsPanel(avatar.measurements));
+        side.append(...[warningsPanel(avatar)].filter(Boolean), measurementsPanel(avatar.measurements));
         if (avatar.quality) side.append(qualityPanel(api, job.avatar_id, avatar.quality));
       } catch (err) {
         side.append(h("p", { class: "error" }, err.message));

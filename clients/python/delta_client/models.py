@@ -190,8 +190,11 @@ class Quality(_Readable):
 class Avatar(_Readable):
     """An avatar, the best one its job has published so far (``stage``; every published one
     in ``stages``, oldest first, each downloadable by name): body ``measurements``
-    (metres), ``downloads`` (format -> path; the coverage map under ``coverage``) and the
-    ``quality`` estimate (None for avatars made before it was estimated)."""
+    (metres), ``downloads`` (format -> path; the coverage map under ``coverage``), the
+    ``quality`` estimate (None for avatars made before it was estimated), whether it is
+    ``textured`` (False: from a recording without colour, or from stage 1 alone) and the
+    ``warnings`` a person should read before trusting it (a marginal fit, other people in
+    view, no usable background shot, no colour)."""
 
     id: str
     job_id: str
@@ -200,6 +203,8 @@ class Avatar(_Readable):
     measurements: dict[str, Any]
     downloads: dict[str, str]
     quality: Quality | None = None
+    textured: bool = True
+    warnings: tuple[str, ...] = ()
     stage: str | None = None
     stages: tuple[str, ...] = ()
 
@@ -211,6 +216,8 @@ class Avatar(_Readable):
                    measurements=body.get("measurements") or {},
                    downloads=body.get("downloads") or {},
                    quality=Quality.of(quality) if quality else None,
+                   textured=bool(body.get("textured", True)),
+                   warnings=tuple(body.get("warnings") or ()),
                    stage=body.get("stage"), stages=tuple(body.get("stages") or ()))
 
 

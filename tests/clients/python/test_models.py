@@ -66,3 +66,15 @@ def test_the_stages_a_job_has_published_an_avatar_of():
                       "export": done}).avatar_stages == ["stage1", "stage2", "stage3"]
     assert job(["stage1", "export"], {"stage1": done, "export": done}).avatar_stages == [
         "stage1"]
+
+
+def test_avatar_warnings_and_texture_are_read():
+    from delta_client.models import Avatar
+
+    body = {"id": "a1", "job_id": "j1", "session_id": "s1", "created_at": None,
+            "measurements": {}, "downloads": {}, "textured": False,
+            "warnings": ["the fit explains the depth only in part: median residual 14.0 mm"]}
+    avatar = Avatar.of(body)
+    assert avatar.textured is False and avatar.warnings[0].startswith("the fit explains")
+    older = Avatar.of({k: v for k, v in body.items() if k not in ("textured", "warnings")})
+    assert older.textured is True and older.warnings == ()

@@ -42,6 +42,35 @@ def test_metadata_measurements_and_streamed_glb(gateway):
     assert f"avatar-{aid}.glb" in glb.headers["content-disposition"]
 
 
+MARGINAL = ("the fit explains the depth only in part: median residual 14.0 mm, 75% of the "
+            "points explained")
+NO_COLOUR = "the recording has no colour: the avatar is untextured"
+
+
+@pytest.mark.parametrize(("stage2", "textured"), [({"textured": False, "warnings": [NO_COLOUR]},
+                                                    False), ({}, True)],
+                         ids=["no-colour", "textured"])
+def test_the_avatar_resource_carries_the_fit_warnings_and_whether_it_is_textured(
+        gateway, stage2, textured):
+    """A marginal fit's warning (stage 1's statistics) reaches ``GET /v1/avatars/{id}``, and so
+    does the untextured avatar of a recording without colour."""
+    gw = gateway
+    aid = _avatar(gw)
+    with transaction(gw.client.app.state.db) as db:
+        avatar = db.get(Avatar, aid)
+        avatar.stats = {"stage1": {"warnings": [MARGINAL]}, "stage2": stage2,
+                        "stage3": {"warnings": []}, "export": {"glb_bytes": 10}}
+    meta = gw.client.get(f"/v1/avatars/{aid}", headers=gw.h("read")).json()
+    assert meta["stage"] == "stage3" and meta["textured"] is textured
+    assert meta["warnings"] == [MARGINAL, *stage2.get("warnings", [])]
+
+
+def test_stage_1_s_avatar_is_untextured_and_without_warnings_when_there_are_none(gateway):
+    gw = gateway
+    meta = gw.client.get(f"/v1/avatars/{_avatar(gw)}", headers=gw.h("read")).json()
+    assert meta["stage"] == "stage1" and meta["textured"] is False and meta["warnings"] == []
+
+
 def test_poses_are_served_when_the_export_wrote_them(gateway):
     gw = gateway
     aid = _avatar(gw)
