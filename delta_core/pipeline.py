@@ -608,14 +608,16 @@ def _stage3_frames(stage2: dict, s2: Stage2Result) -> list[int]:
 def load_fitted(work_dir: Path, stage: str | None = None
                 ) -> tuple[DeltaModel, FittedAvatar, dict]:
     """The model and :class:`~delta_core.export.avatar.FittedAvatar` of a work folder's last
-    completed stage (or of ``stage``), and that stage's statistics. The texture is stage 2's:
-    a stage-1 avatar has none, even in a folder where stage 2 ran since.
+    completed stage (or of ``stage``), and that stage's statistics. The texture
+    (``texture.png``) is stage 2's: an earlier stage's avatar in a folder where stage 2 ran
+    since has none.
 
     Poses are converted to the model's y-up frame (translation ``MODEL_TO_CAMERAᵀ t``)."""
     result = latest_result(work_dir, stage)
     stats = load_stats(work_dir, result.stage)
     texture_path = work_dir / "texture.png"
-    textured = isinstance(result, Stage2Result) and texture_path.is_file()
+    earlier = stage is not None and stage != latest_result(work_dir).stage
+    textured = texture_path.is_file() and (isinstance(result, Stage2Result) or not earlier)
     avatar = FittedAvatar(
         beta=result.beta, beta_head=result.beta_head,
         offsets=result.offsets if isinstance(result, Stage2Result) else None,
