@@ -65,6 +65,19 @@ if [ "$MODE" = test ]; then
   done
 fi
 
+# --- test tool (PyPI): Blender as a Python module (bpy), in its own environment since bpy 4.5
+# needs numpy < 2, for the slow Blender import test; DELTA_BLENDER=0 leaves it out (it skips) --
+if [ "$MODE" = test ] && [ "${DELTA_BLENDER:-1}" != 0 ]; then
+  blender_sum=$(sha256sum deploy/requirements-blender.lock | cut -c1-16)
+  if [ "$(cat .venv-blender/.delta-lock 2>/dev/null)" != "$blender_sum" ]; then
+    say "installing bpy into .venv-blender (deploy/requirements-blender.lock, a 370 MB wheel)"
+    { [ -x .venv-blender/bin/python ] || .venv/bin/python -m venv .venv-blender; } \
+      && .venv/bin/uv pip sync -q --python .venv-blender/bin/python deploy/requirements-blender.lock \
+      && echo "$blender_sum" > .venv-blender/.delta-lock \
+      || say "bpy could not be installed: the Blender import test will skip"
+  fi
+fi
+
 # --- data: body-model assets and model files --------------------------------
 .venv/bin/delta setup
 
