@@ -20,14 +20,17 @@ TENANT = "the tenant's {id, name, recording_retention_days, avatar_retention_day
 
 def _days(text: str) -> int | None:
     """A number of days >= 1, or ``never`` (keep forever)."""
+    from services.tenants import MAX_RETENTION_DAYS
+
     if text == "never":
         return None
     try:
         days = int(text)
     except ValueError:
         days = 0
-    if days < 1:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number of days >= 1 or 'never'")
+    if not 1 <= days <= MAX_RETENTION_DAYS:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of days from 1 to "
+                                         f"{MAX_RETENTION_DAYS} or 'never'")
     return days
 
 

@@ -65,6 +65,10 @@ def create_tenant(db: Session, tenant_id: str, name: str | None = None, **settin
     return tenant
 
 
+#: The longest retention period (days): a century, well inside a date's range.
+MAX_RETENTION_DAYS = 36500
+
+
 def update_tenant(tenant: Tenant, **settings) -> Tenant:
     """Change ``settings`` (names of :data:`OPERATOR_SETTINGS`; None days: keep forever;
     None ``max_stage``: no limit). Whether the caller may change them is its own check."""
@@ -73,8 +77,10 @@ def update_tenant(tenant: Tenant, **settings) -> Tenant:
         raise TenantError(f"unknown tenant setting(s) {', '.join(unknown)}")
     for field in ("recording_retention_days", "avatar_retention_days"):
         days = settings.get(field)
-        if days is not None and (not isinstance(days, int) or days < 1):
-            raise TenantError(f"{field} must be a whole number of days >= 1 (got {days!r})")
+        if days is not None and (not isinstance(days, int)
+                                 or not 1 <= days <= MAX_RETENTION_DAYS):
+            raise TenantError(f"{field} must be a whole number of days from 1 to "
+                              f"{MAX_RETENTION_DAYS} (got {days!r})")
     stage = settings.get("max_stage")
     if stage is not None and stage not in STAGES:
         raise TenantError(f"max_stage must be one of {', '.join(STAGES)} or none "

@@ -7,7 +7,8 @@ Every error the gateway sends is ``application/problem+json`` (``services.api.sc
 with its location. ``install`` registers the one set of exception handlers:
 
 - ``HTTPException`` from routes and dependencies (Starlette's 404 and 405 included): its
-  status, its headers, the usual code of the status;
+  status, its headers, the usual code of the status; a 405's ``Allow`` names every method
+  answered at that path;
 - an invalid request: 422 ``validation-error``; a body that is not JSON: 400
   ``malformed-json``;
 - the service layer's ``NotFound``, ``Conflict``, ``Unavailable`` and ``RecordingError`` as
@@ -92,8 +93,31 @@ def _invalid_request(request: Request, exc: RequestValidationError) -> Response:
 
 def _http_error(request: Request, exc: StarletteHTTPException) -> Response:
     detail = exc.detail if isinstance(exc.detail, str) else json.dumps(exc.detail, default=str)
+    headers = dict(exc.headers or {})
+    if exc.status_code == 405:
+        allowed = allowed_methods(request)
+        headers["Allow"] = ", ".join(allowed)
+        detail = f"{request.method} is not allowed here; allowed: {', '.join(allowed)}"
     return problem(request, exc.status_code, detail, code=getattr(exc, "code", None),
-                   headers=dict(exc.headers or {}))
+                   headers=headers)
+
+
+def allowed_methods(request: Request) -> list[str]:
+    """Every method some route of the application answers at the request's path (Starlette's
+    own 405 names only the first route that matched the path)."""
+    from starlette.routing import Match
+
+    try:  # FastAPI >= 0.16x keeps included routers whole: their routes, with the prefix
+        from fastapi.routing import iter_route_contexts
+    except ImportError:  # older: the routes are copied into the application's router
+        iter_route_contexts = iter
+    scope = {**request.scope, "method": "GET"}
+    found: set[str] = set()
+    for route in iter_route_contexts(request.app.router.routes):
+        methods = getattr(route, "methods", None)
+        if methods and route.matches(scope)[0] != Match.NONE:
+            found |= set(methods)
+    return sorted(found)
 
 
 def _delta_error(request: Request, exc: DeltaError) -> Response:
@@ -199,17 +223,19 @@ DESCRIPTIONS = {400: "Bad request (a malformed JSON body: code malformed-json)",
                 500: "Internal error", 503: "Storage, database or broker unreachable"}
 REQUEST_ID_PARAMETER = {
     "name": REQUEST_ID_HEADER, "in": "header", "required": False,
-    "description": "An id for this request (1 to 128 of A-Z a-z 0-9 . _ : -), echoed on the "
-    "response and logged; absent or invalid: the gateway makes one.",
-    "schema": {"type": "string", "pattern": REQUEST_ID_PATTERN, "maxLength": 128}}
+    "description": "An id for this request, echoed on the response and logged: 1 to 128 of "
+    "A-Z a-z 0-9 . _ : -. Any other value is not refused: the gateway makes an id instead, as "
+    "when it is absent.",
+    "schema": {"type": "string"}}
 
 
 def declare_problems(spec: dict) -> dict:
     """``spec`` with what the handlers above send: the ``Problem`` schema, media type
     ``application/problem+json``, on every 4xx and 5xx of every operation; the statuses every
     operation can answer (500; 401, 403, 429 and 503 where a key is needed; 404 with an id in
-    the path; 422 with parameters or a body; 400 with a JSON body); ``Retry-After`` on 429 and
-    503, the RateLimit fields and ``X-Request-ID`` on every response."""
+    the path; 422 with parameters or a body; 400 with a body or header parameters);
+    ``Retry-After`` on 429 and 503, the RateLimit fields and ``X-Request-ID`` on every
+    response."""
     schemas = spec.setdefault("components", {}).setdefault("schemas", {})
     schemas.pop("HTTPValidationError", None)
     for item in spec.get("paths", {}).values():
@@ -229,7 +255,8 @@ def declare_problems(spec: dict) -> dict:
                 codes.add(404)
             if params or "requestBody" in op:
                 codes.add(422)
-            if "application/json" in op.get("requestBody", {}).get("content", {}):
+            headers_read = [p for p in params if p["in"] == "header"]
+            if "requestBody" in op or headers_read:  # a body or header it cannot use
                 codes.add(400)
             for code in codes:
                 responses.setdefault(str(code), {})

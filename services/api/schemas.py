@@ -6,11 +6,13 @@ from datetime import datetime
 from typing import Annotated, Any, Literal
 
 from fastapi import Path
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, StrictBool
+from starlette.convertors import StringConvertor, register_url_convertor
 
 from services.api import examples
 from services.jobs import plan_of
 from services.models import Job
+from services.tenants import MAX_RETENTION_DAYS
 
 #: What an id in a path may be: generated ids are hex (``services.models.new_id``), tenant
 #: ids slugs; anything else (a NUL, a slash, 2 kB of text) is refused before the database.
@@ -30,9 +32,36 @@ def _no_nul(value: str) -> str:
 #: A string of untrusted input stored or looked up in the database: no NUL characters
 #: (PostgreSQL's text cannot hold them), no lone surrogates (no database encodes them).
 Text = Annotated[str, AfterValidator(_no_nul)]
+
+
+def _json_number(value: Any) -> Any:
+    if isinstance(value, bool | str):  # pydantic's lax mode would read "30" and true as ints
+        raise ValueError("must be a JSON number")
+    return value
+
+
+#: An integer of a JSON body: a JSON number without a fraction (30 or 30.0), not "30" or true.
+#: (Bounds go before the validator: ``Annotated[int, Field(ge=1), BeforeValidator(...)]``, so
+#: that the JSON schema states them.)
+JsonNumber = BeforeValidator(_json_number)
+#: A retention period in days.
+RetentionDays = Annotated[int, Field(ge=1, le=MAX_RETENTION_DAYS), JsonNumber]
+#: A boolean of a JSON body: true or false, not 0, 1 or "yes".
+JsonBool = StrictBool
 #: An id as a path parameter.
 IdPath = Annotated[str, Path(pattern=ID_PATTERN, max_length=64,
                              description="An id (letters, digits, - and _).")]
+
+
+class StemConvertor(StringConvertor):
+    """A path segment without a dot: ``/v1/avatars/{avatar_id:stem}`` leaves
+    ``/v1/avatars/<id>.glb`` to the download routes (so that DELETE there is 405, not a 422
+    for an id with a dot)."""
+
+    regex = "[^/.]+"
+
+
+register_url_convertor("stem", StemConvertor())
 #: Bounds of ``offset`` in listings (a database's signed 64-bit integer is the hard limit).
 MAX_OFFSET = 2**31
 #: A reconstruction stage a job may stop after (``services.tenants.STAGES``).
@@ -196,13 +225,13 @@ class TenantSettings(BaseModel):
     model_config = ConfigDict(extra="forbid",
                               json_schema_extra={"examples": [examples.TENANT_SETTINGS]})
     name: Text = Field(None, min_length=1, max_length=200)  # type: ignore[assignment]
-    recording_retention_days: int | None = Field(
-        None, ge=1, description="Delete raw recordings this many days after their session "
-        "was created; null: keep them.")
-    avatar_retention_days: int | None = Field(
-        None, ge=1, description="Delete avatars this many days after they were made; null: "
-        "keep them.")
-    anonymise_faces: bool = Field(  # type: ignore[assignment]
+    recording_retention_days: RetentionDays | None = Field(
+        None, description="Delete raw recordings this many days "
+        "after their session was created; null: keep them.")
+    avatar_retention_days: RetentionDays | None = Field(
+        None, description="Delete avatars this many days after "
+        "they were made; null: keep them.")
+    anonymise_faces: JsonBool = Field(  # type: ignore[assignment]
         None, description="Downloads blur the face unless a request says anonymise_face=false.")
 
 

@@ -285,12 +285,13 @@ for _suffix in FORMATS:
     _format_route(_suffix)
 
 
-@router.get("/{avatar_id}", summary="An avatar's metadata and download links.")
+@router.get("/{avatar_id:stem}", summary="An avatar's metadata and download links.")
 def get_avatar(avatar_id: IdPath, db: DbDep, caller: DownloadKey) -> AvatarPublic:
     return _public(load_avatar(db, avatar_id, caller.tenant_id))
 
 
-@router.delete("/{avatar_id}", status_code=204, summary="Delete an avatar and its files.",
+@router.delete("/{avatar_id:stem}", status_code=204,
+               summary="Delete an avatar and its files.",
                description="Removes the avatar's files, exports and its job's work folder "
                "(the fitted body) from storage, then its row; answers when that is done. The "
                "session and its recording stay (DELETE the session to remove those).")

@@ -111,7 +111,11 @@ def delete_session(session_id: IdPath, db: DbDep, store: StorageDep, settings: S
             description="The body is the archive (.tar, .tar.zst or .zip). For large files or "
             "unreliable networks use the resumable tus endpoint `/v1/uploads/`.",
             responses={409: {"model": ErrorPublic}, 413: {"model": ErrorPublic},
-                       422: {"model": ErrorPublic}})
+                       422: {"model": ErrorPublic}},
+            openapi_extra={"requestBody": {"required": True, "content": {
+                "application/octet-stream": {"schema": {
+                    "type": "string", "format": "binary", "minLength": 1,
+                    "description": "The recording archive's bytes."}}}}})
 async def put_recording(session_id: IdPath, request: Request, db: DbDep, store: StorageDep,
                         settings: SettingsDep, key: UploadKey) -> SessionPublic:
     session = load_session(db, session_id, key.tenant_id)

@@ -61,7 +61,8 @@ _OFFSET = {"Upload-Offset": _out("Bytes received so far.", **_INT)}
 OPENAPI = {
     "create": {"parameters": [
         _TUS_RESUMABLE,
-        _header("Upload-Length", "The recording's size in bytes.", True, **_INT),
+        _header("Upload-Length", "The recording's size in bytes (at least 1).", True,
+                pattern=r"^[1-9][0-9]*$"),
         _header("Upload-Metadata", "Comma-separated `key base64(value)` pairs; `session_id` "
                 "is required, `filename` optional.", True)],
         "responses": {"201": {"description": "Created.", "headers": {

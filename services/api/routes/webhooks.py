@@ -4,11 +4,12 @@ The events are POSTed by the workers (``services.worker.webhooks``), never by a 
 
 from __future__ import annotations
 
+import re
 from datetime import datetime
 from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, Query
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
 from services import audit, webhooks
 from services.api.deps import AdminKey, DbDep
@@ -20,11 +21,42 @@ router = APIRouter(prefix="/v1/webhooks", tags=["webhooks"],
                               429: {"model": ErrorPublic}})
 
 
+#: What a webhook URL may be: http(s), a host name or IPv4 address, an optional port, then
+#: printable ASCII without spaces (``services.webhooks.check_url`` has the last word).
+URL_PATTERN = r"^https?://[A-Za-z0-9._~-]+(:[0-9]{1,4})?([/?#][!-~]*)?$"
+_URL = re.compile(URL_PATTERN)
+
+
+def _webhook_url(url: str) -> str:
+    """``url`` when it matches :data:`URL_PATTERN` (the OpenAPI states it) and
+    ``check_url`` takes it; else why not, in words."""
+    if not url.startswith(("http://", "https://")):
+        raise ValueError(f"url must start with http:// or https:// (got {url[:80]!r})")
+    if "@" in url.split("/", 3)[2]:
+        raise ValueError("url must not contain a user name or password")
+    if not _URL.match(url):
+        raise ValueError("url must be http(s)://, a host name or IPv4 address, an optional "
+                         "port of up to 4 digits, then printable ASCII without spaces (got "
+                         f"{url[:80]!r})")
+    try:
+        return webhooks.check_url(url)
+    except webhooks.WebhookError as exc:
+        raise ValueError(str(exc)) from None
+
+
+#: A webhook URL of a request body.
+WebhookUrl = Annotated[Text, Field(max_length=webhooks.MAX_URL_LENGTH,
+                                   json_schema_extra={"pattern": URL_PATTERN}),
+                       AfterValidator(_webhook_url)]
+#: An event type a webhook may ask for.
+EventType = Literal[webhooks.EVENT_TYPES]  # type: ignore[valid-type]
+
+
 class WebhookCreate(BaseModel):
     model_config = ConfigDict(extra="forbid")
-    url: Text = Field(max_length=webhooks.MAX_URL_LENGTH,
-                      description="Where events are POSTed: an http:// or https:// URL.")
-    events: list[Text] | None = Field(
+    url: WebhookUrl = Field(description="Where events are POSTed: an http:// or https:// "
+                            "URL.")
+    events: list[EventType] | None = Field(
         None, description=f"Event types sent to it, of {', '.join(webhooks.EVENT_TYPES)}; "
         "absent or empty: all.")
     description: Text | None = Field(None, max_length=200,

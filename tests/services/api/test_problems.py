@@ -93,3 +93,47 @@ def test_rate_limited_routes_send_ratelimit_fields(tmp_path):
         assert 0 < int(r.headers["ratelimit-reset"]) <= 10
     assert remaining == [9, 8, 7]
     assert "ratelimit-limit" not in gw.client.get("/healthz").headers  # not rate-limited
+
+
+def test_a_405_names_every_method_of_the_path_in_allow(gateway):
+    """Starlette names only the first route that matched the path; ``Allow`` lists them all
+    (GET and DELETE of /v1/avatars/{id} are two routes)."""
+    r = gateway.client.request("OPTIONS", "/v1/avatars/abc", headers=gateway.h("admin"))
+    _problem(r, 405, "method-not-allowed")
+    assert r.headers["allow"] == "DELETE, GET"
+    r = gateway.client.put("/v1/tenants", headers=gateway.h("admin"))
+    assert r.status_code == 405 and r.headers["allow"] == "GET, POST"
+
+
+def test_an_undeclared_method_on_a_download_is_405_not_an_invalid_id(gateway):
+    """``/v1/avatars/<id>.glb`` is the download's path alone: DELETE there is 405 (it once
+    reached DELETE /v1/avatars/{avatar_id} and answered 422 for the dot in the id)."""
+    for suffix in ("glb", "obj.zip", "ply"):
+        r = gateway.client.delete(f"/v1/avatars/abc.{suffix}", headers=gateway.h("admin"))
+        _problem(r, 405, "method-not-allowed")
+        assert r.headers["allow"] == "GET"
+    r = gateway.client.get("/v1/avatars/abc", headers=gateway.h("read"))
+    _problem(r, 404, "not-found")
+
+
+def test_the_openapi_declares_what_the_gateway_does_with_any_request_id(gateway):
+    """Any X-Request-ID is taken (an invalid one replaced), so the OpenAPI must not declare a
+    pattern that a client would read as "refused otherwise"."""
+    spec = gateway.client.get("/openapi.json").json()
+    param = next(p for p in spec["paths"]["/v1/sessions"]["post"]["parameters"]
+                 if p["name"] == "X-Request-ID")
+    assert param["schema"] == {"type": "string"}
+    r = gateway.client.post("/v1/sessions", json={}, headers=gateway.h(**{
+        "X-Request-ID": "x" * 300}))
+    assert r.status_code == 201 and r.headers["x-request-id"] != "x" * 300
+
+
+def test_operations_that_read_a_body_or_headers_declare_400(gateway):
+    spec = gateway.client.get("/openapi.json").json()
+    assert "400" in spec["paths"]["/v1/sessions/{session_id}/recording"]["put"]["responses"]
+    assert "400" in spec["paths"]["/v1/uploads/"]["post"]["responses"]
+    assert "400" in spec["paths"]["/v1/uploads/{upload_id}"]["patch"]["responses"]
+    r = gateway.client.post("/v1/sessions", json={}, headers=gateway.h())
+    sid = r.json()["id"]
+    r = gateway.client.put(f"/v1/sessions/{sid}/recording", content=b"", headers=gateway.h())
+    _problem(r, 400, "bad-request")

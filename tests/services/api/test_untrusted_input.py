@@ -86,3 +86,47 @@ def test_null_for_settings_that_cannot_be_null_answers_422(gateway, field):
     r = gw.client.patch("/v1/tenant", json={"avatar_retention_days": None},
                         headers=gw.h("admin"))
     assert r.status_code == 200 and r.json()["anonymise_faces"] is False
+
+
+@pytest.mark.parametrize("days", [10**24, 2**63, 36501])
+def test_a_retention_period_past_a_century_answers_422_not_an_overflow(gateway, days):
+    """A huge ``avatar_retention_days`` once reached ``timedelta`` and answered 500
+    (OverflowError); the settings are bounded to 36500 days."""
+    for path in ("/v1/tenant", "/v1/tenants/default"):
+        r = gateway.client.patch(path, json={"avatar_retention_days": days},
+                                 headers=gateway.h("admin"))
+        assert r.status_code in (403, 422), (path, r.status_code, r.text)
+        if r.status_code == 422:
+            _refused(r, "avatar_retention_days")
+    r = gateway.client.patch("/v1/tenant", json={"avatar_retention_days": 36500},
+                             headers=gateway.h("admin"))
+    assert r.status_code == 200 and r.json()["avatar_retention_days"] == 36500
+
+
+@pytest.mark.parametrize("body", [{"anonymise_faces": 0}, {"anonymise_faces": "yes"},
+                                  {"recording_retention_days": "30"},
+                                  {"recording_retention_days": True},
+                                  {"recording_retention_days": 30.5}])
+def test_a_json_value_of_another_type_is_refused_not_coerced(gateway, body):
+    """The schema says boolean or integer: 0, "yes", "30" and true are not (pydantic's lax
+    mode used to read them as such)."""
+    r = gateway.client.patch("/v1/tenant", json=body, headers=gateway.h("admin"))
+    assert r.status_code == 422, r.text
+    _refused(r, next(iter(body)))
+
+
+def test_an_integer_written_with_a_zero_fraction_is_an_integer(gateway):
+    r = gateway.client.patch("/v1/tenant", json={"recording_retention_days": 30.0},
+                             headers=gateway.h("admin"))
+    assert r.status_code == 200 and r.json()["recording_retention_days"] == 30
+
+
+def test_a_webhook_url_the_schema_refuses_answers_422(gateway):
+    for url in ("", "ftp://example.org/x", "http://exa mple.org/", "http://example.org:99999/"):
+        r = gateway.client.post("/v1/webhooks", json={"url": url}, headers=gateway.h("admin"))
+        assert r.status_code == 422, (url, r.text)
+        _refused(r, "url")
+    r = gateway.client.post("/v1/webhooks", json={"url": "http://x", "events": ["nope"]},
+                            headers=gateway.h("admin"))
+    assert r.status_code == 422
+    _refused(r, "events")

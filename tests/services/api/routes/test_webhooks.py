@@ -61,10 +61,11 @@ def test_only_admin_keys_manage_endpoints(tenants, scope):
 
 
 @pytest.mark.parametrize(("body", "status", "says"), [
-    ({"url": "ftp://apps.example/x"}, 400, "url must start with http:// or https://"),
-    ({"url": "apps.example/x"}, 400, "url must start with http:// or https://"),
-    ({"url": "https://me:pw@apps.example/x"}, 400, "user name or password"),
-    ({"url": HOOK, "events": ["job.done"]}, 400, "unknown event type(s) 'job.done'"),
+    ({"url": "ftp://apps.example/x"}, 422, "url must start with http:// or https://"),
+    ({"url": "apps.example/x"}, 422, "url must start with http:// or https://"),
+    ({"url": "https://me:pw@apps.example/x"}, 422, "user name or password"),
+    ({"url": "https://apps.example:99999/x"}, 422, "port of up to 4 digits"),
+    ({"url": HOOK, "events": ["job.done"]}, 422, "events.0: Input should be 'job.stage_"),
     ({"url": HOOK, "events": "avatar.ready"}, 422, "events"),
     ({"events": ["avatar.ready"]}, 422, "url"),
     ({"url": HOOK, "secret": "mine"}, 422, "secret"),
