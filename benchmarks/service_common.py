@@ -21,9 +21,9 @@ def free_port() -> int:
 
 
 class Gateway:
-    """``delta serve --no-worker`` on a free port with its state in ``folder``."""
+    """``delta serve --no-worker [--workers N]`` on a free port with its state in ``folder``."""
 
-    def __init__(self, folder: Path, **settings: str):
+    def __init__(self, folder: Path, workers: int = 1, **settings: str):
         self.env = {**os.environ, "DELTA_ENV": "test", "DELTA_SECRET_KEY": "bench-secret",
                     "DELTA_DATA_DIR": str(folder), **settings}
         self.port = free_port()
@@ -32,8 +32,8 @@ class Gateway:
         folder.mkdir(parents=True, exist_ok=True)
         self.proc = subprocess.Popen(
             [sys.executable, "-m", "delta_cli", "serve", "--no-worker", "--port",
-             str(self.port)], env=self.env, cwd=REPO, stdout=self.log.open("w"),
-            stderr=subprocess.STDOUT)
+             str(self.port), "--workers", str(workers)], env=self.env, cwd=REPO,
+            stdout=self.log.open("w"), stderr=subprocess.STDOUT)
         deadline = time.monotonic() + 60
         while time.monotonic() < deadline:
             try:

@@ -4,10 +4,12 @@ polling one of ``--jobs`` real queued jobs every ``--interval`` seconds like a d
 Target on the 2-core development machine: p99 < 50 ms with 200 pollers. With
 ``--conditional`` each poller sends the ETag of its last answer as If-None-Match, as a dashboard
 should, and an unchanged job answers 304 without a body. The gateway's settings come from the
-environment: ``DELTA_DATABASE_URL`` and ``DELTA_BROKER_URL`` for PostgreSQL and Redis.
+environment: ``DELTA_DATABASE_URL`` and ``DELTA_BROKER_URL`` for PostgreSQL and Redis;
+``--workers`` is ``delta serve --workers``. The CPU per request is the gateway's processes'
+CPU time over the requests answered, which other load on the machine hardly changes.
 
     .venv/bin/python benchmarks/service_polling.py [--pollers 200] [--interval 1] [--seconds 20]
-        [--conditional]
+        [--jobs 20] [--conditional] [--workers 1]
 """
 
 from __future__ import annotations
@@ -86,7 +88,8 @@ class Poller:
 
 
 async def run(base: str, key: str, job_ids: list[str], pollers: int, interval: float,
-              seconds: float, server: psutil.Process, conditional: bool = False) -> None:
+              seconds: float, server: psutil.Process, conditional: bool = False,
+              workers: int = 1) -> None:
     url = urlparse(base)
     clients = [Poller(url.hostname, url.port, f"/v1/jobs/{job_ids[i % len(job_ids)]}", key,
                       conditional) for i in range(pollers)]
@@ -96,13 +99,14 @@ async def run(base: str, key: str, job_ids: list[str], pollers: int, interval: f
     lat: list[float] = []
     errors: list[int] = []
     until = time.perf_counter() + seconds
-    cpu0, own0 = server.cpu_times(), psutil.Process().cpu_times()
+    tree = [server, *server.children(recursive=True)]  # --workers: uvicorn's processes
+    cpu0, own0 = _cpu(tree), psutil.Process().cpu_times()
     await asyncio.gather(*(c.run(interval, until, lat, errors) for c in clients))
-    cpu1, own1 = server.cpu_times(), psutil.Process().cpu_times()
+    cpu1, own1 = _cpu(tree), psutil.Process().cpu_times()
     for c in clients:
         c.writer.close()
     q = statistics.quantiles(lat, n=100)
-    server_ms = (cpu1.user + cpu1.system - cpu0.user - cpu0.system) / len(lat) * 1e3
+    server_ms = (cpu1 - cpu0) / len(lat) * 1e3
     client_ms = (own1.user + own1.system - own0.user - own0.system) / len(lat) * 1e3
     kind = "conditional pollers" if conditional else "pollers"
     print(f"{pollers} {kind} every {interval:g} s, {len(lat)} requests in {seconds:.0f} s "
@@ -110,7 +114,13 @@ async def run(base: str, key: str, job_ids: list[str], pollers: int, interval: f
           f"p50 {q[49] * 1e3:.1f} ms, "
           f"p99 {q[98] * 1e3:.1f} ms, max {max(lat) * 1e3:.1f} ms; CPU per request: gateway "
           f"{server_ms:.2f} ms, this client {client_ms:.2f} ms; load average "
-          f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores", flush=True)
+          f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; {workers} gateway "
+          f"process{'es' if workers > 1 else ''}", flush=True)
+
+
+def _cpu(processes: list[psutil.Process]) -> float:
+    """User + system CPU seconds of ``processes`` so far."""
+    return sum(t.user + t.system for t in (p.cpu_times() for p in processes))
 
 
 def main() -> None:
@@ -121,15 +131,16 @@ def main() -> None:
     ap.add_argument("--seconds", type=float, default=20)
     ap.add_argument("--conditional", action="store_true",
                     help="send If-None-Match with the last ETag (304 when unchanged)")
+    ap.add_argument("--workers", type=int, default=1, help="delta serve --workers")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory(prefix="delta-bench-") as tmp:
-        gw = Gateway(Path(tmp) / "data", DELTA_RATE_LIMIT_PER_S="100000",
+        gw = Gateway(Path(tmp) / "data", workers=args.workers, DELTA_RATE_LIMIT_PER_S="100000",
                      DELTA_RATE_LIMIT_BURST="100000")
         try:
             key = gw.key("read")
             job_ids = queued_jobs(gw, gw.key("upload"), args.jobs)
             asyncio.run(run(gw.base, key, job_ids, args.pollers, args.interval, args.seconds,
-                            psutil.Process(gw.proc.pid), args.conditional))
+                            psutil.Process(gw.proc.pid), args.conditional, args.workers))
         finally:
             gw.stop()
 

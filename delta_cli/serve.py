@@ -7,6 +7,10 @@ With ``DELTA_EMBEDDED_WORKER`` on (the default) a ``delta worker`` process and t
 of periodic tasks (``delta beat``: retention) start beside the gateway and stop with it, so one
 command runs the whole service on one machine.
 
+``--workers N`` runs N gateway processes on one port (uvicorn's process manager), for more
+requests a second than one process serves: each keeps its own caches (keys, job answers); the
+rate limits are shared through Redis (per process with another broker).
+
 Logging is ``services.logs``'s (``DELTA_LOG_FORMAT``, ``DELTA_LOG_LEVEL``, ``DELTA_ACCESS_LOG``);
 ``--demo`` turns the access log off, so that the demo's progress lines stand out.
 """
@@ -21,6 +25,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("serve", help="run the HTTP gateway (and, by default, a worker)")
     p.add_argument("--host", help="interface to bind (default DELTA_HOST or 127.0.0.1)")
     p.add_argument("--port", type=int, help="port to bind (default DELTA_PORT or 8000)")
+    p.add_argument("--workers", type=int, default=1, metavar="N",
+                   help="gateway processes serving the port (default 1; how many: "
+                        "docs/operations/sizing.md)")
     p.add_argument("--no-worker", action="store_true",
                    help="do not start a worker beside the gateway (workers run elsewhere)")
     p.add_argument("--demo", action="store_true",
@@ -30,6 +37,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
+    import os
     import signal
     import subprocess
     import sys
@@ -38,11 +46,14 @@ def _run(args: argparse.Namespace) -> int:
     import uvicorn
 
     from delta_cli.common import load_settings
+    from delta_core.errors import ConfigError
     from services.api.app import create_app
     from services.api.settings import ApiSettings
     from services.db import make_engine, upgrade
     from services.logs import configure_logging
 
+    if args.workers < 1:
+        raise ConfigError(f"--workers must be at least 1 (got {args.workers})")
     settings = load_settings(ApiSettings)
     access_log = settings.access_log and not args.demo  # the demo's lines stay readable
     configure_logging(settings.log_format, settings.log_level, access_log=access_log)
@@ -69,8 +80,14 @@ def _run(args: argparse.Namespace) -> int:
     # stopped below (and _die_with_parent covers a gateway that is killed outright)
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))
     try:
-        uvicorn.run(create_app(settings), host=host, port=port, log_config=None,
-                    log_level=settings.log_level.lower(), access_log=access_log)
+        if args.workers == 1:
+            uvicorn.run(create_app(settings), host=host, port=port, log_config=None,
+                        log_level=settings.log_level.lower(), access_log=access_log)
+        else:  # each process imports the app itself
+            os.environ["DELTA_ACCESS_LOG"] = "true" if access_log else "false"
+            uvicorn.run("delta_cli.serve:worker_app", factory=True, workers=args.workers,
+                        host=host, port=port, log_config=None,
+                        log_level=settings.log_level.lower(), access_log=access_log)
     finally:
         for proc in helpers:
             proc.terminate()
@@ -80,6 +97,19 @@ def _run(args: argparse.Namespace) -> int:
             except subprocess.TimeoutExpired:
                 proc.kill()
     return 0
+
+
+def worker_app():
+    """The gateway of one of ``--workers`` processes, its logging set up like the parent's
+    (uvicorn calls this in each process)."""
+    from delta_cli.common import load_settings
+    from services.api.app import create_app
+    from services.api.settings import ApiSettings
+    from services.logs import configure_logging
+
+    settings = load_settings(ApiSettings)
+    configure_logging(settings.log_format, settings.log_level, access_log=settings.access_log)
+    return create_app(settings)
 
 
 def _demo(base: str, settings) -> None:

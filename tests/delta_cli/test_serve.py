@@ -28,3 +28,34 @@ def test_serve_starts_a_worker_and_beat_that_end_with_it(delta_env, tmp_path):
     finally:
         if proc.poll() is None:
             proc.kill()
+
+
+@pytest.mark.slow
+def test_serve_workers_runs_that_many_gateway_processes(delta_env, tmp_path):
+    port, log = free_port(), tmp_path / "serve.log"
+    proc = subprocess.Popen([sys.executable, "-m", "delta_cli", "serve", "--no-worker",
+                             "--workers", "2", "--port", str(port)],
+                            env=delta_env, stdout=log.open("w"), stderr=subprocess.STDOUT)
+    try:
+        wait_http(f"http://127.0.0.1:{port}/healthz", proc=proc)
+        gateways = [c for c in psutil.Process(proc.pid).children()
+                    if "multiprocessing" in " ".join(c.cmdline())
+                    and "resource_tracker" not in " ".join(c.cmdline())]
+        assert len(gateways) == 2
+        for _ in range(20):
+            wait_http(f"http://127.0.0.1:{port}/healthz", proc=proc)
+        proc.send_signal(signal.SIGTERM)
+        proc.wait(30)
+        gone, alive = psutil.wait_procs(gateways, timeout=20)
+        assert not alive, "a gateway process outlived delta serve"
+        assert "GET /healthz" in log.read_text()  # each process logs like the parent
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+
+
+def test_serve_refuses_fewer_than_one_worker(delta_env):
+    out = subprocess.run([sys.executable, "-m", "delta_cli", "serve", "--workers", "0"],
+                         env=delta_env, capture_output=True, text=True, timeout=60)
+    assert out.returncode != 0 and "--workers must be at least 1" in out.stderr
+    assert "Traceback" not in out.stderr
