@@ -1,6 +1,7 @@
 """Avatar export figures: GLB sizes and write times per option, and measurement accuracy.
 
     .venv/bin/python benchmarks/bench_export.py [--fixtures ../shared/fixtures]
+    .venv/bin/python benchmarks/bench_export.py --work RESULT/work   # delivery options only
 
 Part 1 builds an avatar from the built male model (mean shape, 60 animated frames) with a
 colour texture (the first fixture's ground-truth texture when the fixtures are there, else a
@@ -12,6 +13,10 @@ Part 2, when the fixtures are there, compares the measurements of each fixture's
 own sensitivity to the mesh) and, given ``--avatars DIR``, of reconstructed avatars
 ``DIR/<fixture>.glb``, against the ISO 20685-1 tolerances. The scan's joints come from the
 fixture's ``avatar.glb`` skeleton, each GLB's from its own.
+
+With ``--work``, it prints instead the file size, export time and texture GPU memory of each
+delivery option (compression, texture format and size, the ``web`` preset, VRM) for the avatar
+of one reconstruction's work folder, as ``delta export`` makes them.
 """
 
 from __future__ import annotations
@@ -150,13 +155,70 @@ def part_measurements(fixtures: Path, avatars: Path | None) -> None:
             print(f"{key:>16} {err.mean():>5.1f} ({(err <= TOLERANCE_MM[key]).sum()}/{len(err)})")
 
 
+#: Delivery options measured by :func:`part_delivery`: label -> export options.
+DELIVERY = {
+    "default (float, PNG)": {},
+    "quantize, PNG": {"compression": "quantize"},
+    "draco, PNG": {"compression": "draco"},
+    "meshopt, PNG": {"compression": "meshopt"},
+    "float, JPEG": {"texture_format": "jpeg"},
+    "float, WebP": {"texture_format": "webp"},
+    "float, KTX2": {"texture_format": "ktx2"},
+    "meshopt, WebP": {"compression": "meshopt", "texture_format": "webp"},
+    "meshopt, KTX2": {"compression": "meshopt", "texture_format": "ktx2"},
+    "meshopt, WebP, 1024²": {"compression": "meshopt", "texture_format": "webp",
+                            "texture_size": 1024},
+    "web preset (meshopt, KTX2, 1024²)": {"preset": "web"},
+    "web preset, animation": {"preset": "web", "animation": True},
+    "VRM 1.0 (float, PNG)": {"fmt": "vrm"},
+}
+
+
+def gpu_texture_bytes(glb: bytes) -> int:
+    """GPU memory of a GLB's textures with full mipmap chains: 4 bytes a texel once decoded
+    (PNG, JPEG, WebP: RGBA8), 1 byte a texel transcoded from KTX2 (BC7 or ASTC 4x4)."""
+    gltf = gl.GLTF2.load_from_bytes(glb)
+    total = 0
+    for image in gltf.images or []:
+        view = gltf.bufferViews[image.bufferView]
+        data = gltf.binary_blob()[view.byteOffset:view.byteOffset + view.byteLength]
+        if image.mimeType == "image/ktx2":
+            width, height = np.frombuffer(data[20:28], "<u4")
+            per_texel = 1
+        else:
+            width, height = Image.open(io.BytesIO(data)).size
+            per_texel = 4
+        total += int(width) * int(height) * per_texel * 4 // 3
+    return total
+
+
+def part_delivery(work: Path) -> None:
+    from delta_core.pipeline import export_avatar
+
+    print(f"# delivery options of the avatar in {work}")
+    print("| option | file KiB | export s | texture GPU MiB |\n|---|---:|---:|---:|")
+    for label, options in DELIVERY.items():
+        options = dict(options)
+        fmt = options.pop("fmt", "glb")
+        t0 = time.perf_counter()
+        data = export_avatar(work, fmt, **options)
+        dt = time.perf_counter() - t0
+        print(f"| {label} | {len(data) / 1024:,.0f} | {dt:.1f} | "
+              f"{gpu_texture_bytes(data) / 2**20:.1f} |", flush=True)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--fixtures", type=Path, default=REPO.parent / "shared" / "fixtures")
     parser.add_argument("--avatars", type=Path, default=None,
                         help="folder of reconstructed avatars named <fixture>.glb to compare too")
+    parser.add_argument("--work", type=Path, default=None,
+                        help="a reconstruction's work folder: measure its delivery options only")
     args = parser.parse_args()
     warnings.filterwarnings("ignore", module="jax")
+    if args.work is not None:
+        part_delivery(args.work)
+        return
     fixtures = args.fixtures if args.fixtures.is_dir() else None
     part_sizes(fixtures)
     if fixtures is None:
