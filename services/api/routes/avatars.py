@@ -17,6 +17,7 @@ faces blurred unless a request sets ``anonymise_face=false``. Every download is 
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 from typing import Annotated, Any, Literal
 
@@ -36,8 +37,8 @@ from services.api.deps import (
 )
 from services.api.schemas import AvatarPublic, ErrorPublic, IdPath, Stage
 from services.deletion import delete_avatar as delete_avatar_data
-from services.errors import NotFound, Unavailable
-from services.models import ApiKey, Avatar, Job, Tenant
+from services.errors import Conflict, NotFound, Unavailable
+from services.models import ApiKey, Avatar, Tenant
 from services.queue import send_export
 from services.storage import ObjectStore
 
@@ -293,15 +294,14 @@ def get_avatar(avatar_id: IdPath, db: DbDep, caller: DownloadKey) -> AvatarPubli
 @router.delete("/{avatar_id:stem}", status_code=204,
                summary="Delete an avatar and its files.",
                description="Removes the avatar's files, exports and its job's work folder "
-               "(the fitted body) from storage, then its row; answers when that is done. The "
-               "session and its recording stay (DELETE the session to remove those).")
+               "(the fitted body) from storage, then its row; answers when that is done. A "
+               "job still running (an avatar is published after each stage) is cancelled "
+               "first. The session and its recording stay (DELETE the session to remove "
+               "those).")
 def delete_avatar(avatar_id: IdPath, db: DbDep, store: StorageDep, caller: AdminKey) -> Response:
     avatar = load_avatar(db, avatar_id, caller.tenant_id)
-    job = db.get(Job, avatar.job_id)
-    if job is not None and job.state in ("queued", "running"):
-        raise HTTPException(status.HTTP_409_CONFLICT,
-                            f"avatar {avatar_id!r} is still being made: its job {job.id} is "
-                            f"{job.state}; cancel the job first, or wait for it to end")
+    with contextlib.suppress(Conflict):  # Conflict: final already
+        jobs.cancel_job(db, avatar.job_id, caller.tenant_id)  # its later stages would fail
     delete_avatar_data(db, store, avatar, caller)
     db.commit()
     return Response(status_code=204)

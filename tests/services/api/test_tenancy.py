@@ -170,7 +170,7 @@ def test_downloads_and_deletions_are_audited(tenants, recording_tar):
                    ).json()["items"]
     assert [e["action"] for e in events] == ["avatar.delete", "avatar.download"]
     assert events[1]["key_id"] == tenants.keys["a"]["read"].split("_")[1]
-    assert events[1]["detail"] == {"format": "glb"}
+    assert events[1]["detail"] == {"format": "glb", "stage": "stage1"}  # which avatar (#24)
     assert c.get(f"/v1/avatars/{a['avatar']}.glb", headers=tenants.h("a")).status_code == 404
     assert c.get(f"/v1/jobs/{a['job']}", headers=tenants.h("a")).json()["avatar_id"] is None
 

@@ -310,8 +310,6 @@ def test_a_stages_avatar_is_served_until_a_better_one_lands_then_stays_by_name(
     r = gw.client.get(f"/v1/avatars/{aid}.glb", params={"stage": "stage9"},
                       headers=gw.h("read"))
     assert r.status_code == 422 and "stage" in r.json()["detail"]
-    r = gw.client.delete(f"/v1/avatars/{aid}", headers=gw.h("admin"))
-    assert r.status_code == 409 and "cancel the job first" in r.json()["detail"]
     # an export of the stage-1 avatar is made from stage 1's result
     assert gw.client.get(f"/v1/avatars/{aid}.ply", headers=gw.h("admin")).status_code == 202
 
@@ -338,3 +336,16 @@ def test_a_stages_avatar_is_served_until_a_better_one_lands_then_stays_by_name(
     assert [(a[2], a[3].rsplit("/", 1)[1].split("-")[0]) for a in export_queue] == [
         ({"stage": "stage1"}, "stage1"), ({"stage": "stage2"}, "stage2")]
     assert gw.client.delete(f"/v1/avatars/{aid}", headers=gw.h("admin")).status_code == 204
+
+
+def test_deleting_the_avatar_of_a_running_job_cancels_the_job(gateway):
+    gw = gateway
+    _running_job(gw, ["stage1", "stage2", "export"])
+    _publish(gw, "stage1", {"avatar": {"stage": "stage1"}}, {"avatar/stage1/avatar.glb": b"glTF"})
+    with gw.client.app.state.db() as db:
+        aid = db.get(Job, "j1").avatar_id
+    assert gw.client.delete(f"/v1/avatars/{aid}", headers=gw.h("admin")).status_code == 204
+    with gw.client.app.state.db() as db:
+        job = db.get(Job, "j1")
+        assert job.state == "cancelled" and job.avatar_id is None
+    assert not list(gw.client.app.state.storage.list(WORK))
