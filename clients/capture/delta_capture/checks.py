@@ -166,9 +166,12 @@ def check_recording(folder: Path, settings: GuidanceSettings = DEFAULT_SETTINGS
             last_t = entry.t_ms
     if len(chosen) > MAX_CHECKED:
         chosen = [chosen[i] for i in np.linspace(0, len(chosen) - 1, MAX_CHECKED).astype(int)]
-    background_m = _read_depth_m(folder / manifest.background[0].depth, unit_m)
     frames_m = [_read_depth_m(folder / e.depth, unit_m) for e in chosen]
-    problem = background_problem(background_m, frames_m)
+    if manifest.background:
+        background_m = _read_depth_m(folder / manifest.background[0].depth, unit_m)
+        problem = background_problem(background_m, frames_m)
+    else:  # format 1.1: the service finds the person by planes and clusters
+        background_m, problem = None, "no background shot (format 1.1)"
     estimates, coverage = [], Coverage()
     if problem is None:
         intr = manifest.depth.intrinsics

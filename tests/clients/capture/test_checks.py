@@ -88,6 +88,26 @@ def test_no_usable_background_shot_is_warned_about(tmp_path):
     assert "the frames see past it in" in report.lines()[0]
 
 
+def test_a_depth_only_recording_without_a_shot_is_warned_about_and_not_replayed(tmp_path):
+    """Format 1.1 (no background shot, no colour): the checks warn and skip the person checks;
+    the replay device refuses it with the reason (a capture device gives both)."""
+    from delta_capture.devices.replay import ReplayDevice
+    from delta_capture.errors import DeviceError
+    from delta_recording import RecordingWriter
+
+    from tests.clients.capture.conftest import _head
+
+    head = {k: v for k, v in _head().items() if k not in ("color", "depth_to_color")}
+    with RecordingWriter(tmp_path / "bare", head) as rec:
+        for i, people in enumerate(turn(360, 8)):
+            rec.add_frame(i * 500.0, mq.frame(*people, noise_m=0.004, seed=i))
+    report = check_recording(tmp_path / "bare")
+    assert codes(report) == {(WARN, "no-background")}
+    assert report.lines()[0].startswith("warn: no background shot (format 1.1)")
+    with pytest.raises(DeviceError, match="it has no colour"):
+        ReplayDevice(tmp_path / "bare")
+
+
 def test_assess_counts_most_frames_and_the_override_applies_to_warnings_only():
     body = Body(np.ones((2, 2), bool), 4, (0, 0), 2.0, 1.7, 0.5, (0, 1, 0, 1), 0.5)
     cut = FrameEstimate(1, False, body, ("bottom",), "away", 0.0, (2, 2))

@@ -46,6 +46,10 @@ class ReplayDevice:
         except (OSError, ValueError) as exc:
             raise DeviceError(f"cannot replay {source}: {exc}") from None
         m = self.manifest
+        if not (m.has_color and m.has_background):
+            raise DeviceError(f"cannot replay {source}: it has no "
+                              f"{'colour' if not m.has_color else 'background shot'} (format "
+                              f"1.1; a capture device gives both)")
         calibration = Calibration(
             depth_size=m.depth_size, depth=m.depth.intrinsics, depth_unit_m=m.depth.unit_m,
             color_size=m.color_size, color=m.color.intrinsics,
