@@ -78,6 +78,7 @@ def create_app(settings: ApiSettings | None = None) -> FastAPI:
     """Build the gateway for ``settings`` (read from the environment when omitted)."""
     settings = settings or ApiSettings()
     app = FastAPI(title="Delta", version=__version__, docs_url=None, redoc_url=None,
+                  generate_unique_id_function=operation_id,
                   description="Avatars from RGB-D recordings: uploads, jobs, downloads. "
                   "Every /v1 route needs an API key (X-API-Key or Authorization: Bearer). "
                   "Errors are RFC 9457 problems (application/problem+json) with a stable "
@@ -123,13 +124,26 @@ def create_app(settings: ApiSettings | None = None) -> FastAPI:
         return JSONResponse(body.model_dump(), status_code=200 if not found else 503)
 
     @app.get("/metrics", tags=["probes"], summary="Prometheus metrics.",
-             response_class=Response)
+             response_class=Response,
+             responses={200: {"content": {CONTENT_TYPE_LATEST.split(";")[0]: {
+                 "schema": {"type": "string"}}}, "description": "The text exposition "
+                 "format."}})
     def metrics() -> Response:
         return Response(generate_latest(app.state.metrics.registry),
                         media_type=CONTENT_TYPE_LATEST)
 
     app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]
     return app
+
+
+def operation_id(route) -> str:
+    """An operation's id in the OpenAPI: its tag and its function's name, e.g.
+    ``sessions_create_session`` (what generated clients name their functions after)."""
+    tag = route.tags[0] if route.tags else "default"
+    last = route.path_format.rsplit("/", 1)[-1]
+    if last.startswith("{") and "}." in last:  # /{avatar_id}.glb: one function, four formats
+        return f"{tag}_{route.name}_{last.split('}.', 1)[1].replace('.', '_')}"
+    return f"{tag}_{route.name}"
 
 
 def _docs(app: FastAPI) -> None:

@@ -15,6 +15,7 @@ SESSION_PUBLIC = {
     "created_at": "2026-12-21T10:00:00Z",
     "updated_at": "2026-12-21T10:00:00Z",
 }
+SESSION_LIST = {"items": [SESSION_PUBLIC], "total": 1, "limit": 50, "offset": 0}
 JOB_CREATE = {"until": "stage2"}
 STAGE_PUBLIC = {
     "state": "running",

@@ -206,6 +206,10 @@ class RequestContext:
 # --- the OpenAPI ---------------------------------------------------------------------------
 
 PROBLEM_REF = {"$ref": "#/components/schemas/Problem"}
+#: The schema of a download's body (a GLB, a zip, an image).
+BINARY = {"type": "string", "format": "binary"}
+TEXT = {"type": "string"}
+EVENT_STREAM = "text/event-stream"
 _HEADER = {"schema": {"type": "string"}}
 REQUEST_ID_RESPONSE_HEADER = {"description": "The request's id (the client's X-Request-ID "
                               "when valid, else a new one).", **_HEADER}
@@ -235,7 +239,7 @@ def declare_problems(spec: dict) -> dict:
     operation can answer (500; 401, 403, 429 and 503 where a key is needed; 404 with an id in
     the path; 422 with parameters or a body; 400 with a body or header parameters);
     ``Retry-After`` on 429 and 503, the RateLimit fields and ``X-Request-ID`` on every
-    response."""
+    response; a binary schema on downloads (a media type other than JSON without one)."""
     schemas = spec.setdefault("components", {}).setdefault("schemas", {})
     schemas.pop("HTTPValidationError", None)
     for item in spec.get("paths", {}).values():
@@ -272,6 +276,9 @@ def declare_problems(spec: dict) -> dict:
                 if status < 400:
                     if response.get("content") == {"application/json": {"schema": {}}}:
                         del response["content"]  # a Response without a body (tus)
+                    for media_type, content in response.get("content", {}).items():
+                        if not content.get("schema") and not media_type.endswith("json"):
+                            content["schema"] = BINARY if media_type != EVENT_STREAM else TEXT
                     continue
                 response["description"] = DESCRIPTIONS.get(status, f"HTTP {status}")
                 response["content"] = {PROBLEM_JSON: {"schema": PROBLEM_REF}}

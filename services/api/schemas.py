@@ -76,11 +76,15 @@ class SessionCreate(BaseModel):
     label: Text | None = Field(None, max_length=200, description="Free text, e.g. a kiosk id.")
 
 
+#: Where a scan session is.
+SessionState = Literal["open", "uploaded", "finalised", "rejected"]
+
+
 class SessionPublic(BaseModel):
     model_config = ConfigDict(from_attributes=True,
                               json_schema_extra={"examples": [examples.SESSION_PUBLIC]})
     id: str
-    state: Literal["open", "uploaded", "finalised", "rejected"] = Field(
+    state: SessionState = Field(
         description="rejected: the stored recording failed validation and was deleted; "
         "upload another.")
     subject_sex: str | None
@@ -92,6 +96,14 @@ class SessionPublic(BaseModel):
         None, description="When the recording was deleted (retention or request).")
     created_at: datetime
     updated_at: datetime
+
+
+class SessionList(BaseModel):
+    model_config = ConfigDict(json_schema_extra={"examples": [examples.SESSION_LIST]})
+    items: list[SessionPublic]
+    total: int = Field(description="Sessions that match, on every page.")
+    limit: int
+    offset: int
 
 
 class JobCreate(BaseModel):

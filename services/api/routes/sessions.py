@@ -12,8 +12,10 @@ import threading
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 from pathlib import Path
+from typing import Annotated
 
-from fastapi import APIRouter, FastAPI, HTTPException, Request, Response, status
+from fastapi import APIRouter, FastAPI, HTTPException, Query, Request, Response, status
+from sqlalchemy import func, select
 from starlette.concurrency import run_in_threadpool
 from starlette.requests import ClientDisconnect
 
@@ -29,12 +31,16 @@ from services.api.deps import (
     UploadKey,
 )
 from services.api.schemas import (
+    MAX_OFFSET,
     ErrorPublic,
     IdPath,
     JobCreate,
     JobPublic,
     SessionCreate,
+    SessionList,
     SessionPublic,
+    SessionState,
+    Text,
 )
 from services.deletion import delete_session as delete_session_data
 from services.models import ScanSession, Tenant
@@ -86,6 +92,28 @@ def create_session(body: SessionCreate, db: DbDep, key: UploadKey) -> SessionPub
     audit.record(db, key.tenant_id, key, "session.create", "session", session.id)
     db.commit()
     return SessionPublic.model_validate(session)
+
+
+@router.get("", summary="This tenant's scan sessions, newest first, filtered and "
+            "paginated.")
+def list_sessions(db: DbDep, key: ReadKey,
+                  state: Annotated[SessionState | None, Query(
+                      description="Only sessions in this state.")] = None,
+                  label: Annotated[Text | None, Query(
+                      max_length=200, description="Only sessions with this label.")] = None,
+                  limit: Annotated[int, Query(ge=1, le=200)] = 50,
+                  offset: Annotated[int, Query(ge=0, le=MAX_OFFSET)] = 0) -> SessionList:
+    where = [ScanSession.tenant_id == key.tenant_id]
+    if state:
+        where.append(ScanSession.state == state)
+    if label is not None:
+        where.append(ScanSession.label == label)
+    total = db.scalar(select(func.count()).select_from(ScanSession).where(*where))
+    rows = db.scalars(select(ScanSession).where(*where)
+                      .order_by(ScanSession.created_at.desc(), ScanSession.id)
+                      .limit(limit).offset(offset))
+    return SessionList(items=[SessionPublic.model_validate(r) for r in rows],
+                       total=total or 0, limit=limit, offset=offset)
 
 
 @router.get("/{session_id}", summary="A scan session.")

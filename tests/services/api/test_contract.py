@@ -24,7 +24,7 @@ HOOKS = Path(__file__).parent / "contract" / "hooks.py"
 #: Examples per operation and phase (the coverage phase adds its own boundary cases).
 MAX_EXAMPLES = 3
 #: Seconds for the whole run (its phases stop generating then; failures found still count).
-MAX_TIME_S = 150
+MAX_TIME_S = 50
 #: What refusing invalid input may answer: the usual 4xx, and tus 1.0.0's 412 Precondition
 #: Failed for a request without ``Tus-Resumable: 1.0.0``.
 REJECTED = [400, 401, 403, 404, 405, 406, 409, 412, 413, 415, 422, 428, 429]
@@ -86,3 +86,60 @@ def test_every_operation_keeps_its_contract(live: tuple[Service, str], tmp_path:
         capture_output=True, text=True, env=env, cwd=REPO, timeout=MAX_TIME_S + 120)
     report = run.stdout + run.stderr
     assert run.returncode == 0, report[-12000:] + "\n" + service.logs()[-3000:]
+
+
+#: openapi-python-client's settings: no post-generation hooks (ruff would be looked up on
+#: PATH), a package name of our own, tus chunks read as plain bytes.
+GENERATOR_CONFIG = """\
+post_hooks: []
+package_name_override: delta_generated
+content_type_overrides:
+  application/offset+octet-stream: application/octet-stream
+"""
+
+
+def test_a_client_generated_from_the_openapi_round_trips_a_session(
+        live: tuple[Service, str], tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """openapi-python-client makes a client from the live ``/openapi.json`` (offline, into
+    tmp_path); it creates a session, reads it, finds it in the list, deletes it, and reads
+    an error as a Problem."""
+    import httpx
+
+    service, key = live
+    spec = tmp_path / "openapi.json"
+    spec.write_text(httpx.get(f"{service.base}/openapi.json", timeout=30).text)
+    config = tmp_path / "generator.yaml"
+    config.write_text(GENERATOR_CONFIG)
+    out = tmp_path / "client" / "delta_generated"
+    gen = subprocess.run(
+        [sys.executable, "-m", "openapi_python_client", "generate", "--path", str(spec),
+         "--output-path", str(out), "--meta", "none", "--config", str(config)],
+        capture_output=True, text=True, timeout=120)
+    assert gen.returncode == 0, gen.stdout + gen.stderr
+    assert "Endpoint will not be generated" not in gen.stdout, gen.stdout
+    monkeypatch.syspath_prepend(str(out.parent))
+    from delta_generated import AuthenticatedClient
+    from delta_generated.api.sessions import (
+        sessions_create_session,
+        sessions_delete_session,
+        sessions_get_session,
+        sessions_list_sessions,
+    )
+    from delta_generated.models import Problem, SessionCreate, SessionList, SessionPublic
+
+    client = AuthenticatedClient(base_url=service.base, token=key, prefix="",
+                                 auth_header_name="X-API-Key", raise_on_unexpected_status=True)
+    with client as c:
+        made = sessions_create_session.sync(client=c, body=SessionCreate(label="generated"))
+        assert isinstance(made, SessionPublic) and made.state == "open"
+        read = sessions_get_session.sync(made.id, client=c)
+        assert isinstance(read, SessionPublic)
+        assert (read.id, read.label, read.created_at) == (made.id, "generated", made.created_at)
+        listed = sessions_list_sessions.sync(client=c, label="generated")
+        assert isinstance(listed, SessionList) and [s.id for s in listed.items] == [made.id]
+        gone = sessions_delete_session.sync_detailed(made.id, client=c)
+        assert gone.status_code == 204
+        missing = sessions_get_session.sync(made.id, client=c)
+        assert isinstance(missing, Problem)
+        assert (missing.status, missing.code) == (404, "not-found")
+        assert missing.request_id

@@ -320,3 +320,20 @@ def test_a_rejection_never_deletes_a_newer_recording_uploaded_during_validation(
     monkeypatch.undo()
     r = gw.client.post(f"/v1/sessions/{sid}/finalise", headers=gw.h())
     assert r.status_code == 202, r.text  # the newer one is finalised
+
+
+def test_sessions_are_listed_newest_first_filtered_and_paginated(gateway):
+    gw = gateway
+    made = [gw.client.post("/v1/sessions", json={"label": f"kiosk-{i}"},
+                           headers=gw.h()).json()["id"] for i in range(3)]
+    r = gw.client.get("/v1/sessions", headers=gw.h("read"))
+    assert r.status_code == 200, r.text
+    body = r.json()
+    assert body["total"] == 3 and [s["id"] for s in body["items"]] == made[::-1]
+    page = gw.client.get("/v1/sessions?limit=1&offset=1", headers=gw.h("read")).json()
+    assert [s["id"] for s in page["items"]] == [made[1]] and page["total"] == 3
+    one = gw.client.get("/v1/sessions?label=kiosk-0", headers=gw.h("read")).json()
+    assert [s["id"] for s in one["items"]] == [made[0]]
+    assert gw.client.get("/v1/sessions?state=finalised",
+                         headers=gw.h("read")).json()["total"] == 0
+    assert gw.client.get("/v1/sessions?state=nope", headers=gw.h("read")).status_code == 422
