@@ -174,14 +174,16 @@ DELIVERY = {
 }
 
 
-def gpu_texture_bytes(glb: bytes) -> int:
-    """GPU memory of a GLB's textures with full mipmap chains: 4 bytes a texel once decoded
-    (PNG, JPEG, WebP: RGBA8), 1 byte a texel transcoded from KTX2 (BC7 or ASTC 4x4)."""
+def texture_bytes(glb: bytes) -> tuple[int, int]:
+    """The bytes of a GLB's textures in the file, and their GPU memory with full mipmap
+    chains: 4 bytes a texel once decoded (PNG, JPEG, WebP: RGBA8), 1 byte a texel transcoded
+    from KTX2 (BC7 or ASTC 4x4)."""
     gltf = gl.GLTF2.load_from_bytes(glb)
-    total = 0
+    total = stored = 0
     for image in gltf.images or []:
         view = gltf.bufferViews[image.bufferView]
         data = gltf.binary_blob()[view.byteOffset:view.byteOffset + view.byteLength]
+        stored += len(data)
         if image.mimeType == "image/ktx2":
             width, height = np.frombuffer(data[20:28], "<u4")
             per_texel = 1
@@ -189,22 +191,25 @@ def gpu_texture_bytes(glb: bytes) -> int:
             width, height = Image.open(io.BytesIO(data)).size
             per_texel = 4
         total += int(width) * int(height) * per_texel * 4 // 3
-    return total
+    return stored, total
 
 
 def part_delivery(work: Path) -> None:
-    from delta_core.pipeline import export_avatar
+    from delta_core.pipeline import export_avatar, load_fitted
 
+    load_fitted(work)  # the model and results once, before the timings
     print(f"# delivery options of the avatar in {work}")
-    print("| option | file KiB | export s | texture GPU MiB |\n|---|---:|---:|---:|")
+    print("| option | file KiB | of which textures KiB | export s | texture GPU MiB |\n"
+          "|---|---:|---:|---:|---:|")
     for label, options in DELIVERY.items():
         options = dict(options)
         fmt = options.pop("fmt", "glb")
         t0 = time.perf_counter()
         data = export_avatar(work, fmt, **options)
         dt = time.perf_counter() - t0
-        print(f"| {label} | {len(data) / 1024:,.0f} | {dt:.1f} | "
-              f"{gpu_texture_bytes(data) / 2**20:.1f} |", flush=True)
+        stored, gpu = texture_bytes(data)
+        print(f"| {label} | {len(data) / 1024:,.0f} | {stored / 1024:,.0f} | {dt:.1f} | "
+              f"{gpu / 2**20:.1f} |", flush=True)
 
 
 def main() -> None:

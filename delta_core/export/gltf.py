@@ -22,9 +22,10 @@ inverse bind matrices, and Blender's importer then builds a wrong rest pose from
 ``compression="draco"`` stores the primitive as one Draco stream (``KHR_draco_mesh_compression``,
 encoded by DracoPy, which may reorder the vertices): positions on a 14-bit grid, normals
 10-bit, UVs 12-bit, joints, byte weights (as for ``quantize``) and float tangents as generic
-attributes. ``compression="meshopt"`` is what glTF-Transform's ``meshopt`` command makes, but
-for the positions: the vertices reordered for the GPU's vertex cache and fetch, the attributes
-quantized as for ``quantize`` (required ``KHR_mesh_quantization``), then every vertex, index,
+attributes. ``compression="meshopt"`` is what glTF-Transform's ``meshopt`` command makes: the
+vertices reordered for the GPU's vertex cache and fetch, the attributes
+quantized as for ``quantize`` and the positions too, on a 14-bit grid whose scale and offset go
+into the inverse bind matrices (required ``KHR_mesh_quantization``), then every vertex, index,
 skin and animation buffer view compressed with meshoptimizer's codecs
 (``EXT_meshopt_compression``, required: the file's second buffer is the uncompressed data's
 fallback, which holds no bytes; encoded by almeshopt).
@@ -70,6 +71,8 @@ WEBP = "EXT_texture_webp"
 DRACO = "KHR_draco_mesh_compression"
 MESHOPT = "EXT_meshopt_compression"
 BASISU = "KHR_texture_basisu"
+#: Bits of the positions' grid with ``compression="meshopt"`` (glTF-Transform's default).
+POSITION_BITS = 14
 #: Draco quantisation bits: positions, normals, texture coordinates.
 DRACO_BITS = (14, 10, 12)
 
@@ -114,7 +117,7 @@ def write_glb(mesh: RiggedMesh, *, animation: Animation | None = None,
     nodes = _joint_nodes(mesh, frames, names)
     nodes.append(gl.Node(name="avatar", mesh=0, skin=0))
     roots = [j for j, p in enumerate(mesh.parents) if p == -1]
-    ibm = inverse_bind_matrices(mesh.joints, frames)
+    ibm = inverse_bind_matrices(mesh.joints, frames) @ builder.position_transform
     gltf = gl.GLTF2(
         asset=gl.Asset(version="2.0", generator=f"Delta {__version__}",
                        extras=_jsonable({"units": "metres", **mesh.extras,
@@ -234,8 +237,13 @@ def _primitive(builder: _Builder, mesh: RiggedMesh, texture_size: int | None,
                 if mesh.normal_map is not None else None)
     vertex = {"target": gl.ARRAY_BUFFER}
     if quantize:
+        if reorder:  # meshopt: positions on a grid too, dequantised by the skin (see below)
+            grid, builder.position_transform = quantized_positions(positions)
+            position = builder.accessor(grid, "VEC3", bounds=True, **vertex)
+        else:
+            position = builder.accessor(positions, "VEC3", bounds=True, **vertex)
         attributes = gl.Attributes(
-            POSITION=builder.accessor(positions, "VEC3", bounds=True, **vertex),
+            POSITION=position,
             NORMAL=builder.accessor(normalised_bytes(normals), "VEC3", normalized=True,
                                     **vertex),
             WEIGHTS_0=builder.accessor(byte_weights(weights[vertex_index]), "VEC4",
@@ -314,6 +322,29 @@ def _draco_primitive(builder: _Builder, mesh: RiggedMesh, texture_size: int | No
                         material=_material(builder, mesh, texture_size), mode=gl.TRIANGLES,
                         extensions={DRACO: {"bufferView": builder.view(stream),
                                             "attributes": semantic_ids}})
+
+
+def quantized_positions(positions: np.ndarray, bits: int = POSITION_BITS
+                        ) -> tuple[np.ndarray, np.ndarray]:
+    """(N, 3) positions on a uniform grid of ``bits``-bit signed integers over their bounding
+    cube, as glTF-Transform's ``quantize`` stores them: (N, 4) int16 (4th 0, padding) and the
+    (4, 4) float64 transform from grid to metres, ``p = scale * q + offset``.
+
+    A skinned mesh ignores its node's transform, so the transform goes into the inverse bind
+    matrices (``IBM @ T``), as glTF-Transform does; the scale is the same on every axis, so
+    normals keep their directions under the skin.
+    """
+    positions = np.asarray(positions, np.float64)
+    lo, hi = positions.min(axis=0), positions.max(axis=0)
+    offset = (lo + hi) / 2.0
+    top = (1 << (bits - 1)) - 1
+    scale = max(float((hi - lo).max()) / 2.0 / top, 1e-12)
+    grid = np.zeros((len(positions), 4), np.int16)
+    grid[:, :3] = np.clip(np.rint((positions - offset) / scale), -top, top)
+    transform = np.eye(4)
+    transform[:3, :3] *= scale
+    transform[:3, 3] = offset
+    return grid, transform
 
 
 def normalised_bytes(vectors: np.ndarray) -> np.ndarray:
@@ -433,6 +464,8 @@ class _Builder:
         #: meshopt: buffer view -> (mode, element bytes, count) of the views to compress.
         self.meshopt = meshopt
         self.compress: dict[int, tuple[str, int, int]] = {}
+        #: (4, 4) from the stored positions to metres (meshopt's grid), for the skin.
+        self.position_transform = np.eye(4)
 
     def view(self, data: bytes, target: int | None = None, stride: int | None = None) -> int:
         self.blob.extend(b"\0" * (-len(self.blob) % 4))

@@ -299,18 +299,26 @@ def test_meshopt_file_decodes_to_the_quantized_mesh_reordered_and_is_smaller(
     assert gltf.buffers[1].extensions == {"EXT_meshopt_compression": {"fallback": True}}
     assert gltf.buffers[1].uri is None
     decoded = meshopt_decoded(packed)
-    # the same skinned mesh in another vertex order: match the vertices by position and UV
     plain, unpacked = gl.GLTF2.load_from_bytes(quantized), gl.GLTF2.load_from_bytes(decoded)
     prim, other = plain.meshes[0].primitives[0], unpacked.meshes[0].primitives[0]
-    key = [np.hstack([read_accessor(g, p.attributes.POSITION), read_accessor(
-        g, p.attributes.TEXCOORD_0)]) for g, p in ((plain, prim), (unpacked, other))]
+    # positions on a 14-bit grid (int16), dequantised by the inverse bind matrices
+    grid = read_accessor(unpacked, other.attributes.POSITION)
+    assert grid.dtype == np.int16 and np.abs(grid).max() == 8191
+    # the same skinned mesh in another vertex order: match the vertices by position and UV
+    step = 0.6 / 16382
+    key = [np.hstack([skin_glb(glb, None), read_accessor(g, p.attributes.TEXCOORD_0)])
+           for glb, g, p in ((quantized, plain, prim), (decoded, unpacked, other))]
     distance, match = cKDTree(key[0]).query(key[1])
-    assert distance.max() == 0 and len(set(match)) == len(match) == len(key[0])
+    assert distance.max() < step and len(set(match)) == len(match) == len(key[0])
     for frame in (None, 2, 4):
-        np.testing.assert_array_equal(skin_glb(decoded, frame), skin_glb(quantized, frame)[match])
+        np.testing.assert_allclose(skin_glb(decoded, frame), skin_glb(quantized, frame)[match],
+                                   atol=step)
+    for name in ("NORMAL", "TANGENT", "JOINTS_0", "WEIGHTS_0"):
+        np.testing.assert_array_equal(read_accessor(unpacked, getattr(other.attributes, name)),
+                                      read_accessor(plain, getattr(prim.attributes, name))[match])
     faces = {tuple(sorted(match[f])) for f in read_accessor(unpacked, other.indices).reshape(-1, 3)}
     assert faces == {tuple(sorted(f)) for f in read_accessor(plain, prim.indices).reshape(-1, 3)}
-    assert len(packed) < 0.6 * len(quantized)
+    assert len(packed) < 0.5 * len(quantized)
 
 
 def test_ktx2_textures_are_basis_universal_with_mipmaps_and_decode_close(make_arm):
