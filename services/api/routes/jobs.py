@@ -3,9 +3,13 @@ only the caller's tenant's jobs.
 
 Polling is cheap: ``GET /v1/jobs/{id}`` and ``GET /v1/jobs`` send an ``ETag``, and a request
 whose ``If-None-Match`` holds it is answered 304 without a body. A job's tag is made from its
-``updated_at`` (every change of a job sets it), read alone by primary key; its JSON is kept per
-job in this process (``JobSummaries``) until the job changes. A list's tag is made from the
-query, the count and the newest ``updated_at`` of the jobs it filters, one aggregate query.
+``updated_at`` (every change of a job sets it). A polled job's answer is kept in this process
+(``JobSummaries``) and served without a database read while a refresher thread, reading every
+polled job's ``updated_at`` in one query four times a second, confirms it: an answer is at most
+``JobSummaries.FRESH_S`` (1 s) behind a change a worker makes, and a change this process
+commits shows at once. A 304 costs a tenth of a request against the key's rate limit
+(``services.api.ratelimit``). A list's tag is made from the query, the count and the newest
+``updated_at`` of the jobs it filters, one aggregate query.
 """
 
 from __future__ import annotations
@@ -311,7 +315,13 @@ def retry_job(job_id: IdPath, db: DbDep, celery: CeleryDep, key: UploadKey) -> J
             description="One `job` event (a JobPublic) at once and whenever the job changes; "
             "the stream ends after the job reaches a final state.",
             response_class=StreamingResponse,
-            responses={200: {"content": {"text/event-stream": {}}}})
+            responses={200: {"content": {"text/event-stream": {
+                "schema": {"type": "string", "description": "Server-sent events: per event "
+                           "`event: job`, `id:` (the job's updated_at, Unix seconds) and "
+                           "`data:` a JobPublic as JSON (#/components/schemas/JobPublic), "
+                           "then a blank line; `: keepalive` comment lines between."},
+                "example": "event: job\nid: 1766311200.0\ndata: {\"id\": \"9a41be07c2d35f18\", "
+                           "\"state\": \"running\", \"...\": \"...\"}\n\n"}}}})
 def job_events(job_id: IdPath, request: Request, db: DbDep, key: ReadKey) -> StreamingResponse:
     jobs.load_job(db, job_id, key.tenant_id)
 
