@@ -12,27 +12,16 @@ measures, per fitted frame (``fits``), and their thresholds:
   images (the subject's top above the floor, when measured);
 - the share of the recording's frames that stage 1 could fit.
 
-Thresholds from stage 1 on synthetic recordings (``delta synth --motion static8
---color-size 192x108``, the Kinect v2 noise model; median residual, median inlier share,
-fitted stature / measured stature):
-
-- good, 8 frames (seeds 1 and 3 female, 2 male): 2.7 mm, 0.999, -0.2 % to +1.4 %;
-- good, 3 frames with an empty, stale or occupied shot (planes and clusters) or a second
-  person in view: 2.7 mm, 0.999, +0.9 % to +1.3 %; 8 frames with a stale shot: 2.8 mm,
-  0.999, +0.8 %;
-- wrong, the masks moved onto the wall beside the person (3 and 8 frames): 8-9 mm,
-  0.06-0.08, -6 % to -9 %;
-- wrong, a stale shot subtracted as before this gate (the room's changed part taken for the
-  person; 3 and 8 frames): 81-90 mm, 0.02-0.04, -0.2 % to +0.2 %.
-
-The inlier share separates them best: good fits explain over 99 % of the points, wrong ones
-under 8 %; the refusal limit (50 %) and the warning limit (80 %) sit far from both. The
-residual counts only the points matched to the surface, so a wrong fit can keep it small (the
-wall case: 9 mm); it refuses beyond 25 mm (9 times a good fit's) and warns beyond 12 mm, to
-leave room for real sensors and clothing. The shape prior keeps the stature of even a wrong
-fit near an adult's, so the stature gap is a sanity check only (refused beyond 15 %, warned
-beyond 6 %; good fits within 1.4 %). Frames fitted: all in every case above; fewer than half
-is refused, fewer than 90 % warned.
+The thresholds are set on ``delta synth`` recordings of the evaluation set's tuning subjects
+and of scenes that go wrong (``benchmarks/gate_inputs.py``; its figures and the reasoning are
+in ``docs/quality.md``, "The quality gate"). In short: good fits explain over 99 % of the points
+with a median residual of 3-5 mm and a stature within 1.5 % of the one measured on the depth;
+a fit of the wrong surface explains a few per cent. The inlier share separates them best, so
+its limits (refused under 50 %, warned under 80 %) sit far from both; the residual counts only
+the matched points, so a wrong fit can keep it small, and its limits (refused over 25 mm,
+warned over 12 mm) leave room for real sensors and clothing. The shape prior keeps the stature
+of even a wrong fit near an adult's, so the stature gap is a sanity check (refused beyond 15 %,
+warned beyond 6 %). Fewer than half the frames fitted is refused, fewer than 90 % warned.
 """
 
 from __future__ import annotations

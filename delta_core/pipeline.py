@@ -16,7 +16,11 @@ passes its check, else by planes and clusters (then with no background points an
 space). Stage 1 stores the subject's masks (``io.work_folder.SubjectFile``) and stages 2
 and 3 read them, so all stages fit the same pixels. After stage 1 a quality gate
 (:mod:`delta_core.fit_gate`) refuses a fit that does not explain the depth and warns about a
-marginal one.
+marginal one; the warnings go into ``avatar.json``.
+
+A recording without colour (format 1.1) has no texture to blend: its stage 2 fits nothing and
+hands stage 1's shape and poses on (``stage2.json`` says ``textured: false`` and why), stage 3
+refines the shape as usual, and the avatar is untextured (``avatar.json``'s ``textured``).
 """
 
 from __future__ import annotations
@@ -119,7 +123,9 @@ def run_stage(stage: str, recording_dir: Path, work_dir: Path, *, sex: str | Non
     if missing:
         raise FitError(f"{stage} needs the result of {missing[0]} in {work_dir}")
     work_dir.mkdir(parents=True, exist_ok=True)
-    if stage == "stage2":
+    if stage == "stage2" and not load_stats(work_dir, "stage1").get("color", True):
+        stats = _stage2_untextured(work_dir, keyframes)
+    elif stage == "stage2":
         stats = _stage2(recording_dir, work_dir, progress, full_resolution, keyframes)
     else:
         stats = {"stage1": _stage1, "stage3": _stage3}[stage](recording_dir, work_dir, sex,
@@ -328,6 +334,7 @@ def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
     sex_used, result, _ = best
     stats = {
         "stage": "stage1", "sex": sex_used, "fps": manifest.fps, "frames": len(frames),
+        "color": manifest.has_color, "background_shot": manifest.has_background,
         "frames_used": len(result.frames), "skipped_frames": list(result.skipped),
         "fits": [asdict(f) for f in result.fits],
         "timings": {"load_s": load_s, **result.timings,
@@ -346,6 +353,9 @@ def _stage1(recording_dir: Path, work_dir: Path, sex: str | None,
         raise FitError(f"refused: {verdict.refusal}")
     stats["warnings"] = [*subject_stats["sensor"]["warnings"],
                          *subject_stats["person"].get("warnings", []), *verdict.warnings]
+    stats["fit_warnings"] = list(verdict.warnings)
+    if not manifest.has_color:
+        stats["warnings"].append(UNTEXTURED)
     t_ms = {f.index: f.t_ms for f in manifest.frames}
     subject.save(work_dir, frames)
     Stage1Result(beta=result.beta, beta_head=result.beta_head, theta=result.theta,
@@ -380,6 +390,37 @@ def _stage2(recording_dir: Path, work_dir: Path, progress: Progress | None,
                           "total_s": time.perf_counter() - started})
 
 
+#: Why a recording without colour gives an untextured avatar (a warning of stage 1 and 2).
+UNTEXTURED = ("the recording has no colour: the avatar is untextured (stage 2's texture and "
+              "per-frame fit are skipped; stage 3 refines stage 1's shape)")
+
+
+def _stage2_untextured(work_dir: Path, count: int | None = None) -> dict:
+    """Stage 2 of a recording without colour: no texture to blend and no colour term, so
+    stage 1's shape and poses go on unchanged (no personal offsets; the alignments the posed
+    model), with stage 2's keyframes chosen as usual for stage 3 to fuse."""
+    started = time.perf_counter()
+    stage1, s1 = load_stats(work_dir, "stage1"), Stage1Result.load(work_dir)
+    model = _model(stage1["sex"])
+    keyframes = stage2_keyframes(stage1, s1, count)
+    offsets = np.zeros((model.fine.template.shape[0], 3), np.float32)
+    alignments = posed_model(model, s1.beta, s1.beta_head, offsets, s1.theta, s1.trans)
+    Stage2Result(beta=s1.beta, beta_head=s1.beta_head, theta=s1.theta, trans=s1.trans,
+                 joints=s1.joints, frames=s1.frames, t_ms=s1.t_ms, offsets=offsets,
+                 alignments=np.asarray(alignments, np.float32)).save(work_dir)
+    (work_dir / "texture.png").unlink(missing_ok=True)
+    stats = {
+        "stage": "stage2", "sex": stage1["sex"], "fps": stage1["fps"],
+        "frames": stage1["frames"], "frames_used": len(s1.frames),
+        "keyframes": [int(s1.frames[i]) for i in keyframes], "textured": False,
+        "skipped": "the recording has no colour: no texture and no per-frame refinement",
+        "fits": stage1.get("fits", []), "mean_residual_mm": stage1["mean_residual_mm"],
+        "warnings": [UNTEXTURED], "timings": {"total_s": time.perf_counter() - started},
+    }
+    save_stats(work_dir, "stage2", stats)
+    return stats
+
+
 # --- stage 2 in parts ---------------------------------------------------------------------
 #
 # The service spreads stage 2's per-frame steps over workers: ``begin_stage2_steps`` once,
@@ -404,9 +445,12 @@ def begin_stage2_steps(recording_dir: Path, work_dir: Path,
     """Round 0's state (a :class:`Stage2RoundState`, with the settings' choices and the
     keyframes that the later steps follow) and stage 1's texture (``texture_stage1.png``);
     returns ``{"frames": T, "rounds": R}``, T the keyframes, which the parts' ``frame_ids``
-    index."""
+    index. A recording without colour has no stage-2 fit: ``{"frames": 0, "rounds": 0}``,
+    nothing written (``run_stage("stage2")`` hands stage 1's fit on)."""
     if "stage1" not in completed_stages(work_dir):
         raise FitError(f"stage2 needs the result of stage1 in {work_dir}")
+    if not load_stats(work_dir, "stage1").get("color", True):
+        return {"frames": 0, "rounds": 0}  # nothing to split: ``run_stage`` does it whole
     chosen = stage2_keyframes(load_stats(work_dir, "stage1"), Stage1Result.load(work_dir),
                               keyframes)
     inputs = _stage2_inputs(recording_dir, work_dir, chosen)
@@ -678,6 +722,14 @@ def poses_document(work_dir: Path, stage: str | None = None) -> dict:
             "still": stage1.get("still", False), "frames": frames}
 
 
+def avatar_warnings(stages: dict[str, dict]) -> list[str]:
+    """What a person should know before trusting an avatar, from its stages' statistics
+    (``{stage: stats}``): each stage's ``warnings`` (the sensor and person checks, the quality
+    gate's marginal fit, an untextured avatar) once each, in stage order."""
+    return list(dict.fromkeys(w for stats in stages.values()
+                              for w in stats.get("warnings") or []))
+
+
 def write_outputs(work_dir: Path, out_dir: Path, stage: str | None = None
                   ) -> dict[str, Path]:
     """``avatar.glb`` (rigged, A-pose), ``avatar.json`` and ``poses.json`` of the last
@@ -698,6 +750,7 @@ def write_outputs(work_dir: Path, out_dir: Path, stage: str | None = None
                       for s, st in stages.items()},
            "fits": {s: st.get("fits") for s, st in stages.items()},
            "quality": read_quality(work_dir) if done == everything else None}  # the latest's
+    doc.update(textured=avatar.texture is not None, warnings=avatar_warnings(stages))
     paths["json"].write_text(json.dumps(doc, indent=1))
     paths["poses"].write_text(json.dumps(poses_document(work_dir, stage)))
     return paths

@@ -69,3 +69,30 @@ def test_the_stages_warnings_are_printed(tmp_path, capsys, monkeypatch):
     out = capsys.readouterr().out
     assert "stage1: 3/3 frames, mean residual 4.0 mm" in out
     assert "stage1: warning: 2 people in view; the subject is the one nearest" in out
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("scene", "reason"), [
+    (("--scale", "0.7"), r"delta: error: refused: the person measures 1\.\d\d m tall, outside "
+                         r"the supported adult range 1\.40-2\.10 m \(the body model holds "
+                         r"adults of 1\.63 \+- 0\.07 m \(female\) and 1\.77 \+- 0\.075 m "
+                         r"\(male\)\)"),
+    (("--people", "2", "--ambiguous"), r"delta: error: refused: 2 people are about equally "
+                                       r"near the image centre and the camera \(scores differ "
+                                       r"by 0\.\d\d, less than 0\.1\): which one is the "
+                                       r"subject is unclear"),
+], ids=["child", "two-people-ambiguous"])
+def test_synthetic_scenes_refused_before_fitting_name_the_reason(female_model, tmp_path, capsys,
+                                                                 scene, reason):
+    """``delta synth`` scenes of issue #30 that ``delta reconstruct`` refuses before any fit:
+    exit status 1, the reason on one line, no stage-1 result."""
+    import re
+
+    rec = tmp_path / "rec"
+    assert main(["synth", str(rec), "--motion", "static8", "--frames", "2", "--color-size",
+                 "96x54", *scene]) == 0
+    capsys.readouterr()
+    assert main(["reconstruct", str(rec), "--out", str(tmp_path / "out")]) == 1
+    [line] = _error_lines(capsys.readouterr().err)
+    assert re.fullmatch(reason, line), line
+    assert not (tmp_path / "out" / "work" / "stage1.json").exists()

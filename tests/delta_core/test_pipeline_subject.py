@@ -94,6 +94,42 @@ def test_without_a_usable_shot_the_fit_matches_the_clean_one(stage1, background)
 
 
 @pytest.mark.slow
+def test_a_depth_only_recording_without_a_shot_gives_an_untextured_avatar(recordings,
+                                                                          tmp_path):
+    """Format 1.1 without a background shot and without colour (``delta synth --background
+    none --no-color``): the person is found by planes and clusters (the statistics say so),
+    stage 1 fits the true stature, stage 2 hands stage 1's fit on without a texture, stage 3
+    refines it, and the avatar says it is untextured; its GLB has no colour texture (stage 3's
+    normal map only)."""
+    import json
+
+    rec, work = recordings("bare", background="none", color=False), tmp_path / "work"
+    truth = json.loads((rec / "ground_truth" / "subject.json").read_text())["stature_m"]
+    s1 = pipeline.run_stage("stage1", rec, work, sex="female")
+    person = s1["person"]
+    assert person["method"] == BY_PLANES and person["background"] == {
+        "usable": False, "reason": "there is no background shot"}
+    assert s1["color"] is False and s1["background_shot"] is False
+    assert pipeline.UNTEXTURED in s1["warnings"]
+    assert s1["frames_used"] == 3 and abs(s1["fitted_stature_m"] - truth) < 0.03
+    s2 = pipeline.run_stage("stage2", rec, work)
+    assert s2["textured"] is False and "no colour" in s2["skipped"]
+    assert not (work / "texture.png").exists() and not (work / "texture_stage1.png").exists()
+    s3 = pipeline.run_stage("stage3", rec, work)
+    assert s3["frames_used"] == 3 and np.isfinite(s3["mean_residual_mm"])
+    paths = pipeline.write_outputs(work, tmp_path / "out")
+    doc = json.loads(paths["json"].read_text())
+    assert doc["textured"] is False and pipeline.UNTEXTURED in doc["warnings"]
+    assert any(BY_PLANES in w for w in doc["warnings"])
+    glb = paths["glb"].read_bytes()
+    length = int.from_bytes(glb[12:16], "little")
+    gltf = json.loads(glb[20:20 + length])
+    assert [image["name"] for image in gltf.get("images", [])] == ["normal_map"]
+    assert all("baseColorTexture" not in m.get("pbrMetallicRoughness", {})
+               for m in gltf["materials"])
+
+
+@pytest.mark.slow
 def test_of_two_people_the_central_one_is_fitted_and_the_other_reported(stage1):
     clean, two = stage1("clean"), stage1("two", people=2)
     assert two["person"]["people"] == 2 and len(two["person"]["others"]) == 1
