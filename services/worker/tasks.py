@@ -155,10 +155,13 @@ def run_stage_task(task, job_id: str, stage: str) -> None:
 
 def _begin_parts(task, ctx: WorkerContext, job_id: str, claim: jobs.Claim) -> None:
     """Prepare round 0, record the split and send its parts; raises ``Ignore``: the chain
-    goes on from the last merge."""
+    goes on from the last merge. Returns, with nothing recorded, when there are no frames to
+    split (a recording without colour: the stage then runs whole, handing stage 1's fit on)."""
     t0 = time.monotonic()
     split, rounds = _guarded(task, ctx, job_id, STAGE, lambda: runner.begin_stage2(
         ctx, job_id, claim.work_prefix, claim.recording_key))
+    if not split:
+        return
     with transaction(ctx.db) as db:
         run = jobs.begin_parts(db, job_id, STAGE, split, rounds, _worker_name(task),
                                time.monotonic() - t0)

@@ -206,6 +206,31 @@ def in_parts(ctx, monkeypatch, outputs):
     return calls, sent_jobs
 
 
+def test_stage2_of_a_recording_without_colour_runs_whole_when_parts_are_set(ctx, in_parts,
+                                                                           monkeypatch):
+    """No frames to split (``begin_stage2_steps`` of a recording without colour: 0 frames):
+    no parts are sent, the stage runs whole and the job goes on."""
+    from delta_core import pipeline
+
+    calls, sent_jobs = in_parts
+    monkeypatch.setattr(pipeline, "begin_stage2_steps", lambda rec, work: {"frames": 0,
+                                                                         "rounds": 0})
+    ran = []
+
+    def run_stage(stage, rec, work, **kwargs):
+        ran.append(stage)
+        (work / "stage2.json").write_text('{"textured": false}')
+        return {"stage": "stage2", "textured": False, "frames_used": 3}
+
+    monkeypatch.setattr(pipeline, "run_stage", run_stage)
+    app = _App()
+    tasks.run_stage_task(_worker(app, "worker-a"), "j1", "stage2")
+    record = _job(ctx).stages["stage2"]
+    assert app.sent == [] and ran == ["stage2"] and calls["part"] == []
+    assert record["state"] == "done" and record["stats"]["textured"] is False
+    assert "split" not in record
+
+
 def test_stage2_in_parts_spreads_the_frames_and_the_last_merge_sends_the_rest(ctx, in_parts):
     calls, sent_jobs = in_parts
     app = _App()
