@@ -87,6 +87,7 @@ nav:
       - Sizing and scaling: operations/sizing.md
       - Backups and upgrades: operations/maintenance.md
       - Monitoring: operations/monitoring.md
+      - Reliability under faults: operations/reliability.md
       - Privacy and tenancy: privacy.md
   - How it works:
       - Overview: method/index.md

@@ -3,7 +3,8 @@
 #
 #   bash deploy/setup.sh run    install everything, serve on localhost (embedded defaults) and run
 #                               the demo: a synthetic recording reconstructed into an avatar
-#   bash deploy/setup.sh test   install everything, then run the whole test suite (args go to pytest)
+#   bash deploy/setup.sh test   install everything, then run the whole test suite (args go to pytest),
+#                               and the service tests again on PostgreSQL
 #   bash deploy/setup.sh        install only
 #
 # Idempotent: every step is skipped when its result is already there.
@@ -85,7 +86,20 @@ case "$MODE" in
   install) say "done; run \`.venv/bin/delta --help\`" ;;
   run) exec .venv/bin/delta serve --demo "$@" ;;
   # the whole suite on two pytest-xdist workers, each test file on one worker (its module
-  # fixtures made once); DELTA_TEST_WORKERS=0 runs it in one process; arguments go to pytest
-  test) exec .venv/bin/python -m pytest -n "${DELTA_TEST_WORKERS:-2}" --dist loadfile "$@" ;;
+  # fixtures made once); DELTA_TEST_WORKERS=0 runs it in one process; arguments go to pytest.
+  # Without arguments, the service and client tests that use the job database then run again
+  # on PostgreSQL (DELTA_TEST_DATABASE=postgresql: a fresh database of a throw-away cluster per
+  # test; the slow end-to-end and fault tests run on SQLite only); DELTA_TEST_POSTGRES=0 skips
+  # that second pass
+  test)
+    xdist=(-n "${DELTA_TEST_WORKERS:-2}" --dist loadfile)
+    rc=0; .venv/bin/python -m pytest "${xdist[@]}" "$@" || rc=$?
+    if [ $# -eq 0 ] && [ "${DELTA_TEST_POSTGRES:-1}" != 0 ] && [ "$rc" = 0 ]; then
+      say "the service and client tests again, on PostgreSQL"
+      DELTA_TEST_DATABASE=postgresql .venv/bin/python -m pytest "${xdist[@]}" -m "not slow" \
+        tests/services tests/clients/python tests/clients/test_python_sdk.py \
+        tests/clients/capture/test_uploader.py || rc=$?
+    fi
+    exit "$rc" ;;
   *) die "unknown mode '$MODE' (use: run, test or nothing)" ;;
 esac

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from datetime import timedelta
 
-from sqlalchemy import delete, or_, select, update
+from sqlalchemy import delete, func, or_, select, update
 from sqlalchemy.orm import Session
 
 from services.models import FINAL_JOB_STATES, Job, OutboxMessage, utcnow
@@ -87,6 +87,33 @@ def unsent_of(db: Session, job_id: str) -> list[OutboxMessage]:
     return list(db.scalars(select(OutboxMessage).where(
         OutboxMessage.job_id == job_id, OutboxMessage.sent_at.is_(None))
         .order_by(OutboxMessage.id)))
+
+
+def unclaimed(db: Session, older_than_s: float, now=None) -> list[tuple[str, str]]:
+    """``(job id, stage)`` of jobs whose latest message was sent more than ``older_than_s``
+    ago while no worker has claimed its first stage since (the job not final, that stage
+    without a record): the message is waiting in its queue, or it was lost with the worker
+    that received it (killed before claiming the stage; the broker gives it back only after
+    its visibility timeout). ``delta.reclaim`` sends those whose queue is empty again."""
+    cutoff = (now or utcnow()) - timedelta(seconds=older_than_s)
+    latest = (select(func.max(OutboxMessage.id).label("id"))
+              .group_by(OutboxMessage.job_id).subquery())
+    rows = db.execute(select(OutboxMessage, Job)
+                      .join(latest, OutboxMessage.id == latest.c.id)
+                      .join(Job, Job.id == OutboxMessage.job_id)
+                      .where(OutboxMessage.sent_at.is_not(None), OutboxMessage.sent_at < cutoff,
+                             OutboxMessage.error.is_(None),
+                             Job.state.not_in(FINAL_JOB_STATES))
+                      .order_by(OutboxMessage.id))
+    return [(job.id, message.stages[0]) for message, job in rows
+            if message.stages and message.stages[0] not in (job.stages or {})]
+
+
+def sent_for(db: Session, job_id: str, stage: str) -> int:
+    """How many messages starting with ``stage`` were sent for the job."""
+    return sum(1 for stages in db.scalars(select(OutboxMessage.stages).where(
+        OutboxMessage.job_id == job_id, OutboxMessage.sent_at.is_not(None)))
+        if stages and stages[0] == stage)
 
 
 def forget_job(db: Session, job_id: str) -> None:

@@ -109,6 +109,18 @@ def create_celery(settings: ServiceSettings | None = None) -> Celery:
     return celery
 
 
+def waiting(celery: Celery, queue: str) -> int:
+    """How many messages wait in ``queue`` on the broker (received ones not counted); 0 for
+    a queue no worker has declared yet."""
+    from amqp.exceptions import ChannelError
+
+    with celery.connection_for_read() as conn:
+        try:
+            return conn.default_channel.queue_declare(queue=queue, passive=True).message_count
+        except ChannelError:  # not declared: nothing waits there
+            return 0
+
+
 def declare_queues(celery: Celery) -> None:
     """Create every queue on the broker now. Brokers that keep queues in a database (the
     embedded SQLite one) create a queue on first use with a plain insert, so processes that

@@ -316,8 +316,9 @@ def reclaim(self) -> dict:
     ``runner.LEASE_S`` lost its worker; it is recorded on the stage and the job's remaining
     stages are sent again (a stage already done is skipped by its task), or after
     ``runner.MAX_WORKER_LOST`` losses the job fails. Without it such a job would wait for the
-    broker's redelivery (Redis: ``visibility_timeout_s``, an hour). Logs and returns what it
-    did."""
+    broker's redelivery (Redis: ``visibility_timeout_s``, an hour). A stage whose message was
+    received by a worker that died before claiming it is sent again too
+    (``_resend_unclaimed``). Logs and returns what it did."""
     ctx = runner.context()
     with ctx.db() as db:
         lost = jobs.lost_stages(db, runner.LEASE_S)
@@ -336,7 +337,36 @@ def reclaim(self) -> dict:
             done["failed"].append(job_id)
             log.warning("job %s failed: the worker running %s was lost %d times", job_id,
                         stage, runner.MAX_WORKER_LOST)
+    _resend_unclaimed(self.app, ctx, done)
     return done
+
+
+def _resend_unclaimed(celery, ctx: WorkerContext, done: dict[str, list[str]]) -> None:
+    """Send again the stages whose message was sent a lease ago, never claimed, and is not
+    waiting in its queue (``outbox.unclaimed``): the worker that received it died before
+    claiming it. After ``runner.MAX_WORKER_LOST`` such losses the job fails."""
+    from services import outbox
+
+    with ctx.db() as db:
+        candidates = outbox.unclaimed(db, runner.LEASE_S)
+    for job_id, stage in candidates:
+        if queue.waiting(celery, stage):  # it may be among those waiting
+            continue
+        with transaction(ctx.db) as db:
+            job = jobs.live_job(db, job_id)
+            if job is None or stage in (job.stages or {}):
+                continue
+            lost = outbox.sent_for(db, job_id, stage)
+            held = None
+            if lost >= runner.MAX_WORKER_LOST:
+                jobs.fail(job, stage, f"{stage}: its message was lost {lost} times (received "
+                          f"by a worker that stopped before starting it)")
+            else:
+                held = queue.hold_next(db, job_id, jobs.remaining_stages(job))
+        queue.send_held(ctx.db, celery, job_id, held)
+        done["resent" if held else "failed"].append(job_id)
+        log.warning("job %s: the message of %s was received by a worker that stopped before "
+                    "starting it; %s", job_id, stage, "sent again" if held else "job failed")
 
 
 @shared_task(name="delta.outbox", acks_late=True)

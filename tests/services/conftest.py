@@ -156,44 +156,78 @@ class S3Server:
     bucket: str
 
 
+class SeaweedFS:
+    """A real SeaweedFS (master, volume, filer, S3 gateway) on free ports, data in ``folder``;
+    can be stopped (SIGKILL, as a crash or a lost node) and started again on the same ports
+    and data."""
+
+    access_key, secret_key, bucket = "delta-test", "delta-test-secret", "delta"
+
+    def __init__(self, folder: Path):
+        self.folder = folder
+        (folder / "data").mkdir(parents=True)
+        (folder / "s3.json").write_text(json.dumps({"identities": [{
+            "name": "delta", "actions": ["Admin", "Read", "Write", "List", "Tagging"],
+            "credentials": [{"accessKey": self.access_key, "secretKey": self.secret_key}]}]}))
+        ports = {f: free_port() for f in ("master", "volume", "filer", "s3")}
+        self.args = [str(WEED), "server", f"-dir={folder / 'data'}", "-ip=127.0.0.1",
+                     "-ip.bind=127.0.0.1", "-s3", f"-s3.config={folder / 's3.json'}",
+                     "-volume.max=8", "-master.volumeSizeLimitMB=256",
+                     f"-s3.port.iceberg={free_port()}", f"-s3.port.lance={free_port()}"]
+        for name, port in ports.items():
+            self.args += [f"-{name}.port={port}", f"-{name}.port.grpc={free_port()}"]
+        # a key for server-side encryption (SSE-S3), so that DELTA_S3_SSE=AES256 can be tested
+        self.sse = {"WEED_S3_SSE_KEY": secrets.token_hex(32)}
+        self.endpoint = f"http://127.0.0.1:{ports['s3']}"
+        self.proc: subprocess.Popen | None = None
+
+    def client(self):
+        import boto3
+
+        return boto3.client("s3", endpoint_url=self.endpoint, aws_access_key_id=self.access_key,
+                            aws_secret_access_key=self.secret_key, region_name="us-east-1")
+
+    def start(self) -> None:
+        self.proc = subprocess.Popen(self.args, stdout=(self.folder / "weed.log").open("a"),
+                                     stderr=subprocess.STDOUT, env={**os.environ, **self.sse})
+        client = self.client()
+
+        def bucket_ready() -> bool:
+            with contextlib.suppress(client.exceptions.BucketAlreadyOwnedByYou,
+                                     client.exceptions.BucketAlreadyExists):
+                client.create_bucket(Bucket=self.bucket)  # made by an earlier start
+            client.put_object(Bucket=self.bucket, Key="probe", Body=b"ok")
+            client.delete_object(Bucket=self.bucket, Key="probe")
+            return True
+
+        _wait(bucket_ready, 90, "SeaweedFS S3", self.proc)
+
+    def stop(self) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGKILL)
+            self.proc.wait(10)
+
+    def env(self) -> dict[str, str]:
+        """The settings that point a gateway or worker at this store."""
+        return {"DELTA_STORAGE_URL": f"s3://{self.bucket}/delta",
+                "DELTA_S3_ENDPOINT_URL": self.endpoint, "DELTA_S3_ACCESS_KEY": self.access_key,
+                "DELTA_S3_SECRET_KEY": self.secret_key}
+
+    def objects(self) -> list[str]:
+        """Every object's key in the bucket."""
+        pages = self.client().get_paginator("list_objects_v2").paginate(Bucket=self.bucket)
+        return [o["Key"] for page in pages for o in page.get("Contents", [])]
+
+
 @pytest.fixture()
 def seaweedfs(tmp_path: Path) -> Iterator[S3Server]:
-    """A real SeaweedFS (master, volume, filer, S3 gateway) on free ports, data in tmp_path."""
-    import boto3
-
-    folder = tmp_path / "seaweedfs"
-    (folder / "data").mkdir(parents=True)
-    server = S3Server("", "delta-test", "delta-test-secret", "delta")
-    (folder / "s3.json").write_text(json.dumps({"identities": [{
-        "name": "delta", "actions": ["Admin", "Read", "Write", "List", "Tagging"],
-        "credentials": [{"accessKey": server.access_key, "secretKey": server.secret_key}]}]}))
-    ports = {f: free_port() for f in ("master", "volume", "filer", "s3")}
-    args = [str(WEED), "server", f"-dir={folder / 'data'}", "-ip=127.0.0.1",
-            "-ip.bind=127.0.0.1", "-s3", f"-s3.config={folder / 's3.json'}", "-volume.max=8",
-            "-master.volumeSizeLimitMB=256", f"-s3.port.iceberg={free_port()}",
-            f"-s3.port.lance={free_port()}"]
-    for name, port in ports.items():
-        args += [f"-{name}.port={port}", f"-{name}.port.grpc={free_port()}"]
-    # a key for server-side encryption (SSE-S3), so that DELTA_S3_SSE=AES256 can be tested
-    sse = {"WEED_S3_SSE_KEY": secrets.token_hex(32)}
-    proc = subprocess.Popen(args, stdout=(folder / "weed.log").open("w"),
-                            stderr=subprocess.STDOUT, env={**os.environ, **sse})
-    endpoint = f"http://127.0.0.1:{ports['s3']}"
-    client = boto3.client("s3", endpoint_url=endpoint, aws_access_key_id=server.access_key,
-                          aws_secret_access_key=server.secret_key, region_name="us-east-1")
-
-    def bucket_ready() -> bool:
-        client.create_bucket(Bucket=server.bucket)
-        client.put_object(Bucket=server.bucket, Key="probe", Body=b"ok")
-        client.delete_object(Bucket=server.bucket, Key="probe")
-        return True
-
+    """A real SeaweedFS (see ``SeaweedFS``) for one test."""
+    server = SeaweedFS(tmp_path / "seaweedfs")
     try:
-        _wait(bucket_ready, 90, "SeaweedFS S3", proc)
-        yield S3Server(endpoint, server.access_key, server.secret_key, server.bucket)
+        server.start()
+        yield S3Server(server.endpoint, server.access_key, server.secret_key, server.bucket)
     finally:
-        proc.send_signal(signal.SIGKILL)
-        proc.wait(10)
+        server.stop()
 
 
 class Service:
@@ -258,12 +292,8 @@ class Service:
             proc.wait(10)
 
 
-@pytest.fixture()
-def service_env(tmp_path: Path, on_test_database: str | None) -> dict[str, str]:
-    """Environment of service processes whose state is in ``tmp_path`` (the job database too,
-    or the test's PostgreSQL database under ``DELTA_TEST_DATABASE=postgresql``); the
-    body-model assets, model files and JAX's compilation cache are linked from this machine's
-    data folder (what ``delta setup`` made), so workers reuse compiled solvers."""
+def _service_env(tmp_path: Path) -> dict[str, str]:
+    """What ``service_env`` holds, for ``tmp_path`` (module-scoped stacks use it too)."""
     from delta_core.settings import CoreSettings
 
     real, data = CoreSettings(), tmp_path / "data"
@@ -279,3 +309,12 @@ def service_env(tmp_path: Path, on_test_database: str | None) -> dict[str, str]:
                DELTA_UNTIL_STAGE="stage1")
     env.pop("DELTA_DEBUG", None)
     return env
+
+
+@pytest.fixture()
+def service_env(tmp_path: Path, on_test_database: str | None) -> dict[str, str]:
+    """Environment of service processes whose state is in ``tmp_path`` (the job database too,
+    or the test's PostgreSQL database under ``DELTA_TEST_DATABASE=postgresql``); the
+    body-model assets, model files and JAX's compilation cache are linked from this machine's
+    data folder (what ``delta setup`` made), so workers reuse compiled solvers."""
+    return _service_env(tmp_path)

@@ -4,6 +4,7 @@ store and the database directly: nothing of what was deleted remains, nothing el
 from __future__ import annotations
 
 import io
+import json
 
 import pytest
 from sqlalchemy import inspect, select, text
@@ -24,12 +25,18 @@ def tenants(tmp_path):
         yield Tenants(gw)
 
 
+def _hashable(value):
+    """A column's value as a set holds it (PostgreSQL's driver decodes JSON columns)."""
+    return json.dumps(value, sort_keys=True) if isinstance(value, list | dict) else value
+
+
 def _rows(app) -> dict[str, set[tuple]]:
     """Every row of every table but the audit log, as tuples."""
     engine = app.state.engine
     with engine.connect() as conn:
-        return {t: set(conn.execute(text(f"SELECT * FROM {t}")).all()) for t in DATA_TABLES
-                if inspect(engine).has_table(t)}
+        return {t: {tuple(map(_hashable, row))
+                    for row in conn.execute(text(f"SELECT * FROM {t}"))}
+                for t in DATA_TABLES if inspect(engine).has_table(t)}
 
 
 def _mentions(rows: dict[str, set[tuple]], ids: set[str]) -> list[tuple]:

@@ -123,3 +123,40 @@ def test_a_held_message_is_not_swept_until_its_claim_lapses(tmp_path):
         assert outbox.prune(db) == 0  # sent just now: kept a day
         assert outbox.prune(db, older_than_s=-1) == 1
 
+
+
+def test_a_sent_message_no_worker_started_is_found_a_lease_later(tmp_path):
+    """``outbox.unclaimed``: the latest sent message of a live job whose first stage nobody
+    has claimed since (its worker died between receiving and claiming it)."""
+    from datetime import timedelta
+
+    from services.db import transaction
+    from services.models import Job, utcnow
+    from tests.services.conftest import job_database
+
+    factory = job_database(f"sqlite:///{tmp_path / 'jobs.db'}")
+    old, new = utcnow() - timedelta(seconds=120), utcnow() - timedelta(seconds=5)
+    done = {"stage1": {"state": "done"}}
+    with transaction(factory) as db:
+        for job_id, state, stages, sent in [
+                ("lost", "running", done, old),           # export sent long ago, not started
+                ("started", "running", {**done, "export": {"state": "running"}}, old),
+                ("recent", "running", done, new),         # may still be on its way
+                ("final", "cancelled", done, old)]:
+            db.add(Job(id=job_id, session_id="s1", tenant_id="t1", state=state,
+                       stages=stages, plan=["stage1", "export"]))
+            db.add(OutboxMessage(job_id=job_id, stages=["export"], attempts=1, sent_at=sent))
+        db.add(Job(id="queued", session_id="s1", tenant_id="t1", state="queued",
+                   stages={}, plan=["stage1", "export"]))
+        db.add(OutboxMessage(job_id="queued", stages=["stage1", "export"], attempts=1,
+                             sent_at=old))
+        db.add(Job(id="unsent", session_id="s1", tenant_id="t1", state="running",
+                   stages=done, plan=["stage1", "export"]))
+        db.add(OutboxMessage(job_id="unsent", stages=["stage1", "export"], attempts=1,
+                             sent_at=old))
+        db.add(OutboxMessage(job_id="unsent", stages=["export"], attempts=1,
+                             error="broker unreachable"))  # the sweeper's, not the reclaim's
+    with factory() as db:
+        assert outbox.unclaimed(db, 60) == [("lost", "export"), ("queued", "stage1")]
+        assert outbox.sent_for(db, "lost", "export") == 1
+        assert outbox.sent_for(db, "lost", "stage1") == 0

@@ -6,7 +6,8 @@ from services.api.settings import ApiSettings
 pytestmark = pytest.mark.unit
 
 
-def test_embedded_defaults_need_no_server(tmp_path):
+def test_embedded_defaults_need_no_server(tmp_path, monkeypatch):
+    monkeypatch.delenv("DELTA_DATABASE_URL", raising=False)  # DELTA_TEST_DATABASE sets it
     s = ApiSettings(data_dir=tmp_path)
     assert s.storage_url == f"file://{tmp_path / 'objects'}"
     assert s.database_url.startswith("sqlite:///") and s.broker_url.startswith("sqla+sqlite:///")
