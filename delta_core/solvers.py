@@ -27,6 +27,10 @@ JacobianFn = Callable[[jax.Array, Any], jax.Array]
 #: Optional (approximate) diagonal of JᵀJ for the matrix-free solver's Jacobi preconditioner:
 #: ``precondition_fn(flat_params (n,), args) -> (n,)``, non-negative.
 DiagonalFn = Callable[[jax.Array, Any], jax.Array]
+#: Optional normal equations of the residuals at the *flattened* parameters, for problems
+#: whose Jacobian has a structure (blocks) that makes JᵀJ cheaper to assemble than to
+#: multiply out: ``normal_fn(flat_params (n,), args) -> (cost (), JᵀJ (n,n), Jᵀr (n,))``.
+NormalFn = Callable[[jax.Array, Any], tuple[jax.Array, jax.Array, jax.Array]]
 
 
 @dataclass(frozen=True)
@@ -54,12 +58,14 @@ class Solution(NamedTuple):
 def least_squares(residual_fn: ResidualFn, params0: Params, args: Any = None, *,
                   settings: LeastSquaresSettings = LeastSquaresSettings(),
                   jac_fn: JacobianFn | None = None,
-                  precondition_fn: DiagonalFn | None = None) -> Solution:
+                  precondition_fn: DiagonalFn | None = None,
+                  normal_fn: NormalFn | None = None) -> Solution:
     """Minimise ``0.5 * ||residual_fn(params, args)||²`` from ``params0``.
 
     Jit-compatible: call it inside ``jax.jit`` with ``settings`` static. Failures do not raise;
     the caller reads ``cost`` and ``gradient_norm``. ``jac_fn`` serves the dense solver,
-    ``precondition_fn`` the matrix-free one.
+    ``precondition_fn`` the matrix-free one; ``normal_fn`` (dense problems) replaces the
+    Jacobian: the steps solve its normal equations (:func:`_normal_lm`).
     """
     import jaxopt  # imported here: the one place that knows the backend
 
@@ -71,6 +77,11 @@ def least_squares(residual_fn: ResidualFn, params0: Params, args: Any = None, *,
     if settings.matrix_free:
         flat, cost, iterations, grad_norm = _matrix_free_lm(flat_residuals, flat0, args,
                                                             settings, precondition_fn)
+        return Solution(unravel(flat), cost, iterations, grad_norm)
+
+    if normal_fn is not None:
+        flat, cost, iterations, grad_norm = _normal_lm(flat_residuals, normal_fn, flat0, args,
+                                                       settings)
         return Solution(unravel(flat), cost, iterations, grad_norm)
 
     if jac_fn is None:
@@ -86,6 +97,49 @@ def least_squares(residual_fn: ResidualFn, params0: Params, args: Any = None, *,
     solver._jac_fun = jac_fn
     flat, state = solver.run(flat0, args)
     return Solution(unravel(flat), state.value, state.iter_num, state.error)
+
+
+def _normal_lm(fun: Callable[[jax.Array, Any], jax.Array], normal_fn: NormalFn,
+               x0: jax.Array, args: Any, s: LeastSquaresSettings
+               ) -> tuple[jax.Array, jax.Array, jax.Array, jax.Array]:
+    """Levenberg–Marquardt on the caller's normal equations (JᵀJ, Jᵀr).
+
+    The same iteration as jaxopt's dense solver (damping λI from ``damping · max diag(JᵀJ)``,
+    Nielsen's update, stop at ``max_iter`` or ‖Jᵀr‖ ≤ ``tol``), but a rejected step costs one
+    residual evaluation: the normal equations are assembled again only where a step is
+    accepted (``lax.cond``), and the Jacobian itself is never held. Returns (x, cost,
+    iterations, ‖Jᵀr‖ at x)."""
+    dtype = x0.dtype
+    eye = jnp.eye(x0.size, dtype=dtype)
+
+    def cost_of(x):
+        r = fun(x, args)
+        return 0.5 * jnp.sum(r * r)
+
+    def step(state):
+        x, f, h, g, lam, nu, it = state
+        factor = jax.scipy.linalg.cho_factor(h + lam * eye)
+        delta = jax.scipy.linalg.cho_solve(factor, -g)
+        predicted = -(jnp.vdot(g, delta) + 0.5 * jnp.vdot(delta, h @ delta))
+        x_new = x + delta
+        f_new = cost_of(x_new)
+        rho = (f - f_new) / jnp.where(predicted > 0, predicted, jnp.inf)
+        ok = (rho > 0) & jnp.isfinite(f_new) & jnp.all(jnp.isfinite(delta))
+        f, h, g = jax.lax.cond(ok, lambda: normal_fn(x_new, args), lambda: (f, h, g))
+        x = jnp.where(ok, x_new, x)
+        lam = jnp.where(ok, lam * jnp.maximum(1.0 / 3.0, 1.0 - (2.0 * rho - 1.0) ** 3),
+                        lam * nu)
+        nu = jnp.where(ok, 2.0, 2.0 * nu)
+        return x, f.astype(dtype), h, g, lam, nu, it + 1
+
+    def running(state):
+        return (state[6] < s.max_iter) & (jnp.linalg.norm(state[3]) > s.tol)
+
+    f0, h0, g0 = normal_fn(x0, args)
+    lam0 = (s.damping * jnp.max(jnp.diag(h0))).astype(dtype)
+    state = (x0, f0.astype(dtype), h0, g0, lam0, jnp.asarray(2.0, dtype), jnp.asarray(0))
+    x, f, _, g, _, _, it = jax.lax.while_loop(running, step, state)
+    return x, f, it, jnp.linalg.norm(g)
 
 
 def _matrix_free_lm(fun: Callable[[jax.Array, Any], jax.Array], x0: jax.Array, args: Any,

@@ -59,7 +59,18 @@ def _srgb_lut() -> np.ndarray:
 _SRGB_LUT = _srgb_lut()
 
 
+def _linear(c: np.ndarray) -> np.ndarray:
+    """sRGB in [0, 1] -> linear intensities (the IEC 61966-2-1 curve), float64."""
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+
+
+#: The linear intensity of each 8-bit sRGB value (a lookup instead of a power per pixel).
+_LINEAR_LUT = _linear(np.arange(256, dtype=np.float64) / 255.0)
+
+
 def from_srgb8(srgb: np.ndarray) -> np.ndarray:
     """8-bit sRGB -> linear intensities in [0, 1] float64 (same shape)."""
-    c = np.asarray(srgb, dtype=np.float64) / 255.0
-    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+    srgb = np.asarray(srgb)
+    if srgb.dtype == np.uint8:
+        return _LINEAR_LUT[srgb]
+    return _linear(np.asarray(srgb, dtype=np.float64) / 255.0)

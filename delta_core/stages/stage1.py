@@ -287,14 +287,54 @@ class _LevelSolver:
             j_prior = jax.jacfwd(lambda f: prior_residuals(unravel(f), d.scales))(flat)
             return jnp.concatenate([j_data, j_prior])
 
+        def normal_equations(flat: jax.Array, d: IntervalData, unravel):
+            """(cost, JᵀJ (n,n), Jᵀr (n,)) assembled from the per-frame blocks of the data
+            Jacobian (shape × shape summed over frames, shape × frame t's pose, frame t's
+            pose × itself: no products with the other frames' zero columns) plus the priors'
+            (dense, few rows). Same ravel order as :func:`jacobian`."""
+            p = unravel(flat)
+            t = p["trans"].shape[0]
+            args = (p["beta"], p["beta_head"], p["theta"], p["trans"], d.samples, d.normals,
+                    d.targets, d.weights, d.sigma, d.scales[0])
+            axes = (None, None, 0, 0, 0, 0, 0, 0, None, None)
+            r = jax.vmap(frame_residuals, in_axes=axes)(*args)            # (T,N)
+            jb, jh, jth, jtr = jax.vmap(frame_jacobian, in_axes=axes)(*args)
+            a = jnp.concatenate([jb, jh], axis=-1)                         # (T,N,S) shape
+            b = jnp.concatenate([jth.reshape(*jth.shape[:2], -1), jtr], axis=-1)  # (T,N,P)
+            n_s, n_th = a.shape[-1], jth.shape[2] * 3
+            h = jnp.zeros((flat.size, flat.size), flat.dtype)
+            g = jnp.zeros(flat.size, flat.dtype)
+            h = h.at[:n_s, :n_s].set(jnp.einsum("tns,tnq->sq", a, a))
+            g = g.at[:n_s].set(jnp.einsum("tns,tn->s", a, r))
+            sp = jnp.einsum("tns,tnp->tsp", a, b)
+            pp = jnp.einsum("tnp,tnq->tpq", b, b)
+            gp = jnp.einsum("tnp,tn->tp", b, r)
+            for k in range(t):
+                cols = jnp.asarray(np.concatenate([
+                    n_s + k * n_th + np.arange(n_th), n_s + t * n_th + 3 * k + np.arange(3)]))
+                h = h.at[:n_s, cols].set(sp[k]).at[cols, :n_s].set(sp[k].T)
+                h = h.at[cols[:, None], cols[None, :]].set(pp[k])
+                g = g.at[cols].set(gp[k])
+            rp = prior_residuals(p, d.scales)
+            jp = jax.jacfwd(lambda f: prior_residuals(unravel(f), d.scales))(flat)
+            cost = 0.5 * (jnp.sum(r * r) + jnp.sum(rp * rp))
+            return cost, h + jp.T @ jp, g + jp.T @ rp
+
         lm = LeastSquaresSettings(max_iter=level.lm_iterations, tol=1e-5)
 
         @jax.jit
         def solve(p: dict, d: IntervalData):
             unravel = ravel_pytree(p)[1]
             sol = least_squares(residuals, p, d, settings=lm,
-                                jac_fn=lambda f, d: jacobian(f, d, unravel))
+                                normal_fn=lambda f, d: normal_equations(f, d, unravel))
             return sol.params, sol.cost
+
+        @jax.jit
+        def interval_normal_equations(p: dict, d: IntervalData):
+            flat, unravel = ravel_pytree(p)
+            return normal_equations(flat, d, unravel)
+
+        self.normal_equations = interval_normal_equations
 
         cost = jax.jit(lambda p, d: solution_cost(residuals, p, d))
 

@@ -119,6 +119,11 @@ class Stage2Settings:
     #: the next alignments (and the texture) see the face where it is; None: not refined
     head_pose: HeadPoseSettings | None = field(default_factory=HeadPoseSettings)
     texture: TextureSettings = field(default_factory=TextureSettings)
+    #: the size of stage 1's texture (blended on stage 1's posed model at the start: a
+    #: figure to compare with, ``texture_stage1.png``) when no E_U reads it; its photometric
+    #: error is measured at 1/2 of the colour resolution, where a 512² map holds all the
+    #: detail a 2048² one would show
+    initial_texture_size: int = 512
     seed: int = 0
 
 
@@ -482,7 +487,8 @@ def make_stage2_problem(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarr
     s = settings
     faces = np.asarray(model.fine.faces)
     uvs, uv_faces = np.asarray(model.uvs), np.asarray(model.uv_faces)
-    sizes = {s.texture.size} | {s.texture.size // (2 * k) for k in s.image_scales if k}
+    sizes = ({s.texture.size, s.initial_texture_size}
+             | {s.texture.size // (2 * k) for k in s.image_scales if k})
     return Stage2Problem(
         model, np.asarray(beta, np.float32), np.asarray(beta_head, np.float32), rig, grid,
         background_color, s, faces, mesh_edges(faces), uvs[uv_faces], _free_joints(model, s),
@@ -515,8 +521,9 @@ def begin_stage2(p: Stage2Problem, theta: np.ndarray, trans: np.ndarray,
     theta = np.asarray(theta, np.float32)
     trans = np.asarray(trans, np.float32)
     verts = np.asarray(posed_model(p.model, p.beta, p.beta_head, offsets, theta, trans))
-    initial = _blend(p, verts, frames)
     scale = _image_scale(p.settings, 0)
+    initial = (_blend(p, verts, frames, scale) if scale
+               else _blend(p, verts, frames, size=p.settings.initial_texture_size))
     window = _window(p, verts, scale) if scale else None
     return Stage2State(0, offsets, theta, trans, verts, initial if scale else None,
                        window), initial
@@ -693,11 +700,12 @@ def run_stage2(model: DeltaModel, beta: np.ndarray, beta_head: np.ndarray, theta
 
 
 def _blend(p: Stage2Problem, surfaces: np.ndarray, frames: Sequence[Stage2Frame],
-           image_scale: int = 0) -> TextureMap:
-    """The texture of ``surfaces (T,V,3)`` (depth-camera frame): full size, or for E_U at
-    1/``image_scale`` the size matching those images, blended from them."""
+           image_scale: int = 0, size: int | None = None) -> TextureMap:
+    """The texture of ``surfaces (T,V,3)`` (depth-camera frame): full size (or ``size``),
+    or for E_U at 1/``image_scale`` the size matching those images, blended from them."""
     s = p.settings
-    size = s.texture.size // (2 * image_scale) if image_scale else s.texture.size
+    size = (s.texture.size // (2 * image_scale) if image_scale
+            else size or s.texture.size)
     intr, images = p.rig.color, [f.color for f in frames]
     if image_scale:
         intr = p.rig.color.downsampled(image_scale)

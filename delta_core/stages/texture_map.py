@@ -18,6 +18,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+import jax
 import jax.numpy as jnp
 import numpy as np
 
@@ -106,7 +107,7 @@ def view_contributions(points: np.ndarray, normals: np.ndarray, vertices: np.nda
 
     dist = np.linalg.norm(points, axis=1)
     to_cam = -points / np.maximum(dist, 1e-9)[:, None]
-    weights = blend_weights(np.einsum("nc,nc->n", normals, to_cam), settings)
+    weights = blend_weights((normals * to_cam).sum(axis=1), settings)
     xy = project(points, intr)
     h, w = image_linear.shape[:2]
     inside = ((points[:, 2] > 0) & (xy[:, 0] >= 0) & (xy[:, 0] <= w - 1) & (xy[:, 1] >= 0)
@@ -142,16 +143,52 @@ def blend_texture(atlas: UvAtlas, faces: np.ndarray,
     total = np.zeros((len(face_ids), 3))
     weight = np.zeros(len(face_ids))
     for vertices, image, depth in frames:
-        corners = np.asarray(vertices, np.float64)[faces[face_ids]]  # (N,3,3)
-        points = np.einsum("nk,nkc->nc", bary, corners)
-        vn = np.asarray(vertex_normals(jnp.asarray(vertices, jnp.float32),
-                                       jnp.asarray(faces)))[faces[face_ids]]
-        normals = np.einsum("nk,nkc->nc", bary, vn)
-        normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
-        colours, w = view_contributions(points, normals, vertices, faces, from_srgb8(image),
-                                        intr, settings, depth)
-        total += colours * w[:, None]
-        weight += w
+        texels, colours, w = frame_contribution(vertices, image, depth, face_ids, bary, faces,
+                                                intr, settings)
+        total[texels] += colours * w[:, None]
+        weight[texels] += w
+    return finish_blend(atlas, total, weight)
+
+
+#: Vertex normals, compiled once per mesh size (eager JAX would dispatch op by op).
+_vertex_normals = jax.jit(vertex_normals)
+
+#: A triangle whose three corners' normals all point this far away from the camera (cosine)
+#: holds no texel a view can see: a texel's normal is a blend of its corners', and the view
+#: direction changes by far less than this across a triangle.
+_BACK_FACING_COS = -0.1
+
+
+def frame_contribution(vertices: np.ndarray, image: np.ndarray, depth: DepthCheck | None,
+                       face_ids: np.ndarray, bary: np.ndarray, faces: np.ndarray,
+                       intr: Intrinsics, settings: TextureSettings
+                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """One frame's part of a blend over texels ``face_ids (N,)``, ``bary (N,3)`` (a UV
+    atlas's covered texels): the positions (n,) of the texels on triangles facing the camera
+    (the others get no weight), their colours (n,3) linear and weights (n,). ``vertices
+    (V,3)`` colour-camera frame, ``image (H,W,3)`` uint8 sRGB, ``depth`` its check or None.
+    Frames' contributions add up (weighted colour sums and weights), so a blend can be
+    split over frames and summed."""
+    v = np.asarray(vertices, np.float64)
+    vn = np.asarray(_vertex_normals(jnp.asarray(v, jnp.float32), jnp.asarray(faces)),
+                    np.float64)
+    to_cam = -v / np.maximum(np.linalg.norm(v, axis=1), 1e-9)[:, None]
+    facing = np.einsum("vc,vc->v", vn, to_cam) > _BACK_FACING_COS
+    texels = np.flatnonzero(facing[faces].any(axis=1)[face_ids])
+    tri = faces[face_ids[texels]]                                  # (n,3)
+    b = bary[texels].astype(np.float64)
+    points = sum(b[:, k, None] * v[tri[:, k]] for k in range(3))
+    normals = sum(b[:, k, None] * vn[tri[:, k]] for k in range(3))
+    normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
+    colours, w = view_contributions(points, normals, v, faces, from_srgb8(image), intr,
+                                    settings, depth)
+    return texels, colours, w
+
+
+def finish_blend(atlas: UvAtlas, total: np.ndarray, weight: np.ndarray) -> TextureMap:
+    """The texture of summed contributions over ``atlas``'s covered texels: ``total (N,3)``
+    weighted linear colours and ``weight (N,)`` (see :func:`frame_contribution`)."""
+    ok = atlas.covered
     size = atlas.size
     linear = np.zeros((size, size, 3))
     seen = np.zeros((size, size), bool)

@@ -33,6 +33,30 @@ def test_custom_jacobian_is_used_and_agrees():
     np.testing.assert_allclose(float(sol.params["x"]), 1.0, atol=1e-4)
 
 
+def _normal_equations(flat, args):
+    r = rosenbrock({"x": flat[0], "y": flat[1]}, args)
+    j = jax.jacfwd(lambda f: rosenbrock({"x": f[0], "y": f[1]}, args))(flat)
+    return 0.5 * jnp.sum(r * r), j.T @ j, j.T @ r
+
+
+def test_normal_equations_steps_take_the_dense_solvers_path():
+    """Steps on the caller's JᵀJ, Jᵀr reach the minimum from the same start in as many
+    iterations as the dense solver with a materialised Jacobian, at the same cost."""
+    settings = LeastSquaresSettings(max_iter=200, tol=1e-10)
+    start = {"x": jnp.array(-1.2), "y": jnp.array(1.0)}
+    dense = least_squares(rosenbrock, start, (1.0, 100.0), settings=settings)
+    normal = jax.jit(lambda p: least_squares(rosenbrock, p, (1.0, 100.0), settings=settings,
+                                             normal_fn=_normal_equations))(start)
+    np.testing.assert_allclose([normal.params["x"], normal.params["y"]], [1.0, 1.0], atol=1e-4)
+    assert float(normal.cost) < 1e-8
+    assert abs(int(normal.iterations) - int(dense.iterations)) <= 2
+    short = LeastSquaresSettings(max_iter=3, tol=1e-10)
+    three = least_squares(rosenbrock, start, (1.0, 100.0), settings=short,
+                          normal_fn=_normal_equations)
+    assert int(three.iterations) == 3 and float(three.cost) < float(
+        0.5 * jnp.sum(rosenbrock(start, (1.0, 100.0)) ** 2))
+
+
 def test_linear_problem_solved_under_jit():
     rng = np.random.default_rng(0)
     A = jnp.asarray(rng.normal(size=(30, 5)))

@@ -177,3 +177,10 @@ def test_the_interval_jacobian_matches_autodiff(male_model, level):
     assert got.shape == expect.shape
     scale = float(jnp.abs(expect).max())
     assert float(jnp.abs(got - expect).max()) < 1e-4 * scale
+    # the solver's normal equations, assembled from the per-frame blocks, are JᵀJ and Jᵀr
+    r = solver.residuals(params, data)
+    cost, jtj, jtr = solver.normal_equations(params, data)
+    np.testing.assert_allclose(float(cost), 0.5 * float(jnp.sum(r * r)), rtol=1e-4)
+    for got, want in ((jtj, expect.T @ expect), (jtr, expect.T @ r)):
+        want = np.asarray(want)
+        assert float(np.abs(np.asarray(got) - want).max()) < 1e-4 * float(np.abs(want).max())

@@ -104,3 +104,46 @@ def test_views_that_disagree_with_the_measured_depth_are_dropped():
     red = np.full((H, W, 3), (200, 40, 40), np.uint8)
     tex = blend_texture(atlas, faces, [(v, red, check)], INTR, TextureSettings(size=16))
     assert (tex.weight[:, :6] == 0).all() and (tex.weight[:, 10:] > 0).all()
+
+
+def test_a_frame_adds_only_texels_on_triangles_facing_it_with_every_seen_texel_kept():
+    """A frame's contribution leaves out the texels of triangles turned away from the camera
+    (the back of a closed box), and gives the others exactly the colours and weights of
+    :func:`view_contributions` over every texel; contributions of two views add up to the
+    blend of both."""
+    from delta_core.stages.texture_map import finish_blend, frame_contribution, \
+        view_contributions
+
+    verts, faces, uv = plane(6, 0.2)
+    front = seen_from(verts, 20.0, 0.8)
+    back = seen_from(verts, 20.0, 0.9)  # a twin plane behind, wound to face away
+    mesh = np.concatenate([front, back])
+    both = np.concatenate([faces, faces[:, ::-1] + len(verts)])
+    atlas = uv_atlas(np.concatenate([uv * [0.5, 1.0], uv * [0.5, 1.0] + [0.5, 0.0]]), both, 32)
+    ok = atlas.covered
+    face_ids, bary = atlas.face[ok], atlas.bary[ok]
+    image = np.random.default_rng(1).integers(0, 255, (H, W, 3), dtype=np.uint8)
+    s = TextureSettings(size=32)
+    texels, colours, w = frame_contribution(mesh, image, None, face_ids, bary, both, INTR, s)
+    assert len(texels) < len(face_ids)
+    assert (face_ids[texels] < len(faces)).all()          # the front plane's texels only
+    from delta_core.model import vertex_normals
+    vn = np.asarray(vertex_normals(jnp.asarray(mesh, jnp.float32), jnp.asarray(both)))
+    corners = both[face_ids]
+    pts = np.einsum("nk,nkc->nc", bary, mesh[corners])
+    nrm = np.einsum("nk,nkc->nc", bary, vn[corners])
+    nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
+    all_c, all_w = view_contributions(pts, nrm, mesh, both, from_srgb8(image), INTR, s)
+    assert all_w[np.setdiff1d(np.arange(len(face_ids)), texels)].max() == 0.0
+    np.testing.assert_allclose(w, all_w[texels], atol=1e-6)
+    np.testing.assert_allclose(colours, all_c[texels], atol=1e-6)
+    other = seen_from(verts, -30.0, 0.8)
+    mesh2 = np.concatenate([other, seen_from(verts, -30.0, 0.9)])
+    t2, c2, w2 = frame_contribution(mesh2, image, None, face_ids, bary, both, INTR, s)
+    total, weight = np.zeros((len(face_ids), 3)), np.zeros(len(face_ids))
+    for t, c, ww in ((texels, colours, w), (t2, c2, w2)):
+        total[t] += c * ww[:, None]
+        weight[t] += ww
+    summed = finish_blend(atlas, total, weight)
+    blended = blend_texture(atlas, both, [(mesh, image, None), (mesh2, image, None)], INTR, s)
+    np.testing.assert_array_equal(summed.srgb, blended.srgb)
