@@ -156,3 +156,26 @@ AUDIT_LIST = {
     "limit": 100,
     "offset": 0,
 }
+MEASUREMENT_PUBLIC = {
+    "value": 0.7412, "unit": "m", "standard": "ISO 8559-1:2017 5.3.10 waist girth",
+    "definition": "waist girth (ISO 8559-1 5.3.10): smallest horizontal trunk girth between "
+                  "the lower back and the middle of the chest",
+    "landmarks": ["LowerBack joint", "Spine joint", "Spine1 joint"],
+    "uncertainty": {"typical_mm": 9.5, "interval_90_mm": [-17.0, 17.0], "coverage": 0.93,
+                    "regions": ["trunk"]},
+}
+MEASUREMENTS_PUBLIC = {
+    "avatar_id": "e56590690ca48c03", "stage": "stage2", "unit": "m",
+    "method": "convex-hull girths of planar sections around rig landmarks, lengths between "
+              "surface and joint landmarks, on the rest (A-pose) mesh",
+    "measurements": {"waist_girth": MEASUREMENT_PUBLIC},
+    "values": {"waist_girth": 0.7412},
+}
+POSES_PUBLIC = {
+    "frame": "depth camera (x right, y down, z forward), metres",
+    "joint_names": ["Hips", "LHipJoint", "..."], "named_joints": {"pelvis": "Hips"},
+    "fps": 30.0, "still": False,
+    "frames": [{"index": 0, "t_ms": 0.0, "joints": {"pelvis": [0.01, 0.12, 2.21]},
+                "joints_m": [[0.01, 0.12, 2.21]], "theta": [0.0, 0.0, 0.0],
+                "trans_m": [0.01, 0.12, 2.21]}],
+}

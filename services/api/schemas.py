@@ -204,13 +204,94 @@ class QualityPublic(BaseModel):
                                             "arms from the trunk.")
 
 
+class MeasurementPublic(BaseModel):
+    """One body measurement: its value, unit, what it is by the standard, the landmarks it is
+    taken from and, when the avatar has a quality estimate, how far to trust it."""
+
+    model_config = ConfigDict(json_schema_extra={"examples": [examples.MEASUREMENT_PUBLIC]})
+    value: float | None = Field(description="In `unit`; null: it could not be taken on this "
+                                "body.")
+    unit: Literal["m"] = "m"
+    standard: str | None = Field(description="The standard's clause, e.g. ISO 8559-1:2017 "
+                                 "5.3.10 waist girth; null for a measurement without one.")
+    definition: str | None = Field(description="How the value is taken, in words.")
+    landmarks: list[str] = Field(description="The body landmarks it is taken from.")
+    uncertainty: MeasurementErrorPublic | None = Field(
+        None, description="The expected error, from the avatar's quality estimate; null when "
+        "there is none.")
+
+
+class MeasurementsPublic(BaseModel):
+    """The body measurements of an avatar, after ISO 8559-1 and ISO 7250-1, on its rest-pose
+    mesh (see the docs, "Measurements")."""
+
+    model_config = ConfigDict(json_schema_extra={"examples": [examples.MEASUREMENTS_PUBLIC]})
+    avatar_id: str
+    stage: Stage = Field(description="The stage whose avatar was measured.")
+    unit: Literal["m"] = "m"
+    method: str = Field(description="How the values are taken, in one line.")
+    measurements: dict[str, MeasurementPublic]
+    values: dict[str, float | None] = Field(description="The values alone (metres), by name.")
+
+    @classmethod
+    def of(cls, avatar_id: str, stage: str, values: dict[str, Any],
+           quality: dict[str, Any] | None) -> MeasurementsPublic:
+        """The document of measured ``values`` (metres), with each one's uncertainty from
+        ``quality`` (the stage's quality estimate) where it has one."""
+        from delta_core.export.measurement_defs import measurement_report
+
+        known = {k: float(v) for k, v in values.items() if isinstance(v, int | float)}
+        report = measurement_report(known)
+        errors = (quality or {}).get("measurements") or {}
+        items = {name: {**entry, "uncertainty": errors.get(name)}
+                 for name, entry in report["measurements"].items()}
+        return cls.model_validate({
+            "avatar_id": avatar_id, "stage": stage, "unit": report["unit"],
+            "method": report["method"], "measurements": items,
+            "values": {k: entry["value"] for k, entry in items.items()}})
+
+
+class JointPosePublic(BaseModel):
+    """One frame of the fitted motion."""
+
+    index: int = Field(description="The recording's frame index.")
+    t_ms: float = Field(description="Its time in the recording (ms).")
+    joints: dict[str, list[float]] = Field(description="Named joints (pelvis, left_knee, ...): "
+                                           "[x, y, z] in metres, depth-camera frame.")
+    joints_m: list[list[float]] = Field(description="Every joint of the model, in the order "
+                                        "of `joint_names`: [x, y, z] in metres.")
+    theta: list[float] = Field(description="The pose parameters (axis-angle, radians).")
+    trans_m: list[float] = Field(description="The root translation [x, y, z] (metres).")
+    confidence: list[float] | None = Field(
+        None, description="Per joint (`joint_names` order), stage 1's share of its limb's "
+        "vertices facing the camera that were seen in this frame; absent where it was not "
+        "estimated.")
+
+
+class PosesPublic(BaseModel):
+    """``poses.json``: the fitted pose of every frame, in the depth camera's frame."""
+
+    model_config = ConfigDict(extra="allow",
+                              json_schema_extra={"examples": [examples.POSES_PUBLIC]})
+    frame: str = Field(description="The coordinate frame, in words.")
+    joint_names: list[str] = Field(description="The model's joints, in `joints_m` order.")
+    named_joints: dict[str, str] = Field(description="Named joint -> the model's joint.")
+    fps: float
+    still: bool = Field(description="The subject stood still and turned (a static "
+                        "protocol).")
+    frames: list[JointPosePublic]
+
+
 class AvatarPublic(BaseModel):
     model_config = ConfigDict(json_schema_extra={"examples": [examples.AVATAR_PUBLIC]})
     id: str
     job_id: str
     session_id: str
     created_at: datetime
-    measurements: dict[str, Any]
+    measurements: dict[str, float | None] = Field(
+        description="The body measurements' values in metres, by name; "
+        "GET .../measurements gives each with its unit, definition, landmarks and "
+        "uncertainty.")
     quality: QualityPublic | None = Field(None, description="How far to trust the avatar; "
                                           "null for avatars made before it was estimated.")
     stage: Stage = Field("stage1", description="The stage the avatar comes from: the best "

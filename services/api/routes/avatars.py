@@ -35,7 +35,14 @@ from services.api.deps import (
     SettingsDep,
     StorageDep,
 )
-from services.api.schemas import AvatarPublic, ErrorPublic, IdPath, Stage
+from services.api.schemas import (
+    AvatarPublic,
+    ErrorPublic,
+    IdPath,
+    MeasurementsPublic,
+    PosesPublic,
+    Stage,
+)
 from services.deletion import delete_avatar as delete_avatar_data
 from services.errors import Conflict, NotFound, Unavailable
 from services.models import ApiKey, Avatar, Tenant
@@ -308,16 +315,21 @@ def delete_avatar(avatar_id: IdPath, db: DbDep, store: StorageDep, caller: Admin
 
 
 @router.get("/{avatar_id}/measurements", summary="Body measurements of the avatar (metres).",
-            description="Of the best avatar published so far, or of `stage`'s.")
+            description="Of the best avatar published so far, or of `stage`'s: each with its "
+            "unit, its definition by ISO 8559-1 / ISO 7250-1, its landmarks and, when the "
+            "avatar has a quality estimate, its uncertainty.")
 def get_measurements(avatar_id: IdPath, db: DbDep, caller: DownloadKey,
-                     stage: StageQuery = None) -> dict[str, Any]:
-    return stage_avatar(load_avatar(db, avatar_id, caller.tenant_id), stage).measurements
+                     stage: StageQuery = None) -> MeasurementsPublic:
+    chosen = stage_avatar(load_avatar(db, avatar_id, caller.tenant_id), stage)
+    return MeasurementsPublic.of(avatar_id, chosen.stage, chosen.measurements, chosen.quality)
 
 
 @router.get("/{avatar_id}/poses", summary="Per-frame poses: joints in depth-camera "
-            "coordinates (metres) and pose parameters.", response_class=Response,
-            description="Of the best avatar published so far, or of `stage`'s.",
-            responses={200: {"content": {"application/json": {}}}})
+            "coordinates (metres) and pose parameters.",
+            description="Of the best avatar published so far, or of `stage`'s: streamed "
+            "from a local store, a 307 redirect to a short-lived presigned URL from S3.",
+            response_model=PosesPublic,
+            responses={307: {"description": "presigned storage URL"}})
 def get_poses(avatar_id: IdPath, db: DbDep, store: StorageDep, settings: SettingsDep,
               caller: DownloadKey, stage: StageQuery = None) -> Response:
     avatar = load_avatar(db, avatar_id, caller.tenant_id)

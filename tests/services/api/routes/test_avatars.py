@@ -35,7 +35,7 @@ def test_metadata_measurements_and_streamed_glb(gateway):
     assert meta["measurements"] == {"height_m": 1.71}
     assert meta["downloads"]["glb"] == f"/v1/avatars/{aid}.glb"
     r = gw.client.get(f"/v1/avatars/{aid}/measurements", headers=gw.h("read"))
-    assert r.json() == {"height_m": 1.71}
+    assert r.json()["values"] == {"height_m": 1.71}
     glb = gw.client.get(f"/v1/avatars/{aid}.glb", headers=gw.h("read"))
     assert glb.status_code == 200 and glb.content.startswith(b"glTF")
     assert glb.headers["content-type"] == "model/gltf-binary"
@@ -265,6 +265,46 @@ def test_the_quality_estimate_and_its_coverage_map(gateway):
     assert r.headers["content-type"] == "image/png"
 
 
+def test_measurements_carry_unit_definition_landmarks_and_uncertainty(gateway):
+    """Each measurement with its unit, ISO clause, definition and landmarks; its uncertainty
+    from the quality estimate when the avatar has one (null before)."""
+    from delta_core.geometry.coverage import REGIONS
+    from delta_core.quality import estimate_quality
+
+    gw = gateway
+    aid = _avatar(gw)
+    with transaction(gw.client.app.state.db) as db:
+        db.get(Avatar, aid).measurements = {"waist_girth": 0.7412, "height": 1.7}
+    doc = gw.client.get(f"/v1/avatars/{aid}/measurements", headers=gw.h("read")).json()
+    waist = doc["measurements"]["waist_girth"]
+    assert (waist["value"], waist["unit"], doc["unit"]) == (0.7412, "m", "m")
+    assert waist["standard"].startswith("ISO 8559-1") and "5.3.10" in waist["definition"]
+    assert waist["landmarks"] and waist["uncertainty"] is None
+    assert doc["values"] == {"waist_girth": 0.7412, "height": 1.7} and doc["stage"] == "stage1"
+    regions = {n: {"covered": 0.9, "seen": 0.9, "mean_frames": 3.0, "area_m2": 0.1}
+               for n in REGIONS}
+    fits = [{"index": i, "residual_mm": 2.7, "inlier_ratio": 0.999} for i in range(8)]
+    quality = estimate_quality("stage1", regions, {"stage1": {"frames": 8, "frames_used": 8,
+                                                              "fits": fits}}, 45.0)
+    with transaction(gw.client.app.state.db) as db:  # as the export stage records them
+        db.get(Avatar, aid).stats = {"export": {"glb_bytes": 9, "quality": quality,
+                                                "measurements": {"waist_girth": 0.7412}}}
+    doc = gw.client.get(f"/v1/avatars/{aid}/measurements", headers=gw.h("read")).json()
+    error = doc["measurements"]["waist_girth"]["uncertainty"]
+    assert error == quality["measurements"]["waist_girth"]
+    assert error["interval_90_mm"][1] > 0
+
+
+def test_poses_are_declared_with_their_schema(gateway):
+    spec = gateway.client.get("/openapi.json").json()
+    op = spec["paths"]["/v1/avatars/{avatar_id}/poses"]["get"]
+    assert op["responses"]["200"]["content"]["application/json"]["schema"] == {
+        "$ref": "#/components/schemas/PosesPublic"}
+    assert "307" in op["responses"]
+    frame = spec["components"]["schemas"]["JointPosePublic"]["properties"]
+    assert {"index", "t_ms", "joints", "joints_m", "theta", "trans_m"} <= set(frame)
+
+
 # --- progressive delivery: an avatar per stage (#24) ----------------------------------------
 
 
@@ -325,8 +365,9 @@ def test_a_stages_avatar_is_served_until_a_better_one_lands_then_stays_by_name(
     again = gw.client.get(f"/v1/avatars/{aid}.glb", params={"stage": "stage1"},
                           headers=gw.h("read"))
     assert again.content == b"glTF stage 1" and again.headers["etag"] == first.headers["etag"]
-    assert gw.client.get(f"/v1/avatars/{aid}/measurements", params={"stage": "stage1"},
-                         headers=gw.h("read")).json() == {"height_m": 1.6}
+    measured = gw.client.get(f"/v1/avatars/{aid}/measurements", params={"stage": "stage1"},
+                             headers=gw.h("read")).json()
+    assert (measured["values"], measured["stage"]) == ({"height_m": 1.6}, "stage1")
     assert gw.client.get(f"/v1/avatars/{aid}/poses", headers=gw.h("read")).json() == {
         "frames": [2]}
     assert gw.client.get(f"/v1/avatars/{aid}/poses", params={"stage": "stage1"},
