@@ -111,6 +111,10 @@ class Stage1Settings:
     fine: Level = Level(1, 20, 20, 2000, 3, 6, 0.02)
     #: rounds for intervals after the first (warm start)
     warm_rounds: tuple[int, int] = (3, 2)
+    #: frames between the starts of consecutive intervals: 1 (the paper's sliding window,
+    #: each frame fitted in up to three intervals) or 2 (half the intervals, each frame in
+    #: one or two); the last interval always ends at the last frame
+    interval_step: int = 1
     noise_m: float = 0.01          # data residuals are divided by this
     data_weight: float = 1.0       # λ_S, per 1000 data points
     pose_weight: float = 1.0       # λ_θ on the whitened Mahalanobis residuals
@@ -456,17 +460,30 @@ def _initial_params(model: DeltaModel, clouds: Sequence[FrameCloud], free: np.nd
             "trans": jnp.asarray(np.asarray(trans, np.float32))}
 
 
-def _shift(params: dict, t_new: int) -> dict:
-    """Start the next interval: drop the first frame, extrapolate the new last one (root and
-    translation at constant velocity, other joints held)."""
+def _shift(params: dict, t_new: int, step: int = 1) -> dict:
+    """Start the next interval ``step`` frames later: drop the first ``step`` frames,
+    extrapolate as many new last ones (root and translation at constant velocity, other
+    joints held)."""
     th, tr = params["theta"], params["trans"]
-    nxt_th, nxt_tr = th[-1], tr[-1]
-    if th.shape[0] >= 2:  # constant velocity for the body's orientation and position only
-        nxt_th = nxt_th.at[0].set(2 * th[-1, 0] - th[-2, 0])
-        nxt_tr = 2 * tr[-1] - tr[-2]
-    th = jnp.concatenate([th[1:], nxt_th[None]])[-t_new:]
-    tr = jnp.concatenate([tr[1:], nxt_tr[None]])[-t_new:]
-    return {**params, "theta": th, "trans": tr}
+    for _ in range(step):
+        nxt_th, nxt_tr = th[-1], tr[-1]
+        if th.shape[0] >= 2:  # constant velocity for the body's orientation and position only
+            nxt_th = nxt_th.at[0].set(2 * th[-1, 0] - th[-2, 0])
+            nxt_tr = 2 * tr[-1] - tr[-2]
+        th = jnp.concatenate([th[1:], nxt_th[None]])
+        tr = jnp.concatenate([tr[1:], nxt_tr[None]])
+    return {**params, "theta": th[-t_new:], "trans": tr[-t_new:]}
+
+
+def _interval_starts(n_frames: int, size: int, step: int) -> list[int]:
+    """The first frames of the intervals of ``size`` frames over ``n_frames``, ``step``
+    apart, the last one moved to end at the last frame."""
+    if step < 1:
+        raise ValueError(f"interval_step must be >= 1, got {step}")
+    starts = list(range(0, n_frames - size + 1, step))
+    if starts[-1] != n_frames - size:
+        starts.append(n_frames - size)
+    return starts
 
 
 def _average_poses(estimates: list[tuple[np.ndarray, np.ndarray]]) -> tuple[np.ndarray,
@@ -504,7 +521,7 @@ def run_stage1(model: DeltaModel, clouds: Sequence[FrameCloud], frame_indices: S
     trees = {i: (cKDTree(clouds[i].background_points) if len(clouds[i].background_points)
                  else None, cKDTree(clouds[i].points)) for i in usable}
     size = min(3, len(usable))
-    starts = list(range(len(usable) - size + 1))
+    starts = _interval_starts(len(usable), size, settings.interval_step)
     estimates: dict[int, list[tuple[np.ndarray, np.ndarray]]] = {i: [] for i in usable}
     betas: list[np.ndarray] = []
     fits: dict[int, FrameFit] = {}
@@ -520,7 +537,9 @@ def run_stage1(model: DeltaModel, clouds: Sequence[FrameCloud], frame_indices: S
             params, raw, reinit = _first_interval(model, coarse, fine, cl, tr, grid, free,
                                                   settings, rng)
         else:
-            params, raw, reinit = _next_interval(model, coarse, fine, _shift(prev, size), cl,
+            advance = s - starts[n - 1]
+            params, raw, reinit = _next_interval(model, coarse, fine,
+                                                 _shift(prev, size, advance), cl,
                                                  tr, grid, free, settings, rng,
                                                  recent[-settings.recent_frames:])
         interval_times.append(time.perf_counter() - t_start)
@@ -532,7 +551,7 @@ def run_stage1(model: DeltaModel, clouds: Sequence[FrameCloud], frame_indices: S
                                  frame_indices[i], reinit)
         betas.append(np.concatenate([np.asarray(params["beta"]),
                                      np.asarray(params["beta_head"])]))
-        new = raw if prev is None else raw[-1:]  # the frames this interval added
+        new = raw if prev is None else raw[-advance:]  # the frames this interval added
         recent += [_robust_residual(c, settings.max_match_m) for c in new]
         prev = params
         if progress:

@@ -184,3 +184,34 @@ def test_the_interval_jacobian_matches_autodiff(male_model, level):
     for got, want in ((jtj, expect.T @ expect), (jtr, expect.T @ r)):
         want = np.asarray(want)
         assert float(np.abs(np.asarray(got) - want).max()) < 1e-4 * float(np.abs(want).max())
+
+
+@pytest.mark.unit
+def test_intervals_a_step_apart_cover_every_frame_and_end_at_the_last():
+    from delta_core.stages.stage1 import _interval_starts
+
+    assert _interval_starts(6, 3, 1) == [0, 1, 2, 3]
+    assert _interval_starts(7, 3, 2) == [0, 2, 4]
+    assert _interval_starts(8, 3, 2) == [0, 2, 4, 5]   # the last moved to end at frame 7
+    assert _interval_starts(2, 2, 2) == [0]
+    for n, step in ((30, 2), (31, 2), (10, 3)):
+        starts = _interval_starts(n, 3, step)
+        covered = {s + k for s in starts for k in range(3)}
+        assert covered == set(range(n)) and starts[-1] == n - 3
+    with pytest.raises(ValueError, match="interval_step"):
+        _interval_starts(6, 3, 0)
+
+
+@pytest.mark.unit
+def test_the_next_interval_starts_from_the_kept_frames_and_extrapolates_the_new_ones():
+    import jax.numpy as jnp
+
+    from delta_core.stages.stage1 import _shift
+
+    theta = jnp.zeros((3, 2, 3)).at[:, 0, 1].set(jnp.asarray([0.0, 0.1, 0.2]))
+    trans = jnp.asarray([[0.0, 0.0, 2.0], [0.1, 0.0, 2.0], [0.2, 0.0, 2.0]])
+    one = _shift({"theta": theta, "trans": trans}, 3)
+    two = _shift({"theta": theta, "trans": trans}, 3, 2)
+    np.testing.assert_allclose(one["trans"][:, 0], [0.1, 0.2, 0.3], atol=1e-6)
+    np.testing.assert_allclose(two["trans"][:, 0], [0.2, 0.3, 0.4], atol=1e-6)
+    np.testing.assert_allclose(two["theta"][:, 0, 1], [0.2, 0.3, 0.4], atol=1e-6)
