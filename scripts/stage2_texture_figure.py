@@ -106,6 +106,8 @@ def main() -> None:
     final = read_texture(args.work / "texture.png")
     initial = read_texture(args.work / "texture_stage1.png")
     size = final.shape[0]
+    if initial.shape[0] != size:  # stage 1's map is blended smaller (initial_texture_size)
+        initial = np.asarray(Image.fromarray(initial).resize((size, size), Image.BILINEAR))
     glb = trimesh.load(args.recording / "ground_truth" / "avatar.glb", force="mesh")
     truth = np.asarray(glb.visual.material.baseColorTexture.convert("RGB").resize((size, size)))
     model = load_model(json.loads((args.work / "stage2.json").read_text())["sex"])
