@@ -19,9 +19,10 @@ with a median residual of 3-5 mm and a stature within 1.5 % of the one measured 
 a fit of the wrong surface explains a few per cent. The inlier share separates them best, so
 its limits (refused under 50 %, warned under 80 %) sit far from both; the residual counts only
 the matched points, so a wrong fit can keep it small, and its limits (refused over 25 mm,
-warned over 12 mm) leave room for real sensors and clothing. The shape prior keeps the stature
-of even a wrong fit near an adult's, so the stature gap is a sanity check (refused beyond 15 %,
-warned beyond 6 %). Fewer than half the frames fitted is refused, fewer than 90 % warned.
+warned over 12 mm) leave room for real sensors and clothing. The stature gap catches a body
+the shape space cannot hold (a child fitted as a small adult: +12 %, when person finding's own
+stature check is lifted): refused beyond 8 %, warned beyond 4 %, several times the good fits'
+gap. Fewer than half the frames fitted is refused, fewer than 90 % warned.
 """
 
 from __future__ import annotations
@@ -38,8 +39,8 @@ MIN_INLIER_SHARE = 0.5
 WARN_INLIER_SHARE = 0.8
 #: Refused / warned when the fitted stature and the one measured on the depth differ by more
 #: than this share of the measured one.
-MAX_STATURE_GAP = 0.15
-WARN_STATURE_GAP = 0.06
+MAX_STATURE_GAP = 0.08
+WARN_STATURE_GAP = 0.04
 #: Refused below / warned below: the share of the frames fitted.
 MIN_FITTED_SHARE = 0.5
 WARN_FITTED_SHARE = 0.9

@@ -178,6 +178,13 @@ def test_the_gate_passes_good_fits_warns_about_marginal_ones_and_refuses_wrong_o
     assert wrong.refusal.startswith("the fit does not explain the depth: median residual "
                                     "38 mm, 9% of the points explained")
     assert "not of this person" in judge_stage1(_stats(6.0, 0.97, fitted_m=1.95)).refusal
+    # a child fitted as a small adult (benchmarks/gate_inputs.py, child-unrefused): +12 %
+    child = judge_stage1(_stats(3.5, 0.99, fitted_m=1.31, estimate_m=1.175))
+    assert child.refusal == ("the fitted body is 1.31 m tall, the person measures 1.18 m on "
+                             "the depth images: the fit is not of this person")
+    near = judge_stage1(_stats(3.5, 0.99, fitted_m=1.70, estimate_m=1.62))  # +4.9 %
+    assert near.refusal is None and near.warnings == (
+        "the fitted body is 1.70 m tall, the person measures 1.62 m on the depth images",)
     assert judge_stage1(_stats(6.0, 0.97, estimate_m=None)).refusal is None
     assert "frames could be fitted" in judge_stage1(_stats(6.0, 0.97, used=3)).refusal
 
