@@ -1,5 +1,7 @@
-// Load a Delta GLB (the `web` preset: meshopt geometry, KTX2 textures) and play its animation.
+// Load a Delta GLB (the `web` preset: meshopt geometry, KTX2 textures) and play its animation;
+// or a Delta .vrm (VRM 1.0), read by three-vrm.
 import * as THREE from "three";
+import { VRMLoaderPlugin } from "@pixiv/three-vrm";
 import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
 import { KTX2Loader } from "three/addons/loaders/KTX2Loader.js";
 import { MeshoptDecoder } from "three/addons/libs/meshopt_decoder.module.js";
@@ -30,9 +32,11 @@ const ktx2 = new KTX2Loader()
   .setTranscoderPath("../../web/node_modules/three/examples/jsm/libs/basis/")
   .detectSupport(renderer);
 const loader = new GLTFLoader().setKTX2Loader(ktx2).setMeshoptDecoder(MeshoptDecoder);
+loader.register((parser) => new VRMLoaderPlugin(parser));  // no effect on a plain GLB
 
 const clock = new THREE.Clock();
 let mixer = null;
+let vrm = null;
 
 loader.load(src, (gltf) => {
   scene.add(gltf.scene);
@@ -50,16 +54,27 @@ loader.load(src, (gltf) => {
   }
   const box = new THREE.Box3().setFromObject(gltf.scene);
   status.textContent = `${src}: ${bones} bones, ${vertices} vertices, ${textures} textures`;
-  // read by the headless-browser test
+  // read by the headless-browser tests
   window.avatarLoaded = { bones, vertices, textures, animations: gltf.animations.length,
                           minY: box.min.y, maxY: box.max.y };
+  vrm = gltf.userData.vrm || null;
+  if (vrm) {
+    const humanBones = Object.keys(vrm.humanoid.humanBones)
+      .filter((name) => vrm.humanoid.getRawBoneNode(name));
+    status.textContent += `; VRM ${vrm.meta.metaVersion}: ${vrm.meta.name}, ` +
+      `${humanBones.length} humanoid bones`;
+    window.avatarLoaded.vrm = { metaVersion: vrm.meta.metaVersion, name: vrm.meta.name,
+                                authors: vrm.meta.authors, humanBones };
+  }
 }, undefined, (error) => {
   status.textContent = `could not load ${src}: ${error.message || error}`;
   window.avatarLoaded = { error: String(error.message || error) };
 });
 
 renderer.setAnimationLoop(() => {
-  if (mixer) mixer.update(clock.getDelta());
+  const dt = clock.getDelta();
+  if (mixer) mixer.update(dt);
+  if (vrm) vrm.update(dt);
   renderer.render(scene, camera);
 });
 window.addEventListener("resize", () => {
