@@ -5,7 +5,8 @@ Each sub-command lives in its own module of this package, which exposes
 services) happen inside the handlers so that ``delta --help`` stays fast. Errors are printed
 as one line (``delta: error: ...``) with a non-zero exit code; ``DELTA_DEBUG=1`` shows the
 traceback of unexpected ones. A bad setting names its environment variable and the form its
-value should have (:mod:`delta_cli.common`), whichever command read it.
+value should have (:mod:`delta_cli.common`), whichever command read it. Every command logs
+through one setup (:func:`configure_logging`: ``DELTA_LOG_FORMAT``, ``DELTA_LOG_LEVEL``).
 """
 
 from __future__ import annotations
@@ -65,6 +66,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
+        configure_logging()
         return int(args.func(args) or 0)
     except DeltaError as exc:
         print(f"delta: error: {exc}", file=sys.stderr)
@@ -85,6 +87,29 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"delta: internal error: {type(exc).__name__}: {exc} (DELTA_DEBUG=1 shows the "
               "traceback)", file=sys.stderr)
         return 70
+
+
+def configure_logging() -> None:
+    """Every command logs through ``services.logs``: text or JSON lines on standard error
+    (``DELTA_LOG_FORMAT``) from ``DELTA_LOG_LEVEL`` up (unset: WARNING, the commands print
+    what they have to say); a bad value is a one-line error naming the variable. ``delta
+    serve``, ``worker`` and ``beat`` set it up again from their own settings (the same two,
+    INFO by default, and the access log)."""
+    from pydantic_settings import BaseSettings
+
+    from delta_cli.common import load_settings
+    from services import logs
+    from services.settings import ServiceSettings
+
+    class LogSettings(BaseSettings):  # the two fields of ServiceSettings, read alone
+        model_config = ServiceSettings.model_config
+        log_format: logs.LogFormat = ServiceSettings.model_fields["log_format"]
+        log_level: logs.LogLevel = ServiceSettings.model_fields["log_level"]
+
+    settings = load_settings(LogSettings)
+    # a command's own output is its prints: libraries' notes only when asked for
+    level = settings.log_level if "log_level" in settings.model_fields_set else "WARNING"
+    logs.configure_logging(settings.log_format, level)
 
 
 def _settings_error(exc: Exception) -> str | None:

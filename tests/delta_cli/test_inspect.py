@@ -82,3 +82,17 @@ def test_inspect_refusal_is_one_line(tmp_path, capsys):
     err = capsys.readouterr().err
     assert err == ("delta: error: frames/000001_depth.png: missing image listed in "
                    "frames[1]\n")
+
+
+def test_inspect_json_is_one_document_on_stdout(tmp_path, capsys):
+    import json
+
+    archive = pack_recording(write_scene(tmp_path / "rec"), tmp_path / "rec.tar.zst")
+    assert main(["inspect", str(archive), "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert (doc["frames"], doc["duration_s"], doc["background_shots"]) == (3, 0.2, 1)
+    assert doc["depth"] == {"width": W, "height": H, "unit_m": 0.001}
+    assert doc["color"] == {"width": 80, "height": 60}
+    assert [f["foreground"] for f in doc["per_frame"]] == [0.0667] * 3
+    assert doc["refused"] is True
+    assert {"kind": "refuse", "text": "no person found in any frame"} in doc["verdict"]

@@ -160,3 +160,31 @@ def test_model_info_json(female_model, capsys):
                          for f in files)
     female = next(f for f in files if f["sex"] == "female")
     assert female["size_bytes"] > 0 and female["meta"]["joints"] == len(female_model.joint_names)
+
+
+def test_every_command_logs_through_the_one_setup(tmp_path):
+    """Not only serve and worker: any command's log records go to the one handler, as JSON
+    lines with DELTA_LOG_FORMAT=json from DELTA_LOG_LEVEL up; unset, WARNING (the command's
+    own output stays clean); a bad value names the variable and the expected form."""
+    import json
+    import os
+
+    env = {**os.environ, "DELTA_DATA_DIR": str(tmp_path), "DELTA_LOG_FORMAT": "json",
+           "DELTA_LOG_LEVEL": "INFO"}
+    out = subprocess.run([sys.executable, "-m", "delta_cli", "db", "upgrade"], env=env,
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    lines = [json.loads(line) for line in out.stderr.splitlines()]
+    assert lines and all(set(r) >= {"ts", "level", "logger", "message", "request_id",
+                                    "job_id"} for r in lines)
+    assert any(r["logger"].startswith("alembic") for r in lines)
+    env.pop("DELTA_LOG_LEVEL")
+    quiet = subprocess.run([sys.executable, "-m", "delta_cli", "db", "current"], env=env,
+                           capture_output=True, text=True, timeout=120)
+    assert quiet.returncode == 0 and quiet.stderr == "", quiet.stderr
+    bad = subprocess.run([sys.executable, "-m", "delta_cli", "keys", "list"],
+                         env={**env, "DELTA_LOG_LEVEL": "LOUD"}, capture_output=True,
+                         text=True, timeout=120)
+    assert bad.returncode == 1
+    assert bad.stderr == ("delta: error: DELTA_LOG_LEVEL: expected one of 'DEBUG', 'INFO', "
+                          "'WARNING', 'ERROR', got 'LOUD'\n")
