@@ -24,7 +24,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--sheet", type=Path, metavar="PNG", help="write a contact sheet here")
     p.add_argument("--sheet-frames", type=int, default=8, metavar="N",
                    help="frames on the contact sheet (default 8)")
-    add_json_flag(p, "the summary as one document: {recording, format, version, device, "
+    add_json_flag(p, "the summary: {recording, format, version, device, "
                   "frames, duration_s, fps, depth, color, per_frame, verdict [{kind, text}], "
                   "refused, sheet}")
     p.add_argument("--decode", action="store_true",
