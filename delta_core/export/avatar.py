@@ -191,8 +191,9 @@ def _check_choice(what: str, value: str | None, offered: tuple[str, ...],
     """``value`` (None: the default) is one of ``offered``; one this build cannot write is
     refused with the reason ``unavailable`` gives."""
     if value in unavailable:
+        usable = ", ".join(o for o in offered if o not in unavailable)
         raise ExportOptionError(f"{what} {value!r} is not offered here: {unavailable[value]}; "
-                                f"use {', '.join(offered)}")
+                                f"use {usable}")
     if value is not None and value not in offered:
         raise ExportOptionError(f"unknown {what} {value!r}: use {', '.join(offered)}")
 

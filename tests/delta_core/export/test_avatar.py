@@ -193,3 +193,15 @@ def test_web_preset_is_small_and_valid(model, avatar, gltf_validate):
 def test_bad_delivery_options_are_refused(model, avatar, options, message):
     with pytest.raises(ExportOptionError, match=message):
         export_avatar(model, avatar, **options)
+
+
+def test_an_encoding_without_its_library_is_refused_with_the_reason(model, avatar, monkeypatch):
+    from delta_core.export import avatar as module
+
+    monkeypatch.setitem(module.UNAVAILABLE_COMPRESSIONS, "meshopt", "almeshopt is missing")
+    monkeypatch.setitem(module.UNAVAILABLE_TEXTURE_FORMATS, "ktx2", "alktx2 is missing")
+    with pytest.raises(ExportOptionError, match="not offered here: almeshopt is missing"):
+        export_avatar(model, avatar, compression="meshopt")
+    with pytest.raises(ExportOptionError, match="not offered here: alktx2 is missing; use png, "
+                       "jpeg, webp$"):
+        export_avatar(model, avatar, preset="web", compression="quantize")

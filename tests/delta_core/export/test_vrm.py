@@ -15,7 +15,7 @@ import pytest
 from delta_core.export.avatar import ExportOptionError, export_avatar
 from delta_core.export.vrm import REQUIRED_BONES, VRM_PUBLIC_LICENSE, VrmMeta, human_bones
 
-pytestmark = pytest.mark.unit
+pytestmark = pytest.mark.slow  # the built model and an export
 
 SCHEMA = json.loads((Path(__file__).parent / "vrm_schema" /
                      "VRMC_vrm-1.0.schema.json").read_text())
