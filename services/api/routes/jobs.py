@@ -102,6 +102,7 @@ class JobSummaries:
         self._lock = threading.Lock()
         self._thread: threading.Thread | None = None
         event.listen(factory, "after_flush", _note_changed_jobs)
+        event.listen(factory, "do_orm_execute", _note_bulk_changes)
         event.listen(factory, "after_commit", self._drop_committed)
         event.listen(factory, "after_soft_rollback", _forget_changed_jobs)
 
@@ -142,15 +143,20 @@ class JobSummaries:
                                                 name="delta-job-summaries")
                 self._thread.start()
 
-    def drop(self, job_ids) -> None:
+    def drop(self, job_ids=None) -> None:
+        """Forget the answers of ``job_ids`` (None: of every job)."""
         with self._lock:
             self._epoch += 1
-            for job_id in job_ids:
+            if job_ids is None:
+                self._jobs.clear()
+            for job_id in job_ids or ():
                 self._jobs.pop(job_id, None)
 
     def _drop_committed(self, session) -> None:
         changed = session.info.pop(_CHANGED, None)
-        if changed:
+        if changed == _ALL:
+            self.drop()
+        elif changed:
             self.drop(changed)
 
     def _refresh(self) -> None:
@@ -192,11 +198,22 @@ class JobSummaries:
 _CHANGED = "delta_changed_jobs"
 
 
+#: ``_CHANGED`` after an UPDATE or DELETE statement on jobs: which rows is not known.
+_ALL = "all"
+
+
 def _note_changed_jobs(session, _flush_context) -> None:
     ids = {o.id for o in (*session.new, *session.dirty, *session.deleted)
            if isinstance(o, Job) and o.id}
-    if ids:
+    if ids and session.info.get(_CHANGED) != _ALL:
         session.info.setdefault(_CHANGED, set()).update(ids)
+
+
+def _note_bulk_changes(execute_state) -> None:
+    mapper = execute_state.bind_mapper
+    if ((execute_state.is_update or execute_state.is_delete) and mapper is not None
+            and mapper.class_ is Job):
+        execute_state.session.info[_CHANGED] = _ALL
 
 
 def _forget_changed_jobs(session, _previous_transaction) -> None:

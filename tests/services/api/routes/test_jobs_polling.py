@@ -97,6 +97,18 @@ def test_a_cancel_through_the_gateway_shows_at_once(gateway):
         == "cancelled"
 
 
+def test_an_update_statement_through_the_gateways_sessions_shows_at_once(gateway):
+    from sqlalchemy import update
+
+    gw = gateway
+    job_id = _running_job(gw.client.app.state.db)
+    assert gw.client.get(f"/v1/jobs/{job_id}", headers=gw.h("read")).json()["error"] is None
+    with transaction(gw.client.app.state.db) as db:  # which rows it touches is not known
+        db.execute(update(Job).where(Job.id == job_id).values(error="stage1: out of memory"))
+    assert gw.client.get(f"/v1/jobs/{job_id}", headers=gw.h("read")).json()["error"] \
+        == "stage1: out of memory"
+
+
 def test_a_revoked_key_stops_working_within_the_cache_lifetime(gateway):
     gw = gateway
     gw.client.app.state.keys.ttl_s = 0.3
