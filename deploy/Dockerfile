@@ -35,7 +35,9 @@ RUN /venv/bin/delta setup && rm -rf /data/jax-cache && mkdir -p /data/jax-cache 
 
 FROM python:3.11.11-slim-bookworm
 ARG JAX_PLATFORMS=cpu
+# libmeshoptimizer2d: the meshopt encoding of GLB downloads (EXT_meshopt_compression)
 RUN apt-get update && apt-get install -y --no-install-recommends libusb-1.0-0 libgl1 libgomp1 \
+    libmeshoptimizer2d \
     && rm -rf /var/lib/apt/lists/* \
     && useradd --create-home --uid 10001 --user-group delta
 COPY --from=build /venv /venv

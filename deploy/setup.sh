@@ -16,7 +16,7 @@ say() { printf 'setup: %s\n' "$*"; }
 die() { printf 'setup: error: %s\n' "$*" >&2; exit 1; }
 
 # --- Debian packages ---------------------------------------------------------
-DEB_RUN=(libusb-1.0-0 libgl1 libgomp1 libopenni2-0)    # open3d needs libusb and libGL at import; delta-capture OpenNI2
+DEB_RUN=(libusb-1.0-0 libgl1 libgomp1 libopenni2-0 libmeshoptimizer2d)    # open3d needs libusb and libGL at import; delta-capture OpenNI2; meshopt GLBs meshoptimizer
 DEB_TEST=(redis-server postgresql chromium chromium-driver fonts-dejavu-core)   # real servers and browser in tests
 wanted=("${DEB_RUN[@]}"); [ "$MODE" = test ] && wanted+=("${DEB_TEST[@]}")
 missing=()

@@ -16,6 +16,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from delta_core.errors import DeltaError
+from delta_core.export import meshopt
 from delta_core.export.anonymise import (
     blur_face,
     flatten_face_displacement,
@@ -42,11 +43,10 @@ DELIVERY_PRESETS = {"web": {"compression": "meshopt", "texture_format": "ktx2",
                             "texture_size": 1024}}
 #: Encodings this build cannot write (their library is not installed), and why.
 UNAVAILABLE_COMPRESSIONS = {
-    name: f"{what} needs the {library} library, not installed"
-    for name, what, library in (
-        ("draco", "Draco (KHR_draco_mesh_compression)", "DracoPy"),
-        ("meshopt", "meshopt (EXT_meshopt_compression)", "almeshopt"))
-    if importlib.util.find_spec(library) is None}
+    **({} if importlib.util.find_spec("DracoPy") is not None else
+       {"draco": "Draco (KHR_draco_mesh_compression) needs the DracoPy library, not installed"}),
+    **({} if meshopt.MISSING is None else
+       {"meshopt": f"meshopt (EXT_meshopt_compression) needs {meshopt.MISSING}"})}
 UNAVAILABLE_TEXTURE_FORMATS = (
     {} if importlib.util.find_spec("alktx2") is not None else
     {"ktx2": "KTX2 (KHR_texture_basisu) needs the alktx2 library (a Basis Universal encoder), "
@@ -101,7 +101,7 @@ def export_avatar(model: DeltaModel, avatar: FittedAvatar, fmt: str = "glb", *, 
     rig: name the joints after a retarget preset (mixamo, unity, unreal, vrm; GLB only).
     compression: "none", "quantize" (``KHR_mesh_quantization``), "draco"
         (``KHR_draco_mesh_compression``, needs DracoPy) or "meshopt" (``EXT_meshopt_compression``
-        over quantized attributes, needs almeshopt); GLB only.
+        over quantized attributes, needs the meshoptimizer library); GLB only.
     texture_format: "png", "jpeg", "webp" (``EXT_texture_webp``) or "ktx2"
         (``KHR_texture_basisu``, needs alktx2); GLB only.
     preset: "web": meshopt, KTX2, 1024² textures (options given explicitly win).

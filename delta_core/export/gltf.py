@@ -12,7 +12,7 @@ renormalised); vertices are split along UV seams. One PBR material (metallic 0, 
 with the texture as ``baseColorTexture`` and the normal map as ``normalTexture``, embedded as
 PNG, JPEG, WebP (``EXT_texture_webp``) or KTX2 (``KHR_texture_basisu``: Basis Universal with
 a full mipmap chain, ETC1S for the colour texture and UASTC with Zstandard supercompression for
-the normal map, encoded by alktx2). ``mesh.extras`` goes to ``asset.extras``.
+the normal map, encoded by the basisu command). ``mesh.extras`` goes to ``asset.extras``.
 
 ``compression="quantize"`` stores the vertex attributes as integers (``KHR_mesh_quantization``):
 normals and tangents as normalised bytes, UVs as normalised 16-bit integers (when they lie in
@@ -28,7 +28,8 @@ quantized as for ``quantize`` and the positions too, on a 14-bit grid whose scal
 into the inverse bind matrices (required ``KHR_mesh_quantization``), then every vertex, index,
 skin and animation buffer view compressed with meshoptimizer's codecs
 (``EXT_meshopt_compression``, required: the file's second buffer is the uncompressed data's
-fallback, which holds no bytes; encoded by almeshopt).
+fallback, which holds no bytes; encoded by the system's meshoptimizer library, see
+:mod:`delta_core.export.meshopt`).
 """
 
 from __future__ import annotations
@@ -41,6 +42,7 @@ import numpy as np
 import pygltflib as gl
 
 from delta_core import __version__
+from delta_core.export import meshopt
 from delta_core.export.images import (
     IMAGE_FORMATS,
     KTX2_MIME,
@@ -209,11 +211,8 @@ def reorder_for_gpu(faces: np.ndarray, n_vertices: int) -> tuple[np.ndarray, np.
     faces over the new vertex order and (n_vertices,) ``order``: the old index of each new
     vertex.
     """
-    import almeshopt  # optional: only the meshopt encoding needs it
-
-    indices = almeshopt.optimize_vertex_cache(
-        np.ascontiguousarray(faces.ravel(), np.uint32), n_vertices)
-    remap, unique = almeshopt.optimize_vertex_fetch_remap(indices, n_vertices)
+    indices = meshopt.optimize_vertex_cache(faces.ravel(), n_vertices)
+    remap, unique = meshopt.optimize_vertex_fetch_remap(indices, n_vertices)
     if unique != n_vertices:
         raise ValueError(f"{n_vertices - unique} vertices are in no triangle")
     order = np.empty(n_vertices, np.int64)
@@ -549,8 +548,6 @@ class _Builder:
         """Compress the views of :attr:`compress` into a new binary chunk (version 0 of the
         vertex codec, version 1 of the index codec, as ``EXT_meshopt_compression`` has
         them); their buffer view moves to the fallback buffer 1. Returns its byte length."""
-        import almeshopt  # optional: only the meshopt encoding needs it
-
         blob, fallback = bytearray(), 0
         for k, view in enumerate(self.views):
             data = bytes(self.blob[view.byteOffset:view.byteOffset + view.byteLength])
@@ -562,11 +559,10 @@ class _Builder:
             mode, element, count = self.compress[k]
             if mode == "TRIANGLES":
                 indices = np.frombuffer(data, np.uint16 if element == 2 else np.uint32)
-                stream = almeshopt.encode_index_buffer(indices.astype(np.uint32),
-                                                       int(indices.max()) + 1)
+                stream = meshopt.encode_index_buffer(indices, int(indices.max()) + 1, version=1)
             else:
                 rows = np.frombuffer(data, np.uint8).reshape(count, element)
-                stream = almeshopt.encode_vertex_buffer(rows, level=2, version=0)
+                stream = meshopt.encode_vertex_buffer(rows, version=0)
             view.extensions = {MESHOPT: {"buffer": 0, "byteOffset": len(blob),
                                          "byteLength": len(stream), "byteStride": element,
                                          "count": count, "mode": mode}}

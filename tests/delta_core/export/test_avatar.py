@@ -198,9 +198,9 @@ def test_bad_delivery_options_are_refused(model, avatar, options, message):
 def test_an_encoding_without_its_library_is_refused_with_the_reason(model, avatar, monkeypatch):
     from delta_core.export import avatar as module
 
-    monkeypatch.setitem(module.UNAVAILABLE_COMPRESSIONS, "meshopt", "almeshopt is missing")
+    monkeypatch.setitem(module.UNAVAILABLE_COMPRESSIONS, "meshopt", "no meshoptimizer library")
     monkeypatch.setitem(module.UNAVAILABLE_TEXTURE_FORMATS, "ktx2", "alktx2 is missing")
-    with pytest.raises(ExportOptionError, match="not offered here: almeshopt is missing"):
+    with pytest.raises(ExportOptionError, match="not offered here: no meshoptimizer library"):
         export_avatar(model, avatar, compression="meshopt")
     with pytest.raises(ExportOptionError, match="not offered here: alktx2 is missing; use png, "
                        "jpeg, webp$"):

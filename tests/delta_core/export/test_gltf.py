@@ -13,6 +13,7 @@ from PIL import Image
 from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
+from delta_core.export import meshopt
 from delta_core.export.gltf import byte_weights, split_uv_seams, strongest_influences, write_glb
 from delta_core.export.rigged_mesh import Animation
 
@@ -261,10 +262,8 @@ def test_draco_stream_decodes_to_the_mesh(make_arm, read_accessor):
 
 
 def meshopt_decoded(glb: bytes) -> bytes:
-    """The GLB with every ``EXT_meshopt_compression`` view decoded (almeshopt) into the binary
-    chunk, the extension and the fallback buffer gone: what a loader sees."""
-    import almeshopt
-
+    """The GLB with every ``EXT_meshopt_compression`` view decoded (meshoptimizer's decoders)
+    into the binary chunk, the extension and the fallback buffer gone: what a loader sees."""
     gltf = gl.GLTF2.load_from_bytes(glb)
     blob = bytearray(gltf.binary_blob())
     for view in gltf.bufferViews:
@@ -273,11 +272,9 @@ def meshopt_decoded(glb: bytes) -> bytes:
             continue
         stream = bytes(blob[ext["byteOffset"]:ext["byteOffset"] + ext["byteLength"]])
         if ext["mode"] == "TRIANGLES":
-            data = almeshopt.decode_index_buffer(stream, ext["count"]).astype(
-                np.uint16 if ext["byteStride"] == 2 else np.uint32).tobytes()
+            data = meshopt.decode_index_buffer(stream, ext["count"], ext["byteStride"]).tobytes()
         else:
-            data = almeshopt.decode_vertex_buffer(stream, ext["count"], ext["byteStride"],
-                                                  dtype=np.uint8).tobytes()
+            data = meshopt.decode_vertex_buffer(stream, ext["count"], ext["byteStride"]).tobytes()
         assert len(data) == view.byteLength
         blob.extend(b"\0" * (-len(blob) % 4))
         view.buffer, view.byteOffset = 0, len(blob)
