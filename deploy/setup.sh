@@ -97,8 +97,8 @@ case "$MODE" in
     if [ $# -eq 0 ] && [ "${DELTA_TEST_POSTGRES:-1}" != 0 ] && [ "$rc" = 0 ]; then
       say "the service and client tests again, on PostgreSQL"
       DELTA_TEST_DATABASE=postgresql .venv/bin/python -m pytest "${xdist[@]}" -m "not slow" \
-        tests/services tests/clients/python tests/clients/test_python_sdk.py \
-        tests/clients/capture/test_uploader.py || rc=$?
+        tests/services tests/clients/test_python_sdk.py tests/clients/capture/test_uploader.py \
+        || rc=$?
     fi
     exit "$rc" ;;
   *) die "unknown mode '$MODE' (use: run, test or nothing)" ;;

@@ -261,6 +261,20 @@ def test_database(request: pytest.FixtureRequest) -> str | None:
     return migrated_database(request.getfixturevalue("postgres_server"))
 
 
+#: The tests whose gateways and workers run on ``DELTA_TEST_DATABASE``.
+_ON_TEST_DATABASE = (REPO / "tests" / "services", REPO / "tests" / "clients")
+
+
+@pytest.fixture(autouse=True)
+def _job_database_dimension(request: pytest.FixtureRequest) -> str | None:
+    """Every test of ``tests/services`` and ``tests/clients`` on the database
+    ``DELTA_TEST_DATABASE`` names (``on_test_database``)."""
+    if TEST_DATABASE == "sqlite" or not any(
+            Path(request.path).is_relative_to(folder) for folder in _ON_TEST_DATABASE):
+        return None
+    return request.getfixturevalue("on_test_database")
+
+
 @pytest.fixture()
 def on_test_database(test_database: str | None, monkeypatch: pytest.MonkeyPatch) -> str | None:
     """Point ``DELTA_DATABASE_URL`` (read by every settings class, so by in-process gateways

@@ -25,13 +25,6 @@ import pytest
 from tests.conftest import TEST_DATABASE, free_port, wait_http
 
 
-@pytest.fixture(autouse=True)
-def _job_database_dimension(on_test_database: str | None) -> str | None:
-    """Every service test on the database ``DELTA_TEST_DATABASE`` names (``DELTA_DATABASE_URL``
-    is set for PostgreSQL)."""
-    return on_test_database
-
-
 def write_recording(folder: Path, frames: int = 2, size: tuple[int, int] = (64, 48)) -> Path:
     """A small valid recording folder: a flat wall at 2 m with a box in front, ``frames`` long."""
     from delta_core.io.recording import RecordingWriter
@@ -63,7 +56,7 @@ def job_database(url: str, **session_fields):
     from services.models import ScanSession, Tenant
 
     if TEST_DATABASE == "postgresql" and url.startswith("sqlite"):
-        url = os.environ["DELTA_DATABASE_URL"]  # set by _job_database_dimension
+        url = os.environ["DELTA_DATABASE_URL"]  # tests.conftest._job_database_dimension
     engine = make_engine(url)
     if engine.dialect.name != "sqlite":
         upgrade(engine)  # `delta db upgrade`

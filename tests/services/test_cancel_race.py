@@ -94,9 +94,8 @@ def test_a_cancel_racing_the_worker_is_never_lost_sqlite(tmp_path):
     assert outcomes["cancelled"] > 0
 
 
-def test_a_cancel_racing_the_worker_is_never_lost_postgresql():
-    from tests.deploy.conftest import fresh_database, postgres_cluster
+def test_a_cancel_racing_the_worker_is_never_lost_postgresql(postgres_server):
+    from tests.conftest import fresh_database
 
-    with postgres_cluster() as server:
-        outcomes = _race(job_database(fresh_database(server)))
+    outcomes = _race(job_database(fresh_database(postgres_server)))
     assert outcomes["cancelled"] > 0
