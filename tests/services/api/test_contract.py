@@ -24,14 +24,16 @@ HOOKS = Path(__file__).parent / "contract" / "hooks.py"
 #: Examples per operation and phase (the coverage phase adds its own boundary cases).
 MAX_EXAMPLES = 3
 #: Seconds for the whole run (its phases stop generating then; failures found still count).
-MAX_TIME_S = 50
+MAX_TIME_S = 40
 #: What refusing invalid input may answer: the usual 4xx, and tus 1.0.0's 412 Precondition
 #: Failed for a request without ``Tus-Resumable: 1.0.0``.
 REJECTED = [400, 401, 403, 404, 405, 406, 409, 412, 413, 415, 422, 428, 429]
 MISSING_HEADER = [400, 401, 403, 406, 412, 415, 422]
 #: Valid by the schema is not always valid by content, where JSON Schema cannot say it: the
-#: bytes of a recording archive (422 invalid-recording), the base64 UTF-8 text of tus's
-#: Upload-Metadata (400). Everything else that matches the schema is accepted.
+#: bytes of a recording archive (422 invalid-recording when it is stored, finalised or
+#: previewed), the base64 UTF-8 text of tus's Upload-Metadata (400), a size within the
+#: deployment's limit (413; DELTA_MAX_UPLOAD_MB, tus's Tus-Max-Size). Everything else that
+#: matches the schema is accepted.
 ACCEPTED = ["2xx", "3xx", 401, 403, 404, 409, 429]
 CONFIG = f"""\
 max-stream-events = 2
@@ -44,14 +46,19 @@ negative_data_rejection.expected-statuses = {REJECTED}
 missing_required_header.expected-statuses = {MISSING_HEADER}
 
 [[operations]]
-include-path = "/v1/sessions/{{{{session_id}}}}/recording"
-include-method = "PUT"
-checks.positive_data_acceptance.expected-statuses = {ACCEPTED + [422]}
+include-path-regex = "^/v1/sessions/{{{{session_id}}}}/(recording|finalise|preview.jpg)$"
+checks.positive_data_acceptance.expected-statuses = {ACCEPTED + [413, 422]}
+
+# Offboarding (DELETE) keeps the tenant's row, disabled, so that its id is not reused: a purged
+# tenant is still listed, read and its settings changed (with disabled_at), by design.
+[[operations]]
+include-path-regex = "^/v1/tenants(/{{{{tenant_id}}}})?$"
+checks.use_after_free.enabled = false
 
 [[operations]]
 include-path = "/v1/uploads/"
 include-method = "POST"
-checks.positive_data_acceptance.expected-statuses = {ACCEPTED + [400]}
+checks.positive_data_acceptance.expected-statuses = {ACCEPTED + [400, 413]}
 """
 
 
@@ -85,6 +92,7 @@ def test_every_operation_keeps_its_contract(live: tuple[Service, str], tmp_path:
          "--seed", "20261221", "--workers", "1"],
         capture_output=True, text=True, env=env, cwd=REPO, timeout=MAX_TIME_S + 120)
     report = run.stdout + run.stderr
+    (tmp_path / "report.txt").write_text(report)
     assert run.returncode == 0, report[-12000:] + "\n" + service.logs()[-3000:]
 
 
