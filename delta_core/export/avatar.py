@@ -32,6 +32,7 @@ from delta_core.export.obj import write_obj_zip
 from delta_core.export.ply import write_ply
 from delta_core.export.retarget import PRESETS
 from delta_core.export.vrm import VrmMeta, glb_to_vrm
+from delta_core.io import basisu
 from delta_core.model import DeltaModel
 
 FORMATS = ("glb", "obj", "ply", "vrm")
@@ -48,9 +49,7 @@ UNAVAILABLE_COMPRESSIONS = {
     **({} if meshopt.MISSING is None else
        {"meshopt": f"meshopt (EXT_meshopt_compression) needs {meshopt.MISSING}"})}
 UNAVAILABLE_TEXTURE_FORMATS = (
-    {} if importlib.util.find_spec("alktx2") is not None else
-    {"ktx2": "KTX2 (KHR_texture_basisu) needs the alktx2 library (a Basis Universal encoder), "
-             "not installed"})
+    {} if basisu.MISSING is None else {"ktx2": f"KTX2 (KHR_texture_basisu) needs {basisu.MISSING}"})
 
 
 class ExportOptionError(DeltaError):
@@ -103,7 +102,7 @@ def export_avatar(model: DeltaModel, avatar: FittedAvatar, fmt: str = "glb", *, 
         (``KHR_draco_mesh_compression``, needs DracoPy) or "meshopt" (``EXT_meshopt_compression``
         over quantized attributes, needs the meshoptimizer library); GLB only.
     texture_format: "png", "jpeg", "webp" (``EXT_texture_webp``) or "ktx2"
-        (``KHR_texture_basisu``, needs alktx2); GLB only.
+        (``KHR_texture_basisu``, needs the basisu command); GLB only.
     preset: "web": meshopt, KTX2, 1024² textures (options given explicitly win).
     vrm_meta: VRM only: :class:`~delta_core.export.vrm.VrmMeta` fields (name, authors,
         license_url, avatar_permission, commercial_usage, ...); the rest take its defaults.

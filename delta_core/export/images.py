@@ -8,6 +8,8 @@ import io
 import numpy as np
 from PIL import Image
 
+from delta_core.io import basisu
+
 
 def png_bytes(image: np.ndarray) -> bytes:
     """PNG file content of an (H, W, 3) uint8 RGB image (row 0 = top)."""
@@ -68,24 +70,23 @@ def encode_normals(normals: np.ndarray) -> np.ndarray:
 
 #: MIME type of a KTX2 texture (``KHR_texture_basisu``).
 KTX2_MIME = "image/ktx2"
-#: Basis Universal settings of :func:`ktx2_bytes` (alktx2's quality 1-100, effort 0-10): ETC1S
-#: at quality 50 for colour (glTF-Transform's default, 128 of 255); UASTC with rate-distortion
-#: optimisation and Zstandard supercompression for data (normal maps: ETC1S blurs them).
-KTX2_COLOUR = {"codec": "etc1s", "quality": 50, "effort": 2}
-KTX2_DATA = {"codec": "uastc", "quality": 80, "effort": 1, "uastc_rdo_lambda": 1.0,
-             "zstd_supercompression_level": 18}
+#: ``basisu`` options of :func:`ktx2_bytes`: ETC1S at quality 128 of 255 for colour
+#: (glTF-Transform's default), sRGB; UASTC with rate-distortion optimisation and Zstandard
+#: supercompression for data (normal maps: ETC1S blurs them), linear. Both with a full mipmap
+#: chain, on one thread.
+KTX2_COLOUR = ("-q", "128", "-comp_level", "2")
+KTX2_DATA = ("-uastc", "-uastc_level", "1", "-uastc_rdo_l", "1.0", "-ktx2_zstandard_level", "18",
+             "-linear")
+KTX2_COMMON = ("-mipmap", "-no_multithreading", "-no_alpha")
 
 
 def ktx2_bytes(image: np.ndarray, colour: bool = True) -> bytes:
     """KTX2 file content (Basis Universal, a full mipmap chain, row 0 = top as glTF reads it)
     of an (H, W, 3) uint8 RGB image: ETC1S in sRGB for a colour map, or UASTC, linear, for a
-    data map such as a normal map (``colour`` False). Encoded by alktx2, on one thread."""
-    import alktx2  # optional: only KTX2 textures need it
-
-    height, width = image.shape[:2]
-    rgba = np.concatenate([np.ascontiguousarray(image, np.uint8),
-                           np.full((height, width, 1), 255, np.uint8)], axis=-1)
+    data map such as a normal map (``colour`` False). Encoded by the ``basisu`` command
+    (:mod:`delta_core.io.basisu`)."""
+    png = io.BytesIO()
+    Image.fromarray(np.ascontiguousarray(image, np.uint8), "RGB").save(png, "PNG",
+                                                                        compress_level=1)
     settings = KTX2_COLOUR if colour else KTX2_DATA
-    return alktx2.encode_raw_rgba_to_ktx2(rgba.tobytes(), width, height, srgb=colour,
-                                          linear=not colour, mipmaps=True, threads=1,
-                                          check_for_alpha=True, **settings)
+    return basisu.encode_ktx2(png.getvalue(), [*settings, *KTX2_COMMON])

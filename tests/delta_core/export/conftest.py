@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import shutil
+import struct
 import subprocess
 from collections.abc import Callable
 from pathlib import Path
@@ -11,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pygltflib as gl
 import pytest
+from PIL import Image
 from scipy.spatial.transform import Rotation
 
 from delta_core.export.rigged_mesh import RiggedMesh
@@ -171,6 +173,43 @@ def gltf_validate(tmp_path_factory: pytest.TempPathFactory) -> Callable[[bytes],
         return json.loads(run.stdout)[0]
 
     return validate
+
+
+def _ktx2_info(data: bytes) -> dict:
+    """What a KTX2 file's header and data format descriptor say: ``width``, ``height``,
+    ``levels``, ``srgb`` (the DFD's transfer function), ``codec`` ("etc1s" or "uastc", its
+    colour model) and ``supercompression`` (0 none, 1 BasisLZ, 2 Zstandard)."""
+    assert data[:12] == b"\xabKTX 20\xbb\r\n\x1a\n"
+    (_, _, width, height, _, _, _, levels, scheme, dfd_offset) = struct.unpack_from(
+        "<10I", data, 12)
+    model, _, transfer = struct.unpack_from("<3B", data, dfd_offset + 12)
+    return {"width": width, "height": height, "levels": levels, "srgb": transfer == 2,
+            "codec": {163: "etc1s", 166: "uastc"}.get(model, str(model)),
+            "supercompression": scheme}
+
+
+@pytest.fixture(scope="session")
+def ktx2_info() -> Callable[[bytes], dict]:
+    return _ktx2_info
+
+
+@pytest.fixture()
+def ktx2_decode(tmp_path: Path) -> Callable[[bytes], np.ndarray]:
+    """Decodes a KTX2 file's top level to (H, W, 3) uint8 RGB with basisu's transcoder (to BC7,
+    as a desktop GPU would take it); skips without the basisu command."""
+    from delta_core.io.basisu import BASISU, MISSING
+
+    if BASISU is None:
+        pytest.skip(MISSING)
+
+    def decode(data: bytes) -> np.ndarray:
+        (tmp_path / "t.ktx2").write_bytes(data)
+        subprocess.run([BASISU, "-unpack", "-no_status_output", "-file", "t.ktx2"],
+                       cwd=tmp_path, check=True, capture_output=True, timeout=120)
+        png = tmp_path / "t_unpacked_rgb_BC7_RGBA_0_0_0000.png"
+        return np.asarray(Image.open(png).convert("RGB"))
+
+    return decode
 
 
 def _tilted_walk(model, frames: int = 3):

@@ -6,7 +6,6 @@ import io
 import zipfile
 from dataclasses import replace
 
-import alktx2
 import numpy as np
 import pygltflib as gl
 import pytest
@@ -164,7 +163,7 @@ def test_rig_joints_point_along_the_bones_with_no_zero_length(model, avatar):
     assert {"Hips", "LeftUpperLeg", "LeftLowerArm", "Head"} <= set(names)
 
 
-def test_web_preset_is_small_and_valid(model, avatar, gltf_validate):
+def test_web_preset_is_small_and_valid(model, avatar, gltf_validate, ktx2_info):
     plain = export_avatar(model, avatar, texture_size=1024)
     web = export_avatar(model, avatar, preset="web", animation=True)
     report = gltf_validate(web)
@@ -175,7 +174,7 @@ def test_web_preset_is_small_and_valid(model, avatar, gltf_validate):
     blob = gltf.binary_blob()
     for image in gltf.images:
         view = gltf.bufferViews[image.bufferView]
-        info = alktx2.inspect_ktx2(blob[view.byteOffset:view.byteOffset + view.byteLength])
+        info = ktx2_info(blob[view.byteOffset:view.byteOffset + view.byteLength])
         assert (image.mimeType, info["width"], info["height"]) == ("image/ktx2", 1024, 1024)
     assert len(web) < 0.6 * len(plain)
     # options given explicitly win over the preset's
@@ -199,9 +198,9 @@ def test_an_encoding_without_its_library_is_refused_with_the_reason(model, avata
     from delta_core.export import avatar as module
 
     monkeypatch.setitem(module.UNAVAILABLE_COMPRESSIONS, "meshopt", "no meshoptimizer library")
-    monkeypatch.setitem(module.UNAVAILABLE_TEXTURE_FORMATS, "ktx2", "alktx2 is missing")
+    monkeypatch.setitem(module.UNAVAILABLE_TEXTURE_FORMATS, "ktx2", "no basisu command")
     with pytest.raises(ExportOptionError, match="not offered here: no meshoptimizer library"):
         export_avatar(model, avatar, compression="meshopt")
-    with pytest.raises(ExportOptionError, match="not offered here: alktx2 is missing; use png, "
+    with pytest.raises(ExportOptionError, match="not offered here: no basisu command; use png, "
                        "jpeg, webp$"):
         export_avatar(model, avatar, preset="web", compression="quantize")

@@ -9,7 +9,6 @@ import numpy as np
 import pygltflib as gl
 import pytest
 import trimesh
-from PIL import Image
 from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
@@ -318,9 +317,8 @@ def test_meshopt_file_decodes_to_the_quantized_mesh_reordered_and_is_smaller(
     assert len(packed) < 0.5 * len(quantized)
 
 
-def test_ktx2_textures_are_basis_universal_with_mipmaps_and_decode_close(make_arm):
-    import alktx2
-
+def test_ktx2_textures_are_basis_universal_with_mipmaps_and_decode_close(
+        make_arm, ktx2_info, ktx2_decode):
     mesh = make_arm()
     gltf = gl.GLTF2.load_from_bytes(write_glb(mesh, texture_format="ktx2"))
     blob = gltf.binary_blob()
@@ -334,13 +332,12 @@ def test_ktx2_textures_are_basis_universal_with_mipmaps_and_decode_close(make_ar
         assert image.mimeType == "image/ktx2"
         view = gltf.bufferViews[image.bufferView]
         data = blob[view.byteOffset:view.byteOffset + view.byteLength]
-        assert data[:12] == b"\xabKTX 20\xbb\r\n\x1a\n"
-        info = alktx2.inspect_ktx2(data)
+        info = ktx2_info(data)
         height, width = original.shape[:2]
         assert (info["width"], info["height"]) == (width, height)
         assert info["levels"] == 1 + int(np.log2(max(width, height)))
-        assert info["is_srgb"] == (slot == "colour")
-        assert info["is_etc1s" if slot == "colour" else "is_uastc"]
-        png, _ = alktx2.decode_ktx2_to_bytes(data, format="png")
-        decoded = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), np.float64)
+        assert info["srgb"] == (slot == "colour")
+        assert (info["codec"], info["supercompression"]) == (
+            ("etc1s", 1) if slot == "colour" else ("uastc", 2))
+        decoded = ktx2_decode(data).astype(np.float64)
         assert np.abs(decoded - original).mean() < (8 if slot == "colour" else 4)
