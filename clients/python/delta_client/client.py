@@ -249,7 +249,14 @@ class DeltaClient:
 
     def measurements(self, avatar_id: str, stage: str | None = None) -> dict[str, Any]:
         """Body measurements of the avatar (of ``stage``'s; None: the best so far), in
-        metres."""
+        metres, by name (the gateway's answer's ``values``; each one's unit, definition,
+        landmarks and uncertainty are in :meth:`measurement_details`)."""
+        return self.measurement_details(avatar_id, stage)["values"]
+
+    def measurement_details(self, avatar_id: str, stage: str | None = None) -> dict[str, Any]:
+        """The measurements document: per name its ``value`` (metres), ``unit``,
+        ``standard``, ``definition``, ``landmarks`` and ``uncertainty`` (null without a
+        quality estimate), under ``measurements``."""
         return self._call("GET", f"/v1/avatars/{avatar_id}/measurements",
                           params=_stage(stage)).json()
 

@@ -135,3 +135,25 @@ def test_wait_for_a_stage_the_job_does_not_reach():
             api.wait("j1", stage="stage2")
         with pytest.raises(JobFailed):
             api.wait("j1", stage="stage1", poll_s=0.01)
+
+
+def test_measurements_are_the_values_and_the_details_the_whole_answer():
+    doc = {"avatar_id": "a1", "stage": "stage1", "unit": "m", "method": "hull girths",
+           "measurements": {"waist_girth": {
+               "value": 0.7412, "unit": "m", "standard": "ISO 8559-1:2017 5.3.10 waist girth",
+               "definition": "waist girth", "landmarks": ["Spine joint"],
+               "uncertainty": None}},
+           "values": {"waist_girth": 0.7412}}
+    seen = []
+
+    def handler(request: httpx.Request) -> httpx.Response:
+        seen.append(str(request.url))
+        return httpx.Response(200, json=doc)
+
+    with DeltaClient("http://delta.test", "dk_secret",
+                     transport=httpx.MockTransport(handler)) as api:
+        assert api.measurements("a1") == {"waist_girth": 0.7412}
+        details = api.measurement_details("a1", stage="stage1")
+    assert details["measurements"]["waist_girth"]["standard"].startswith("ISO 8559-1")
+    assert seen == ["http://delta.test/v1/avatars/a1/measurements",
+                    "http://delta.test/v1/avatars/a1/measurements?stage=stage1"]
