@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from datetime import datetime
 from typing import Annotated, Any, Literal
 
@@ -243,7 +244,8 @@ class MeasurementsPublic(BaseModel):
         known = {k: float(v) for k, v in values.items() if isinstance(v, int | float)}
         report = measurement_report(known)
         errors = (quality or {}).get("measurements") or {}
-        items = {name: {**entry, "uncertainty": errors.get(name)}
+        items = {name: {**entry, "uncertainty": errors.get(name),  # as measured, unrounded
+                        "value": None if math.isnan(known[name]) else known[name]}
                  for name, entry in report["measurements"].items()}
         return cls.model_validate({
             "avatar_id": avatar_id, "stage": stage, "unit": report["unit"],

@@ -274,13 +274,15 @@ def test_measurements_carry_unit_definition_landmarks_and_uncertainty(gateway):
     gw = gateway
     aid = _avatar(gw)
     with transaction(gw.client.app.state.db) as db:
-        db.get(Avatar, aid).measurements = {"waist_girth": 0.7412, "height": 1.7}
+        db.get(Avatar, aid).measurements = {"waist_girth": 0.7412, "height": 1.70123456}
     doc = gw.client.get(f"/v1/avatars/{aid}/measurements", headers=gw.h("read")).json()
     waist = doc["measurements"]["waist_girth"]
     assert (waist["value"], waist["unit"], doc["unit"]) == (0.7412, "m", "m")
     assert waist["standard"].startswith("ISO 8559-1") and "5.3.10" in waist["definition"]
     assert waist["landmarks"] and waist["uncertainty"] is None
-    assert doc["values"] == {"waist_girth": 0.7412, "height": 1.7} and doc["stage"] == "stage1"
+    # as measured (the avatar's own figures), not rounded like measurements.json
+    assert doc["values"] == {"waist_girth": 0.7412, "height": 1.70123456}
+    assert doc["stage"] == "stage1"
     regions = {n: {"covered": 0.9, "seen": 0.9, "mean_frames": 3.0, "area_m2": 0.1}
                for n in REGIONS}
     fits = [{"index": i, "residual_mm": 2.7, "inlier_ratio": 0.999} for i in range(8)]
