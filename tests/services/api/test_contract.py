@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.services.conftest import REPO, Service
+from tests.services.conftest import Service
 
 pytestmark = [pytest.mark.integration, pytest.mark.slow]
 
@@ -90,7 +90,7 @@ def test_every_operation_keeps_its_contract(live: tuple[Service, str], tmp_path:
          f"{service.base}/openapi.json", "--checks", "all", "-H", f"X-API-Key: {key}",
          "--phases", "examples,coverage,fuzzing,stateful", "--max-time", str(MAX_TIME_S),
          "--seed", "20261221", "--workers", "1"],
-        capture_output=True, text=True, env=env, cwd=REPO, timeout=MAX_TIME_S + 120)
+        capture_output=True, text=True, env=env, cwd=tmp_path, timeout=MAX_TIME_S + 120)
     report = run.stdout + run.stderr
     (tmp_path / "report.txt").write_text(report)
     assert run.returncode == 0, report[-12000:] + "\n" + service.logs()[-3000:]
