@@ -111,8 +111,12 @@ def test_a_frame_adds_only_texels_on_triangles_facing_it_with_every_seen_texel_k
     (the back of a closed box), and gives the others exactly the colours and weights of
     :func:`view_contributions` over every texel; contributions of two views add up to the
     blend of both."""
-    from delta_core.stages.texture_map import finish_blend, frame_contribution, \
-        view_contributions
+    from delta_core.model import vertex_normals
+    from delta_core.stages.texture_map import (
+        finish_blend,
+        frame_contribution,
+        view_contributions,
+    )
 
     verts, faces, uv = plane(6, 0.2)
     front = seen_from(verts, 20.0, 0.8)
@@ -127,7 +131,6 @@ def test_a_frame_adds_only_texels_on_triangles_facing_it_with_every_seen_texel_k
     texels, colours, w = frame_contribution(mesh, image, None, face_ids, bary, both, INTR, s)
     assert len(texels) < len(face_ids)
     assert (face_ids[texels] < len(faces)).all()          # the front plane's texels only
-    from delta_core.model import vertex_normals
     vn = np.asarray(vertex_normals(jnp.asarray(mesh, jnp.float32), jnp.asarray(both)))
     corners = both[face_ids]
     pts = np.einsum("nk,nkc->nc", bary, mesh[corners])
