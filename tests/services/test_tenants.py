@@ -68,8 +68,10 @@ def test_settings_are_checked(factory):
         tenant = create_tenant(db, "shop")
         with pytest.raises(TenantError, match="exists already"):
             create_tenant(db, "shop")
-        with pytest.raises(TenantError, match=">= 1"):
+        with pytest.raises(TenantError, match="from 1 to 36500"):
             update_tenant(tenant, recording_retention_days=0)
+        with pytest.raises(TenantError, match="avatar_retention_days .* from 1 to 36500"):
+            update_tenant(tenant, avatar_retention_days=36501)
         with pytest.raises(TenantError, match="unknown tenant setting"):
             update_tenant(tenant, colour="red")
         update_tenant(tenant, recording_retention_days=3, anonymise_faces=True)
