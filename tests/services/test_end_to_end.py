@@ -98,6 +98,37 @@ def wait_running(svc: Service, job_id: str, min_progress: float = 0.0) -> dict:
         time.sleep(0.2)
 
 
+def wait_stage_running(svc: Service, job_id: str, stage: str) -> dict:
+    """Wait until the job runs ``stage`` (every stage before it done); the job then."""
+    key = svc.key("read")
+    deadline = time.monotonic() + JOB_TIMEOUT_S
+    while True:
+        job = httpx.get(f"{svc.base}/v1/jobs/{job_id}", headers={"X-API-Key": key}).json()
+        assert job["state"] not in ("succeeded", "failed", "cancelled"), (job, svc.logs())
+        if job["current_stage"] == stage and job["stages"][stage]["state"] == "running":
+            return job
+        assert time.monotonic() < deadline, job
+        time.sleep(0.2)
+
+
+def stage_glb(svc: Service, avatar_id: str, stage: str | None = None
+              ) -> tuple[httpx.Response, bytes]:
+    """The gateway's answer to a GLB download (a presigned redirect from S3) and the GLB."""
+    read = {"X-API-Key": svc.key("read")}
+    params = {"stage": stage} if stage else {}
+    r = httpx.get(f"{svc.base}/v1/avatars/{avatar_id}.glb", params=params, headers=read)
+    assert r.status_code == 307, r.text
+    glb = httpx.get(r.headers["location"], timeout=120)
+    assert glb.status_code == 200 and glb.content[:4] == b"glTF"
+    return r, glb.content
+
+
+def textured(glb: bytes) -> bool:
+    import pygltflib
+
+    return bool(pygltflib.GLTF2.load_from_bytes(glb).images)
+
+
 def work_folder(seaweedfs, job_id: str) -> list[str]:
     """The names in a job's work folder in the S3 store, read with boto3 directly."""
     import boto3
@@ -169,7 +200,8 @@ def test_redis_and_s3_end_to_end_with_killed_workers_and_stage2_in_parts(
     """Redis broker, SeaweedFS storage, gateway and worker processes, a job up to stage 2 in
     parts of two frames: both workers are SIGKILLed in the middle of stage 1, two new ones
     finish the job — each running parts of stage 2 — and the work folder keeps the stages'
-    outputs only."""
+    outputs only. Stage 1's avatar downloads while stage 2 runs; then the GLB served is
+    stage 2's, and stage 1's stays downloadable by name."""
     service_env.update(
         DELTA_BROKER_URL=redis_server.url, DELTA_STORAGE_URL=f"s3://{seaweedfs.bucket}/delta",
         DELTA_S3_ENDPOINT_URL=seaweedfs.endpoint, DELTA_S3_ACCESS_KEY=seaweedfs.access_key,
@@ -189,9 +221,27 @@ def test_redis_and_s3_end_to_end_with_killed_workers_and_stage2_in_parts(
             svc.kill(worker)
         svc.worker()
         svc.worker()
+        # progressive delivery (#24): stage 1's avatar is there while stage 2 runs
+        running = wait_stage_running(svc, job_id, "stage2")
+        read = {"X-API-Key": svc.key("read")}
+        aid = running["avatar_id"]
+        meta = httpx.get(f"{svc.base}/v1/avatars/{aid}", headers=read).json()
+        assert (meta["stage"], meta["stages"]) == ("stage1", ["stage1"]), meta
+        early, preview = stage_glb(svc, aid)
+        assert early.headers["delta-avatar-stage"] == "stage1" and not textured(preview)
+        still = httpx.get(f"{svc.base}/v1/jobs/{job_id}", headers=read).json()
+        assert still["stages"]["stage2"]["state"] == "running", still  # downloaded meanwhile
         job = dashboard(svc, job_id)
         check_outcome(svc, job)
         assert job["plan"] == ["stage1", "stage2", "export"]
+        # then the GLB served is stage 2's (textured; another ETag); stage 1's stays by name
+        meta = httpx.get(f"{svc.base}/v1/avatars/{aid}", headers=read).json()
+        assert (meta["stage"], meta["stages"]) == ("stage2", ["stage1", "stage2"]), meta
+        late, final = stage_glb(svc, aid)
+        assert late.headers["delta-avatar-stage"] == "stage2" and textured(final)
+        assert late.headers["etag"] != early.headers["etag"]
+        again, kept = stage_glb(svc, aid, "stage1")
+        assert kept == preview and again.headers["etag"] == early.headers["etag"]
         parts = job["stages"]["stage2"]["stats"]["parts"]
         frames = job["stages"]["stage1"]["stats"]["frames_used"]
         assert parts["split"] == [list(range(i, min(i + 2, frames))) for i in range(0, frames, 2)]
@@ -200,9 +250,10 @@ def test_redis_and_s3_end_to_end_with_killed_workers_and_stage2_in_parts(
         assert len(parts["steps"]) == 1 + len(rounds) * (len(parts["split"]) + 1)
         names = work_folder(seaweedfs, job_id)
         assert names == ["avatar/avatar.glb", "avatar/avatar.json", "avatar/poses.json",
-                         "coverage.png", "quality.json", "stage1.json", "stage1.npz",
-                         "stage2.json", "stage2.npz", "subject.npz", "texture.png",
-                         "texture_stage1.png"], names
+                         "avatar/stage1/avatar.glb", "avatar/stage1/avatar.json",
+                         "avatar/stage1/poses.json", "coverage.png", "quality.json",
+                         "stage1.json", "stage1.npz", "stage2.json", "stage2.npz",
+                         "subject.npz", "texture.png", "texture_stage1.png"], names
     finally:
         svc.stop()
 
@@ -252,3 +303,4 @@ def test_upload_cut_at_half_resumes_after_a_gateway_restart(service_env, tmp_pat
         assert (stored / "recording.tar").read_bytes() == data
     finally:
         svc.stop()
+
