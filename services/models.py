@@ -191,8 +191,10 @@ MERGE_PART = -1
 
 
 class OutboxMessage(Base):
-    """A job's stages to be sent to the broker (the transactional outbox): added in the same
-    transaction as the job (or its retry), sent after the commit and marked ``sent_at``; one
+    """A message to be sent to the broker (the transactional outbox): a job's stages, or
+    (``task`` set, ``stages`` empty) one task message of the job, ``task`` with ``args`` to
+    ``queue`` (stage 2's parts and merges). Added in the same transaction as the job (or its
+    retry, or the step that sends it), sent after the commit and marked ``sent_at``; one
     that could not be sent (the broker was down) stays unsent and the sweeper sends it later
     (``services.queue.sweep_outbox``). ``claimed_until``: the sender that holds it until then
     (a compare-and-set, so two senders never send one message at once)."""
@@ -207,6 +209,10 @@ class OutboxMessage(Base):
     attempts: Mapped[int] = mapped_column(Integer, default=0)
     #: Why the last try to send it failed (None once sent).
     error: Mapped[str | None] = mapped_column(Text, default=None)
+    #: A task message: the task's name, its arguments and its queue (None: ``stages``).
+    task: Mapped[str | None] = mapped_column(String(64), default=None)
+    args: Mapped[list[Any] | None] = mapped_column(JSON, default=None)
+    queue: Mapped[str | None] = mapped_column(String(16), default=None)
 
 
 class Avatar(Base):

@@ -2,7 +2,9 @@
 the same transaction as the job it belongs to, so that a committed job is never without its
 message and a broker outage only delays it.
 
-A message (``OutboxMessage``) is ``add``-ed with the job, held by its adder for
+A message (``OutboxMessage``) holds a job's stages (``add``) or one task message of the job
+(``add_task``: stage 2's parts and merges). It is added with the job (or the step that sends
+it), held by its adder for
 ``CLAIM_S`` seconds (the adder sends it right after the commit), then ``mark_sent``; one whose
 send failed is ``release``-d with the reason. The sweeper (``services.queue.sweep_outbox``)
 takes the unsent ones that nobody holds (``claim``: a compare-and-set on ``claimed_until``)
@@ -32,6 +34,16 @@ def add(db: Session, job_id: str, stages: list[str]) -> OutboxMessage:
     after committing)."""
     message = OutboxMessage(job_id=job_id, stages=list(stages), attempts=1,
                             claimed_until=utcnow() + timedelta(seconds=CLAIM_S))
+    db.add(message)
+    db.flush()
+    return message
+
+
+def add_task(db: Session, job_id: str, task: str, args: list, queue: str) -> OutboxMessage:
+    """Record that task ``task`` with ``args`` is to be sent to ``queue`` for the job, held by
+    the caller (who sends it after committing)."""
+    message = OutboxMessage(job_id=job_id, stages=[], task=task, args=list(args), queue=queue,
+                            attempts=1, claimed_until=utcnow() + timedelta(seconds=CLAIM_S))
     db.add(message)
     db.flush()
     return message
@@ -90,13 +102,15 @@ def unsent_of(db: Session, job_id: str) -> list[OutboxMessage]:
 
 
 def unclaimed(db: Session, older_than_s: float, now=None) -> list[tuple[str, str]]:
-    """``(job id, stage)`` of jobs whose latest message was sent more than ``older_than_s``
-    ago while no worker has claimed its first stage since (the job not final, that stage
-    without a record): the message is waiting in its queue, or it was lost with the worker
-    that received it (killed before claiming the stage; the broker gives it back only after
-    its visibility timeout). ``delta.reclaim`` sends those whose queue is empty again."""
+    """``(job id, stage)`` of jobs whose latest message of stages was sent more than
+    ``older_than_s`` ago while no worker has claimed its first stage since (the job not
+    final, that stage without a record): the message is waiting in its queue, or it was
+    lost with the worker that received it (killed before claiming the stage; the broker gives
+    it back only after its visibility timeout). ``delta.reclaim`` sends those whose queue is
+    empty again."""
     cutoff = (now or utcnow()) - timedelta(seconds=older_than_s)
     latest = (select(func.max(OutboxMessage.id).label("id"))
+              .where(OutboxMessage.task.is_(None))  # a job's stages, not its task messages
               .group_by(OutboxMessage.job_id).subquery())
     rows = db.execute(select(OutboxMessage, Job)
                       .join(latest, OutboxMessage.id == latest.c.id)
@@ -112,7 +126,8 @@ def unclaimed(db: Session, older_than_s: float, now=None) -> list[tuple[str, str
 def sent_for(db: Session, job_id: str, stage: str) -> int:
     """How many messages starting with ``stage`` were sent for the job."""
     return sum(1 for stages in db.scalars(select(OutboxMessage.stages).where(
-        OutboxMessage.job_id == job_id, OutboxMessage.sent_at.is_not(None)))
+        OutboxMessage.job_id == job_id, OutboxMessage.sent_at.is_not(None),
+        OutboxMessage.task.is_(None)))
         if stages and stages[0] == stage)
 
 

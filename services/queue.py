@@ -21,12 +21,18 @@ of the stages left in the transaction that records the stage's end (``hold_next`
 it after the commit (``send_held``), and so does the lease sweeper when it sends a lost stage
 again. When the broker is down the message stays in the outbox (the job ``queued``, or
 ``running`` between two stages) and ``sweep_outbox`` (beat, and the gateway as it starts)
-sends it once the broker is back: an outage delays a job and never fails it.
+sends it once the broker is back: an outage delays a job and never fails it. Stage 2's part
+and merge messages (``delta.stage2_part``, ``delta.stage2_merge``) go the same way, one
+outbox row per task message: recorded in the transaction that records the step sending them
+(``hold_task``), sent after the commit (``send_held_tasks``), left to the sweeper when the
+broker is down.
 """
 
 from __future__ import annotations
 
 import logging
+from collections.abc import Callable
+from functools import partial
 
 from celery import Celery
 from kombu import Exchange, Queue
@@ -34,7 +40,7 @@ from sqlalchemy.orm import Session, sessionmaker
 
 from services import outbox
 from services.errors import Unavailable
-from services.models import Job
+from services.models import Job, OutboxMessage
 from services.settings import ServiceSettings
 
 log = logging.getLogger(__name__)
@@ -100,7 +106,8 @@ def create_celery(settings: ServiceSettings | None = None) -> Celery:
         accept_content=["json"],
         broker_connection_retry_on_startup=True,
         broker_connection_max_retries=None,
-        # a worker publishing stage 2's parts or merges rides out a broker restart (~1 min)
+        # a publish that names no retry policy (webhook deliveries) rides out a broker
+        # restart (~1 min)
         task_publish_retry_policy={"max_retries": 30, "interval_start": 0.5,
                                    "interval_step": 0.5, "interval_max": 2.0},
     )
@@ -189,18 +196,61 @@ def send_held(factory: sessionmaker[Session], celery: Celery, job_id: str,
                            retry_policy or WORKER_RETRY)
 
 
+def send_task(celery: Celery, name: str, args: list, queue: str,
+              retry_policy: dict | None = None) -> None:
+    """Publish task ``name`` with ``args`` to ``queue``, giving up after ``retry_policy``
+    (default ``WORKER_RETRY``, about 4 s)."""
+    celery.signature(name, args=tuple(args), immutable=True, queue=queue).apply_async(
+        retry_policy=retry_policy or WORKER_RETRY)
+
+
+def hold_task(db: Session, job_id: str, name: str, args: list, queue: str) -> int:
+    """In the caller's transaction (the one that records the step sending it): the outbox
+    message of task ``name`` with ``args`` to ``queue`` for the job, held by the caller, who
+    sends it after the commit (``send_held_tasks``); its id."""
+    return outbox.add_task(db, job_id, name, args, queue).id
+
+
+def send_held_tasks(factory: sessionmaker[Session], celery: Celery, job_id: str,
+                    held: list[int], retry_policy: dict | None = None) -> bool:
+    """Send the task messages ``hold_task`` recorded (now committed), in order, each trying
+    for ``retry_policy`` (default ``WORKER_RETRY``); at the first the broker does not take,
+    it and the rest are released for the sweeper and False returned: the job waits, it does
+    not fail."""
+    with factory() as db:
+        for i, message_id in enumerate(held):
+            message = db.get(OutboxMessage, message_id)
+            if message is None:  # the job was deleted meanwhile
+                continue
+            name, args, queue = message.task, list(message.args), message.queue
+            if not _send_recorded(db, message_id, job_id, f"{name} stays in the outbox",
+                                  partial(send_task, celery, name, args, queue, retry_policy)):
+                for rest in held[i + 1:]:
+                    outbox.release(db, rest, "not tried: the broker was unreachable")
+                db.commit()
+                return False
+    return True
+
+
 def send_queued(db: Session, celery: Celery, message_id: int, job_id: str,
                 stages: list[str], retry_policy: dict | None = None) -> bool:
-    """Publish a held outbox message and record the outcome (committed): sent, or released
-    with the broker's error for the sweeper to try again. True when sent."""
+    """Publish a held outbox message of stages and record the outcome (committed): sent, or
+    released with the broker's error for the sweeper to try again. True when sent."""
+    return _send_recorded(db, message_id, job_id, "its stages stay in the outbox",
+                          partial(send_job, celery, job_id, stages, retry_policy))
+
+
+def _send_recorded(db: Session, message_id: int, job_id: str, what: str,
+                   publish: Callable[[], None]) -> bool:
+    """``publish()`` a held outbox message and record the outcome (committed): sent, or
+    released with the broker's error (logged with ``what``). True when sent."""
     try:
-        send_job(celery, job_id, stages, retry_policy)
+        publish()
     except Exception as exc:  # kombu raises transport-specific errors
         db.rollback()
         outbox.release(db, message_id, f"broker unreachable: {exc}")
         db.commit()
-        log.warning("job %s: the broker is unreachable (%s); its stages stay in the outbox",
-                    job_id, exc)
+        log.warning("job %s: the broker is unreachable (%s); %s", job_id, exc, what)
         return False
     outbox.mark_sent(db, message_id)
     db.commit()
@@ -209,11 +259,11 @@ def send_queued(db: Session, celery: Celery, message_id: int, job_id: str,
 
 def sweep_outbox(factory: sessionmaker[Session], celery: Celery,
                  retry_policy: dict | None = None) -> dict[str, int]:
-    """Send every outbox message that is unsent and held by nobody (``outbox.claim``), oldest
-    first; one whose job is final or gone is dropped unsent; those sent a day ago are pruned.
-    Stops at the first failure (the broker is down: the rest would fail too). Run by beat
-    (``delta.outbox``) and as the gateway starts. Returns how many were sent, dropped, and
-    failed (0 or 1)."""
+    """Send every outbox message (a job's stages, or a task message) that is unsent and held
+    by nobody (``outbox.claim``), oldest first; one whose job is final or gone is dropped
+    unsent; those sent a day ago are pruned. Stops at the first failure (the broker is down:
+    the rest would fail too). Run by beat (``delta.outbox``) and as the gateway starts.
+    Returns how many were sent, dropped, and failed (0 or 1)."""
     done = {"sent": 0, "dropped": 0, "failed": 0}
     with factory() as db:
         ids = outbox.pending(db)
@@ -226,15 +276,22 @@ def sweep_outbox(factory: sessionmaker[Session], celery: Celery,
                 db.rollback()
                 continue
             job_id, stages = message.job_id, list(message.stages)
+            task, args, queue = message.task, list(message.args or []), message.queue
             if not outbox.still_wanted(db, message):
                 outbox.mark_sent(db, message_id, "dropped: the job is final or gone")
                 db.commit()
                 done["dropped"] += 1
                 continue
             db.commit()
-            if not send_queued(db, celery, message_id, job_id, stages, retry_policy):
+            if task is None:
+                sent = send_queued(db, celery, message_id, job_id, stages, retry_policy)
+            else:
+                sent = _send_recorded(db, message_id, job_id, f"{task} stays in the outbox",
+                                      partial(send_task, celery, task, args, queue,
+                                              retry_policy or GATEWAY_RETRY))
+            if not sent:
                 done["failed"] += 1
                 break
             done["sent"] += 1
-            log.info("job %s: %s sent from the outbox", job_id, stages)
+            log.info("job %s: %s sent from the outbox", job_id, task or stages)
     return done

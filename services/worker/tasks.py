@@ -17,8 +17,10 @@ and queues the job's remaining stages. Each step is recorded once (``StagePart``
 to deliver twice.
 
 A finished stage queues the next through the transactional outbox (``services.queue.hold_next``
-in the transaction that records its end, ``send_held`` after the commit): a broker that is down
-at the end of a stage delays the job until the outbox sweeper sends it, and never fails it.
+in the transaction that records its end, ``send_held`` after the commit), and so do stage 2's
+part and merge messages (``services.queue.hold_task`` in the transaction that records the step
+sending them, ``send_held_tasks`` after the commit): a broker that is down at the end of a
+stage or a step delays the job until the outbox sweeper sends the message, and never fails it.
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ from botocore.exceptions import ConnectTimeoutError, EndpointConnectionError
 from celery import shared_task
 from celery.exceptions import Ignore, SoftTimeLimitExceeded
 from sqlalchemy.exc import OperationalError
+from sqlalchemy.orm import Session
 
 from delta_core.errors import DeltaError
 from services import exports, jobs, queue
@@ -162,11 +165,11 @@ def _begin_parts(task, ctx: WorkerContext, job_id: str, claim: jobs.Claim) -> No
         ctx, job_id, claim.work_prefix, claim.recording_key))
     if not split:
         return
-    with transaction(ctx.db) as db:
+    with transaction(ctx.db) as db:  # the split and the messages of round 0's parts
         run = jobs.begin_parts(db, job_id, STAGE, split, rounds, _worker_name(task),
                                time.monotonic() - t0)
-    if run is not None:
-        _send_parts(task, job_id, run, 0, len(split))
+        held = _hold_parts(db, job_id, run, 0, len(split)) if run is not None else []
+    _send_held(task, ctx, job_id, held)
     raise Ignore()
 
 
@@ -185,10 +188,14 @@ def _step_done(ctx: WorkerContext, job_id: str, rnd: int, part: int) -> bool:
 
 
 def _record_step(task, ctx: WorkerContext, job_id: str, parts: jobs.Parts, rnd: int,
-                 part: int, seconds: float) -> bool:
+                 part: int, seconds: float,
+                 hold: Callable[[Session, bool], list[int]]) -> list[int]:
+    """Record the step and, in the same transaction, the outbox messages it sends:
+    ``hold(db, round_complete)``, their ids (sent after the commit, ``_send_held``)."""
     with transaction(ctx.db) as db:
-        return jobs.record_step(db, job_id, STAGE, rnd, part, _worker_name(task), seconds,
-                                parts.record)
+        complete = jobs.record_step(db, job_id, STAGE, rnd, part, _worker_name(task), seconds,
+                                    parts.record)
+        return hold(db, complete)
 
 
 def run_stage2_part(task, job_id: str, rnd: int, part: int, run: str) -> None:
@@ -203,8 +210,10 @@ def run_stage2_part(task, job_id: str, rnd: int, part: int, run: str) -> None:
         _guarded(task, ctx, job_id, STAGE,
                  lambda: runner.run_stage2_part(ctx, job_id, parts, rnd, part))
         seconds = time.monotonic() - t0
-    if _record_step(task, ctx, job_id, parts, rnd, part, seconds):
-        _send(task, "delta.stage2_merge", job_id, rnd, run)
+    held = _record_step(task, ctx, job_id, parts, rnd, part, seconds,
+                        lambda db, complete: _hold_merge(db, job_id, rnd, run) if complete
+                        else [])
+    _send_held(task, ctx, job_id, held)
 
 
 def run_stage2_merge(task, job_id: str, rnd: int, run: str) -> None:
@@ -221,15 +230,23 @@ def run_stage2_merge(task, job_id: str, rnd: int, run: str) -> None:
         return
     parts = _running_parts(ctx, job_id, run)
     n_parts, last = len(parts.record["split"]), rnd + 1 == parts.record["rounds"]
-    stats = None
+    stats, held = None, []
+
+    def hold_next_round(db: Session, _complete: bool) -> list[int]:
+        return [] if last else _hold_parts(db, job_id, run, rnd + 1, n_parts)
+
     if last or not _step_done(ctx, job_id, rnd, MERGE_PART):
         t0 = time.monotonic()
         stats = _guarded(task, ctx, job_id, STAGE,
                          lambda: runner.run_stage2_merge(ctx, job_id, parts, rnd))
-        _record_step(task, ctx, job_id, parts, rnd, MERGE_PART, time.monotonic() - t0)
+        held = _record_step(task, ctx, job_id, parts, rnd, MERGE_PART, time.monotonic() - t0,
+                            hold_next_round)
+    elif not last:  # merged already (delivered again): its next round's parts once more
+        with transaction(ctx.db) as db:
+            held = hold_next_round(db, True)
     if not last:
         runner.drop_round(ctx, parts.work_prefix, rnd, n_parts)
-        _send_parts(task, job_id, run, rnd + 1, n_parts)
+        _send_held(task, ctx, job_id, held)
         return
     with transaction(ctx.db) as db:  # the stage's end and the message of the stages left
         done = jobs.complete_parts(db, job_id, STAGE, parts.record, stats,
@@ -246,13 +263,22 @@ def _worker_name(task) -> str:
     return f"{task.request.hostname or '?'} pid {os.getpid()}"
 
 
-def _send(task, name: str, *args) -> None:
-    task.app.signature(name, args=args, immutable=True, queue=STAGE).apply_async()
+def _hold_parts(db: Session, job_id: str, run: str, rnd: int, n_parts: int) -> list[int]:
+    """The outbox messages of round ``rnd``'s ``n_parts`` parts, in the caller's transaction."""
+    return [queue.hold_task(db, job_id, "delta.stage2_part", [job_id, rnd, k, run], STAGE)
+            for k in range(n_parts)]
 
 
-def _send_parts(task, job_id: str, run: str, rnd: int, n_parts: int) -> None:
-    for k in range(n_parts):
-        _send(task, "delta.stage2_part", job_id, rnd, k, run)
+def _hold_merge(db: Session, job_id: str, rnd: int, run: str) -> list[int]:
+    """The outbox message of round ``rnd``'s merge, in the caller's transaction."""
+    return [queue.hold_task(db, job_id, "delta.stage2_merge", [job_id, rnd, run], STAGE)]
+
+
+def _send_held(task, ctx: WorkerContext, job_id: str, held: list[int]) -> None:
+    """Send committed part or merge messages (``WORKER_RETRY``); a broker outage leaves them
+    to the outbox sweeper: the job waits, it never fails for it."""
+    if held:
+        queue.send_held_tasks(ctx.db, task.app, job_id, held)
 
 
 def _stage_task(stage: str):

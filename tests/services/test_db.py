@@ -257,3 +257,32 @@ def test_processes_starting_together_migrate_once(engine):
     head = head_revision()
     assert results == [(None, head), (head, head), (head, head)]
     assert differences(engine) == []
+
+
+def test_outbox_task_columns_upgrade_and_downgrade_with_the_rows_kept(engine):
+    """0007 adds the outbox's task message columns (nullable: a row of stages keeps them
+    null); its downgrade drops them and keeps the rows."""
+    from alembic import command
+
+    from services.db import alembic_config, migration_connection
+
+    assert upgrade(engine, "0006") == (None, "0006")
+    with engine.begin() as conn:
+        conn.execute(sa.text("INSERT INTO outbox (job_id, stages, created_at, attempts) "
+                             "VALUES ('j1', '[\"stage1\"]', :t, 1)"), {"t": T0})
+    assert upgrade(engine) == ("0006", head_revision())
+    assert differences(engine) == []
+    with Session(engine) as db:
+        (row,) = db.scalars(sa.select(OutboxMessage)).all()
+        assert (row.stages, row.task, row.args, row.queue) == (["stage1"], None, None, None)
+    config = alembic_config(engine.url)
+    with migration_connection(engine) as conn:
+        config.attributes["connection"] = conn
+        command.downgrade(config, "0006")
+    assert revision(engine) == "0006"
+    columns = {c["name"] for c in sa.inspect(engine).get_columns("outbox")}
+    assert not columns & {"task", "args", "queue"} and "stages" in columns
+    with engine.connect() as conn:
+        assert conn.execute(sa.text("SELECT job_id FROM outbox")).scalars().all() == ["j1"]
+    assert upgrade(engine) == ("0006", head_revision())
+    assert differences(engine) == []

@@ -9,6 +9,7 @@ import json
 import pytest
 from sqlalchemy import inspect, select, text
 
+from services import outbox
 from services.db import transaction
 from services.models import AuditEvent, Base, Job, ScanSession
 from tests.services.api.conftest import make_gateway
@@ -50,6 +51,9 @@ def test_session_delete_removes_everything_of_it_and_nothing_else(tenants, recor
     gone = tenants.session_with_avatar("a", data)
     kept_a = tenants.session_with_avatar("a", data)
     kept_b = tenants.session_with_avatar("b", data)
+    with app.state.db() as db, db.begin():  # stage 2's part messages (outbox task rows)
+        for job_id in (gone["job"], kept_a["job"]):
+            outbox.add_task(db, job_id, "delta.stage2_part", [job_id, 0, 0, "r"], "stage2")
     spool = tenants.gw.settings.data_dir / "uploads"
     assert (spool / f"{gone['upload']}.part").exists()
     objects, rows = set(store.list("")), _rows(app)

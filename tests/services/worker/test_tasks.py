@@ -135,7 +135,8 @@ class _App:
 
     def signature(self, name, args, immutable, queue):
         assert immutable and queue == "stage2"
-        return SimpleNamespace(apply_async=lambda: self.sent.append((name, tuple(args))))
+        return SimpleNamespace(apply_async=lambda retry_policy=None: self.sent.append(
+            (name, tuple(args))))
 
 
 def _worker(app: _App, name: str):
@@ -471,3 +472,97 @@ def test_a_broker_outage_at_a_stages_end_leaves_the_next_stage_in_the_outbox(
     assert sweep_outbox(one_stage_fit.db, task.app)["sent"] == 1
     assert task.app.sent == [("delta.export", ("j1",), "export")]
     assert sweep_outbox(one_stage_fit.db, task.app)["sent"] == 0  # once
+
+
+def _task_messages(ctx) -> list[tuple[str, list, str, bool]]:
+    """The outbox's task messages: ``(task, args, queue, sent)``, oldest first."""
+    from sqlalchemy import select
+
+    from services.models import OutboxMessage
+
+    with ctx.db() as db:
+        return [(m.task, m.args, m.queue, m.sent_at is not None) for m in db.scalars(
+            select(OutboxMessage).where(OutboxMessage.task.is_not(None))
+            .order_by(OutboxMessage.id))]
+
+
+def test_stage2_parts_and_merges_are_sent_through_the_outbox(ctx, in_parts):
+    """Each part and merge message is recorded in the outbox with the step that sends it,
+    then sent (once) and marked sent."""
+    from services.queue import sweep_outbox
+
+    broker = _Broker()
+    a = SimpleNamespace(request=SimpleNamespace(retries=0, hostname="a"), app=broker)
+    with pytest.raises(Ignore):
+        tasks.run_stage_task(a, "j1", "stage2")
+    run = _job(ctx).stages["stage2"]["run"]
+    parts = [("delta.stage2_part", ["j1", 0, k, run], "stage2", True) for k in (0, 1)]
+    assert _task_messages(ctx) == parts
+    assert broker.sent == [(name, tuple(args), q) for name, args, q, _ in parts]
+    tasks.run_stage2_part(a, "j1", 0, 1, run)
+    tasks.run_stage2_part(a, "j1", 0, 0, run)
+    merge = ("delta.stage2_merge", ["j1", 0, run], "stage2", True)
+    assert _task_messages(ctx) == [*parts, merge]
+    assert broker.sent[-1] == ("delta.stage2_merge", ("j1", 0, run), "stage2")
+    assert sweep_outbox(ctx.db, broker) == {"sent": 0, "dropped": 0, "failed": 0}
+
+
+def test_a_broker_outage_during_stage2_parts_delays_the_job_and_never_fails_it(
+        ctx, in_parts, monkeypatch):
+    """Redis down as stage 2 splits, and again as a round's last part ends: the messages stay
+    unsent in the outbox, the job runs on (not failed), and the sweeper sends each once the
+    broker is back."""
+    from services import outbox
+    from services.queue import sweep_outbox
+
+    monkeypatch.setattr("services.queue.WORKER_RETRY", {"max_retries": 0})
+    broker = _Broker()
+    a = SimpleNamespace(request=SimpleNamespace(retries=0, hostname="a"), app=broker)
+    broker.down = ConnectionError("Error 111 connecting to 127.0.0.1:6379. Refused.")
+    with pytest.raises(Ignore):
+        tasks.run_stage_task(a, "j1", "stage2")
+    job = _job(ctx)
+    assert job.state == "running" and job.error is None and broker.sent == []
+    run = job.stages["stage2"]["run"]
+    with ctx.db() as db:
+        first, second = outbox.unsent_of(db, "j1")
+        assert "broker unreachable" in first.error and "not tried" in second.error
+        assert first.claimed_until is None and second.claimed_until is None  # for the sweeper
+    assert sweep_outbox(ctx.db, broker)["failed"] == 1  # still down: kept
+    broker.down = None
+    assert sweep_outbox(ctx.db, broker)["sent"] == 2
+    assert broker.sent == [("delta.stage2_part", ("j1", 0, k, run), "stage2") for k in (0, 1)]
+    assert sweep_outbox(ctx.db, broker)["sent"] == 0  # once
+    broker.sent.clear()
+    broker.down = ConnectionError("Connection refused")
+    tasks.run_stage2_part(a, "j1", 0, 0, run)
+    tasks.run_stage2_part(a, "j1", 0, 1, run)  # the round's last part: its merge is held
+    job = _job(ctx)
+    assert job.state == "running" and job.error is None and broker.sent == []
+    with ctx.db() as db:
+        (merge,) = outbox.unsent_of(db, "j1")
+        assert (merge.task, merge.args) == ("delta.stage2_merge", ["j1", 0, run])
+    broker.down = None
+    assert sweep_outbox(ctx.db, broker)["sent"] == 1
+    assert broker.sent == [("delta.stage2_merge", ("j1", 0, run), "stage2")]
+    tasks.run_stage2_merge(a, "j1", 0, run)  # the next round's parts go out at once
+    assert broker.sent[1:] == [("delta.stage2_part", ("j1", 1, k, run), "stage2")
+                               for k in (0, 1)]
+
+
+def test_a_part_message_of_a_cancelled_job_is_dropped_by_the_sweeper(ctx, in_parts,
+                                                                     monkeypatch):
+    """Broker down as stage 2 splits, then the job cancelled: the sweeper drops the parts."""
+    from services.queue import sweep_outbox
+
+    monkeypatch.setattr("services.queue.WORKER_RETRY", {"max_retries": 0})
+    broker = _Broker()
+    a = SimpleNamespace(request=SimpleNamespace(retries=0, hostname="a"), app=broker)
+    broker.down = ConnectionError("Connection refused")
+    with pytest.raises(Ignore):
+        tasks.run_stage_task(a, "j1", "stage2")
+    with transaction(ctx.db) as db:
+        jobs.cancel(db.get(Job, "j1"))
+    broker.down = None
+    assert sweep_outbox(ctx.db, broker) == {"sent": 0, "dropped": 2, "failed": 0}
+    assert broker.sent == []
