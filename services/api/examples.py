@@ -179,3 +179,33 @@ POSES_PUBLIC = {
                 "joints_m": [[0.01, 0.12, 2.21]], "theta": [0.0, 0.0, 0.0],
                 "trans_m": [0.01, 0.12, 2.21]}],
 }
+WEBHOOK_CREATE = {"url": "https://shop.example/delta/events",
+                  "events": ["avatar.ready", "job.failed"], "description": "shop back office"}
+WEBHOOK_PUBLIC = {
+    "id": "c81d4e2f9a6b3057",
+    "tenant_id": "shop",
+    "url": "https://shop.example/delta/events",
+    "events": ["avatar.ready", "job.failed"],
+    "description": "shop back office",
+    "created_at": "2026-12-21T10:00:00Z",
+}
+NEW_WEBHOOK = {**WEBHOOK_PUBLIC, "secret": "whsec_3q2+7w9xKf0pLrT8vYb1NcZ4mHs6uJd5"}
+WEBHOOK_ATTEMPT = {"attempt": 1, "at": "2026-12-21T10:05:00Z", "status_code": 200,
+                   "error": None, "duration_ms": 84, "next_retry_at": None}
+WEBHOOK_DELIVERY = {
+    "id": "e5a0b7c3d9f21648",
+    "event_id": "7b2f0c9e4d1a8365",
+    "event_type": "avatar.ready",
+    "state": "succeeded",
+    "attempts": 1,
+    "next_attempt_at": None,
+    "last_status": 200,
+    "last_error": None,
+    "created_at": "2026-12-21T10:05:00Z",
+    "finished_at": "2026-12-21T10:05:00Z",
+    "log": [WEBHOOK_ATTEMPT],
+    "payload": {"id": "7b2f0c9e4d1a8365", "type": "avatar.ready",
+                "created_at": "2026-12-21T10:05:00Z",
+                "data": {"job_id": "9a41be07c2d35f18", "avatar_id": "3e8d1c5a0f7b2946"}},
+}
+WEBHOOK_DELIVERY_LIST = {"items": [WEBHOOK_DELIVERY], "total": 1, "limit": 50, "offset": 0}

@@ -12,6 +12,7 @@ from fastapi import APIRouter, Query
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
 from services import audit, webhooks
+from services.api import examples
 from services.api.deps import AdminKey, DbDep
 from services.api.schemas import MAX_OFFSET, ErrorPublic, IdPath, Text
 
@@ -53,7 +54,8 @@ EventType = Literal[webhooks.EVENT_TYPES]  # type: ignore[valid-type]
 
 
 class WebhookCreate(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid",
+                              json_schema_extra={"examples": [examples.WEBHOOK_CREATE]})
     url: WebhookUrl = Field(description="Where events are POSTed: an http:// or https:// "
                             "URL.")
     events: list[EventType] | None = Field(
@@ -64,7 +66,8 @@ class WebhookCreate(BaseModel):
 
 
 class WebhookPublic(BaseModel):
-    model_config = ConfigDict(from_attributes=True)
+    model_config = ConfigDict(from_attributes=True,
+                              json_schema_extra={"examples": [examples.WEBHOOK_PUBLIC]})
     id: str
     tenant_id: str
     url: str
@@ -74,11 +77,13 @@ class WebhookPublic(BaseModel):
 
 
 class NewWebhook(WebhookPublic):
+    model_config = ConfigDict(json_schema_extra={"examples": [examples.NEW_WEBHOOK]})
     secret: str = Field(description="Signs every delivery (Delta-Signature): shown this once.")
 
 
 class AttemptPublic(BaseModel):
-    model_config = ConfigDict(from_attributes=True)
+    model_config = ConfigDict(from_attributes=True,
+                              json_schema_extra={"examples": [examples.WEBHOOK_ATTEMPT]})
     attempt: int = Field(description="1 for the first POST of the delivery.")
     at: datetime
     status_code: int | None = Field(description="The endpoint's answer; null: none (a "
@@ -89,6 +94,7 @@ class AttemptPublic(BaseModel):
 
 
 class DeliveryPublic(BaseModel):
+    model_config = ConfigDict(json_schema_extra={"examples": [examples.WEBHOOK_DELIVERY]})
     id: str
     event_id: str
     event_type: str
@@ -104,6 +110,7 @@ class DeliveryPublic(BaseModel):
 
 
 class DeliveryList(BaseModel):
+    model_config = ConfigDict(json_schema_extra={"examples": [examples.WEBHOOK_DELIVERY_LIST]})
     items: list[DeliveryPublic]
     total: int
     limit: int

@@ -92,23 +92,17 @@ def test_the_api_docs_pages_load_their_files_from_the_gateway(gateway):
             assert r.status_code == 200 and len(r.content) > 10_000, name
 
 
-#: Operations whose bodies are not typed yet: the webhooks' models have no examples, the
-#: measurements are a bare mapping of names to metres (issue #29, measurements).
-NOT_YET_TYPED = ("/v1/webhooks", "/v1/avatars/{avatar_id}/measurements")
-
-
 def test_every_json_body_has_a_schema_with_an_example_that_it_validates(gateway):
     """Every request and response body in the OpenAPI is typed, and its schema's example is
     one the model itself accepts."""
     from pydantic import BaseModel
 
     from services.api import schemas
+    from services.api.routes import webhooks
 
     spec = gateway.client.get("/openapi.json").json()
     components = spec["components"]["schemas"]
     for path, item in spec["paths"].items():
-        if path.startswith(NOT_YET_TYPED):
-            continue
         for method, op in item.items():
             bodies = [op.get("requestBody", {}).get("content", {}).get("application/json")]
             bodies += [r.get("content", {}).get(t) for r in op["responses"].values()
@@ -121,8 +115,8 @@ def test_every_json_body_has_a_schema_with_an_example_that_it_validates(gateway)
                                None))
                 assert ref, (method, path, schema)
                 assert components[ref.rsplit("/", 1)[-1]].get("examples"), (method, path, ref)
-    for name in dir(schemas):
-        model = getattr(schemas, name)
+    for module, name in [(m, n) for m in (schemas, webhooks) for n in dir(m)]:
+        model = getattr(module, name)
         if isinstance(model, type) and issubclass(model, BaseModel) and model is not BaseModel:
             for example in model.model_json_schema().get("examples", []):
                 model.model_validate(example)
