@@ -153,11 +153,12 @@ def run_stage(stage, recording, work, sex=None, progress=None):
     return {"frames": 2}
 
 
-def write_outputs(work, out):
+def write_outputs(work, out, stage=None):
     _log("export")
     out.mkdir(parents=True, exist_ok=True)
     (out / "avatar.glb").write_bytes(b"glTF")
-    (out / "avatar.json").write_text(json.dumps({"measurements_m": {"height_m": 1.7}}))
+    (out / "avatar.json").write_text(json.dumps({"measurements_m": {"height_m": 1.7},
+                                                 "stages": {"stage1": {}}}))
     return {"glb": out / "avatar.glb", "json": out / "avatar.json"}
 '''
 

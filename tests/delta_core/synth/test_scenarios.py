@@ -146,7 +146,7 @@ def test_a_child_sized_body_is_measured_and_refused(scene):
 
 @pytest.mark.unit
 @pytest.mark.parametrize(("changes", "message"), [
-    ({"background": "none"}, "--background must be one of clean, empty, stale, occupied"),
+    ({"background": "wall"}, "--background must be one of clean, empty, stale, occupied, none"),
     ({"people": 5}, "--people must be 1 to 4"),
     ({"ambiguous": True}, "give --people 2"),
     ({"intrinsics": "fisheye"}, "--intrinsics must be one of kinect-v2, nonsquare"),
