@@ -272,6 +272,19 @@ def test_the_viewer_draws_the_avatar_and_plays_its_motion(laptop, service):
     assert np.abs(plain[body] - textured[body]).sum(-1).mean() > 30
     assert np.ptp(plain[body].mean(0)) < 30  # grey: no colour left
     page.locator("#toggle-texture").check()
+    # the coverage overlay: the quality estimate's map painted over the body in the texture's
+    # layout (green seen well, yellow too little, red never), not the red and blue stripes
+    page.locator("#toggle-coverage:not([disabled])").wait_for()
+    page.locator("#toggle-coverage").check()
+    page.wait_for_timeout(200)
+    painted = canvas_pixels(page)
+    body = np.abs(painted - BACKGROUND).sum(-1) > 40
+    assert np.abs(painted[body] - textured[body]).sum(-1).mean() > 30
+    seen = painted[body].astype(int)
+    assert ((seen[:, 1] - seen[:, 2]) > 40).mean() > 0.2  # green or yellow, which stripes lack
+    page.locator("#toggle-coverage").uncheck()
+    page.wait_for_timeout(200)
+    assert np.abs(canvas_pixels(page)[body] - textured[body]).sum(-1).mean() < 10
     assert page.locator("#toggle-normal").is_disabled()
     assert "no normal map" in page.locator("#viewer-note").inner_text()
     stats = page.locator('.stage-stats[data-stage="stage1"]').inner_text()

@@ -74,6 +74,7 @@ function viewerPanel() {
   const frameLabel = h("output", { id: "frame-label", for: "frame" }, "–");
   const texture = h("input", { type: "checkbox", id: "toggle-texture", checked: true, disabled: true });
   const normal = h("input", { type: "checkbox", id: "toggle-normal", checked: true, disabled: true });
+  const coverage = h("input", { type: "checkbox", id: "toggle-coverage", disabled: true });
   const reset = h("button", { type: "button", id: "reset-view" }, "Reset view");
   const note = h("p", { class: "muted", id: "viewer-note", role: "status" }, "Loading the avatar…");
   const section = h("section", { class: "panel viewer", "aria-labelledby": "viewer-title" },
@@ -84,9 +85,10 @@ function viewerPanel() {
       h("label", { for: "frame", class: "scrub" }, "Frame ", scrub, frameLabel),
       h("label", {}, texture, " Texture"),
       h("label", {}, normal, " Normal map"),
+      h("label", { title: "The quality estimate's coverage map: green seen well, yellow seen too little, red never seen." }, coverage, " Coverage"),
       reset),
     note);
-  return { section, canvas, play, scrub, frameLabel, texture, normal, reset, note, badge };
+  return { section, canvas, play, scrub, frameLabel, texture, normal, coverage, reset, note, badge };
 }
 
 /** The viewer in ``ui`` with its controls wired once; ``show(path, shown)`` loads a GLB into
@@ -125,6 +127,7 @@ async function startViewer(ui) {
   });
   ui.texture.addEventListener("change", () => viewer.setTexture(ui.texture.checked));
   ui.normal.addEventListener("change", () => viewer.setNormalMap(ui.normal.checked));
+  ui.coverage.addEventListener("change", () => viewer.showCoverage(ui.coverage.checked));
   ui.reset.addEventListener("click", () => viewer.resetView());
   viewer.show = async (buffer, shown) => {
     setPlaying(false);
@@ -134,6 +137,8 @@ async function startViewer(ui) {
     ui.frameLabel.textContent = info.frames > 1 ? `1 / ${info.frames}` : "–";
     ui.texture.checked = ui.normal.checked = true;
     ui.texture.disabled = !info.texture;
+    ui.coverage.disabled = !(info.texture && viewer.coverage);  // the map needs the texture's UVs
+    ui.coverage.checked = viewer.coverageOn && !ui.coverage.disabled;
     ui.normal.disabled = !info.normalMap;
     const missing = [!info.texture && "texture", !info.normalMap && "normal map"].filter(Boolean);
     ui.note.textContent = `${shown.note} ` + (info.frames > 1 ? `${info.frames} frames of recorded motion.` : "") +
@@ -144,6 +149,15 @@ async function startViewer(ui) {
     ui.canvas.dataset.ready = "true";
   };
   return viewer;
+}
+
+/** Load the avatar's coverage map into ``viewer`` and offer its toggle (when the avatar shown
+ *  has a texture layout to paint it in). */
+function showCoverageIn(viewer, ui, api, avatarId) {
+  api.blob(`/v1/avatars/${avatarId}/coverage.png`).then(async (blob) => {
+    await viewer.setCoverage(blob);
+    ui.coverage.disabled = ui.texture.disabled;
+  }, () => { ui.coverage.disabled = true; });
 }
 
 function measurementsPanel(measurements) {
@@ -337,7 +351,10 @@ export function jobView(api, root, jobId, can, announce) {
       try {
         const avatar = await api.json(`/v1/avatars/${job.avatar_id}`);
         side.append(...[warningsPanel(avatar)].filter(Boolean), measurementsPanel(avatar.measurements));
-        if (avatar.quality) side.append(qualityPanel(api, job.avatar_id, avatar.quality));
+        if (avatar.quality) {
+          side.append(qualityPanel(api, job.avatar_id, avatar.quality));
+          if (viewer) showCoverageIn(viewer, viewerUi, api, job.avatar_id);
+        }
       } catch (err) {
         side.append(h("p", { class: "error" }, err.message));
       }

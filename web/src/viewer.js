@@ -1,10 +1,11 @@
 // The avatar viewer: a GLB in three.js with orbit controls, its recorded motion played by an
-// AnimationMixer (frame scrubber), texture and normal-map toggles. Loading another GLB
+// AnimationMixer (frame scrubber), texture and normal-map toggles, and the quality estimate's
+// coverage map painted over the body (same UV layout as the texture). Loading another GLB
 // replaces the one shown (a later stage's avatar swapped in). Draws only when something
 // changed or the motion plays.
 import {
   AnimationMixer, Box3, Clock, Color, DirectionalLight, HemisphereLight, PerspectiveCamera,
-  Scene, SRGBColorSpace, Vector3, WebGLRenderer,
+  Scene, SRGBColorSpace, Texture, Vector3, WebGLRenderer,
 } from "three";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";
 import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
@@ -39,6 +40,9 @@ export class AvatarViewer {
     this.playing = false;
     this.materials = [];
     this.maps = new Map();
+    this.textureOn = true;
+    this.coverage = null;  // the coverage map (a Texture) once set
+    this.coverageOn = false;
     this.dirty = true;
     this.resizer = new ResizeObserver(() => this.resize());
     this.resizer.observe(canvas);
@@ -135,8 +139,33 @@ export class AvatarViewer {
   }
 
   setTexture(on) {
+    this.textureOn = on;
+    this.applyMaps();
+  }
+
+  /** The coverage map (a PNG ``blob`` in the model's texture layout) to paint over the body
+   *  while ``showCoverage(true)``; resolves once it is on the GPU's side. */
+  async setCoverage(blob) {
+    const bitmap = await createImageBitmap(blob);
+    this.coverage?.dispose();
+    this.coverage = new Texture(bitmap);
+    this.coverage.flipY = false;  // glTF's texture convention, as the avatar's own texture
+    this.coverage.colorSpace = SRGBColorSpace;
+    this.coverage.needsUpdate = true;
+    this.applyMaps();
+  }
+
+  showCoverage(on) {
+    this.coverageOn = on;
+    this.applyMaps();
+  }
+
+  /** Each material's colour map: the coverage map while it is shown, else its own texture
+   *  (or none when the texture toggle is off). */
+  applyMaps() {
     for (const m of this.materials) {
-      m.map = on ? this.maps.get(m).map : null;
+      m.map = this.coverageOn && this.coverage ? this.coverage
+        : this.textureOn ? this.maps.get(m).map : null;
       m.needsUpdate = true;
     }
     this.invalidate();
@@ -200,6 +229,7 @@ export class AvatarViewer {
     this.renderer.setAnimationLoop(null);
     this.resizer.disconnect();
     this.controls.dispose();
+    this.coverage?.dispose();
     this.renderer.dispose();
   }
 }
