@@ -87,9 +87,14 @@ def test_the_gateway_sends_what_the_outbox_holds_as_it_starts(tmp_path, redis_se
         db.add(OutboxMessage(job_id="j1", stages=["stage1", "export"], attempts=1))
         db.add(Job(id="j2", session_id="s1", tenant_id="default", stages={}, state="cancelled"))
         db.add(OutboxMessage(job_id="j2", stages=["stage1", "export"], attempts=1))
+    def settled() -> bool:  # the message published and its row marked, the other dropped
+        with gw.client.app.state.db() as db:
+            return not (outbox.unsent_of(db, "j1") or outbox.unsent_of(db, "j2"))
+
     with gw.client:
         deadline = time.monotonic() + 10
-        while time.monotonic() < deadline and not _queued(redis_server.url, "stage1"):
+        while time.monotonic() < deadline and not (_queued(redis_server.url, "stage1")
+                                                   and settled()):
             time.sleep(0.1)
     assert [m["args"] for m in _queued(redis_server.url, "stage1")] == [["j1"]]
     with gw.client.app.state.db() as db:
