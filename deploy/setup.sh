@@ -111,6 +111,9 @@ case "$MODE" in
       DELTA_TEST_DATABASE=postgresql .venv/bin/python -m pytest "${xdist[@]}" -m "not slow" \
         tests/services tests/clients/test_python_sdk.py tests/clients/capture/test_uploader.py \
         || rc=$?
+      say "the fault suite again, on PostgreSQL"
+      DELTA_TEST_DATABASE=postgresql .venv/bin/python -m pytest "${xdist[@]}" \
+        tests/services/test_faults.py || rc=$?
     fi
     exit "$rc" ;;
   *) die "unknown mode '$MODE' (use: run, test or nothing)" ;;
